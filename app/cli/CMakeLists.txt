@@ -1,0 +1,12 @@
+# imualign: the headless command-line tool (QtCore only, no widgets).
+add_executable(imualign
+  main.cpp
+  cli_common.cpp
+  cmd_budget.cpp
+  cmd_requirement.cpp
+  cmd_plan.cpp
+)
+target_compile_definitions(imualign PRIVATE
+  IMUALIGN_VERSION="${PROJECT_VERSION}"
+  IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
+target_link_libraries(imualign PRIVATE imualign::core Qt6::Core)

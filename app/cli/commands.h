@@ -1,0 +1,14 @@
+#pragma once
+// The CLI's verbs. Each takes its arguments with args[0] = the verb name and
+// returns a documented exit code; UsageError and PreconditionError escaping a
+// verb become one line on stderr and exit code 2 (see main.cpp).
+
+#include <QStringList>
+
+namespace imualign::cli {
+
+int runBudget(const QStringList &args);
+int runRequirement(const QStringList &args);
+int runPlan(const QStringList &args);
+
+}  // namespace imualign::cli

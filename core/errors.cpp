@@ -1,0 +1,20 @@
+#include "imualign/core/errors.h"
+
+#include <charconv>
+
+namespace imualign {
+
+std::string formatNumber(double value)
+{
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, value);
+    return std::string(buf, r.ptr);
+}
+
+void require(bool ok, const std::string &what, double value, const std::string &rule)
+{
+    if (!ok)
+        throw PreconditionError(what + " = " + formatNumber(value) + ": " + rule);
+}
+
+}  // namespace imualign
