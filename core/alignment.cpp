@@ -77,7 +77,7 @@ Eigen::Vector3d applyAlignment(const Eigen::Matrix3d &A, const Eigen::Vector3d &
     return A * (g_dps - bias_dps);
 }
 
-void applyAlignment(const Eigen::Matrix3d &A, Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 3>> samples_dps,
+void applyAlignmentInPlace(const Eigen::Matrix3d &A, Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 3>> samples_dps,
                     const Eigen::Vector3d &bias_dps)
 {
     samples_dps.rowwise() -= bias_dps.transpose();

@@ -31,8 +31,12 @@ TwoAxisEstimate responseFromTwoAxes(const Eigen::Vector3d &col_y, const Eigen::V
         e.M(2, 0) = -(m12 * col_y[2] + m13 * col_z[2]) / m11;
     }
     const double s = std::sin(units::degToRad(axis_to_axis_deg));
-    e.max_error_M21 = std::abs(col_y[1]) * s / m11;
-    e.max_error_M31 = std::abs(col_z[2]) * s / m11;
+    // A tilt phi_e of gyro i's axis toward x changes a_1 . u_i by sin(phi_e),
+    // so M_i1 moves by s_i sin(phi_e) / M11 with s_i the row norm. The true row
+    // norm exceeds the completed one by at most that much again.
+    const double k = s / m11;
+    e.max_error_M21 = e.M.row(1).norm() * (1 + k) * k;
+    e.max_error_M31 = e.M.row(2).norm() * (1 + k) * k;
     e.max_angle_error_deg = axis_to_axis_deg;
     return e;
 }

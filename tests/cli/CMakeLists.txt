@@ -1,0 +1,5 @@
+imualign_add_qtest(tst_cli_calculators SOURCES tst_cli_calculators.cpp LIBS Qt6::Core LABELS integration)
+target_compile_definitions(tst_cli_calculators PRIVATE
+  IMUALIGN_CLI="$<TARGET_FILE:imualign>"
+  IMUALIGN_EXAMPLES="${PROJECT_SOURCE_DIR}/resources/examples")
+add_dependencies(tst_cli_calculators imualign)

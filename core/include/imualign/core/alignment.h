@@ -36,7 +36,7 @@ Eigen::Vector3d applyAlignment(const Eigen::Matrix3d &A, const Eigen::Vector3d &
                                const Eigen::Vector3d &bias_dps = Eigen::Vector3d::Zero());
 
 // In place over a batch, one sample per row (x, y, z columns).
-void applyAlignment(const Eigen::Matrix3d &A, Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 3>> samples_dps,
+void applyAlignmentInPlace(const Eigen::Matrix3d &A, Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 3>> samples_dps,
                     const Eigen::Vector3d &bias_dps = Eigen::Vector3d::Zero());
 
 // M = diag(s) * U with unit rows U: gyro i senses along the unit vector u_i

@@ -25,8 +25,9 @@ enum class TwoAxisCompletion {
 struct TwoAxisEstimate {
     Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
     // Largest error the orthogonality assumption can put into the inferred
-    // elements for an axis-to-axis misalignment phi_e: |dM21| <= |M22| sin(phi_e) / M11,
-    // |dM31| <= |M33| sin(phi_e) / M11, i.e. a misalignment-angle error of
+    // elements for an axis-to-axis misalignment phi_e: |dM21| <= s_y k (1 + k),
+    // |dM31| <= s_z k (1 + k) with k = sin(phi_e) / M11 and s_i the norm of
+    // row i of M, i.e. a misalignment-angle error of
     // about phi_e. M11 carries the unmeasured x scale error in addition.
     // (These bounds hold for the Orthogonal completion only.)
     double max_error_M21 = 0;
