@@ -25,10 +25,11 @@ if(NOT IMUALIGN_SOURCE_REVISION)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Sql Test)
 
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(db)
 add_subdirectory(app)
 add_subdirectory(tests)

@@ -1,0 +1,19 @@
+#pragma once
+// Exports of a unit's alignment for the host system and firmware. The IMU
+// holds no 3x3 matrix itself: the host applies w = M^-1 (g - b).
+// All numbers with 17 significant digits, so they read back exactly.
+
+#include "imualign/db/records.h"
+
+#include <QByteArray>
+
+namespace imualign::db {
+
+enum class ExportFormat { Json, Csv, CHeader };
+
+// Parses "json", "csv" or "c-header".
+std::optional<ExportFormat> exportFormatFromString(const QString &s);
+
+QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format);
+
+}  // namespace imualign::db

@@ -1,0 +1,184 @@
+#pragma once
+// Plain records the run engine writes and the UI/CLI read through the
+// results store. Units in names; times as UTC QDateTime (stored ISO 8601, ms).
+
+#include <Eigen/Core>
+
+#include <QDateTime>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace imualign::db {
+
+enum class RunStatus { Running, Passed, Failed, Aborted, Error };
+enum class Verdict { Pending, Pass, Fail, Error };
+enum class StepKind { Static, Rotation, Verification };
+
+QString toString(RunStatus s);
+QString toString(Verdict v);
+QString toString(StepKind k);
+std::optional<RunStatus> runStatusFromString(const QString &s);
+std::optional<Verdict> verdictFromString(const QString &s);
+std::optional<StepKind> stepKindFromString(const QString &s);
+
+struct RunUnit {
+    int slot = 0;           // 0..15
+    QString serial;
+    QString part_number;    // recorded on first sight of the serial
+    QString model;
+};
+
+// Everything known when a run starts: what will produce its results.
+struct RunHeader {
+    QString uuid;                   // empty: the store generates one
+    QString station_id;
+    QString fixture_id;
+    int fixture_slots = 1;
+    QString operator_name;
+    QString software_version;
+    QString source_revision;
+    QString profile_name;
+    QString profile_version;
+    QString profile_sha256;
+    QString limits_version;
+    QString station_config_sha256;
+    std::optional<qint64> sim_seed;  // set in simulation
+    QDateTime started_utc;           // invalid: now
+    std::vector<RunUnit> units;
+};
+
+struct StepRecord {
+    int slot = 0;
+    int seq = 0;
+    StepKind kind = StepKind::Rotation;
+    QString unit_axis;                                   // "+x", "-z", "none", "skew"
+    Eigen::Vector3d axis_unit = Eigen::Vector3d::UnitX();  // table axis in the unit frame
+    double commanded_rate_dps = 0;
+    double measured_rate_dps = 0;
+    double window_start_s = 0;
+    double window_s = 0;
+    qint64 sample_count = 0;
+    qint64 dropped_frames = 0;
+    qint64 corrupt_frames = 0;
+    qint64 saturated_samples = 0;
+    Eigen::Vector3d gyro_mean_dps = Eigen::Vector3d::Zero();
+    Eigen::Vector3d gyro_std_dps = Eigen::Vector3d::Zero();
+    std::optional<double> temperature_c;
+};
+
+struct UnitResult {
+    int slot = 0;
+    Verdict verdict = Verdict::Pending;
+    QString failure_reason;
+    Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d M_inv = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d M_u = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d bias_dps = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d phi_deg = Eigen::Matrix3d::Zero();        // off-diagonal used
+    Eigen::Vector3d scale_error_ppm = Eigen::Vector3d::Zero();
+    std::optional<double> residual_misalignment_deg;
+    std::optional<double> residual_scale_error_ppm;
+    std::optional<double> arw_deg_per_rt_h;
+    std::optional<double> bias_instability_dph;
+    std::optional<double> averaging_time_s;
+    bool has_matrix = true;  // false: the unit failed before M existed (only the verdict is stored)
+};
+
+struct RawDataRef {
+    int slot = 0;
+    QString path;
+    QString sha256;
+    qint64 bytes = 0;
+};
+
+struct RunOutcome {
+    RunStatus status = RunStatus::Passed;  // not Running
+    QStringList failure_codes;
+    QString failure_message;
+    QDateTime ended_utc;                   // invalid: now
+    std::vector<UnitResult> units;         // one per slot that has an outcome
+    std::vector<RawDataRef> raw_data;
+};
+
+// ---- read side ----
+
+struct HistoryRow {
+    QString run_uuid;
+    QString station_id;
+    QString fixture_id;
+    int slot = 0;
+    QString operator_name;
+    QString profile_name;
+    QString profile_version;
+    QDateTime started_utc;
+    QDateTime ended_utc;
+    RunStatus status = RunStatus::Running;
+    Verdict verdict = Verdict::Pending;
+    QString failure_reason;
+};
+
+struct UnitAlignment {
+    QString serial;
+    QString run_uuid;
+    QString station_id;
+    QDateTime ended_utc;
+    QString software_version;
+    QString source_revision;
+    QString profile_name;
+    QString profile_version;
+    QString limits_version;
+    QString chain_hash;
+    Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d M_inv = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d M_u = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d bias_dps = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d phi_deg = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d scale_error_ppm = Eigen::Vector3d::Zero();
+};
+
+enum class YieldGroup { Day, Station, FixtureSlot };
+
+struct YieldRow {
+    QString group;  // "2026-12-13", a station id, or "fixture/slot"
+    qint64 units_tested = 0;
+    qint64 units_passed = 0;
+    double yield() const { return units_tested ? double(units_passed) / double(units_tested) : 0.0; }
+};
+
+struct Distribution {
+    QString quantity;  // e.g. "phi_xy_deg"
+    qint64 count = 0;
+    double mean = 0;
+    double std_dev = 0;
+    double min = 0;
+    double max = 0;
+};
+
+struct StatsFilter {
+    QDateTime since_utc;   // invalid: unbounded
+    QDateTime until_utc;   // invalid: unbounded
+    QString station_id;    // empty: all
+};
+
+struct StatsReport {
+    std::vector<YieldRow> yield_by_day;
+    std::vector<YieldRow> yield_by_station;
+    std::vector<YieldRow> yield_by_slot;
+    std::vector<Distribution> distributions;  // six angles, three scale errors (passing units)
+    qint64 serials_tested = 0;
+    qint64 serials_retested = 0;  // serials with more than one run in the period
+    double retestRate() const { return serials_tested ? double(serials_retested) / double(serials_tested) : 0.0; }
+};
+
+struct CheckReport {
+    bool integrity_ok = false;
+    QString integrity_message;
+    qint64 finished_runs = 0;
+    qint64 chain_breaks = 0;
+    QStringList problems;  // first problems found, each naming the run
+    bool ok() const { return integrity_ok && chain_breaks == 0 && problems.isEmpty(); }
+};
+
+}  // namespace imualign::db

@@ -1,0 +1,44 @@
+#pragma once
+// The results store the run engine writes through and the UI/CLI read from.
+//
+// Guarantees of every implementation:
+// - beginRun() makes the run durable with status Running before anything moves;
+//   addStep() commits each step as it completes, so a crash loses at most the
+//   step in progress.
+// - finishRun() commits the outcome, the results and the run's chain hash in
+//   one transaction; afterwards the run and everything under it is immutable.
+// - All text is bound as parameters and stored literally.
+// Failures throw StoreError with a message naming the operation and the
+// database; nothing is half-written.
+
+#include "imualign/db/records.h"
+
+#include <QString>
+
+#include <stdexcept>
+
+namespace imualign::db {
+
+class StoreError : public std::runtime_error {
+public:
+    explicit StoreError(const QString &message) : std::runtime_error(message.toStdString()) {}
+};
+
+class ResultsStore {
+public:
+    virtual ~ResultsStore() = default;
+
+    // Returns the run uuid (the header's, or a new one).
+    virtual QString beginRun(const RunHeader &header) = 0;
+    virtual void addStep(const QString &run_uuid, const StepRecord &step) = 0;
+    virtual void addEvent(const QString &run_uuid, const QString &kind, const QString &actor,
+                          const QString &message) = 0;
+    virtual void finishRun(const QString &run_uuid, const RunOutcome &outcome) = 0;
+
+    virtual std::vector<HistoryRow> unitHistory(const QString &serial) const = 0;
+    virtual std::optional<UnitAlignment> latestPassingAlignment(const QString &serial) const = 0;
+    virtual StatsReport stats(const StatsFilter &filter) const = 0;
+    virtual CheckReport check() const = 0;
+};
+
+}  // namespace imualign::db

@@ -1,0 +1,482 @@
+#include "imualign/db/sqlite_store.h"
+
+#include "sqlite_impl.h"
+
+#include <QAtomicInteger>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QSqlRecord>
+#include <QStandardPaths>
+#include <QSysInfo>
+#include <QUuid>
+
+#include <cmath>
+#include <optional>
+#include <set>
+
+#include <signal.h>
+#include <unistd.h>
+
+// Q_INIT_RESOURCE declares a function in the current namespace, so it must be
+// used at global scope; static libraries need it called once before use.
+static void initMigrationResources() { Q_INIT_RESOURCE(db_migrations); }
+
+namespace imualign::db {
+
+using detail::isoUtc;
+using detail::run;
+
+namespace {
+
+constexpr int kMaxIdChars = 256;         // ids, names, versions, serials
+constexpr int kMaxMessageChars = 65536;  // messages and reasons
+
+QAtomicInteger<quint64> g_connection_counter;
+
+// The kernel's start time of a process (clock ticks since boot, /proc/PID/stat
+// field 22): with the pid it names a process unambiguously, even after pid reuse.
+std::optional<qint64> processStartTicks(qint64 pid)
+{
+    QFile f(QStringLiteral("/proc/%1/stat").arg(pid));
+    if (!f.open(QIODevice::ReadOnly))
+        return std::nullopt;
+    const QByteArray stat = f.readAll();
+    const int close = stat.lastIndexOf(')');  // the command name may hold spaces
+    if (close < 0)
+        return std::nullopt;
+    const QList<QByteArray> fields = stat.mid(close + 2).split(' ');
+    // fields[0] is field 3 (state); field 22 is fields[19].
+    if (fields.size() < 20)
+        return std::nullopt;
+    bool ok = false;
+    const qint64 ticks = fields[19].toLongLong(&ok);
+    return ok ? std::optional<qint64>(ticks) : std::nullopt;
+}
+
+bool processAlive(qint64 pid, qint64 start_ticks)
+{
+    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH))
+        return false;
+    const auto ticks = processStartTicks(pid);
+    return ticks && *ticks == start_ticks;
+}
+
+void checkText(const QString &field, const QString &value, int max_chars, bool required)
+{
+    if (required && value.trimmed().isEmpty())
+        throw StoreError(QStringLiteral("%1 is empty").arg(field));
+    if (value.size() > max_chars)
+        throw StoreError(QStringLiteral("%1 is %2 characters long (limit %3)").arg(field).arg(value.size()).arg(max_chars));
+}
+
+void checkFinite(const QString &field, double v)
+{
+    if (!std::isfinite(v))
+        throw StoreError(QStringLiteral("%1 is not finite").arg(field));
+}
+
+QVariant optionalValue(const std::optional<double> &v) { return v ? QVariant(*v) : QVariant(QMetaType(QMetaType::Double)); }
+
+// RAII transaction: rolls back unless committed.
+class Transaction {
+public:
+    Transaction(QSqlDatabase &db, const QString &what) : db_(db), what_(what)
+    {
+        if (!db_.transaction())
+            throw StoreError(QStringLiteral("%1: cannot begin a transaction in %2: %3")
+                                 .arg(what_, db_.databaseName(), db_.lastError().text()));
+    }
+    ~Transaction()
+    {
+        if (!done_)
+            db_.rollback();
+    }
+    void commit()
+    {
+        if (!db_.commit())
+            throw StoreError(
+                QStringLiteral("%1: commit failed in %2: %3").arg(what_, db_.databaseName(), db_.lastError().text()));
+        done_ = true;
+    }
+
+private:
+    QSqlDatabase &db_;
+    QString what_;
+    bool done_ = false;
+};
+
+qint64 runIdOf(const QSqlDatabase &db, const QString &uuid, const QString &what, QString *status = nullptr)
+{
+    QSqlQuery q = run(db, what, QStringLiteral("SELECT id, status FROM runs WHERE uuid = ?"), {uuid});
+    if (!q.next())
+        throw StoreError(QStringLiteral("%1: no run with uuid '%2' in %3").arg(what, uuid, db.databaseName()));
+    if (status)
+        *status = q.value(1).toString();
+    return q.value(0).toLongLong();
+}
+
+void addEventRow(const QSqlDatabase &db, std::optional<qint64> run_id, const QString &kind, const QString &actor,
+                 const QString &message)
+{
+    run(db, QStringLiteral("log event"),
+        QStringLiteral("INSERT INTO events (run_id, time_utc, kind, actor, message) VALUES (?, ?, ?, ?, ?)"),
+        {run_id ? QVariant(*run_id) : QVariant(QMetaType(QMetaType::LongLong)), isoUtc(QDateTime::currentDateTimeUtc()),
+         kind, actor, message});
+}
+
+// Sets the final status and the chain hash of a running run: the one way a run
+// becomes finished (finishRun and crash recovery both end here). The hash is
+// computed over the run as it will read after this update, and status and
+// chain are written in one statement: once the status is final the
+// immutability trigger refuses any further update.
+void sealRun(const QSqlDatabase &db, qint64 run_id, RunStatus status, const QString &codes, const QString &message,
+             const QDateTime &ended)
+{
+    const QString what = QStringLiteral("finish run");
+    QSqlQuery last = run(db, what, QStringLiteral("SELECT chain_seq, chain_hash FROM runs WHERE chain_seq IS NOT NULL "
+                                                  "ORDER BY chain_seq DESC LIMIT 1"));
+    qint64 seq = 1;
+    QString previous = detail::kChainGenesis;
+    if (last.next()) {
+        seq = last.value(0).toLongLong() + 1;
+        previous = last.value(1).toString();
+    }
+    last.finish();
+    const QString ended_text = isoUtc(ended);
+    const detail::RunOverrides final_values = {{QStringLiteral("status"), toString(status)},
+                                               {QStringLiteral("failure_codes"), codes},
+                                               {QStringLiteral("failure_message"), message},
+                                               {QStringLiteral("ended_utc"), ended_text}};
+    const QString hash = detail::chainHash(previous, detail::canonicalRunText(db, run_id, final_values));
+    run(db, what,
+        QStringLiteral("UPDATE runs SET status = ?, failure_codes = ?, failure_message = ?, ended_utc = ?, "
+                       "chain_seq = ?, chain_hash = ? WHERE id = ? AND status = 'running'"),
+        {toString(status), codes, message, ended_text, seq, hash, run_id});
+    // Keep the daily yield aggregate in step (same transaction).
+    run(db, what,
+        QStringLiteral("INSERT INTO yield_daily (day, station_id, fixture_id, slot, tested, passed) "
+                       "SELECT substr(r.started_utc, 1, 10), r.station_id, r.fixture_id, u.slot, 1, u.verdict = 'pass' "
+                       "FROM run_units u JOIN runs r ON r.id = u.run_id WHERE u.run_id = ? AND u.verdict <> 'pending' "
+                       "ON CONFLICT (day, station_id, fixture_id, slot) DO UPDATE SET "
+                       "tested = tested + excluded.tested, passed = passed + excluded.passed"),
+        {run_id});
+}
+
+}  // namespace
+
+QString defaultDatabasePath()
+{
+    const QString base = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation);
+    return QDir(base).filePath(QStringLiteral("imualign/results.sqlite"));
+}
+
+QString migrationSql(int version)
+{
+    initMigrationResources();
+    // Files are named NNNN_what.sql.
+    const QDir dir(QStringLiteral(":/imualign/db/sqlite"));
+    const QStringList matches =
+        dir.entryList({QStringLiteral("%1_*.sql").arg(version, 4, 10, QLatin1Char('0'))}, QDir::Files);
+    if (matches.size() != 1)
+        return {};
+    QFile f(dir.filePath(matches.front()));
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QString::fromUtf8(f.readAll());
+}
+
+SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<Impl>()), options_(options)
+{
+    initMigrationResources();
+    const QString path = options_.path;
+    if (path.isEmpty())
+        throw StoreError(QStringLiteral("no database path given"));
+    const QFileInfo info(path);
+    if (info.exists() && info.size() > 0) {
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            throw StoreError(QStringLiteral("cannot read database '%1': %2").arg(path, f.errorString()));
+        if (f.read(16) != QByteArray("SQLite format 3\0", 16))
+            throw StoreError(QStringLiteral("'%1' is not an SQLite database (wrong file header); refusing to use it").arg(path));
+    } else if (!QDir().mkpath(info.absolutePath())) {
+        throw StoreError(QStringLiteral("cannot create the directory of database '%1'").arg(path));
+    }
+
+    impl_->connection = QStringLiteral("imualign-sqlite-%1").arg(g_connection_counter.fetchAndAddRelaxed(1));
+    impl_->db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), impl_->connection);
+    if (!impl_->db.isValid())
+        throw StoreError(QStringLiteral("the Qt SQLite driver (QSQLITE) is not available; install libqt6sql6-sqlite"));
+    impl_->db.setDatabaseName(path);
+    impl_->db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(options_.busy_timeout_ms));
+    if (!impl_->db.open())
+        throw StoreError(QStringLiteral("cannot open database '%1': %2").arg(path, impl_->db.lastError().text()));
+
+    QSqlDatabase &db = impl_->db;
+    const QString what = QStringLiteral("open");
+    QSqlQuery qc = run(db, what, QStringLiteral("PRAGMA quick_check"));
+    QStringList problems;
+    while (qc.next())
+        problems << qc.value(0).toString();
+    qc.finish();
+    if (problems != QStringList{QStringLiteral("ok")})
+        throw StoreError(QStringLiteral("database '%1' fails its integrity check (%2); refusing to write into it")
+                             .arg(path, problems.mid(0, 3).join(QStringLiteral("; "))));
+    QSqlQuery wal = run(db, what, QStringLiteral("PRAGMA journal_mode = WAL"));
+    if (!wal.next() || wal.value(0).toString().toLower() != QLatin1String("wal"))
+        throw StoreError(QStringLiteral("database '%1': cannot switch to WAL journal mode").arg(path));
+    wal.finish();
+    run(db, what, QStringLiteral("PRAGMA synchronous = FULL"));
+    run(db, what, QStringLiteral("PRAGMA foreign_keys = ON"));
+
+    const int version = schemaVersion();
+    if (version > kSchemaVersion)
+        throw StoreError(QStringLiteral("database '%1' has schema version %2, newer than this build's %3; "
+                                        "use a newer imualign")
+                             .arg(path).arg(version).arg(kSchemaVersion));
+    for (int v = version + 1; v <= kSchemaVersion; ++v) {
+        const QString sql = migrationSql(v);
+        if (sql.isEmpty())
+            throw StoreError(QStringLiteral("migration %1 is missing from this build").arg(v));
+        Transaction t(db, QStringLiteral("migrate to schema %1").arg(v));
+        // QSqlQuery runs one statement at a time; split on the statement
+        // terminator, keeping trigger bodies (BEGIN ... END;) whole.
+        QString statement;
+        for (const QString &line : sql.split(QLatin1Char('\n'))) {
+            const QString t2 = line.trimmed();
+            if (t2.startsWith(QLatin1String("--")) || t2.isEmpty())
+                continue;
+            statement += line + QLatin1Char('\n');
+            const bool in_trigger = statement.contains(QLatin1String("CREATE TRIGGER"));
+            if (t2.endsWith(QLatin1Char(';')) && (!in_trigger || t2.endsWith(QLatin1String("END;")))) {
+                run(db, QStringLiteral("migrate to schema %1").arg(v), statement);
+                statement.clear();
+            }
+        }
+        run(db, QStringLiteral("migrate"), QStringLiteral("PRAGMA user_version = %1").arg(v));
+        t.commit();
+    }
+
+    // Crash recovery: a run still 'running' whose writer is gone was interrupted.
+    QSqlQuery running = run(db, what,
+                            QStringLiteral("SELECT id, uuid, writer_host, writer_pid, writer_start_ticks FROM runs "
+                                           "WHERE status = 'running' ORDER BY id"));
+    struct Orphan {
+        qint64 id;
+        QString uuid;
+        qint64 pid;
+    };
+    std::vector<Orphan> orphans;
+    const QString host = QSysInfo::machineHostName();
+    while (running.next()) {
+        const bool here = running.value(2).toString() == host;
+        const qint64 pid = running.value(3).toLongLong();
+        if (here && !processAlive(pid, running.value(4).toLongLong()))
+            orphans.push_back({running.value(0).toLongLong(), running.value(1).toString(), pid});
+    }
+    running.finish();
+    for (const Orphan &o : orphans) {
+        Transaction t(db, QStringLiteral("recover run %1").arg(o.uuid));
+        const QString message =
+            QStringLiteral("the station process (pid %1 on %2) ended while the run was running; marked aborted at the "
+                           "next open")
+                .arg(o.pid)
+                .arg(host);
+        sealRun(db, o.id, RunStatus::Aborted, QStringLiteral("interrupted"), message, QDateTime::currentDateTimeUtc());
+        addEventRow(db, o.id, QStringLiteral("recovered"), QStringLiteral("station"), message);
+        t.commit();
+        recovered_ << o.uuid;
+    }
+}
+
+SqliteStore::~SqliteStore()
+{
+    const QString name = impl_->connection;
+    impl_->db.close();
+    impl_->db = QSqlDatabase();
+    QSqlDatabase::removeDatabase(name);
+}
+
+int SqliteStore::schemaVersion() const
+{
+    QSqlQuery q = run(impl_->db, QStringLiteral("read schema version"), QStringLiteral("PRAGMA user_version"));
+    return q.next() ? q.value(0).toInt() : 0;
+}
+
+QString SqliteStore::beginRun(const RunHeader &h)
+{
+    const QString what = QStringLiteral("begin run");
+    checkText(QStringLiteral("station id"), h.station_id, kMaxIdChars, true);
+    checkText(QStringLiteral("fixture id"), h.fixture_id, kMaxIdChars, true);
+    checkText(QStringLiteral("operator"), h.operator_name, kMaxIdChars, true);
+    for (const auto &[field, value] : {std::pair{QStringLiteral("software version"), h.software_version},
+                                       std::pair{QStringLiteral("source revision"), h.source_revision},
+                                       std::pair{QStringLiteral("profile name"), h.profile_name},
+                                       std::pair{QStringLiteral("profile version"), h.profile_version},
+                                       std::pair{QStringLiteral("profile sha256"), h.profile_sha256},
+                                       std::pair{QStringLiteral("limits version"), h.limits_version},
+                                       std::pair{QStringLiteral("station config sha256"), h.station_config_sha256}})
+        checkText(field, value, kMaxIdChars, true);
+    if (h.fixture_slots < 1 || h.fixture_slots > 16)
+        throw StoreError(QStringLiteral("fixture slots %1 out of range 1..16").arg(h.fixture_slots));
+    if (h.units.empty())
+        throw StoreError(QStringLiteral("a run needs at least one unit"));
+    const QRegularExpression serial_re(QRegularExpression::anchoredPattern(options_.serial_pattern));
+    std::set<int> used_slots;
+    std::set<QString> serials;
+    for (const RunUnit &u : h.units) {
+        if (!serial_re.match(u.serial).hasMatch())
+            throw StoreError(QStringLiteral("serial '%1' (slot %2) does not match the pattern %3")
+                                 .arg(u.serial.left(80)).arg(u.slot).arg(options_.serial_pattern));
+        if (u.slot < 0 || u.slot >= h.fixture_slots)
+            throw StoreError(QStringLiteral("slot %1 of serial '%2' outside the fixture's 0..%3")
+                                 .arg(u.slot).arg(u.serial).arg(h.fixture_slots - 1));
+        if (!used_slots.insert(u.slot).second)
+            throw StoreError(QStringLiteral("slot %1 given twice").arg(u.slot));
+        if (!serials.insert(u.serial).second)
+            throw StoreError(QStringLiteral("serial '%1' given twice in one run").arg(u.serial));
+        checkText(QStringLiteral("part number of %1").arg(u.serial), u.part_number, kMaxIdChars, false);
+        checkText(QStringLiteral("model of %1").arg(u.serial), u.model, kMaxIdChars, false);
+    }
+    const QString uuid = h.uuid.isEmpty() ? QUuid::createUuid().toString(QUuid::WithoutBraces) : h.uuid;
+    checkText(QStringLiteral("run uuid"), uuid, kMaxIdChars, true);
+    const QDateTime started = h.started_utc.isValid() ? h.started_utc : QDateTime::currentDateTimeUtc();
+    const QString now = isoUtc(QDateTime::currentDateTimeUtc());
+
+    QSqlDatabase &db = impl_->db;
+    Transaction t(db, what);
+    run(db, what, QStringLiteral("INSERT OR IGNORE INTO stations (id, first_seen_utc) VALUES (?, ?)"), {h.station_id, now});
+    run(db, what, QStringLiteral("INSERT OR IGNORE INTO fixtures (id, station_id, slots) VALUES (?, ?, ?)"),
+        {h.fixture_id, h.station_id, h.fixture_slots});
+    for (const RunUnit &u : h.units)
+        run(db, what,
+            QStringLiteral("INSERT OR IGNORE INTO units (serial, part_number, model, first_seen_utc) VALUES (?, ?, ?, ?)"),
+            {u.serial, u.part_number, u.model, now});
+    static const qint64 start_ticks = processStartTicks(::getpid()).value_or(0);
+    QSqlQuery ins = run(db, what,
+                        QStringLiteral("INSERT INTO runs (uuid, station_id, fixture_id, operator, software_version, "
+                                       "source_revision, profile_name, profile_version, profile_sha256, limits_version, "
+                                       "station_config_sha256, sim_seed, started_utc, status, writer_host, writer_pid, "
+                                       "writer_start_ticks) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'running', ?, ?, ?)"),
+                        {uuid, h.station_id, h.fixture_id, h.operator_name, h.software_version, h.source_revision,
+                         h.profile_name, h.profile_version, h.profile_sha256, h.limits_version, h.station_config_sha256,
+                         h.sim_seed ? QVariant(*h.sim_seed) : QVariant(QMetaType(QMetaType::LongLong)), isoUtc(started),
+                         QSysInfo::machineHostName(), qint64(::getpid()), start_ticks});
+    const qint64 run_id = ins.lastInsertId().toLongLong();
+    for (const RunUnit &u : h.units)
+        run(db, what, QStringLiteral("INSERT INTO run_units (run_id, slot, serial) VALUES (?, ?, ?)"),
+            {run_id, u.slot, u.serial});
+    addEventRow(db, run_id, QStringLiteral("run-start"), h.operator_name,
+                QStringLiteral("profile %1 %2, %3 unit(s)").arg(h.profile_name, h.profile_version).arg(h.units.size()));
+    t.commit();
+    return uuid;
+}
+
+void SqliteStore::addStep(const QString &run_uuid, const StepRecord &s)
+{
+    const QString what = QStringLiteral("add step %1 of run %2").arg(s.seq).arg(run_uuid);
+    checkText(QStringLiteral("unit axis"), s.unit_axis, 16, true);
+    for (int i = 0; i < 3; ++i) {
+        checkFinite(QStringLiteral("axis"), s.axis_unit[i]);
+        checkFinite(QStringLiteral("gyro mean"), s.gyro_mean_dps[i]);
+        checkFinite(QStringLiteral("gyro std"), s.gyro_std_dps[i]);
+    }
+    checkFinite(QStringLiteral("commanded rate"), s.commanded_rate_dps);
+    checkFinite(QStringLiteral("measured rate"), s.measured_rate_dps);
+    QSqlDatabase &db = impl_->db;
+    QString status;
+    const qint64 run_id = runIdOf(db, run_uuid, what, &status);
+    if (status != QLatin1String("running"))
+        throw StoreError(QStringLiteral("%1: the run is %2, not running").arg(what, status));
+    // One statement in autocommit mode: committed (and synced) when it returns.
+    run(db, what,
+        QStringLiteral("INSERT INTO steps (run_id, slot, seq, kind, unit_axis, axis_x, axis_y, axis_z, "
+                       "commanded_rate_dps, measured_rate_dps, window_start_s, window_s, sample_count, dropped_frames, "
+                       "corrupt_frames, saturated_samples, gyro_mean_x_dps, gyro_mean_y_dps, gyro_mean_z_dps, "
+                       "gyro_std_x_dps, gyro_std_y_dps, gyro_std_z_dps, temperature_c) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        {run_id, s.slot, s.seq, toString(s.kind), s.unit_axis, s.axis_unit[0], s.axis_unit[1], s.axis_unit[2],
+         s.commanded_rate_dps, s.measured_rate_dps, s.window_start_s, s.window_s, s.sample_count, s.dropped_frames,
+         s.corrupt_frames, s.saturated_samples, s.gyro_mean_dps[0], s.gyro_mean_dps[1], s.gyro_mean_dps[2],
+         s.gyro_std_dps[0], s.gyro_std_dps[1], s.gyro_std_dps[2], optionalValue(s.temperature_c)});
+}
+
+void SqliteStore::addEvent(const QString &run_uuid, const QString &kind, const QString &actor, const QString &message)
+{
+    checkText(QStringLiteral("event kind"), kind, kMaxIdChars, true);
+    checkText(QStringLiteral("event actor"), actor, kMaxIdChars, true);
+    checkText(QStringLiteral("event message"), message, kMaxMessageChars, false);
+    std::optional<qint64> run_id;
+    if (!run_uuid.isEmpty())
+        run_id = runIdOf(impl_->db, run_uuid, QStringLiteral("log event"));
+    addEventRow(impl_->db, run_id, kind, actor, message);
+}
+
+void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
+{
+    const QString what = QStringLiteral("finish run %1").arg(run_uuid);
+    if (o.status == RunStatus::Running)
+        throw StoreError(QStringLiteral("%1: a finished run cannot have status running").arg(what));
+    checkText(QStringLiteral("failure message"), o.failure_message, kMaxMessageChars, false);
+    for (const QString &c : o.failure_codes)
+        if (c.contains(QLatin1Char(',')) || c.trimmed().isEmpty() || c.size() > 64)
+            throw StoreError(QStringLiteral("%1: failure code '%2' must be 1..64 characters without commas").arg(what, c.left(80)));
+    for (const UnitResult &u : o.units) {
+        checkText(QStringLiteral("failure reason of slot %1").arg(u.slot), u.failure_reason, kMaxMessageChars, false);
+        if (u.verdict == Verdict::Pending)
+            throw StoreError(QStringLiteral("%1: slot %2 has no verdict").arg(what).arg(u.slot));
+        if (u.has_matrix && !(u.M.allFinite() && u.M_inv.allFinite() && u.M_u.allFinite() && u.bias_dps.allFinite() &&
+                              u.phi_deg.allFinite() && u.scale_error_ppm.allFinite()))
+            throw StoreError(QStringLiteral("%1: slot %2 result has non-finite values").arg(what).arg(u.slot));
+    }
+    for (const RawDataRef &r : o.raw_data) {
+        checkText(QStringLiteral("raw data path"), r.path, 4096, true);
+        if (r.sha256.size() != 64)
+            throw StoreError(QStringLiteral("%1: raw data '%2' needs a 64-hex-digit SHA-256").arg(what, r.path));
+    }
+
+    QSqlDatabase &db = impl_->db;
+    Transaction t(db, what);
+    QString status;
+    const qint64 run_id = runIdOf(db, run_uuid, what, &status);
+    if (status != QLatin1String("running"))
+        throw StoreError(QStringLiteral("%1: the run is already %2").arg(what, status));
+    for (const UnitResult &u : o.units) {
+        QSqlQuery upd = run(db, what, QStringLiteral("UPDATE run_units SET verdict = ?, failure_reason = ? WHERE run_id = ? AND slot = ?"),
+                            {toString(u.verdict), u.failure_reason, run_id, u.slot});
+        if (upd.numRowsAffected() != 1)
+            throw StoreError(QStringLiteral("%1: slot %2 is not a unit of this run").arg(what).arg(u.slot));
+        if (!u.has_matrix)
+            continue;
+        QVariantList v = {run_id, u.slot};
+        for (const Eigen::Matrix3d *m : {&u.M, &u.M_inv, &u.M_u})
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j)
+                    v << (*m)(i, j);
+        v << u.bias_dps[0] << u.bias_dps[1] << u.bias_dps[2];
+        v << u.phi_deg(0, 1) << u.phi_deg(0, 2) << u.phi_deg(1, 0) << u.phi_deg(1, 2) << u.phi_deg(2, 0) << u.phi_deg(2, 1);
+        v << u.scale_error_ppm[0] << u.scale_error_ppm[1] << u.scale_error_ppm[2];
+        v << optionalValue(u.residual_misalignment_deg) << optionalValue(u.residual_scale_error_ppm)
+          << optionalValue(u.arw_deg_per_rt_h) << optionalValue(u.bias_instability_dph) << optionalValue(u.averaging_time_s);
+        QString marks;
+        for (int k = 0; k < v.size(); ++k)
+            marks += k ? QStringLiteral(", ?") : QStringLiteral("?");
+        QSqlQuery q(db);
+        if (!q.prepare(QStringLiteral("INSERT INTO results VALUES (%1)").arg(marks)))
+            throw StoreError(QStringLiteral("%1: %2").arg(what, q.lastError().text()));
+        for (const QVariant &x : v)
+            q.addBindValue(x);
+        if (!q.exec())
+            throw StoreError(QStringLiteral("%1: storing slot %2 result: %3").arg(what).arg(u.slot).arg(q.lastError().text()));
+    }
+    for (const RawDataRef &r : o.raw_data)
+        run(db, what, QStringLiteral("INSERT INTO raw_data (run_id, slot, path, sha256, bytes) VALUES (?, ?, ?, ?, ?)"),
+            {run_id, r.slot, r.path, r.sha256.toLower(), r.bytes});
+    const QDateTime ended = o.ended_utc.isValid() ? o.ended_utc : QDateTime::currentDateTimeUtc();
+    sealRun(db, run_id, o.status, o.failure_codes.join(QLatin1Char(',')), o.failure_message, ended);
+    addEventRow(db, run_id, QStringLiteral("run-end"), QStringLiteral("station"),
+                QStringLiteral("%1%2").arg(toString(o.status), o.failure_message.isEmpty() ? QString() : QStringLiteral(": ") + o.failure_message));
+    t.commit();
+}
+
+}  // namespace imualign::db
