@@ -186,6 +186,26 @@ QString migrationSql(int version)
     return QString::fromUtf8(f.readAll());
 }
 
+QStringList migrationStatements(int version)
+{
+    // QSqlQuery runs one statement at a time: split on the terminator,
+    // keeping trigger bodies (BEGIN ... END;) whole.
+    QStringList statements;
+    QString statement;
+    for (const QString &line : migrationSql(version).split(QLatin1Char('\n'))) {
+        const QString t = line.trimmed();
+        if (t.startsWith(QLatin1String("--")) || t.isEmpty())
+            continue;
+        statement += line + QLatin1Char('\n');
+        const bool in_trigger = statement.contains(QLatin1String("CREATE TRIGGER"));
+        if (t.endsWith(QLatin1Char(';')) && (!in_trigger || t.endsWith(QLatin1String("END;")))) {
+            statements << statement;
+            statement.clear();
+        }
+    }
+    return statements;
+}
+
 SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<Impl>()), options_(options)
 {
     initMigrationResources();
@@ -235,24 +255,12 @@ SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<
                                         "use a newer imualign")
                              .arg(path).arg(version).arg(kSchemaVersion));
     for (int v = version + 1; v <= kSchemaVersion; ++v) {
-        const QString sql = migrationSql(v);
-        if (sql.isEmpty())
+        const QStringList statements = migrationStatements(v);
+        if (statements.isEmpty())
             throw StoreError(QStringLiteral("migration %1 is missing from this build").arg(v));
         Transaction t(db, QStringLiteral("migrate to schema %1").arg(v));
-        // QSqlQuery runs one statement at a time; split on the statement
-        // terminator, keeping trigger bodies (BEGIN ... END;) whole.
-        QString statement;
-        for (const QString &line : sql.split(QLatin1Char('\n'))) {
-            const QString t2 = line.trimmed();
-            if (t2.startsWith(QLatin1String("--")) || t2.isEmpty())
-                continue;
-            statement += line + QLatin1Char('\n');
-            const bool in_trigger = statement.contains(QLatin1String("CREATE TRIGGER"));
-            if (t2.endsWith(QLatin1Char(';')) && (!in_trigger || t2.endsWith(QLatin1String("END;")))) {
-                run(db, QStringLiteral("migrate to schema %1").arg(v), statement);
-                statement.clear();
-            }
-        }
+        for (const QString &statement : statements)
+            run(db, QStringLiteral("migrate to schema %1").arg(v), statement);
         run(db, QStringLiteral("migrate"), QStringLiteral("PRAGMA user_version = %1").arg(v));
         t.commit();
     }

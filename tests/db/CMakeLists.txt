@@ -1,1 +1,10 @@
 imualign_add_qtest(tst_sqlite_store SOURCES tst_sqlite_store.cpp LIBS imualign::db Qt6::Sql LABELS unit)
+
+add_executable(db_crash_writer db_crash_writer.cpp)
+target_link_libraries(db_crash_writer PRIVATE imualign::db Qt6::Sql)
+set_target_properties(db_crash_writer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+imualign_add_qtest(tst_db_crash SOURCES tst_db_crash.cpp LIBS imualign::db Qt6::Sql LABELS integration)
+target_compile_definitions(tst_db_crash PRIVATE DB_CRASH_WRITER="$<TARGET_FILE:db_crash_writer>")
+add_dependencies(tst_db_crash db_crash_writer)
+imualign_add_qtest(tst_db_migrations SOURCES tst_db_migrations.cpp LIBS imualign::db Qt6::Sql LABELS unit)
+imualign_add_qtest(tst_db_exports SOURCES tst_db_exports.cpp LIBS imualign::db Qt6::Sql LABELS unit)

@@ -32,6 +32,8 @@ QString defaultDatabasePath();
 
 // SQL text of migration `version` (1-based); empty when there is none.
 QString migrationSql(int version);
+// The same split into single statements (trigger bodies kept whole), in order.
+QStringList migrationStatements(int version);
 
 class SqliteStore final : public ResultsStore {
 public:
