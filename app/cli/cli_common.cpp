@@ -26,8 +26,15 @@ void VerbParser::addFlag(const QString &name, const QString &description)
     parser_.addOption(QCommandLineOption(name, description));
 }
 
+void VerbParser::addPositional(const QString &name, const QString &description)
+{
+    parser_.addPositionalArgument(name, description);
+    positional_names_ << name;
+}
+
 bool VerbParser::parse(const QStringList &args)
 {
+    // args[0] is the (possibly two-word) verb, already matched by the caller.
     QStringList full = args;
     full[0] = QStringLiteral("imualign ") + verb_;
     if (!parser_.parse(full))
@@ -36,12 +43,15 @@ bool VerbParser::parse(const QStringList &args)
         // The parser names argv[0]; show the verb the user typed instead.
         QString help = parser_.helpText();
         const qsizetype eol = help.indexOf(QLatin1Char('\n'));
-        help.replace(0, eol, QStringLiteral("Usage: imualign %1 [options]").arg(verb_));
+        help.replace(0, eol, QStringLiteral("Usage: imualign %1 [options] %2").arg(verb_, positional_names_.join(QLatin1Char(' '))).trimmed());
         printText(help);
         return false;
     }
-    if (!parser_.positionalArguments().isEmpty())
-        throw UsageError(QStringLiteral("unexpected argument '%1'").arg(parser_.positionalArguments().first()));
+    const QStringList pos = parser_.positionalArguments();
+    if (pos.size() > positional_names_.size())
+        throw UsageError(QStringLiteral("unexpected argument '%1'").arg(pos.at(positional_names_.size())));
+    if (pos.size() < positional_names_.size())
+        throw UsageError(QStringLiteral("missing argument %1").arg(positional_names_.at(pos.size())));
     return true;
 }
 

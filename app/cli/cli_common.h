@@ -37,6 +37,8 @@ public:
     QCommandLineParser &parser() { return parser_; }
     void addValueOption(const QString &name, const QString &description, const QString &value_name);
     void addFlag(const QString &name, const QString &description);
+    // A required positional argument (in order of declaration).
+    void addPositional(const QString &name, const QString &description);
 
     // Parses args (args[0] is the verb). Returns false when --help was given
     // and printed (the caller exits 0). Throws UsageError otherwise on error.
@@ -52,10 +54,12 @@ public:
     // A comma-separated list of exactly one of the allowed counts.
     std::vector<double> numberList(const QString &name, std::initializer_list<int> counts, Domain domain) const;
     QString text(const QString &name) const;
+    QString positional(int index) const { return parser_.positionalArguments().value(index); }
 
 private:
     QString verb_;
     QCommandLineParser parser_;
+    QStringList positional_names_;
 };
 
 // Parses "a,b,c" into an Eigen vector; helper for 3-vectors.

@@ -3,6 +3,7 @@
 #include "commands.h"
 
 #include "imualign/core/errors.h"
+#include "imualign/db/results_store.h"
 
 #include <QCoreApplication>
 
@@ -25,6 +26,7 @@ constexpr Verb kVerbs[] = {
     {"requirement", "allowable misalignment for a maneuver, or the error a given M causes (Example 2)",
      imualign::cli::runRequirement},
     {"plan", "averaging time for an alignment accuracy goal (Example 3)", imualign::cli::runPlan},
+    {"db", "results database: history, export, stats, check", imualign::cli::runDb},
 };
 
 void printUsage(std::FILE *to)
@@ -74,6 +76,9 @@ int main(int argc, char *argv[])
             printError(v.name, e.what());
         } catch (const imualign::IllConditionedError &e) {
             printError(v.name, e.what());
+        } catch (const imualign::db::StoreError &e) {
+            printError(v.name, e.what());
+            return imualign::cli::kExitStation;
         }
         return kExitUsage;
     }

@@ -3,3 +3,7 @@ target_compile_definitions(tst_cli_calculators PRIVATE
   IMUALIGN_CLI="$<TARGET_FILE:imualign>"
   IMUALIGN_EXAMPLES="${PROJECT_SOURCE_DIR}/resources/examples")
 add_dependencies(tst_cli_calculators imualign)
+
+imualign_add_qtest(tst_cli_db SOURCES tst_cli_db.cpp LIBS imualign::db Qt6::Sql LABELS integration)
+target_compile_definitions(tst_cli_db PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
+add_dependencies(tst_cli_db imualign)

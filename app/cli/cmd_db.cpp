@@ -1,0 +1,240 @@
+// imualign db: the results store from the command line (history, export,
+// statistics, integrity and hash-chain check).
+#include "cli_common.h"
+#include "commands.h"
+
+#include "imualign/db/exports.h"
+#include "imualign/db/sqlite_store.h"
+
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <memory>
+
+namespace imualign::cli {
+namespace {
+
+using namespace imualign::db;
+
+void addDbOption(VerbParser &p)
+{
+    p.addValueOption(QStringLiteral("db"), QStringLiteral("The results database (default %1).").arg(defaultDatabasePath()),
+                     QStringLiteral("file"));
+}
+
+// Read verbs never create a database: a mistyped path is an error, not an empty store.
+std::unique_ptr<SqliteStore> openExisting(const VerbParser &p)
+{
+    const QString path = p.isSet(QStringLiteral("db")) ? p.text(QStringLiteral("db")) : defaultDatabasePath();
+    if (!QFileInfo::exists(path))
+        throw StoreError(QStringLiteral("database '%1' does not exist").arg(path));
+    return std::make_unique<SqliteStore>(SqliteOptions{path});
+}
+
+QString timeText(const QDateTime &t) { return t.isValid() ? t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")) : QStringLiteral("-"); }
+
+QDateTime parseDate(const VerbParser &p, const QString &name)
+{
+    const QString raw = p.text(name);
+    QDateTime t = QDateTime::fromString(raw, Qt::ISODateWithMs);
+    if (!t.isValid()) {
+        const QDate d = QDate::fromString(raw, Qt::ISODate);
+        if (d.isValid())
+            t = QDateTime(d, QTime(0, 0), Qt::UTC);
+    }
+    if (!t.isValid())
+        throw UsageError(QStringLiteral("--%1: '%2' is not a date (YYYY-MM-DD) or ISO 8601 time").arg(name, raw));
+    return t.toUTC();
+}
+
+int runHistory(const QStringList &args)
+{
+    VerbParser p(QStringLiteral("db history"), QStringLiteral("Every run of a unit, oldest first. Exit code 1 when the serial has none."));
+    p.addPositional(QStringLiteral("SERIAL"), QStringLiteral("The unit's serial number."));
+    addDbOption(p);
+    if (!p.parse(args))
+        return kExitOk;
+    const QString serial = p.positional(0);
+    const auto store = openExisting(p);
+    const auto rows = store->unitHistory(serial);
+    if (p.json()) {
+        QJsonArray runs;
+        for (const HistoryRow &h : rows)
+            runs.append(QJsonObject{{"run_uuid", h.run_uuid}, {"station_id", h.station_id}, {"fixture_id", h.fixture_id},
+                                    {"slot", h.slot}, {"operator", h.operator_name}, {"profile", h.profile_name},
+                                    {"profile_version", h.profile_version},
+                                    {"started_utc", h.started_utc.toString(Qt::ISODateWithMs)},
+                                    {"ended_utc", h.ended_utc.isValid() ? QJsonValue(h.ended_utc.toString(Qt::ISODateWithMs)) : QJsonValue()},
+                                    {"status", toString(h.status)}, {"verdict", toString(h.verdict)},
+                                    {"failure_reason", h.failure_reason}});
+        printJson(QJsonObject{{"serial", serial}, {"runs", runs}});
+    } else {
+        QString out = QStringLiteral("Unit %1: %2 run(s)\n").arg(serial).arg(rows.size());
+        if (!rows.empty())
+            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7\n")
+                       .arg(QStringLiteral("started (UTC)"), -20).arg(QStringLiteral("run"), -37).arg(QStringLiteral("station"), -12)
+                       .arg(QStringLiteral("slot"), 4).arg(QStringLiteral("status"), -8).arg(QStringLiteral("verdict"), -8)
+                       .arg(QStringLiteral("profile"));
+        for (const HistoryRow &h : rows)
+            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7%8\n")
+                       .arg(timeText(h.started_utc), -20).arg(h.run_uuid, -37).arg(h.station_id, -12).arg(h.slot, 4)
+                       .arg(toString(h.status), -8).arg(toString(h.verdict), -8)
+                       .arg(h.profile_name + QLatin1Char(' ') + h.profile_version,
+                            h.failure_reason.isEmpty() ? QString() : QStringLiteral("  (%1)").arg(h.failure_reason));
+        printText(out);
+    }
+    return rows.empty() ? kExitNotMet : kExitOk;
+}
+
+int runExport(const QStringList &args)
+{
+    VerbParser p(QStringLiteral("db export"),
+                 QStringLiteral("The latest passing alignment matrix of a unit, for the host or firmware.\n"
+                                "Exit code 1 when the unit has no passing run."));
+    p.addPositional(QStringLiteral("SERIAL"), QStringLiteral("The unit's serial number."));
+    addDbOption(p);
+    p.addValueOption(QStringLiteral("format"), QStringLiteral("json, csv or c-header."), QStringLiteral("format"));
+    p.addValueOption(QStringLiteral("output"), QStringLiteral("Write to this file (atomically) instead of stdout."), QStringLiteral("file"));
+    if (!p.parse(args))
+        return kExitOk;
+    const QString format_text = p.text(QStringLiteral("format"));
+    const auto format = exportFormatFromString(format_text);
+    if (!format)
+        throw UsageError(QStringLiteral("--format: '%1' is not json, csv or c-header").arg(format_text));
+    const QString serial = p.positional(0);
+    const auto store = openExisting(p);
+    const auto alignment = store->latestPassingAlignment(serial);
+    if (!alignment) {
+        std::fprintf(stderr, "imualign db export: serial '%s' has no passing alignment in %s\n", qPrintable(serial),
+                     qPrintable(store->path()));
+        return kExitNotMet;
+    }
+    const QByteArray bytes = exportAlignment(*alignment, *format);
+    if (p.isSet(QStringLiteral("output"))) {
+        QSaveFile f(p.text(QStringLiteral("output")));
+        if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
+            throw UsageError(QStringLiteral("--output: cannot write '%1': %2").arg(f.fileName(), f.errorString()));
+    } else {
+        printText(QString::fromUtf8(bytes));
+    }
+    return kExitOk;
+}
+
+int runStats(const QStringList &args)
+{
+    VerbParser p(QStringLiteral("db stats"),
+                 QStringLiteral("Yield per day, station and fixture slot; distributions of the misalignment angles\n"
+                                "and scale errors of passing units (for SPC); retest rate."));
+    addDbOption(p);
+    p.addValueOption(QStringLiteral("since"), QStringLiteral("From this UTC date or time (inclusive)."), QStringLiteral("date"));
+    p.addValueOption(QStringLiteral("until"), QStringLiteral("Up to this UTC date or time (exclusive)."), QStringLiteral("date"));
+    p.addValueOption(QStringLiteral("station"), QStringLiteral("Only this station."), QStringLiteral("id"));
+    if (!p.parse(args))
+        return kExitOk;
+    StatsFilter f;
+    if (p.isSet(QStringLiteral("since")))
+        f.since_utc = parseDate(p, QStringLiteral("since"));
+    if (p.isSet(QStringLiteral("until")))
+        f.until_utc = parseDate(p, QStringLiteral("until"));
+    if (p.isSet(QStringLiteral("station")))
+        f.station_id = p.text(QStringLiteral("station"));
+    const auto store = openExisting(p);
+    const StatsReport r = store->stats(f);
+
+    auto yieldJson = [](const std::vector<YieldRow> &rows) {
+        QJsonArray a;
+        for (const YieldRow &y : rows)
+            a.append(QJsonObject{{"group", y.group}, {"tested", y.units_tested}, {"passed", y.units_passed}, {"yield", y.yield()}});
+        return a;
+    };
+    if (p.json()) {
+        QJsonArray dists;
+        for (const Distribution &d : r.distributions)
+            dists.append(QJsonObject{{"quantity", d.quantity}, {"count", d.count}, {"mean", d.mean}, {"std_dev", d.std_dev},
+                                     {"min", d.min}, {"max", d.max}});
+        printJson(QJsonObject{{"yield_by_day", yieldJson(r.yield_by_day)},
+                              {"yield_by_station", yieldJson(r.yield_by_station)},
+                              {"yield_by_slot", yieldJson(r.yield_by_slot)},
+                              {"distributions", dists},
+                              {"serials_tested", r.serials_tested},
+                              {"serials_retested", r.serials_retested},
+                              {"retest_rate", r.retestRate()}});
+        return kExitOk;
+    }
+    QString out;
+    auto yieldTable = [&](const QString &title, const std::vector<YieldRow> &rows) {
+        out += title + QLatin1Char('\n');
+        for (const YieldRow &y : rows)
+            out += QStringLiteral("  %1 %2 tested %3 passed %4 %\n")
+                       .arg(y.group, -20).arg(y.units_tested, 8).arg(y.units_passed, 8).arg(fixed(100 * y.yield(), 1), 6);
+        if (rows.empty())
+            out += QStringLiteral("  (no finished units)\n");
+    };
+    yieldTable(QStringLiteral("Yield by day"), r.yield_by_day);
+    yieldTable(QStringLiteral("Yield by station"), r.yield_by_station);
+    yieldTable(QStringLiteral("Yield by fixture/slot"), r.yield_by_slot);
+    out += QStringLiteral("Distributions over passing units\n");
+    for (const Distribution &d : r.distributions)
+        out += QStringLiteral("  %1 n %2  mean %3  std %4  min %5  max %6\n")
+                   .arg(d.quantity, -18).arg(d.count, 7).arg(d.mean, 11, 'g', 5).arg(d.std_dev, 11, 'g', 5)
+                   .arg(d.min, 11, 'g', 5).arg(d.max, 11, 'g', 5);
+    out += QStringLiteral("Retest rate: %1 of %2 serials tested more than once (%3 %)\n")
+               .arg(r.serials_retested).arg(r.serials_tested).arg(fixed(100 * r.retestRate(), 1));
+    printText(out);
+    return kExitOk;
+}
+
+int runCheck(const QStringList &args)
+{
+    VerbParser p(QStringLiteral("db check"),
+                 QStringLiteral("Integrity check, immutability guards and the hash chain of finished runs.\n"
+                                "Exit code 1 when a problem is found."));
+    addDbOption(p);
+    if (!p.parse(args))
+        return kExitOk;
+    const auto store = openExisting(p);
+    const CheckReport c = store->check();
+    if (p.json()) {
+        printJson(QJsonObject{{"ok", c.ok()}, {"integrity_ok", c.integrity_ok}, {"integrity", c.integrity_message},
+                              {"finished_runs", c.finished_runs}, {"chain_breaks", c.chain_breaks},
+                              {"problems", QJsonArray::fromStringList(c.problems)}});
+    } else {
+        QString out = QStringLiteral("Database %1\n").arg(store->path());
+        out += QStringLiteral("  integrity check: %1\n").arg(c.integrity_message);
+        out += QStringLiteral("  finished runs: %1, hash chain breaks: %2\n").arg(c.finished_runs).arg(c.chain_breaks);
+        for (const QString &problem : c.problems)
+            out += QStringLiteral("  PROBLEM: %1\n").arg(problem);
+        out += c.ok() ? QStringLiteral("  OK\n") : QStringLiteral("  FAILED\n");
+        printText(out);
+    }
+    return c.ok() ? kExitOk : kExitNotMet;
+}
+
+}  // namespace
+
+int runDb(const QStringList &args)
+{
+    static const QStringList kSub = {QStringLiteral("history"), QStringLiteral("export"), QStringLiteral("stats"),
+                                     QStringLiteral("check")};
+    const QString sub = args.value(1);
+    if (sub.isEmpty())
+        throw UsageError(QStringLiteral("missing db command (history, export, stats, check)"));
+    if (sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
+        printText(QStringLiteral("Usage: imualign db <history|export|stats|check> [options]   (imualign db <command> --help)\n"));
+        return kExitOk;
+    }
+    if (!kSub.contains(sub))
+        throw UsageError(QStringLiteral("unknown db command '%1' (history, export, stats, check)").arg(sub));
+    const QStringList rest = args.mid(1);  // rest[0] is the sub-verb
+    if (sub == QLatin1String("history"))
+        return runHistory(rest);
+    if (sub == QLatin1String("export"))
+        return runExport(rest);
+    if (sub == QLatin1String("stats"))
+        return runStats(rest);
+    return runCheck(rest);
+}
+
+}  // namespace imualign::cli

@@ -1,0 +1,185 @@
+// `imualign db ...` through the real executable against a database written
+// by the store: output, exports, tamper detection and exit codes.
+#include "../db/db_test_support.h"
+
+#include "imualign/db/sqlite_store.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace imualign::db;
+using namespace imualign::db::test;
+
+namespace {
+
+struct Run {
+    int exit_code = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList &args)
+{
+    QProcess p;
+    p.start(QStringLiteral(IMUALIGN_CLI), args);
+    Run r;
+    if (!p.waitForFinished(30000)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+}  // namespace
+
+class TstCliDb : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir dir_;
+    QString db_;
+    QStringList uuids_;
+
+private slots:
+    void initTestCase()
+    {
+        db_ = dir_.filePath("results.sqlite");
+        SqliteStore store({db_});
+        for (int i = 0; i < 9; ++i) {
+            const QString uuid = store.beginRun(headerFor(i, i % 2 ? "st-02" : "st-01"));
+            for (int seq = 0; seq < 3; ++seq)
+                store.addStep(uuid, stepFor(i, 0, seq));
+            store.finishRun(uuid, outcomeFor(i));
+            uuids_ << uuid;
+        }
+    }
+
+    void history_listsEveryRun()
+    {
+        // serialFor(i, 1) repeats every 7 runs: runs 0 and 7.
+        const Run r = cli({"db", "history", serialFor(0, 1), "--db", db_});
+        QCOMPARE(r.exit_code, 0);
+        QVERIFY2(r.out.contains("2 run(s)") && r.out.contains(uuids_[0]) && r.out.contains(uuids_[7]), qPrintable(r.out));
+        const Run j = cli({"db", "history", serialFor(0, 1), "--db", db_, "--json"});
+        const QJsonArray runs = QJsonDocument::fromJson(j.out.toUtf8()).object()["runs"].toArray();
+        QCOMPARE(runs.size(), 2);
+        QCOMPARE(runs[1].toObject()["run_uuid"].toString(), uuids_[7]);
+        const Run none = cli({"db", "history", "NO-SUCH-SN", "--db", db_});
+        QCOMPARE(none.exit_code, 1);
+        QVERIFY(none.out.contains("0 run(s)"));
+    }
+
+    void export_allFormats()
+    {
+        const UnitResult expected = resultFor(7, 2);
+        const Run j = cli({"db", "export", serialFor(7, 2), "--db", db_, "--format", "json"});
+        QCOMPARE(j.exit_code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(j.out.toUtf8()).object();
+        QCOMPARE(o["run_uuid"].toString(), uuids_[7]);
+        QCOMPARE(o["Minv"].toArray()[0].toArray()[1].toDouble(), expected.M_inv(0, 1));
+        const Run c = cli({"db", "export", serialFor(7, 2), "--db", db_, "--format", "c-header"});
+        QCOMPARE(c.exit_code, 0);
+        QVERIFY(c.out.contains("static const double IMUALIGN_SN0_2_MINV[3][3]"));
+        const QString out_file = dir_.filePath("sn.csv");
+        const Run f = cli({"db", "export", serialFor(7, 2), "--db", db_, "--format", "csv", "--output", out_file});
+        QCOMPARE(f.exit_code, 0);
+        QVERIFY(f.out.isEmpty());
+        QFile csv(out_file);
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QVERIFY(csv.readAll().startsWith("serial,run_uuid,ended_utc,minv11"));
+        // A unit that never passed has nothing to export.
+        const Run none = cli({"db", "export", "NO-SUCH-SN", "--db", db_, "--format", "json"});
+        QCOMPARE(none.exit_code, 1);
+        QVERIFY(none.out.isEmpty());
+        QVERIFY(none.err.contains("no passing alignment"));
+    }
+
+    void stats_yieldAndRetest()
+    {
+        const Run r = cli({"db", "stats", "--db", db_, "--json"});
+        QCOMPARE(r.exit_code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        qint64 tested = 0;
+        for (const auto &v : o["yield_by_station"].toArray())
+            tested += v.toObject()["tested"].toInteger();
+        QCOMPARE(tested, qint64(9 * kUnitsPerRun));
+        QCOMPARE(o["serials_retested"].toInteger(), qint64(2 * kUnitsPerRun));  // runs 7, 8 repeat 0, 1
+        QCOMPARE(o["distributions"].toArray().size(), 9);
+        const Run s = cli({"db", "stats", "--db", db_, "--station", "st-02"});
+        QCOMPARE(s.exit_code, 0);
+        QVERIFY(s.out.contains("st-02") && !s.out.contains("st-01"));
+    }
+
+    void check_okThenDetectsTampering()
+    {
+        const QString copy = dir_.filePath("tampered.sqlite");
+        {
+            SqliteStore store({db_});  // checkpoint so the copy is complete
+        }
+        QVERIFY(QFile::copy(db_, copy));
+        const Run ok = cli({"db", "check", "--db", copy});
+        QCOMPARE(ok.exit_code, 0);
+        QVERIFY(ok.out.contains("OK"));
+        {
+            RawConnection raw(copy);
+            QVERIFY(raw.exec("DROP TRIGGER results_no_update"));
+            QVERIFY(raw.exec("UPDATE results SET minv11 = 1.0 WHERE run_id = 3"));
+        }
+        const Run bad = cli({"db", "check", "--db", copy, "--json"});
+        QCOMPARE(bad.exit_code, 1);
+        const QJsonObject o = QJsonDocument::fromJson(bad.out.toUtf8()).object();
+        QCOMPARE(o["ok"].toBool(), false);
+        QVERIFY(o["chain_breaks"].toInt() >= 1);
+        QStringList problems;
+        for (const auto &v : o["problems"].toArray())
+            problems << v.toString();
+        QVERIFY2(problems.join('\n').contains(uuids_[2]), qPrintable(problems.join('\n')));  // run_id 3 is the third run
+        QVERIFY(problems.join('\n').contains("trigger results_no_update is missing"));
+    }
+
+    void badUsage_exit2_stationFault_exit3_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("code");
+        QTest::addColumn<QString>("mention");
+        QTest::newRow("no sub-command") << QStringList{"db"} << 2 << "missing db command";
+        QTest::newRow("unknown sub-command") << QStringList{"db", "drop"} << 2 << "unknown db command 'drop'";
+        QTest::newRow("missing serial") << QStringList{"db", "history"} << 2 << "missing argument SERIAL";
+        QTest::newRow("bad format") << QStringList{"db", "export", "SN1", "--format", "xml"} << 2 << "--format: 'xml'";
+        QTest::newRow("bad date") << QStringList{"db", "stats", "--since", "yesterday"} << 2 << "--since: 'yesterday'";
+        QTest::newRow("missing database") << QStringList{"db", "check", "--db", "/nonexistent/x.sqlite"} << 3
+                                          << "database '/nonexistent/x.sqlite' does not exist";
+    }
+    void badUsage_exit2_stationFault_exit3()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(int, code);
+        QFETCH(QString, mention);
+        const Run r = cli(args);
+        QCOMPARE(r.exit_code, code);
+        QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY2(r.err.contains(mention), qPrintable(r.err));
+    }
+
+    void notADatabase_exit3()
+    {
+        const QString path = dir_.filePath("notes.txt");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("not a database at all, just some notes that happen to be long enough\n");
+        f.close();
+        const Run r = cli({"db", "history", "SN1", "--db", path});
+        QCOMPARE(r.exit_code, 3);
+        QVERIFY(r.err.contains("is not an SQLite database"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstCliDb)
+#include "tst_cli_db.moc"
