@@ -225,14 +225,9 @@ std::vector<YieldRow> yieldRows(QSqlQuery &q)
 
 }  // namespace
 
-StatsReport SqliteStore::stats(const StatsFilter &f) const
+std::vector<YieldRow> SqliteStore::yield(const StatsFilter &f, YieldGroup group) const
 {
-    const QSqlDatabase &db = impl_->db;
-    const QString what = QStringLiteral("statistics");
-    StatsReport report;
-
-    // Yield from the daily aggregate; days compare as YYYY-MM-DD text.
-    StatsFilter day_filter = f;
+    // From the daily aggregate; days compare as YYYY-MM-DD text.
     QVariantList binds;
     QStringList parts;
     if (f.since_utc.isValid()) {
@@ -248,59 +243,63 @@ StatsReport SqliteStore::stats(const StatsFilter &f) const
         binds << f.station_id;
     }
     const QString where = parts.isEmpty() ? QStringLiteral("1") : parts.join(QStringLiteral(" AND "));
-    for (const auto &[group, target] :
-         {std::pair{QStringLiteral("day"), &report.yield_by_day}, std::pair{QStringLiteral("station_id"), &report.yield_by_station},
-          std::pair{QStringLiteral("fixture_id || '/' || slot"), &report.yield_by_slot}}) {
-        QSqlQuery q = run(db, what,
-                               QStringLiteral("SELECT %1 AS g, SUM(tested), SUM(passed) FROM yield_daily WHERE %2 "
-                                              "GROUP BY g ORDER BY g")
-                                   .arg(group, where),
-                               binds);
-        *target = yieldRows(q);
-    }
+    const QString key = group == YieldGroup::Day       ? QStringLiteral("day")
+                        : group == YieldGroup::Station ? QStringLiteral("station_id")
+                                                       : QStringLiteral("fixture_id || '/' || slot");
+    QSqlQuery q = run(impl_->db, QStringLiteral("yield"),
+                      QStringLiteral("SELECT %1 AS g, SUM(tested), SUM(passed) FROM yield_daily WHERE %2 GROUP BY g ORDER BY g")
+                          .arg(key, where),
+                      binds);
+    return yieldRows(q);
+}
 
-    // Distributions of the decomposition over passing units (SPC).
-    QVariantList rb;
-    const QString rwhere = periodClause(f, QStringLiteral("r.started_utc"), QStringLiteral("r.station_id"), rb);
+std::vector<Distribution> SqliteStore::distributions(const StatsFilter &f) const
+{
+    QVariantList binds;
+    const QString where = periodClause(f, QStringLiteral("r.started_utc"), QStringLiteral("r.station_id"), binds);
     const QStringList quantities = {"phi_xy_deg", "phi_xz_deg", "phi_yx_deg", "phi_yz_deg", "phi_zx_deg",
                                     "phi_zy_deg", "scale_error_x_ppm", "scale_error_y_ppm", "scale_error_z_ppm"};
     QStringList cols;
     for (const QString &c : quantities)
         cols << QStringLiteral("COUNT(res.%1), AVG(res.%1), AVG(res.%1 * res.%1), MIN(res.%1), MAX(res.%1)").arg(c);
-    QSqlQuery d = run(db, what,
-                           QStringLiteral("SELECT %1 FROM results res JOIN run_units u ON u.run_id = res.run_id AND "
-                                          "u.slot = res.slot JOIN runs r ON r.id = res.run_id WHERE u.verdict = 'pass' AND %2")
-                               .arg(cols.join(QStringLiteral(", ")), rwhere),
-                           rb);
-    if (d.next()) {
-        for (int k = 0; k < quantities.size(); ++k) {
-            Distribution dist;
-            dist.quantity = quantities[k];
-            dist.count = d.value(5 * k).toLongLong();
-            if (dist.count > 0) {
-                dist.mean = d.value(5 * k + 1).toDouble();
-                const double mean_sq = d.value(5 * k + 2).toDouble();
-                const double n = double(dist.count);
-                dist.std_dev = dist.count > 1 ? std::sqrt(std::max(0.0, (mean_sq - dist.mean * dist.mean) * n / (n - 1))) : 0.0;
-                dist.min = d.value(5 * k + 3).toDouble();
-                dist.max = d.value(5 * k + 4).toDouble();
-            }
-            report.distributions.push_back(dist);
+    QSqlQuery d = run(impl_->db, QStringLiteral("distributions"),
+                      QStringLiteral("SELECT %1 FROM results res JOIN run_units u ON u.run_id = res.run_id AND "
+                                     "u.slot = res.slot JOIN runs r ON r.id = res.run_id WHERE u.verdict = 'pass' AND %2")
+                          .arg(cols.join(QStringLiteral(", ")), where),
+                      binds);
+    std::vector<Distribution> out;
+    if (!d.next())
+        return out;
+    for (int k = 0; k < quantities.size(); ++k) {
+        Distribution dist;
+        dist.quantity = quantities[k];
+        dist.count = d.value(5 * k).toLongLong();
+        if (dist.count > 0) {
+            dist.mean = d.value(5 * k + 1).toDouble();
+            const double mean_sq = d.value(5 * k + 2).toDouble();
+            const double n = double(dist.count);
+            dist.std_dev = dist.count > 1 ? std::sqrt(std::max(0.0, (mean_sq - dist.mean * dist.mean) * n / (n - 1))) : 0.0;
+            dist.min = d.value(5 * k + 3).toDouble();
+            dist.max = d.value(5 * k + 4).toDouble();
         }
+        out.push_back(dist);
     }
+    return out;
+}
 
-    // Retest rate: serials with more than one finished run in the period.
-    QSqlQuery rt = run(db, what,
-                            QStringLiteral("SELECT COUNT(*), SUM(n > 1) FROM (SELECT u.serial, COUNT(*) AS n FROM run_units u "
-                                           "JOIN runs r ON r.id = u.run_id WHERE r.status <> 'running' AND %1 "
-                                           "GROUP BY u.serial)")
-                                .arg(rwhere),
-                            rb);
-    if (rt.next()) {
-        report.serials_tested = rt.value(0).toLongLong();
-        report.serials_retested = rt.value(1).toLongLong();
-    }
-    return report;
+std::pair<qint64, qint64> SqliteStore::retests(const StatsFilter &f) const
+{
+    QVariantList binds;
+    const QString where = periodClause(f, QStringLiteral("r.started_utc"), QStringLiteral("r.station_id"), binds);
+    QSqlQuery rt = run(impl_->db, QStringLiteral("retest rate"),
+                       QStringLiteral("SELECT COUNT(*), COALESCE(SUM(n > 1), 0) FROM (SELECT u.serial, COUNT(*) AS n "
+                                      "FROM run_units u JOIN runs r ON r.id = u.run_id WHERE r.status <> 'running' AND %1 "
+                                      "GROUP BY u.serial)")
+                           .arg(where),
+                       binds);
+    if (!rt.next())
+        return {0, 0};
+    return {rt.value(0).toLongLong(), rt.value(1).toLongLong()};
 }
 
 CheckReport SqliteStore::check() const

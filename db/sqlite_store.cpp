@@ -219,6 +219,8 @@ SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<
             throw StoreError(QStringLiteral("cannot read database '%1': %2").arg(path, f.errorString()));
         if (f.read(16) != QByteArray("SQLite format 3\0", 16))
             throw StoreError(QStringLiteral("'%1' is not an SQLite database (wrong file header); refusing to use it").arg(path));
+    } else if (options_.read_only) {
+        throw StoreError(QStringLiteral("database '%1' does not exist").arg(path));
     } else if (!QDir().mkpath(info.absolutePath())) {
         throw StoreError(QStringLiteral("cannot create the directory of database '%1'").arg(path));
     }
@@ -228,12 +230,23 @@ SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<
     if (!impl_->db.isValid())
         throw StoreError(QStringLiteral("the Qt SQLite driver (QSQLITE) is not available; install libqt6sql6-sqlite"));
     impl_->db.setDatabaseName(path);
-    impl_->db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(options_.busy_timeout_ms));
+    impl_->db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1%2")
+                                    .arg(options_.busy_timeout_ms)
+                                    .arg(options_.read_only ? QStringLiteral(";QSQLITE_OPEN_READONLY") : QString()));
     if (!impl_->db.open())
         throw StoreError(QStringLiteral("cannot open database '%1': %2").arg(path, impl_->db.lastError().text()));
 
     QSqlDatabase &db = impl_->db;
     const QString what = QStringLiteral("open");
+    if (options_.read_only) {
+        const int version = schemaVersion();
+        if (version != kSchemaVersion)
+            throw StoreError(QStringLiteral("database '%1' has schema version %2, this build reads %3%4")
+                                 .arg(path).arg(version).arg(kSchemaVersion)
+                                 .arg(version < kSchemaVersion ? QStringLiteral(" (open it once for writing to migrate)")
+                                                               : QStringLiteral(" (use a newer imualign)")));
+        return;
+    }
     QSqlQuery qc = run(db, what, QStringLiteral("PRAGMA quick_check"));
     QStringList problems;
     while (qc.next())
@@ -246,7 +259,7 @@ SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<
     if (!wal.next() || wal.value(0).toString().toLower() != QLatin1String("wal"))
         throw StoreError(QStringLiteral("database '%1': cannot switch to WAL journal mode").arg(path));
     wal.finish();
-    run(db, what, QStringLiteral("PRAGMA synchronous = FULL"));
+    run(db, what, options_.synchronous_full ? QStringLiteral("PRAGMA synchronous = FULL") : QStringLiteral("PRAGMA synchronous = OFF"));
     run(db, what, QStringLiteral("PRAGMA foreign_keys = ON"));
 
     const int version = schemaVersion();
@@ -380,9 +393,31 @@ QString SqliteStore::beginRun(const RunHeader &h)
     return uuid;
 }
 
-void SqliteStore::addStep(const QString &run_uuid, const StepRecord &s)
+namespace {
+void insertStep(QSqlDatabase &db, qint64 run_id, const StepRecord &s, const QString &what);
+}
+
+void SqliteStore::addStep(const QString &run_uuid, const StepRecord &s) { addSteps(run_uuid, std::span(&s, 1)); }
+
+void SqliteStore::addSteps(const QString &run_uuid, std::span<const StepRecord> steps)
 {
-    const QString what = QStringLiteral("add step %1 of run %2").arg(s.seq).arg(run_uuid);
+    if (steps.empty())
+        return;
+    QSqlDatabase &db = impl_->db;
+    const QString what = QStringLiteral("add step %1 of run %2").arg(steps.front().seq).arg(run_uuid);
+    Transaction t(db, what);
+    QString status;
+    const qint64 run_id = runIdOf(db, run_uuid, what, &status);
+    if (status != QLatin1String("running"))
+        throw StoreError(QStringLiteral("%1: the run is %2, not running").arg(what, status));
+    for (const StepRecord &s : steps)
+        insertStep(db, run_id, s, what);
+    t.commit();
+}
+
+namespace {
+void insertStep(QSqlDatabase &db, qint64 run_id, const StepRecord &s, const QString &what)
+{
     checkText(QStringLiteral("unit axis"), s.unit_axis, 16, true);
     for (int i = 0; i < 3; ++i) {
         checkFinite(QStringLiteral("axis"), s.axis_unit[i]);
@@ -391,12 +426,6 @@ void SqliteStore::addStep(const QString &run_uuid, const StepRecord &s)
     }
     checkFinite(QStringLiteral("commanded rate"), s.commanded_rate_dps);
     checkFinite(QStringLiteral("measured rate"), s.measured_rate_dps);
-    QSqlDatabase &db = impl_->db;
-    QString status;
-    const qint64 run_id = runIdOf(db, run_uuid, what, &status);
-    if (status != QLatin1String("running"))
-        throw StoreError(QStringLiteral("%1: the run is %2, not running").arg(what, status));
-    // One statement in autocommit mode: committed (and synced) when it returns.
     run(db, what,
         QStringLiteral("INSERT INTO steps (run_id, slot, seq, kind, unit_axis, axis_x, axis_y, axis_z, "
                        "commanded_rate_dps, measured_rate_dps, window_start_s, window_s, sample_count, dropped_frames, "
@@ -408,6 +437,7 @@ void SqliteStore::addStep(const QString &run_uuid, const StepRecord &s)
          s.corrupt_frames, s.saturated_samples, s.gyro_mean_dps[0], s.gyro_mean_dps[1], s.gyro_mean_dps[2],
          s.gyro_std_dps[0], s.gyro_std_dps[1], s.gyro_std_dps[2], optionalValue(s.temperature_c)});
 }
+}  // namespace
 
 void SqliteStore::addEvent(const QString &run_uuid, const QString &kind, const QString &actor, const QString &message)
 {

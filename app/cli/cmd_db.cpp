@@ -30,7 +30,10 @@ std::unique_ptr<SqliteStore> openExisting(const VerbParser &p)
     const QString path = p.isSet(QStringLiteral("db")) ? p.text(QStringLiteral("db")) : defaultDatabasePath();
     if (!QFileInfo::exists(path))
         throw StoreError(QStringLiteral("database '%1' does not exist").arg(path));
-    return std::make_unique<SqliteStore>(SqliteOptions{path});
+    SqliteOptions options;
+    options.path = path;
+    options.read_only = true;
+    return std::make_unique<SqliteStore>(options);
 }
 
 QString timeText(const QDateTime &t) { return t.isValid() ? t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")) : QStringLiteral("-"); }

@@ -2,3 +2,6 @@
 # benches print ratios measured within one run). Build: cmake --build build --target <name>
 add_executable(bench_estimation bench_estimation.cpp)
 target_link_libraries(bench_estimation PRIVATE imualign::core)
+
+add_executable(bench_db bench_db.cpp)
+target_link_libraries(bench_db PRIVATE imualign::db Qt6::Sql)

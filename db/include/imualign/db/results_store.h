@@ -15,7 +15,10 @@
 
 #include <QString>
 
+#include <span>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace imualign::db {
 
@@ -31,13 +34,31 @@ public:
     // Returns the run uuid (the header's, or a new one).
     virtual QString beginRun(const RunHeader &header) = 0;
     virtual void addStep(const QString &run_uuid, const StepRecord &step) = 0;
+    // One table step for several units of the fixture, committed together.
+    virtual void addSteps(const QString &run_uuid, std::span<const StepRecord> steps) = 0;
     virtual void addEvent(const QString &run_uuid, const QString &kind, const QString &actor,
                           const QString &message) = 0;
     virtual void finishRun(const QString &run_uuid, const RunOutcome &outcome) = 0;
 
     virtual std::vector<HistoryRow> unitHistory(const QString &serial) const = 0;
     virtual std::optional<UnitAlignment> latestPassingAlignment(const QString &serial) const = 0;
-    virtual StatsReport stats(const StatsFilter &filter) const = 0;
+    // Yield is counted by whole UTC days: since/until are truncated to dates.
+    virtual std::vector<YieldRow> yield(const StatsFilter &filter, YieldGroup group) const = 0;
+    // Six misalignment angles and three scale errors over passing units.
+    virtual std::vector<Distribution> distributions(const StatsFilter &filter) const = 0;
+    // {serials tested, serials tested more than once} in the period.
+    virtual std::pair<qint64, qint64> retests(const StatsFilter &filter) const = 0;
+    // All of the above.
+    StatsReport stats(const StatsFilter &filter) const
+    {
+        StatsReport r;
+        r.yield_by_day = yield(filter, YieldGroup::Day);
+        r.yield_by_station = yield(filter, YieldGroup::Station);
+        r.yield_by_slot = yield(filter, YieldGroup::FixtureSlot);
+        r.distributions = distributions(filter);
+        std::tie(r.serials_tested, r.serials_retested) = retests(filter);
+        return r;
+    }
     virtual CheckReport check() const = 0;
 };
 

@@ -1,8 +1,9 @@
 #pragma once
 // The embedded results store: one SQLite file on the station.
 //
-// At open: refuses a file that is not an SQLite database, fails its quick
-// integrity check, or carries a newer schema than this build knows; applies
+// At open for writing: refuses a file that is not an SQLite database, fails
+// its quick integrity check (PRAGMA quick_check reads the whole file: about
+// 7 ms per MB here), or carries a newer schema than this build knows; applies
 // forward migrations (PRAGMA user_version); sets WAL, synchronous=FULL,
 // foreign keys and a busy timeout; marks runs whose writing process is gone
 // as aborted (the crash-recovery rule). Not thread-safe: one store per thread.
@@ -21,6 +22,14 @@ struct SqliteOptions {
     // Serial numbers must match this (anchored) pattern.
     QString serial_pattern = QStringLiteral("[A-Za-z0-9][A-Za-z0-9._-]{0,63}");
     int busy_timeout_ms = 5000;
+    // A reader (history, export, stats, check) opens read-only: no integrity
+    // scan at open (it never writes; SQLite reports a corrupt page it touches,
+    // and `check()` scans everything), no migration, no crash recovery. The
+    // file must exist and carry the current schema.
+    bool read_only = false;
+    // false only for bulk imports and benchmarks: a station always syncs each
+    // commit to disk (synchronous=FULL) so a power cut loses no committed step.
+    bool synchronous_full = true;
 };
 
 // The schema version this build writes; migrations 1..kSchemaVersion ship in
@@ -44,12 +53,15 @@ public:
 
     QString beginRun(const RunHeader &header) override;
     void addStep(const QString &run_uuid, const StepRecord &step) override;
+    void addSteps(const QString &run_uuid, std::span<const StepRecord> steps) override;
     void addEvent(const QString &run_uuid, const QString &kind, const QString &actor, const QString &message) override;
     void finishRun(const QString &run_uuid, const RunOutcome &outcome) override;
 
     std::vector<HistoryRow> unitHistory(const QString &serial) const override;
     std::optional<UnitAlignment> latestPassingAlignment(const QString &serial) const override;
-    StatsReport stats(const StatsFilter &filter) const override;
+    std::vector<YieldRow> yield(const StatsFilter &filter, YieldGroup group) const override;
+    std::vector<Distribution> distributions(const StatsFilter &filter) const override;
+    std::pair<qint64, qint64> retests(const StatsFilter &filter) const override;
     CheckReport check() const override;
 
     // Runs marked aborted by the crash-recovery rule when this store opened.
