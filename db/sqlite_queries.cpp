@@ -197,16 +197,22 @@ std::optional<UnitAlignment> SqliteStore::latestPassingAlignment(const QString &
 
 namespace {
 
-QString periodClause(const StatsFilter &f, const QString &time_column, const QString &station_column, QVariantList &binds)
+// WHERE clause for a period and station; `whole_days` compares YYYY-MM-DD
+// dates (the daily aggregate) instead of ISO times.
+QString periodClause(const StatsFilter &f, const QString &time_column, const QString &station_column, QVariantList &binds,
+                     bool whole_days = false)
 {
+    auto bound = [whole_days](const QDateTime &t) {
+        return whole_days ? t.toUTC().date().toString(Qt::ISODate) : isoUtc(t);
+    };
     QStringList parts;
     if (f.since_utc.isValid()) {
         parts << time_column + QStringLiteral(" >= ?");
-        binds << isoUtc(f.since_utc);
+        binds << bound(f.since_utc);
     }
     if (f.until_utc.isValid()) {
         parts << time_column + QStringLiteral(" < ?");
-        binds << isoUtc(f.until_utc);
+        binds << bound(f.until_utc);
     }
     if (!f.station_id.isEmpty()) {
         parts << station_column + QStringLiteral(" = ?");
@@ -227,22 +233,9 @@ std::vector<YieldRow> yieldRows(QSqlQuery &q)
 
 std::vector<YieldRow> SqliteStore::yield(const StatsFilter &f, YieldGroup group) const
 {
-    // From the daily aggregate; days compare as YYYY-MM-DD text.
+    // From the daily aggregate.
     QVariantList binds;
-    QStringList parts;
-    if (f.since_utc.isValid()) {
-        parts << QStringLiteral("day >= ?");
-        binds << f.since_utc.toUTC().date().toString(Qt::ISODate);
-    }
-    if (f.until_utc.isValid()) {
-        parts << QStringLiteral("day < ?");
-        binds << f.until_utc.toUTC().date().toString(Qt::ISODate);
-    }
-    if (!f.station_id.isEmpty()) {
-        parts << QStringLiteral("station_id = ?");
-        binds << f.station_id;
-    }
-    const QString where = parts.isEmpty() ? QStringLiteral("1") : parts.join(QStringLiteral(" AND "));
+    const QString where = periodClause(f, QStringLiteral("day"), QStringLiteral("station_id"), binds, true);
     const QString key = group == YieldGroup::Day       ? QStringLiteral("day")
                         : group == YieldGroup::Station ? QStringLiteral("station_id")
                                                        : QStringLiteral("fixture_id || '/' || slot");

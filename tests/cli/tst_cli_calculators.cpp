@@ -1,5 +1,7 @@
 // The calculators through the real `imualign` executable: the article's
 // numbers on stdout, and bad input as one stderr line with exit code 2.
+#include "cli_runner.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -9,28 +11,8 @@
 
 namespace {
 
-struct Run {
-    int exit_code = -1;
-    QString out;
-    QString err;
-};
-
-Run runCli(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(IMUALIGN_CLI), args);
-    Run r;
-    if (!p.waitForFinished(30000)) {
-        p.kill();
-        p.waitForFinished();
-        r.err = QStringLiteral("timed out");
-        return r;
-    }
-    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+using Run = imualign::test::CliRun;
+using imualign::test::runCli;
 
 const QStringList kExample1 = {
     "budget", "--imu-misalignment-deg", "1", "--ledge-height-tol-mm", "0.2", "--package-width-mm", "44",

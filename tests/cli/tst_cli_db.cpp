@@ -1,6 +1,7 @@
 // `imualign db ...` through the real executable against a database written
 // by the store: output, exports, tamper detection and exit codes.
 #include "../db/db_test_support.h"
+#include "cli_runner.h"
 
 #include "imualign/db/sqlite_store.h"
 
@@ -16,26 +17,8 @@ using namespace imualign::db::test;
 
 namespace {
 
-struct Run {
-    int exit_code = -1;
-    QString out, err;
-};
-
-Run cli(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(IMUALIGN_CLI), args);
-    Run r;
-    if (!p.waitForFinished(30000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+using Run = imualign::test::CliRun;
+inline Run cli(const QStringList &args) { return imualign::test::runCli(args); }
 
 }  // namespace
 
