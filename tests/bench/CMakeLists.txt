@@ -5,3 +5,6 @@ target_link_libraries(bench_estimation PRIVATE imualign::core)
 
 add_executable(bench_db bench_db.cpp)
 target_link_libraries(bench_db PRIVATE imualign::db Qt6::Sql)
+
+add_executable(bench_imu_decode bench_imu_decode.cpp)
+target_link_libraries(bench_imu_decode PRIVATE imualign::core)

@@ -1,0 +1,5 @@
+# The decoder fuzz target is built by clang with libFuzzer, outside the main
+# (g++) build; CTest runs it for a bounded, seeded session.
+add_test(NAME fuzz_frame_decoder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work 20)
+set_tests_properties(fuzz_frame_decoder PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 300)
