@@ -31,5 +31,6 @@ enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(db)
+add_subdirectory(devices)
 add_subdirectory(app)
 add_subdirectory(tests)
