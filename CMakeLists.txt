@@ -25,7 +25,7 @@ if(NOT IMUALIGN_SOURCE_REVISION)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 REQUIRED COMPONENTS Core Sql Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Sql SerialPort Test)
 
 enable_testing()
 
