@@ -8,6 +8,10 @@ add_library(core STATIC
   two_axis.cpp
   alignment.cpp
   planner.cpp
+  allan.cpp
+  allan_estimators.cpp
+  allan_confidence.cpp
+  allan_taus.cpp
 )
 add_library(imualign::core ALIAS core)
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,339 @@
+// Allan-family estimators. The hot loops are written so that GCC vectorizes
+// them at -O2/-O3 for baseline x86-64 (independent accumulators, no
+// reassociation needed); on x86-64 a second clone for x86-64-v3 (AVX2) is
+// picked at run time, so the binary stays portable.
+#include "imualign/core/allan_estimators.h"
+
+#include "imualign/core/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define IMUALIGN_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define IMUALIGN_CLONES
+#endif
+
+namespace imualign {
+
+namespace {
+
+// Neumaier's compensated sum: exact to about one rounding of the total.
+struct CompensatedSum {
+    double sum = 0;
+    double comp = 0;
+    void add(double v)
+    {
+        const double t = sum + v;
+        if (std::fabs(sum) >= std::fabs(v))
+            comp += (sum - t) + v;
+        else
+            comp += (v - t) + sum;
+        sum = t;
+    }
+    double value() const { return sum + comp; }
+};
+
+constexpr std::int64_t kBlock = 2048;  // terms per partial sum (and per cache block)
+
+// sum_{i<n} (x2[i] - 2 x1[i] + x0[i])^2 with eight independent accumulators.
+IMUALIGN_CLONES
+double sumSecondDiffSq(const double *x0, const double *x1, const double *x2, std::int64_t n)
+{
+    double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::int64_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        for (int j = 0; j < 8; ++j) {
+            const double d = (x2[i + j] + x0[i + j]) - 2.0 * x1[i + j];
+            a[j] += d * d;
+        }
+    }
+    for (; i < n; ++i) {
+        const double d = (x2[i] + x0[i]) - 2.0 * x1[i];
+        a[0] += d * d;
+    }
+    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+}
+
+// sum_{i<n} (x3[i] - 3 x2[i] + 3 x1[i] - x0[i])^2.
+IMUALIGN_CLONES
+double sumThirdDiffSq(const double *x0, const double *x1, const double *x2, const double *x3, std::int64_t n)
+{
+    double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::int64_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        for (int j = 0; j < 8; ++j) {
+            const double d = (x3[i + j] - x0[i + j]) - 3.0 * (x2[i + j] - x1[i + j]);
+            a[j] += d * d;
+        }
+    }
+    for (; i < n; ++i) {
+        const double d = (x3[i] - x0[i]) - 3.0 * (x2[i] - x1[i]);
+        a[0] += d * d;
+    }
+    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+}
+
+// Blocked sum over [0, n) so that each partial sum has at most kBlock terms.
+template <class F>
+double blockedSum(std::int64_t n, F &&partial)
+{
+    CompensatedSum total;
+    for (std::int64_t b = 0; b < n; b += kBlock)
+        total.add(partial(b, std::min(kBlock, n - b)));
+    return total.value();
+}
+
+double secondDiff(const double *x, std::int64_t i, std::int64_t m)
+{
+    return (x[i + 2 * m] + x[i]) - 2.0 * x[i + m];
+}
+
+}  // namespace
+
+PhaseSeries phaseFromRate(std::vector<double> &&buf, double rate_hz)
+{
+    require(rate_hz > 0 && std::isfinite(rate_hz), "rate_hz", rate_hz, "must be > 0");
+    require(!buf.empty(), "rate samples", 0, "need at least one");
+    const std::size_t n = buf.size();
+    CompensatedSum mean_sum;
+    for (double v : buf)
+        mean_sum.add(v);
+    const double mean = mean_sum.value() / static_cast<double>(n);
+    const double tau0 = 1.0 / rate_hz;
+    buf.push_back(0.0);  // uses spare capacity when the caller reserved it
+    // x_k goes where y_k was read from one step earlier: carry y forward.
+    CompensatedSum acc;
+    double prev = buf[0];
+    buf[0] = 0.0;
+    for (std::size_t k = 1; k <= n; ++k) {
+        const double cur = buf[k];
+        acc.add(prev - mean);
+        buf[k] = acc.value() * tau0;
+        prev = cur;
+    }
+    PhaseSeries s;
+    s.x = std::move(buf);
+    s.rate_hz = rate_hz;
+    s.from_rate = true;
+    s.removed_mean = mean;
+    return s;
+}
+
+PhaseSeries phaseFromCounts(const std::vector<std::int64_t> &counts, double lsb, double rate_hz)
+{
+    require(rate_hz > 0 && std::isfinite(rate_hz), "rate_hz", rate_hz, "must be > 0");
+    require(lsb > 0 && std::isfinite(lsb), "lsb", lsb, "must be > 0");
+    require(!counts.empty(), "count samples", 0, "need at least one");
+    const auto n = static_cast<__int128>(counts.size());
+    __int128 total = 0;
+    for (auto c : counts)
+        total += c;
+    // x_k = lsb/rate * (S_k - k*total/n) = lsb/rate * (n*S_k - k*total) / n, exact numerator.
+    PhaseSeries s;
+    s.x.resize(counts.size() + 1);
+    const double scale = lsb / rate_hz / static_cast<double>(n);
+    __int128 sk = 0;
+    s.x[0] = 0;
+    for (std::size_t k = 1; k <= counts.size(); ++k) {
+        sk += counts[k - 1];
+        const __int128 num = n * sk - static_cast<__int128>(k) * total;
+        s.x[k] = static_cast<double>(num) * scale;
+    }
+    s.rate_hz = rate_hz;
+    s.from_rate = true;
+    s.removed_mean = static_cast<double>(total) / static_cast<double>(n) * lsb;
+    return s;
+}
+
+PhaseSeries phaseFromAngle(std::vector<double> &&x, double rate_hz)
+{
+    require(rate_hz > 0 && std::isfinite(rate_hz), "rate_hz", rate_hz, "must be > 0");
+    require(x.size() >= 2, "angle samples", static_cast<double>(x.size()), "need at least 2");
+    PhaseSeries s;
+    s.x = std::move(x);
+    s.rate_hz = rate_hz;
+    s.from_rate = false;
+    return s;
+}
+
+std::int64_t maxAveragingFactor(DevKind kind, std::int64_t n_phase)
+{
+    switch (kind) {
+    case DevKind::OverlappingAllan:
+    case DevKind::Allan:
+    case DevKind::TotalDev:
+        return (n_phase - 1) / 2;
+    case DevKind::ModifiedAllan:
+    case DevKind::TimeDev:
+        return n_phase / 3;
+    case DevKind::Hadamard:
+    case DevKind::OverlappingHadamard:
+        return (n_phase - 1) / 3;
+    }
+    return 0;
+}
+
+std::int64_t termCount(DevKind kind, std::int64_t m, std::int64_t n)
+{
+    switch (kind) {
+    case DevKind::OverlappingAllan: return n - 2 * m;
+    case DevKind::Allan: return (n - 1) / m - 1;
+    case DevKind::ModifiedAllan:
+    case DevKind::TimeDev: return n - 3 * m + 1;
+    case DevKind::Hadamard: return (n - 1) / m - 2;
+    case DevKind::OverlappingHadamard: return n - 3 * m;
+    case DevKind::TotalDev: return n - 2;
+    }
+    return 0;
+}
+
+namespace {
+
+double oadevVariance(const double *x, std::int64_t n_phase, std::int64_t m)
+{
+    const std::int64_t terms = n_phase - 2 * m;
+    const double s = blockedSum(terms, [&](std::int64_t b, std::int64_t len) {
+        return sumSecondDiffSq(x + b, x + b + m, x + b + 2 * m, len);
+    });
+    return s / (2.0 * static_cast<double>(terms));
+}
+
+double adevVariance(const double *x, std::int64_t n_phase, std::int64_t m)
+{
+    const std::int64_t terms = (n_phase - 1) / m - 1;
+    CompensatedSum s;
+    for (std::int64_t k = 0; k < terms; ++k) {
+        const double d = secondDiff(x, k * m, m);
+        s.add(d * d);
+    }
+    return s.value() / (2.0 * static_cast<double>(terms));
+}
+
+double hdevVariance(const double *x, std::int64_t n_phase, std::int64_t m)
+{
+    const std::int64_t terms = (n_phase - 1) / m - 2;
+    CompensatedSum s;
+    for (std::int64_t k = 0; k < terms; ++k) {
+        const std::int64_t i = k * m;
+        const double d = (x[i + 3 * m] - x[i]) - 3.0 * (x[i + 2 * m] - x[i + m]);
+        s.add(d * d);
+    }
+    return s.value() / (6.0 * static_cast<double>(terms));
+}
+
+double ohdevVariance(const double *x, std::int64_t n_phase, std::int64_t m)
+{
+    const std::int64_t terms = n_phase - 3 * m;
+    const double s = blockedSum(terms, [&](std::int64_t b, std::int64_t len) {
+        return sumThirdDiffSq(x + b, x + b + m, x + b + 2 * m, x + b + 3 * m, len);
+    });
+    return s / (6.0 * static_cast<double>(terms));
+}
+
+// Modified Allan: the inner m-sum of second differences is a running window
+// (compensated), so the cost is O(N) per tau whatever m is.
+double mdevVariance(const double *x, std::int64_t n_phase, std::int64_t m)
+{
+    const std::int64_t terms = n_phase - 3 * m + 1;
+    CompensatedSum window;
+    for (std::int64_t i = 0; i < m; ++i)
+        window.add(secondDiff(x, i, m));
+    CompensatedSum total;
+    double block = 0;
+    for (std::int64_t j = 0; j < terms; ++j) {
+        const double w = window.value();
+        block += w * w;
+        if ((j + 1) % kBlock == 0) {
+            total.add(block);
+            block = 0;
+        }
+        if (j + 1 < terms) {
+            window.add(secondDiff(x, j + m, m));
+            window.add(-secondDiff(x, j, m));
+        }
+    }
+    total.add(block);
+    const double md = static_cast<double>(m);
+    return total.value() / (2.0 * md * md * static_cast<double>(terms));
+}
+
+// Total variance (SP 1065 eq. 25): phase reflected about both ends, no bias
+// correction; terms i = 1 .. N-2 (0-based).
+double totdevVariance(const double *x, std::int64_t n_phase, std::int64_t m)
+{
+    const std::int64_t last = n_phase - 1;
+    auto ext = [&](std::int64_t p) {
+        if (p < 0)
+            return 2.0 * x[0] - x[-p];
+        if (p > last)
+            return 2.0 * x[last] - x[2 * last - p];
+        return x[p];
+    };
+    CompensatedSum s;
+    for (std::int64_t i = 1; i < last; ++i) {
+        const double d = (ext(i - m) + ext(i + m)) - 2.0 * x[i];
+        s.add(d * d);
+    }
+    return s.value() / (2.0 * static_cast<double>(n_phase - 2));
+}
+
+}  // namespace
+
+double deviation(DevKind kind, const std::vector<double> &x, double rate_hz, std::int64_t m)
+{
+    const auto n = static_cast<std::int64_t>(x.size());
+    require(rate_hz > 0, "rate_hz", rate_hz, "must be > 0");
+    require(m >= 1 && m <= maxAveragingFactor(kind, n), "averaging factor m", static_cast<double>(m),
+            "must be between 1 and " + std::to_string(maxAveragingFactor(kind, n)) + " for " +
+                std::to_string(n) + " phase points (" + devKindName(kind) + ")");
+    const double tau_s = static_cast<double>(m) / rate_hz;
+    const double tau2 = tau_s * tau_s;
+    double var = 0;
+    switch (kind) {
+    case DevKind::OverlappingAllan: var = oadevVariance(x.data(), n, m); break;
+    case DevKind::Allan: var = adevVariance(x.data(), n, m); break;
+    case DevKind::ModifiedAllan:
+    case DevKind::TimeDev: var = mdevVariance(x.data(), n, m); break;
+    case DevKind::Hadamard: var = hdevVariance(x.data(), n, m); break;
+    case DevKind::OverlappingHadamard: var = ohdevVariance(x.data(), n, m); break;
+    case DevKind::TotalDev: var = totdevVariance(x.data(), n, m); break;
+    }
+    const double dev = std::sqrt(var / tau2);
+    return kind == DevKind::TimeDev ? dev * tau_s / std::sqrt(3.0) : dev;
+}
+
+std::vector<double> overlappingAllanMany(const std::vector<double> &x, double rate_hz,
+                                         const std::vector<std::int64_t> &ms)
+{
+    const auto n = static_cast<std::int64_t>(x.size());
+    require(rate_hz > 0, "rate_hz", rate_hz, "must be > 0");
+    for (auto m : ms)
+        require(m >= 1 && 2 * m < n, "averaging factor m", static_cast<double>(m),
+                "must be between 1 and (N-1)/2 = " + std::to_string((n - 1) / 2));
+    // One sweep over i in cache-sized blocks; every tau consumes the block
+    // while it is in cache, and octave taus share their i+2m / i+m' streams.
+    std::vector<CompensatedSum> sums(ms.size());
+    const double *p = x.data();
+    for (std::int64_t b = 0; b < n; b += kBlock) {
+        for (std::size_t k = 0; k < ms.size(); ++k) {
+            const std::int64_t m = ms[k];
+            const std::int64_t terms = n - 2 * m;
+            if (b >= terms)
+                continue;
+            const std::int64_t len = std::min(kBlock, terms - b);
+            sums[k].add(sumSecondDiffSq(p + b, p + b + m, p + b + 2 * m, len));
+        }
+    }
+    std::vector<double> out(ms.size());
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+        const std::int64_t m = ms[k];
+        const double tau_s = static_cast<double>(m) / rate_hz;
+        out[k] = std::sqrt(sums[k].value() / (2.0 * static_cast<double>(n - 2 * m)) / (tau_s * tau_s));
+    }
+    return out;
+}
+
+}  // namespace imualign

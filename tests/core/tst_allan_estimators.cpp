@@ -1,0 +1,232 @@
+// Estimators and confidence bounds against the published NBS 1000-point values.
+#include "imualign/core/allan.h"
+#include "imualign/core/errors.h"
+
+#include "nbs1000.h"
+
+#include <QFile>
+#include <QTest>
+
+#include <cmath>
+#include <random>
+
+using namespace imualign;
+
+namespace {
+
+struct RefRow {
+    QString kind;
+    qint64 m = 0;
+    qint64 n = -1;
+    int alpha = 0;
+    double dev = 0, lo = 0, hi = 0;
+    bool has_ci = false;
+    QString source;
+};
+
+QList<RefRow> loadReference()
+{
+    QFile f(QStringLiteral(IMUALIGN_TEST_DATA_DIR "/nbs1000_reference.csv"));
+    if (!f.open(QIODevice::ReadOnly))
+        qFatal("cannot open the NBS fixture");
+    QList<RefRow> rows;
+    bool header = true;
+    while (!f.atEnd()) {
+        const QString line = QString::fromUtf8(f.readLine()).trimmed();
+        if (line.isEmpty() || line.startsWith(QLatin1Char('#')))
+            continue;
+        if (header) {
+            header = false;
+            continue;
+        }
+        const QStringList c = line.split(QLatin1Char(','));
+        RefRow r;
+        r.kind = c[0];
+        r.m = c[1].toLongLong();
+        r.n = c[2].isEmpty() ? -1 : c[2].toLongLong();
+        r.alpha = c[3].toInt();
+        r.dev = c[4].toDouble();
+        r.has_ci = !c[5].isEmpty();
+        r.lo = c[5].toDouble();
+        r.hi = c[6].toDouble();
+        r.source = c[7];
+        rows.append(r);
+    }
+    return rows;
+}
+
+// Stable32 printed 5 digits and its chi-squared step is not exactly reproducible (the
+// reference table itself quotes ci_rtol 1e-3); measured worst case here is 3.5e-4.
+constexpr double kCiTol = 5e-4;
+constexpr double kStable32Ci = 0.682689492137086;
+
+double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
+
+}  // namespace
+
+class TstAllanEstimators : public QObject {
+    Q_OBJECT
+private slots:
+    void nbs1000_matchesPublishedDeviation_data();
+    void nbs1000_matchesPublishedDeviation();
+    void nbs1000_matchesPublishedBounds_data();
+    void nbs1000_matchesPublishedBounds();
+    void nbs1000_identifiesWhiteFm();
+    void phaseInput_sameAsRateInput();
+    void oadevMany_equalsPerTau();
+    void countsInput_matchesRateInput();
+    void mTooLarge_throws();
+    void compensatedPhase_keepsPrecisionWithLargeBias();
+};
+
+void TstAllanEstimators::nbs1000_matchesPublishedDeviation_data()
+{
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<qint64>("m");
+    QTest::addColumn<qint64>("n");
+    QTest::addColumn<double>("dev");
+    for (const RefRow &r : loadReference())
+        QTest::addRow("%s m=%lld %s", qPrintable(r.kind), r.m, qPrintable(r.source)) << r.kind << r.m << r.n << r.dev;
+}
+
+void TstAllanEstimators::nbs1000_matchesPublishedDeviation()
+{
+    QFETCH(QString, kind);
+    QFETCH(qint64, m);
+    QFETCH(qint64, n);
+    QFETCH(double, dev);
+    const PhaseSeries phase = phaseFromRate(nbs1000Rate(), 1.0);
+    QCOMPARE(phase.x.size(), std::size_t{1001});
+    const auto k = parseDevKind(kind.toStdString());
+    QVERIFY(k.has_value());
+    const DevCurve c = computeCurve(phase, {m}, CurveOptions{*k, 0.682689492137086, 0, false});
+    const double got = c.points[0].dev;
+    if (rel(got, dev) > 1e-4)
+        QFAIL(qPrintable(QStringLiteral("dev %1, published %2, rel %3").arg(got, 0, 'g', 10).arg(dev).arg(rel(got, dev))));
+    if (n >= 0)
+        QCOMPARE(c.points[0].n, n);
+}
+
+void TstAllanEstimators::nbs1000_matchesPublishedBounds_data()
+{
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<qint64>("m");
+    QTest::addColumn<int>("alpha");
+    QTest::addColumn<double>("lo");
+    QTest::addColumn<double>("hi");
+    for (const RefRow &r : loadReference())
+        if (r.has_ci)
+            QTest::addRow("%s m=%lld", qPrintable(r.kind), r.m) << r.kind << r.m << r.alpha << r.lo << r.hi;
+}
+
+void TstAllanEstimators::nbs1000_matchesPublishedBounds()
+{
+    QFETCH(QString, kind);
+    QFETCH(qint64, m);
+    QFETCH(int, alpha);
+    QFETCH(double, lo);
+    QFETCH(double, hi);
+    const PhaseSeries phase = phaseFromRate(nbs1000Rate(), 1.0);
+    const auto k = parseDevKind(kind.toStdString());
+    QVERIFY(k.has_value());
+    const DevCurve c = computeCurve(phase, {m}, CurveOptions{*k, kStable32Ci, alpha, true});
+    const DevPoint &p = c.points[0];
+    if (rel(p.ci_lo, lo) > kCiTol || rel(p.ci_hi, hi) > kCiTol)
+        QFAIL(qPrintable(QStringLiteral("bounds %1 .. %2 (edf %3), published %4 .. %5, rel %6 / %7")
+                             .arg(p.ci_lo, 0, 'g', 8).arg(p.ci_hi, 0, 'g', 8).arg(p.edf).arg(lo).arg(hi)
+                             .arg(rel(p.ci_lo, lo)).arg(rel(p.ci_hi, hi))));
+}
+
+void TstAllanEstimators::nbs1000_identifiesWhiteFm()
+{
+    // Stable32 identifies white FM (alpha 0) at every octave tau up to 128 of this set.
+    const PhaseSeries phase = phaseFromRate(nbs1000Rate(), 1.0);
+    for (qint64 m : {1, 2, 4, 8, 16}) {
+        const auto a = identifyNoiseAlpha(phase, m);
+        QVERIFY2(a.has_value(), qPrintable(QString::number(m)));
+        QCOMPARE(*a, 0);
+    }
+}
+
+void TstAllanEstimators::phaseInput_sameAsRateInput()
+{
+    const PhaseSeries from_rate = phaseFromRate(nbs1000Rate(), 1.0);
+    std::vector<double> x = from_rate.x;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        x[i] += 5.0 + 0.25 * static_cast<double>(i);  // offset and a rate bias: invisible to every estimator
+    const PhaseSeries angle = phaseFromAngle(std::move(x), 1.0);
+    for (DevKind k : {DevKind::OverlappingAllan, DevKind::Allan, DevKind::ModifiedAllan, DevKind::Hadamard,
+                      DevKind::OverlappingHadamard, DevKind::TimeDev, DevKind::TotalDev}) {
+        for (qint64 m : {1, 3, 10, 64}) {
+            const double a = deviation(k, from_rate.x, 1.0, m);
+            const double b = deviation(k, angle.x, 1.0, m);
+            QVERIFY2(rel(b, a) < 1e-9, qPrintable(QString::fromStdString(devKindName(k))));
+        }
+    }
+}
+
+void TstAllanEstimators::oadevMany_equalsPerTau()
+{
+    std::mt19937_64 rng(42);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::vector<double> y(100000);
+    for (double &v : y)
+        v = g(rng);
+    const PhaseSeries p = phaseFromRate(std::move(y), 100.0);
+    const std::vector<std::int64_t> ms = {1, 2, 3, 4, 7, 100, 2048, 2049, 4096, 30000, 49999};
+    const auto many = overlappingAllanMany(p.x, 100.0, ms);
+    for (std::size_t k = 0; k < ms.size(); ++k)
+        QVERIFY(rel(many[k], deviation(DevKind::OverlappingAllan, p.x, 100.0, ms[k])) < 1e-12);
+}
+
+void TstAllanEstimators::countsInput_matchesRateInput()
+{
+    std::mt19937_64 rng(7);
+    std::uniform_int_distribution<std::int64_t> u(-300, 340);
+    std::vector<std::int64_t> counts(20000);
+    std::vector<double> y(counts.size());
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        counts[i] = u(rng);
+        y[i] = 0.05 * static_cast<double>(counts[i]);
+    }
+    const PhaseSeries a = phaseFromCounts(counts, 0.05, 100.0);
+    const PhaseSeries b = phaseFromRate(std::move(y), 100.0);
+    QCOMPARE(a.x.size(), b.x.size());
+    for (qint64 m : {1, 10, 1000})
+        QVERIFY(rel(deviation(DevKind::OverlappingAllan, a.x, 100.0, m), deviation(DevKind::OverlappingAllan, b.x, 100.0, m)) < 1e-12);
+}
+
+void TstAllanEstimators::mTooLarge_throws()
+{
+    const PhaseSeries phase = phaseFromRate(nbs1000Rate(), 1.0);
+    QCOMPARE(maxAveragingFactor(DevKind::OverlappingAllan, 1001), std::int64_t{500});
+    QCOMPARE(maxAveragingFactor(DevKind::ModifiedAllan, 1001), std::int64_t{333});
+    QCOMPARE(maxAveragingFactor(DevKind::OverlappingHadamard, 1001), std::int64_t{333});
+    QVERIFY_THROWS_EXCEPTION(PreconditionError, deviation(DevKind::OverlappingAllan, phase.x, 1.0, 501));
+    QVERIFY_THROWS_EXCEPTION(PreconditionError, deviation(DevKind::ModifiedAllan, phase.x, 1.0, 334));
+    QVERIFY_THROWS_EXCEPTION(PreconditionError, deviation(DevKind::Hadamard, phase.x, 1.0, 0));
+    QCOMPARE(termCount(DevKind::OverlappingAllan, 500, 1001), std::int64_t{1});
+    QVERIFY(deviation(DevKind::OverlappingAllan, phase.x, 1.0, 500) > 0);
+}
+
+void TstAllanEstimators::compensatedPhase_keepsPrecisionWithLargeBias()
+{
+    // A large rate bias (1e6 x the noise) must not leak into the deviation:
+    // the mean is removed with compensated sums before the cumulative sum.
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::vector<double> y(200000), yb(200000);
+    for (std::size_t i = 0; i < y.size(); ++i) {
+        y[i] = g(rng);
+        yb[i] = y[i] + 1e6;
+    }
+    const PhaseSeries a = phaseFromRate(std::move(y), 1.0);
+    const PhaseSeries b = phaseFromRate(std::move(yb), 1.0);
+    QVERIFY(std::fabs(b.removed_mean - 1e6) < 1.0);
+    for (qint64 m : {1, 100, 10000})
+        QVERIFY2(rel(deviation(DevKind::OverlappingAllan, b.x, 1.0, m), deviation(DevKind::OverlappingAllan, a.x, 1.0, m)) < 1e-7,
+                 qPrintable(QString::number(m)));
+}
+
+QTEST_APPLESS_MAIN(TstAllanEstimators)
+#include "tst_allan_estimators.moc"
