@@ -12,6 +12,8 @@ add_library(core STATIC
   allan_estimators.cpp
   allan_confidence.cpp
   allan_taus.cpp
+  allan_noise.cpp
+  allan_io.cpp
 )
 add_library(imualign::core ALIAS core)
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

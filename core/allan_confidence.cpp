@@ -11,6 +11,18 @@ namespace imualign {
 
 namespace {
 
+// log(x^a e^-x / Gamma(a)); for large a through Stirling's series in
+// t = x/a - 1, so that the O(a log x) terms cancel analytically, not in rounding.
+double logGammaPrefix(double a, double x)
+{
+    if (a < 50)
+        return -x + a * std::log(x) - std::lgamma(a);
+    const double t = (x - a) / a;
+    const double ia = 1.0 / a;
+    const double stirling = ia * (1.0 / 12 - ia * ia * (1.0 / 360 - ia * ia / 1260));
+    return a * (std::log1p(t) - t) + 0.5 * std::log(a / (2 * M_PI)) - stirling;
+}
+
 // Series for P(a,x), x < a + 1.
 double gammaPSeries(double a, double x)
 {
@@ -22,7 +34,7 @@ double gammaPSeries(double a, double x)
         if (std::fabs(term) < std::fabs(sum) * 1e-17)
             break;
     }
-    return sum * std::exp(-x + a * std::log(x) - std::lgamma(a));
+    return sum * std::exp(logGammaPrefix(a, x));
 }
 
 // Continued fraction (modified Lentz) for Q(a,x), x >= a + 1.
@@ -48,7 +60,7 @@ double gammaQContinuedFraction(double a, double x)
         if (std::fabs(del - 1.0) < 1e-16)
             break;
     }
-    return std::exp(-x + a * std::log(x) - std::lgamma(a)) * h;
+    return std::exp(logGammaPrefix(a, x)) * h;
 }
 
 double gammaQ(double a, double x)
