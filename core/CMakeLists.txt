@@ -17,5 +17,6 @@ add_library(core STATIC
 )
 add_library(imualign::core ALIAS core)
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(core PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 target_compile_features(core PUBLIC cxx_std_20)

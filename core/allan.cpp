@@ -2,7 +2,10 @@
 
 #include "imualign/core/errors.h"
 
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 namespace imualign {
 
@@ -93,6 +96,35 @@ DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> 
         curve.points.push_back(p);
     }
     return curve;
+}
+
+std::vector<DevCurve> computeCurves(const std::vector<const PhaseSeries *> &channels,
+                                    const std::vector<std::int64_t> &ms, const CurveOptions &options, int threads)
+{
+    require(threads >= 1, "threads", threads, "must be >= 1");
+    std::vector<DevCurve> out(channels.size());
+    std::vector<std::exception_ptr> errors(channels.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t k; (k = next.fetch_add(1)) < channels.size();) {
+            try {
+                out[k] = computeCurve(*channels[k], ms, options);
+            } catch (...) {
+                errors[k] = std::current_exception();  // rethrown on the calling thread
+            }
+        }
+    };
+    const auto n_threads = std::min<std::size_t>(static_cast<std::size_t>(threads), channels.size());
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < n_threads; ++t)
+        pool.emplace_back(worker);
+    worker();
+    for (auto &t : pool)
+        t.join();
+    for (auto &e : errors)
+        if (e)
+            std::rethrow_exception(e);
+    return out;
 }
 
 }  // namespace imualign

@@ -393,7 +393,7 @@ double lag1Acf(const std::vector<double> &v)
 std::optional<int> identifyNoiseAlpha(const PhaseSeries &phase, std::int64_t m, int dmax)
 {
     require(m >= 1, "m", static_cast<double>(m), "must be >= 1");
-    constexpr std::size_t kMaxPoints = std::size_t{1} << 18;
+    constexpr std::size_t kMaxPoints = std::size_t{1} << 16;
     constexpr std::size_t kMinPoints = 32;
     const auto &x = phase.x;
     std::vector<double> v;

@@ -36,16 +36,22 @@ struct CompensatedSum {
     double value() const { return sum + comp; }
 };
 
-constexpr std::int64_t kBlock = 2048;  // terms per partial sum (and per cache block)
+constexpr std::int64_t kBlock = 2048;  // terms per partial sum
+// Terms per cache block of the many-tau sweep. Large blocks keep each memory
+// stream long and sequential and let the taus with 2m below the block reuse it
+// from the last-level cache; 2^17 was the fastest of 2^10 .. 2^17 measured
+// with bench_allan on the project's machine type.
+constexpr std::int64_t kSweepBlock = std::int64_t{1} << 17;
 
 // sum_{i<n} (x2[i] - 2 x1[i] + x0[i])^2 with eight independent accumulators.
 IMUALIGN_CLONES
 double sumSecondDiffSq(const double *x0, const double *x1, const double *x2, std::int64_t n)
 {
-    double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    constexpr int kAcc = 16;  // enough independent chains to hide add latency at 4 lanes
+    double a[kAcc] = {};
     std::int64_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-        for (int j = 0; j < 8; ++j) {
+    for (; i + kAcc <= n; i += kAcc) {
+        for (int j = 0; j < kAcc; ++j) {
             const double d = (x2[i + j] + x0[i + j]) - 2.0 * x1[i + j];
             a[j] += d * d;
         }
@@ -54,7 +60,10 @@ double sumSecondDiffSq(const double *x0, const double *x1, const double *x2, std
         const double d = (x2[i] + x0[i]) - 2.0 * x1[i];
         a[0] += d * d;
     }
-    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+    double s = 0;
+    for (int j = 0; j < kAcc; ++j)
+        s += a[j];
+    return s;
 }
 
 // sum_{i<n} (x3[i] - 3 x2[i] + 3 x1[i] - x0[i])^2.
@@ -317,13 +326,14 @@ std::vector<double> overlappingAllanMany(const std::vector<double> &x, double ra
     // while it is in cache, and octave taus share their i+2m / i+m' streams.
     std::vector<CompensatedSum> sums(ms.size());
     const double *p = x.data();
-    for (std::int64_t b = 0; b < n; b += kBlock) {
+    const std::int64_t block = kSweepBlock;
+    for (std::int64_t b = 0; b < n; b += block) {
         for (std::size_t k = 0; k < ms.size(); ++k) {
             const std::int64_t m = ms[k];
             const std::int64_t terms = n - 2 * m;
             if (b >= terms)
                 continue;
-            const std::int64_t len = std::min(kBlock, terms - b);
+            const std::int64_t len = std::min(block, terms - b);
             sums[k].add(sumSecondDiffSq(p + b, p + b + m, p + b + 2 * m, len));
         }
     }

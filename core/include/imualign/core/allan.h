@@ -27,4 +27,10 @@ struct CurveOptions {
 // Preconditions: ms non-empty, ascending; 0 < options.ci < 1.
 DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> &ms, const CurveOptions &options);
 
+// The curves of several channels (e.g. three gyro axes) with the same grid,
+// on up to `threads` threads (one channel per thread at a time).
+// Preconditions as computeCurve for each channel; threads >= 1.
+std::vector<DevCurve> computeCurves(const std::vector<const PhaseSeries *> &channels,
+                                    const std::vector<std::int64_t> &ms, const CurveOptions &options, int threads);
+
 }  // namespace imualign

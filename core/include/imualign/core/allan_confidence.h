@@ -46,7 +46,7 @@ Interval chiSquaredInterval(double dev, double edf, double ci);
 // autocorrelation of the phase (decimated by m, quadratic trend removed; or the
 // m-averaged rate, linear trend removed, when the series came from rate data),
 // differenced until rho < 0.25 (d <= dmax). Returns alpha in -2..2 or empty when
-// fewer than 32 decimated points are left. Uses at most 2^18 points
+// fewer than 32 decimated points are left. Uses at most 2^16 points
 // (a bounded temporary), taken from the start of the series.
 std::optional<int> identifyNoiseAlpha(const PhaseSeries &phase, std::int64_t m, int dmax = 2);
 
