@@ -24,7 +24,7 @@ if(NOT IMUALIGN_SOURCE_REVISION)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Test)
 
 enable_testing()
 

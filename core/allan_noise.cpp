@@ -122,8 +122,13 @@ NoiseTerms readNoiseTerms(const DevCurve &curve)
         b.local_slope = localSlope(p, at);
         const bool interior = at > 0 && at + 1 < p.size();
         b.on_slope = interior && std::fabs(b.local_slope) <= 0.25;
-        b.part = "curve minimum " + fmt(p[at].dev) + " deg/s at tau " + fmt(b.tau_s) + " s / 0.664" +
-                 (interior ? std::string(" (flat part)") : std::string(" (at the end of the curve: the true minimum lies beyond; an upper bound)"));
+        b.part = "curve minimum " + fmt(p[at].dev) + " deg/s at tau " + fmt(b.tau_s) + " s / 0.664";
+        if (!interior)
+            b.part += " (at the end of the curve: the true minimum lies beyond; an upper bound)";
+        else if (b.on_slope)
+            b.part += " (flat part)";
+        else
+            b.part += " (local slope " + fmt(b.local_slope) + ": no flat part, an upper bound)";
     }
 
     // Least squares of the variance model, non-negative coefficients: all

@@ -5,8 +5,11 @@ add_executable(imualign
   cmd_budget.cpp
   cmd_requirement.cpp
   cmd_plan.cpp
+  cmd_adev.cpp
+  adev_plot.cpp
 )
 target_compile_definitions(imualign PRIVATE
   IMUALIGN_VERSION="${PROJECT_VERSION}"
   IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
-target_link_libraries(imualign PRIVATE imualign::core Qt6::Core)
+# QtGui only for adev --plot (QImage/QPainter); never QtWidgets.
+target_link_libraries(imualign PRIVATE imualign::core Qt6::Core Qt6::Gui)

@@ -5,9 +5,12 @@
 #include "imualign/core/errors.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <memory>
 
 namespace {
 
@@ -25,6 +28,7 @@ constexpr Verb kVerbs[] = {
     {"requirement", "allowable misalignment for a maneuver, or the error a given M causes (Example 2)",
      imualign::cli::runRequirement},
     {"plan", "averaging time for an alignment accuracy goal (Example 3)", imualign::cli::runPlan},
+    {"adev", "Allan deviation of a recording, confidence bounds and noise terms", imualign::cli::runAdev},
 };
 
 void printUsage(std::FILE *to)
@@ -41,11 +45,28 @@ void printError(const char *verb, const char *message)
     std::fprintf(stderr, "imualign %s: %s\n", verb, message);
 }
 
+// A verb that renders a plot (text needs fonts) gets a QGuiApplication on the
+// offscreen platform unless the caller chose one; all others stay QtCore only.
+bool wantsGui(int argc, char *argv[])
+{
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--plot") == 0 || std::strncmp(argv[i], "--plot=", 7) == 0)
+            return true;
+    return false;
+}
+
 }  // namespace
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    std::unique_ptr<QCoreApplication> app_holder;
+    if (wantsGui(argc, argv)) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        app_holder = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        app_holder = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QCoreApplication::setApplicationName(QStringLiteral("imualign"));
     QCoreApplication::setApplicationVersion(QStringLiteral(IMUALIGN_VERSION));
     const QStringList args = QCoreApplication::arguments().mid(1);
