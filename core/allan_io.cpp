@@ -22,6 +22,16 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 
 bool isSep(char c) { return c == ',' || c == ';' || c == ' ' || c == '\t' || c == '\r'; }
 
+// std::from_chars over the whole field; also accepts a leading '+' ("+2.7E-007"),
+// which from_chars does not.
+bool parseField(const char *b, const char *e, double &v)
+{
+    if (e - b > 1 && *b == '+' && b[1] != '-' && b[1] != '+')
+        ++b;
+    const auto r = std::from_chars(b, e, v);
+    return r.ec == std::errc() && r.ptr == e;
+}
+
 std::size_t countNewlines(std::FILE *f, std::vector<char> &buf)
 {
     std::size_t lines = 0;
@@ -78,8 +88,7 @@ public:
                                         " missing (the line has " + std::to_string(nf) + ")");
             const auto [fb, fe] = fields_[static_cast<std::size_t>(c - 1)];
             double v = 0;
-            const auto r = std::from_chars(fb, fe, v);
-            if (r.ec != std::errc() || r.ptr != fe)
+            if (!parseField(fb, fe, v))
                 throw PreconditionError(path_ + ":" + std::to_string(line_no) + ": '" + std::string(fb, fe) +
                                         "' in column " + std::to_string(c) + " is not a number");
             if (!std::isfinite(v))
@@ -96,8 +105,7 @@ private:
         for (int i = 0; i < nf; ++i) {
             double v;
             const auto [fb, fe] = fields_[static_cast<std::size_t>(i)];
-            const auto r = std::from_chars(fb, fe, v);
-            if (r.ec == std::errc() && r.ptr == fe)
+            if (parseField(fb, fe, v))
                 return true;
         }
         return false;

@@ -41,9 +41,9 @@ void TstAllanIo::csvWithHeaderAndComments_readsColumns()
 
 void TstAllanIo::whitespaceSeparated_readsColumns()
 {
-    const auto path = write("b.txt", "1 2\n3\t4\n  5   6\n7 8");  // no final newline
+    const auto path = write("b.txt", "1 2\n3\t4\n  5   6\n+7E-001 8");  // no final newline; '+' and E exponent
     const SampleColumns c = readSampleColumns(path, {1});
-    QCOMPARE(c.columns[0], (std::vector<double>{1, 3, 5, 7}));
+    QCOMPARE(c.columns[0], (std::vector<double>{1, 3, 5, 0.7}));
 }
 
 void TstAllanIo::longFile_crossesChunks()
@@ -66,6 +66,7 @@ void TstAllanIo::badInput_throwsWithLine_data()
     QTest::newRow("word in data") << "1\n2\nabc\n" << ":3: 'abc' in column 1 is not a number";
     QTest::newRow("nan") << "# c\n1\nnan\n" << ":3: 'nan' in column 1 is not a finite number";
     QTest::newRow("inf") << "1\n-inf\n" << ":2: '-inf' in column 1 is not a finite number";
+    QTest::newRow("double sign") << "1\n+-2\n" << ":2: '+-2' in column 1 is not a number";
     QTest::newRow("missing column") << "1,2\n3\n" << ":2: column 2 missing";
 }
 
