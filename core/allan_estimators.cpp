@@ -11,7 +11,7 @@
 #include <limits>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define IMUALIGN_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define IMUALIGN_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), optimize("fp-contract=fast")))
 #else
 #define IMUALIGN_CLONES
 #endif
@@ -42,6 +42,7 @@ constexpr std::int64_t kBlock = 2048;  // terms per partial sum
 // from the last-level cache; 2^17 was the fastest of 2^10 .. 2^17 measured
 // with bench_allan on the project's machine type.
 constexpr std::int64_t kSweepBlock = std::int64_t{1} << 17;
+constexpr std::int64_t kInnerBlock = std::int64_t{1} << 12;  // 32 KiB: stays in L1/L2
 
 // sum_{i<n} (x2[i] - 2 x1[i] + x0[i])^2 with eight independent accumulators.
 IMUALIGN_CLONES
@@ -322,19 +323,31 @@ std::vector<double> overlappingAllanMany(const std::vector<double> &x, double ra
     for (auto m : ms)
         require(m >= 1 && 2 * m < n, "averaging factor m", static_cast<double>(m),
                 "must be between 1 and (N-1)/2 = " + std::to_string((n - 1) / 2));
-    // One sweep over i in cache-sized blocks; every tau consumes the block
-    // while it is in cache, and octave taus share their i+2m / i+m' streams.
+    // One sweep over i in two levels of blocks. Taus with 2m <= kInnerBlock
+    // run over each inner block while it sits in L1/L2; the others run over
+    // the outer block, whose i+m and i+2m streams come from the last-level
+    // cache when 2m < kSweepBlock and from memory only for the longest taus.
     std::vector<CompensatedSum> sums(ms.size());
+    std::vector<std::size_t> small, large;
+    for (std::size_t k = 0; k < ms.size(); ++k)
+        (2 * ms[k] <= kInnerBlock ? small : large).push_back(k);
     const double *p = x.data();
-    const std::int64_t block = kSweepBlock;
-    for (std::int64_t b = 0; b < n; b += block) {
-        for (std::size_t k = 0; k < ms.size(); ++k) {
+    for (std::int64_t b = 0; b < n; b += kSweepBlock) {
+        const std::int64_t b_end = std::min(n, b + kSweepBlock);
+        for (std::int64_t bi = b; bi < b_end; bi += kInnerBlock) {
+            const std::int64_t bi_end = std::min(b_end, bi + kInnerBlock);
+            for (std::size_t k : small) {
+                const std::int64_t m = ms[k];
+                const std::int64_t end = std::min(bi_end, n - 2 * m);
+                if (end > bi)
+                    sums[k].add(sumSecondDiffSq(p + bi, p + bi + m, p + bi + 2 * m, end - bi));
+            }
+        }
+        for (std::size_t k : large) {
             const std::int64_t m = ms[k];
-            const std::int64_t terms = n - 2 * m;
-            if (b >= terms)
-                continue;
-            const std::int64_t len = std::min(block, terms - b);
-            sums[k].add(sumSecondDiffSq(p + b, p + b + m, p + b + 2 * m, len));
+            const std::int64_t end = std::min(b_end, n - 2 * m);
+            if (end > b)
+                sums[k].add(sumSecondDiffSq(p + b, p + b + m, p + b + 2 * m, end - b));
         }
     }
     std::vector<double> out(ms.size());
