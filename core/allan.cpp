@@ -98,6 +98,15 @@ DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> 
     return curve;
 }
 
+std::vector<AdevPoint> toAdevPoints(const DevCurve &curve)
+{
+    std::vector<AdevPoint> out;
+    for (const DevPoint &p : curve.points)
+        if (p.dev > 0)
+            out.push_back({p.tau_s, p.dev});
+    return out;
+}
+
 std::vector<DevCurve> computeCurves(const std::vector<const PhaseSeries *> &channels,
                                     const std::vector<std::int64_t> &ms, const CurveOptions &options, int threads)
 {

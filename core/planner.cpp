@@ -63,26 +63,46 @@ std::vector<AdevPoint> readAdevCsv(std::istream &in, const std::string &source_n
     std::string line;
     int line_no = 0;
     bool seen_row = false;
+    // Columns of tau and dev: the first two, or the ones a header names
+    // "tau_s" and "dev" (the layout of `imualign adev --csv`).
+    std::size_t tau_col = 0, dev_col = 1;
+    auto split = [](const std::string &t) {
+        std::vector<std::string> f;
+        std::size_t start = 0;
+        while (true) {
+            const auto comma = t.find(',', start);
+            f.push_back(t.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+            if (comma == std::string::npos)
+                return f;
+            start = comma + 1;
+        }
+    };
     while (std::getline(in, line)) {
         ++line_no;
         const std::string t = trim(line);
         if (t.empty() || t[0] == '#')
             continue;
-        const auto comma = t.find(',');
         const std::string where = source_name + ":" + std::to_string(line_no);
-        if (comma == std::string::npos)
+        if (t.find(',') == std::string::npos)
             throw PreconditionError(where + ": expected 'tau_s,dev', got '" + t + "'");
-        const auto second_end = t.find(',', comma + 1);
-        const auto tau = parseField(t.substr(0, comma));
-        const auto dev = parseField(t.substr(comma + 1, second_end == std::string::npos ? std::string::npos
-                                                                                       : second_end - comma - 1));
-        if (!tau || !dev) {
-            if (!seen_row && !tau) {  // header row
-                seen_row = true;
-                continue;
+        const std::vector<std::string> fields = split(t);
+        if (!seen_row && !parseField(fields[0])) {  // header row
+            seen_row = true;
+            for (std::size_t i = 0; i < fields.size(); ++i) {
+                if (trim(fields[i]) == "tau_s")
+                    tau_col = i;
+                if (trim(fields[i]) == "dev")
+                    dev_col = i;
             }
-            throw PreconditionError(where + ": not a number in '" + t + "'");
+            continue;
         }
+        std::optional<double> tau, dev;
+        if (tau_col < fields.size())
+            tau = parseField(fields[tau_col]);
+        if (dev_col < fields.size())
+            dev = parseField(fields[dev_col]);
+        if (!tau || !dev)
+            throw PreconditionError(where + ": not a number in '" + t + "'");
         seen_row = true;
         if (!std::isfinite(*tau) || *tau <= 0)
             throw PreconditionError(where + ": tau_s = " + formatNumber(*tau) + " must be > 0");

@@ -2,6 +2,8 @@
 #include "cli_common.h"
 #include "commands.h"
 
+#include "imualign/core/allan.h"
+#include "imualign/core/allan_io.h"
 #include "imualign/core/planner.h"
 #include "imualign/core/units.h"
 
@@ -24,7 +26,10 @@ int runPlan(const QStringList &args)
     p.addValueOption(QStringLiteral("accuracy-deg"), QStringLiteral("Alignment accuracy goal Psi_T."), QStringLiteral("deg"));
     p.addValueOption(QStringLiteral("noise-ratio"), QStringLiteral("How many times below the goal the noise must be, k (default 10)."), QStringLiteral("k"));
     p.addValueOption(QStringLiteral("arw-deg-per-rt-h"), QStringLiteral("Angle random walk of the gyro (white noise model)."), QStringLiteral("deg/sqrt(h)"));
-    p.addValueOption(QStringLiteral("adev-csv"), QStringLiteral("Allan deviation curve: rows tau_s,dev (deg/s); '#' comments and a header allowed."), QStringLiteral("file"));
+    p.addValueOption(QStringLiteral("adev-csv"), QStringLiteral("Allan deviation curve: rows tau_s,dev (deg/s); '#' comments and a header allowed\n(the output of imualign adev --csv is read by its tau_s and dev columns)."), QStringLiteral("file"));
+    p.addValueOption(QStringLiteral("recording"), QStringLiteral("Static rate recording (deg/s): its overlapping Allan deviation (octave taus) is the curve."), QStringLiteral("file"));
+    p.addValueOption(QStringLiteral("rate-hz"), QStringLiteral("Sample rate of --recording."), QStringLiteral("Hz"));
+    p.addValueOption(QStringLiteral("column"), QStringLiteral("Column of --recording (1-based, default 1)."), QStringLiteral("N"));
     if (!p.parse(args))
         return kExitOk;
 
@@ -35,9 +40,10 @@ int runPlan(const QStringList &args)
         throw UsageError(QStringLiteral("--accuracy-deg: '%1' must be < 90").arg(p.text(QStringLiteral("accuracy-deg"))));
     const double ratio = p.optionalNumber(QStringLiteral("noise-ratio"), D::Positive).value_or(10.0);
     const bool have_arw = p.isSet(QStringLiteral("arw-deg-per-rt-h"));
-    const bool have_csv = p.isSet(QStringLiteral("adev-csv"));
-    if (have_arw == have_csv)
-        throw UsageError(QStringLiteral("give exactly one of --arw-deg-per-rt-h and --adev-csv"));
+    const bool have_recording = p.isSet(QStringLiteral("recording"));
+    const bool have_csv = p.isSet(QStringLiteral("adev-csv")) || have_recording;
+    if (have_arw == have_csv || (have_recording && p.isSet(QStringLiteral("adev-csv"))))
+        throw UsageError(QStringLiteral("give exactly one of --arw-deg-per-rt-h, --adev-csv and --recording"));
 
     const double limit = noiseLimitDps(rate, accuracy, ratio);
     std::optional<double> tau;
@@ -60,14 +66,30 @@ int runPlan(const QStringList &args)
         o[QStringLiteral("source")] = QStringLiteral("arw");
         o[QStringLiteral("noise_density_dps_per_rt_hz")] = density;
     } else {
-        const QString path = p.text(QStringLiteral("adev-csv"));
-        std::ifstream in(path.toStdString());
-        if (!in)
-            throw UsageError(QStringLiteral("--adev-csv: cannot open '%1'").arg(path));
-        const auto curve = readAdevCsv(in, path.toStdString());
+        std::vector<AdevPoint> curve;
+        if (have_recording) {
+            // The Allan engine (issue 3): oadev on octave taus of the recording.
+            const double fs = p.number(QStringLiteral("rate-hz"), D::Positive);
+            int column = 1;
+            if (auto c = p.optionalNumber(QStringLiteral("column"), D::Positive))
+                column = static_cast<int>(*c);
+            SampleColumns data = readSampleColumns(p.text(QStringLiteral("recording")).toStdString(), {column}, 1);
+            const PhaseSeries phase = phaseFromRate(std::move(data.columns[0]), fs);
+            const auto ms = tauGridFactors(parseTauGrid("octave"), DevKind::OverlappingAllan,
+                                           static_cast<std::int64_t>(phase.x.size()), fs);
+            CurveOptions options;
+            options.confidence = false;
+            curve = toAdevPoints(computeCurve(phase, ms, options));
+        } else {
+            const QString path = p.text(QStringLiteral("adev-csv"));
+            std::ifstream in(path.toStdString());
+            if (!in)
+                throw UsageError(QStringLiteral("--adev-csv: cannot open '%1'").arg(path));
+            curve = readAdevCsv(in, path.toStdString());
+        }
         const AveragingPlan plan = planFromAdevCurve(curve, rate, accuracy, ratio);
         tau = plan.averaging_time_s;
-        o[QStringLiteral("source")] = QStringLiteral("adev-csv");
+        o[QStringLiteral("source")] = have_recording ? QStringLiteral("recording") : QStringLiteral("adev-csv");
         o[QStringLiteral("curve_points")] = static_cast<int>(curve.size());
         o[QStringLiteral("floor_dps")] = plan.floor_dps;
         o[QStringLiteral("floor_tau_s")] = plan.floor_tau_s;

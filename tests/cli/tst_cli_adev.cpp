@@ -10,6 +10,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <random>
 
 namespace {
 
@@ -18,14 +19,16 @@ struct Run {
     QByteArray out, err;
 };
 
-Run runAdev(const QStringList &args)
+Run runVerb(const QStringList &args)
 {
     QProcess p;
-    p.start(QStringLiteral(IMUALIGN_BINARY), QStringList{QStringLiteral("adev")} + args);
+    p.start(QStringLiteral(IMUALIGN_BINARY), args);
     if (!p.waitForFinished(120000))
         qFatal("imualign adev did not finish");
     return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
 }
+
+Run runAdev(const QStringList &args) { return runVerb(QStringList{QStringLiteral("adev")} + args); }
 
 }  // namespace
 
@@ -38,6 +41,7 @@ private slots:
     void table_isDefaultAndNamesNoiseTerms();
     void threeColumns_oneCurveEach();
     void plot_writesPng();
+    void plan_recordingAndAdevCsvAgreeWithArw();
     void badInput_exit2OneLineNoStdout_data();
     void badInput_exit2OneLineNoStdout();
 
@@ -136,6 +140,32 @@ void TstCliAdev::plot_writesPng()
     const QByteArray bytes = f.readAll();
     QVERIFY(bytes.size() > 10000);
     QVERIFY(bytes.startsWith("\x89PNG"));
+}
+
+void TstCliAdev::plan_recordingAndAdevCsvAgreeWithArw()
+{
+    // White rate noise of density 0.005 deg/s/sqrt(Hz) (0.3 deg/sqrt(h)) at 100 Hz, seeded.
+    std::mt19937_64 rng(77);
+    std::normal_distribution<double> g(0.0, 0.005 * 10.0);
+    QByteArray text;
+    for (int i = 0; i < 200000; ++i)
+        text += QByteArray::number(0.1 + g(rng), 'g', 12) + '\n';
+    const QString rec = write(QStringLiteral("static.txt"), text);
+    const QStringList goal = {QStringLiteral("--rate-dps"), QStringLiteral("100"), QStringLiteral("--accuracy-deg"), QStringLiteral("0.1"), QStringLiteral("--json")};
+    auto tau = [](const Run &r) { return QJsonDocument::fromJson(r.out).object()[QStringLiteral("averaging_time_s")].toDouble(); };
+
+    const Run from_rec = runVerb(QStringList{QStringLiteral("plan"), QStringLiteral("--recording"), rec, QStringLiteral("--rate-hz"), QStringLiteral("100")} + goal);
+    QCOMPARE(from_rec.code, 0);
+    const Run csv = runAdev({rec, QStringLiteral("--rate-hz"), QStringLiteral("100"), QStringLiteral("--csv")});
+    QCOMPARE(csv.code, 0);
+    const QString curve = write(QStringLiteral("curve.csv"), csv.out);
+    const Run from_csv = runVerb(QStringList{QStringLiteral("plan"), QStringLiteral("--adev-csv"), curve} + goal);
+    QCOMPARE(from_csv.code, 0);
+    const Run from_arw = runVerb(QStringList{QStringLiteral("plan"), QStringLiteral("--arw-deg-per-rt-h"), QStringLiteral("0.3")} + goal);
+    QCOMPARE(from_arw.code, 0);
+    QVERIFY(tau(from_arw) > 0.08 && tau(from_arw) < 0.085);  // ((0.005) / 0.01745)^2 = 0.082 s
+    QVERIFY2(std::fabs(tau(from_rec) - tau(from_arw)) / tau(from_arw) < 0.1, qPrintable(QString::number(tau(from_rec))));
+    QVERIFY(std::fabs(tau(from_csv) - tau(from_rec)) / tau(from_rec) < 1e-6);
 }
 
 void TstCliAdev::badInput_exit2OneLineNoStdout_data()

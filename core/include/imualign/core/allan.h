@@ -7,6 +7,7 @@
 #include "imualign/core/allan_estimators.h"
 #include "imualign/core/allan_taus.h"
 #include "imualign/core/allan_types.h"
+#include "imualign/core/planner.h"
 
 #include <optional>
 #include <vector>
@@ -26,6 +27,9 @@ struct CurveOptions {
 // 1 .. maxAveragingFactor). For each m: tau_s, n, dev, ci bounds, edf, alpha.
 // Preconditions: ms non-empty, ascending; 0 < options.ci < 1.
 DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> &ms, const CurveOptions &options);
+
+// The curve as the planner's AdevPoint list (tau_s, dev), for planFromAdevCurve.
+std::vector<AdevPoint> toAdevPoints(const DevCurve &curve);
 
 // The curves of several channels (e.g. three gyro axes) with the same grid,
 // on up to `threads` threads (one channel per thread at a time).

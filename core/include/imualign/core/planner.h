@@ -28,8 +28,9 @@ struct AdevPoint {
 };
 
 // Reads "tau_s,dev" rows (dev in deg/s). Blank lines and '#' comments are
-// skipped; a first non-numeric row is taken as a header; more columns after
-// the first two are ignored. Throws PreconditionError naming source:line for
+// skipped; a first non-numeric row is taken as a header, and when it names
+// columns "tau_s" and "dev" those are read (so `imualign adev --csv` output
+// feeds the planner); otherwise the first two columns, more are ignored. Throws PreconditionError naming source:line for
 // a malformed row, a non-positive or non-finite value, taus that do not
 // increase, or an empty curve.
 std::vector<AdevPoint> readAdevCsv(std::istream &in, const std::string &source_name);
