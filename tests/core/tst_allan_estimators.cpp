@@ -77,6 +77,7 @@ private slots:
     void countsInput_matchesRateInput();
     void mTooLarge_throws();
     void compensatedPhase_keepsPrecisionWithLargeBias();
+    void longSeries_matchesLongDoubleReference();
 };
 
 void TstAllanEstimators::nbs1000_matchesPublishedDeviation_data()
@@ -226,6 +227,39 @@ void TstAllanEstimators::compensatedPhase_keepsPrecisionWithLargeBias()
     for (qint64 m : {1, 100, 10000})
         QVERIFY2(rel(deviation(DevKind::OverlappingAllan, b.x, 1.0, m), deviation(DevKind::OverlappingAllan, a.x, 1.0, m)) < 1e-7,
                  qPrintable(QString::number(m)));
+}
+
+void TstAllanEstimators::longSeries_matchesLongDoubleReference()
+{
+    // 2e6 samples with a bias 1e3 x the noise: every octave tau within 1e-9 of
+    // a long-double evaluation of the same formula (the bench does 1e7).
+    const std::size_t n = 2000000;
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> g(0.0, 0.25);
+    std::vector<double> y(n);
+    for (double &v : y)
+        v = 250.0 + g(rng);
+    std::vector<long double> xl(n + 1);
+    long double mean = 0;
+    for (double v : y)
+        mean += v;
+    mean /= n;
+    xl[0] = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        xl[i + 1] = xl[i] + (static_cast<long double>(y[i]) - mean);
+    const PhaseSeries p = phaseFromRate(std::move(y), 1.0);
+    const auto ms = tauGridFactors(parseTauGrid("octave"), DevKind::OverlappingAllan, static_cast<std::int64_t>(n + 1), 1.0);
+    const auto fast = overlappingAllanMany(p.x, 1.0, ms);
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+        const std::int64_t m = ms[k];
+        long double s = 0;
+        for (std::int64_t i = 0; i + 2 * m < static_cast<std::int64_t>(n + 1); ++i) {
+            const long double d = xl[i + 2 * m] - 2 * xl[i + m] + xl[i];
+            s += d * d;
+        }
+        const double ref = static_cast<double>(std::sqrt(s / (2.0L * (n + 1 - 2 * m))) / m);
+        QVERIFY2(rel(fast[k], ref) <= 1e-9, qPrintable(QStringLiteral("m %1: %2 vs %3").arg(m).arg(fast[k]).arg(ref)));
+    }
 }
 
 QTEST_APPLESS_MAIN(TstAllanEstimators)
