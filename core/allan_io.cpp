@@ -6,8 +6,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <memory>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace imualign {
 
@@ -30,6 +35,24 @@ bool parseField(const char *b, const char *e, double &v)
         ++b;
     const auto r = std::from_chars(b, e, v);
     return r.ec == std::errc() && r.ptr == e;
+}
+
+// First touch of fresh pages is expensive on the project's machines; ask for
+// transparent huge pages on the 2 MiB-aligned interior of a big column buffer
+// before it is filled (a hint only: failure is harmless).
+void adviseHugePages(const double *data, std::size_t count)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+    const auto begin = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t a = (begin + kHuge - 1) & ~(kHuge - 1);
+    const std::uintptr_t e = (begin + count * sizeof(double)) & ~(kHuge - 1);
+    if (e > a)
+        madvise(reinterpret_cast<void *>(a), e - a, MADV_HUGEPAGE);
+#else
+    (void)data;
+    (void)count;
+#endif
 }
 
 std::size_t countNewlines(std::FILE *f, std::vector<char> &buf)
@@ -136,8 +159,10 @@ SampleColumns readSampleColumns(const std::string &path, const std::vector<int> 
 
     SampleColumns out;
     out.columns.resize(columns.size());
-    for (auto &c : out.columns)
+    for (auto &c : out.columns) {
         c.reserve(lines + spare_capacity);
+        adviseHugePages(c.data(), c.capacity());
+    }
     LineParser parser(path, columns, out);
 
     std::string carry;  // a line split across chunks
