@@ -108,27 +108,50 @@ PhaseSeries phaseFromRate(std::vector<double> &&buf, double rate_hz)
     require(rate_hz > 0 && std::isfinite(rate_hz), "rate_hz", rate_hz, "must be > 0");
     require(!buf.empty(), "rate samples", 0, "need at least one");
     const std::size_t n = buf.size();
+    // Integer-valued samples (raw counts) take the exact integer path.
+    bool integral = true;
     CompensatedSum mean_sum;
-    for (double v : buf)
+    for (double v : buf) {
         mean_sum.add(v);
-    const double mean = mean_sum.value() / static_cast<double>(n);
+        integral = integral && v == std::nearbyint(v) && std::fabs(v) <= 9007199254740992.0;
+    }
     const double tau0 = 1.0 / rate_hz;
     buf.push_back(0.0);  // uses spare capacity when the caller reserved it
-    // x_k goes where y_k was read from one step earlier: carry y forward.
-    CompensatedSum acc;
-    double prev = buf[0];
-    buf[0] = 0.0;
-    for (std::size_t k = 1; k <= n; ++k) {
-        const double cur = buf[k];
-        acc.add(prev - mean);
-        buf[k] = acc.value() * tau0;
-        prev = cur;
-    }
     PhaseSeries s;
+    if (integral) {
+        __int128 total = 0;
+        for (std::size_t k = 0; k < n; ++k)
+            total += static_cast<std::int64_t>(buf[k]);
+        const auto nn = static_cast<__int128>(n);
+        const double scale = tau0 / static_cast<double>(n);
+        // x_k = (n S_k - k total) / n / rate: exact numerator, one rounding.
+        __int128 sk = 0;
+        double prev = buf[0];
+        buf[0] = 0.0;
+        for (std::size_t k = 1; k <= n; ++k) {
+            const double cur = buf[k];
+            sk += static_cast<std::int64_t>(prev);
+            buf[k] = static_cast<double>(nn * sk - static_cast<__int128>(k) * total) * scale;
+            prev = cur;
+        }
+        s.removed_mean = static_cast<double>(total) / static_cast<double>(n);
+    } else {
+        const double mean = mean_sum.value() / static_cast<double>(n);
+        // x_k goes where y_k was read from one step earlier: carry y forward.
+        CompensatedSum acc;
+        double prev = buf[0];
+        buf[0] = 0.0;
+        for (std::size_t k = 1; k <= n; ++k) {
+            const double cur = buf[k];
+            acc.add(prev - mean);
+            buf[k] = acc.value() * tau0;
+            prev = cur;
+        }
+        s.removed_mean = mean;
+    }
     s.x = std::move(buf);
     s.rate_hz = rate_hz;
     s.from_rate = true;
-    s.removed_mean = mean;
     return s;
 }
 

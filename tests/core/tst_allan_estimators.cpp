@@ -75,6 +75,7 @@ private slots:
     void phaseInput_sameAsRateInput();
     void oadevMany_equalsPerTau();
     void countsInput_matchesRateInput();
+    void integerValuedRate_takesExactPath();
     void mTooLarge_throws();
     void compensatedPhase_keepsPrecisionWithLargeBias();
     void longSeries_matchesLongDoubleReference();
@@ -195,6 +196,25 @@ void TstAllanEstimators::countsInput_matchesRateInput()
     QCOMPARE(a.x.size(), b.x.size());
     for (qint64 m : {1, 10, 1000})
         QVERIFY(rel(deviation(DevKind::OverlappingAllan, a.x, 100.0, m), deviation(DevKind::OverlappingAllan, b.x, 100.0, m)) < 1e-12);
+}
+
+void TstAllanEstimators::integerValuedRate_takesExactPath()
+{
+    // Counts with a huge offset: the exact path keeps every x_k to one rounding,
+    // so the deviation equals that of the offset-free counts.
+    std::mt19937_64 rng(5);
+    std::uniform_int_distribution<std::int64_t> u(-1000, 1000);
+    std::vector<double> a(50000), b(50000);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const auto c = u(rng);
+        a[i] = static_cast<double>(c);
+        b[i] = static_cast<double>(c) + 1e15;  // still exactly representable integers
+    }
+    const PhaseSeries pa = phaseFromRate(std::move(a), 10.0);
+    const PhaseSeries pb = phaseFromRate(std::move(b), 10.0);
+    QCOMPARE(pb.x.size(), std::size_t{50001});
+    QCOMPARE(pa.x.back(), 0.0);  // the mean is removed exactly: the walk ends at zero
+    QCOMPARE(pb.x, pa.x);        // bit-identical: the offset is removed exactly
 }
 
 void TstAllanEstimators::mTooLarge_throws()

@@ -13,8 +13,10 @@ namespace imualign {
 // Turns rate samples y_0..y_{N-1} (rate units, e.g. deg/s) held in `buf` into
 // the phase series x_0 = 0, x_k = sum_{i<k} (y_i - mean) / rate_hz (e.g. deg),
 // N + 1 points, in place. Mean and running sum use compensated (Neumaier)
-// summation, so 1e8 samples lose no precision. Reserve one element of spare
-// capacity to avoid a reallocation. Preconditions: rate_hz > 0, N >= 1.
+// summation, so 1e8 samples lose no precision; when every sample is a whole
+// number (raw counts) the sum is exact in 128-bit integers and each x_k is
+// rounded once. Reserve one element of spare capacity to avoid a
+// reallocation. Preconditions: rate_hz > 0, N >= 1.
 PhaseSeries phaseFromRate(std::vector<double> &&buf, double rate_hz);
 
 // Same for integer counts (e.g. raw LSBs) scaled by lsb: the running sum is
