@@ -242,7 +242,7 @@ double greenhallEdf(int alpha, int d, std::int64_t m_int, std::int64_t n_phase, 
     const double F = modified ? 1.0 : m;
     const double S = overlapping ? m : 1.0;
     const double L = m / F + m * d;
-    require(N > L, "phase points", N, "too few for this averaging factor");
+    require(N >= L, "phase points", N, "too few for this averaging factor");
     const double M = 1 + std::floor(S * (N - L) / m);
     const double J = std::min(M, (d + 1) * S);
     const double Jmax = 100;

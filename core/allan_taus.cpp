@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 namespace imualign {
 
@@ -23,6 +24,25 @@ bool parseDouble(const std::string &s, double &out)
 }
 
 }  // namespace
+
+double allTauSecondsEstimate(DevKind kind, std::int64_t n_phase)
+{
+    // Cost per term measured with bench_allan / the CLI on the project's
+    // machine type (one core): the vectorized overlapping sweeps are cheap,
+    // the running-window and reflected estimators are not.
+    const double n = static_cast<double>(n_phase);
+    const double max_m = static_cast<double>(std::max<std::int64_t>(maxAveragingFactor(kind, n_phase), 1));
+    switch (kind) {
+    case DevKind::OverlappingAllan: return max_m * n * 0.4e-9;
+    case DevKind::OverlappingHadamard: return max_m * n * 2e-9;
+    case DevKind::ModifiedAllan:
+    case DevKind::TimeDev: return max_m * n * 8e-9;
+    case DevKind::TotalDev: return max_m * n * 5e-9;
+    case DevKind::Allan:
+    case DevKind::Hadamard: return n * std::log(max_m + 1) * 5e-9;  // sum of N/m terms
+    }
+    return 0;
+}
 
 TauGrid parseTauGrid(const std::string &text)
 {
@@ -103,12 +123,14 @@ std::vector<std::int64_t> tauGridFactors(const TauGrid &grid, DevKind kind, std:
         }
         break;
     case TauGrid::Kind::All: {
-        // Each tau costs about N term evaluations.
-        const double cost = static_cast<double>(max_m) * static_cast<double>(n_phase);
-        if (cost > kAllTauMaxTermEvaluations)
-            throw PreconditionError("--taus all: " + std::to_string(max_m) + " taus over " + std::to_string(n_phase) +
-                                    " points is about " + formatNumber(std::round(cost / 1e9)) +
-                                    "e9 term evaluations (over a minute); refused, use per-decade:N");
+        const double est_s = allTauSecondsEstimate(kind, n_phase);
+        if (est_s > kAllTauMaxSeconds) {
+            std::ostringstream c;
+            c.precision(2);
+            c << "--taus all: " << max_m << " taus over " << n_phase << " points would take about " << est_s
+              << " s (over a minute); refused, use per-decade:N";
+            throw PreconditionError(c.str());
+        }
         for (std::int64_t m = 1; m <= max_m; ++m)
             ms.insert(m);
         break;

@@ -77,6 +77,7 @@ private slots:
     void countsInput_matchesRateInput();
     void integerValuedRate_takesExactPath();
     void mTooLarge_throws();
+    void largestM_everyKindHasBounds();
     void compensatedPhase_keepsPrecisionWithLargeBias();
     void longSeries_matchesLongDoubleReference();
 };
@@ -228,6 +229,22 @@ void TstAllanEstimators::mTooLarge_throws()
     QVERIFY_THROWS_EXCEPTION(PreconditionError, deviation(DevKind::Hadamard, phase.x, 1.0, 0));
     QCOMPARE(termCount(DevKind::OverlappingAllan, 500, 1001), std::int64_t{1});
     QVERIFY(deviation(DevKind::OverlappingAllan, phase.x, 1.0, 500) > 0);
+}
+
+void TstAllanEstimators::largestM_everyKindHasBounds()
+{
+    // The last tau of every grid (one term, or a few) still gets an EDF and bounds.
+    const PhaseSeries phase = phaseFromRate(nbs1000Rate(), 1.0);
+    for (DevKind k : {DevKind::OverlappingAllan, DevKind::Allan, DevKind::ModifiedAllan, DevKind::Hadamard,
+                      DevKind::OverlappingHadamard, DevKind::TimeDev, DevKind::TotalDev}) {
+        const std::int64_t m = maxAveragingFactor(k, 1001);
+        for (int alpha : {2, 1, 0, -1, -2}) {
+            const DevCurve c = computeCurve(phase, {m - 1, m}, CurveOptions{k, 0.682689492137086, alpha, true});
+            for (const DevPoint &p : c.points)
+                QVERIFY2(p.edf > 0 && p.ci_lo <= p.dev && p.dev <= p.ci_hi,
+                         qPrintable(QStringLiteral("%1 m %2 alpha %3").arg(QString::fromStdString(devKindName(k))).arg(p.m).arg(alpha)));
+        }
+    }
 }
 
 void TstAllanEstimators::compensatedPhase_keepsPrecisionWithLargeBias()

@@ -85,8 +85,11 @@ void TstAllanTaus::allTooLarge_refusedWithReason()
     } catch (const PreconditionError &e) {
         QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("over a minute")), e.what());
     }
-    // Just under the cap it is allowed.
-    QCOMPARE(tauGridFactors(parseTauGrid("all"), DevKind::OverlappingAllan, 100001, 1.0).size(), std::size_t{50000});
+    // Under the cap it is allowed; the slower estimators reach the cap sooner.
+    QCOMPARE(tauGridFactors(parseTauGrid("all"), DevKind::OverlappingAllan, 300001, 1.0).size(), std::size_t{150000});
+    QVERIFY(allTauSecondsEstimate(DevKind::OverlappingAllan, 300001) < kAllTauMaxSeconds);
+    QVERIFY(allTauSecondsEstimate(DevKind::ModifiedAllan, 300001) > kAllTauMaxSeconds);
+    QVERIFY_THROWS_EXCEPTION(PreconditionError, tauGridFactors(parseTauGrid("all"), DevKind::ModifiedAllan, 300001, 1.0));
 }
 
 void TstAllanTaus::tooFewSamples_throws()

@@ -20,9 +20,12 @@ struct TauGrid {
 // Throws PreconditionError naming the text when it is none of these.
 TauGrid parseTauGrid(const std::string &text);
 
-// Largest number of term evaluations (sum of n over the taus) that "all" may
-// take: about a minute of one core. Above it tauGridFactors refuses.
-constexpr double kAllTauMaxTermEvaluations = 3e10;
+// "all" is refused when it would take longer than this on one core.
+constexpr double kAllTauMaxSeconds = 60;
+
+// Estimated seconds for every m of kind over n_phase points on one core of the
+// project's machine type (per-term costs measured with bench_allan).
+double allTauSecondsEstimate(DevKind kind, std::int64_t n_phase);
 
 // The averaging factors of the grid for kind over n_phase points at rate_hz,
 // ascending and unique, each within 1 .. maxAveragingFactor(kind, n_phase):
@@ -30,7 +33,7 @@ constexpr double kAllTauMaxTermEvaluations = 3e10;
 // round(tau * rate_hz); all every m. Throws PreconditionError when a listed tau
 // is below 1/rate_hz or above the largest tau the data supports, when no tau
 // fits at all (too few samples), or when "all" would exceed
-// kAllTauMaxTermEvaluations (the message says so and suggests per-decade).
+// kAllTauMaxSeconds (the message gives the estimate and suggests per-decade).
 std::vector<std::int64_t> tauGridFactors(const TauGrid &grid, DevKind kind, std::int64_t n_phase, double rate_hz);
 
 }  // namespace imualign
