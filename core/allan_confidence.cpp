@@ -282,13 +282,18 @@ double greenhallEdf(int alpha, int d, std::int64_t m_int, std::int64_t n_phase, 
         const double mp = Jmax / r;
         return 1.0 / (basicSum(Jmax, Jmax, mp, mp, 1, d) / (std::pow(b.a0 + b.a1 * std::log(m), 2) * Jmax));
     }
-    // alpha == 2
+    // alpha == 2 (white PM): the correlation of terms k strides apart is
+    // rho_k = C(2d, d-k) / C(2d, d), so 1/edf = (1/M) [1 + 2 sum_{k<K} (1 - k/r) rho_k^2]
+    // for K = ceil(r) <= d, and (1/M)(a0 - a1/r) with a0 = sum rho_k^2 = C(4d,2d)/C(2d,d)^2,
+    // a1 = 2 sum k rho_k^2 = d/2 beyond. (The short branch as printed in some
+    // implementations lacks the 1/M and squares only one binomial, giving edf < 1
+    // for a few terms; this form joins the long branch continuously at K = d + 1.)
     const double K = std::ceil(r);
     if (K <= d) {
         double s = 0;
         for (int k = 1; k < static_cast<int>(K); ++k)
-            s += (1.0 - k / r) * std::pow(binom(2 * d, d - k), 2);
-        return 1.0 / (1.0 + (2.0 / binom(2 * d, d)) * s);
+            s += (1.0 - k / r) * std::pow(binom(2 * d, d - k) / binom(2 * d, d), 2);
+        return M / (1.0 + 2.0 * s);
     }
     const double a0 = binom(4 * d, 2 * d) / std::pow(binom(2 * d, d), 2);
     const double a1 = d / 2.0;

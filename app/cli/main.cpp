@@ -12,6 +12,9 @@
 #include <exception>
 #include <memory>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace {
 
 using imualign::cli::kExitOk;
@@ -63,6 +66,15 @@ int main(int argc, char *argv[])
     if (wantsGui(argc, argv)) {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
             qputenv("QT_QPA_PLATFORM", "offscreen");
+        // Qt falls back to /tmp/runtime-<user> itself but warns on stderr;
+        // provide that directory so an error stays the only stderr line.
+        if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+            const QByteArray dir = QByteArray("/tmp/runtime-") + QByteArray::number(static_cast<qulonglong>(::getuid()));
+            ::mkdir(dir.constData(), 0700);
+            struct stat st {};
+            if (::stat(dir.constData(), &st) == 0 && st.st_uid == ::getuid() && (st.st_mode & 0777) == 0700)
+                qputenv("XDG_RUNTIME_DIR", dir);
+        }
         app_holder = std::make_unique<QGuiApplication>(argc, argv);
     } else {
         app_holder = std::make_unique<QCoreApplication>(argc, argv);

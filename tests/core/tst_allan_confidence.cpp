@@ -20,6 +20,7 @@ private slots:
     void chiSquaredQuantile_badArguments_throw();
     void totdevEdf_isSp1065Table7();
     void greenhallEdf_whiteFmLongSeries_approachesTable2();
+    void greenhallEdf_whitePmFewTerms_joinsLongForm();
     void identifyNoise_syntheticTypes_data();
     void identifyNoise_syntheticTypes();
 };
@@ -102,6 +103,15 @@ void TstAllanConfidence::greenhallEdf_whiteFmLongSeries_approachesTable2()
     // Ordering: overlapping beats non-overlapping, more data beats less.
     QVERIFY(greenhallEdf(0, 2, 16, 1001, true, false) > greenhallEdf(0, 2, 16, 1001, false, false));
     QVERIFY(greenhallEdf(0, 2, 16, 10001, true, false) > greenhallEdf(0, 2, 16, 1001, true, false));
+}
+
+void TstAllanConfidence::greenhallEdf_whitePmFewTerms_joinsLongForm()
+{
+    // hdev (d = 3) at m = 200 of 1001 points: M = 3 terms, r = 3 = d. With
+    // rho_k = C(6, 3-k) / C(6, 3): 1/edf = (1/3)(1 + 2 (2/3 (15/20)^2 + 1/3 (6/20)^2)) = 1.81 / 3.
+    QVERIFY(std::fabs(greenhallEdf(2, 3, 200, 1001, false, false) - 3 / 1.81) < 1e-12);
+    // One more term (r = 4 > d): the long form M / (a0 - a1/r), a0 = C(12,6)/C(6,3)^2 = 2.31, a1 = 1.5.
+    QVERIFY(std::fabs(greenhallEdf(2, 3, 200, 1201, false, false) - 4 / (2.31 - 1.5 / 4)) < 1e-12);
 }
 
 void TstAllanConfidence::identifyNoise_syntheticTypes_data()
