@@ -135,6 +135,7 @@ void TstCliAdev::plot_writesPng()
     const QString png = dir_.filePath(QStringLiteral("curve.png"));
     const Run r = runAdev({nbs_, QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--plot"), png});
     QCOMPARE(r.code, 0);
+    QVERIFY2(r.err.isEmpty(), r.err.constData());  // no Qt platform chatter on stderr
     QFile f(png);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QByteArray bytes = f.readAll();
