@@ -80,6 +80,8 @@ private slots:
     void largestM_everyKindHasBounds();
     void compensatedPhase_keepsPrecisionWithLargeBias();
     void longSeries_matchesLongDoubleReference();
+    void computeCurves_threadsGiveSameCurves();
+    void computeCurves_errorReachesCaller();
 };
 
 void TstAllanEstimators::nbs1000_matchesPublishedDeviation_data()
@@ -297,6 +299,36 @@ void TstAllanEstimators::longSeries_matchesLongDoubleReference()
         const double ref = static_cast<double>(std::sqrt(s / (2.0L * (n + 1 - 2 * m))) / m);
         QVERIFY2(rel(fast[k], ref) <= 1e-9, qPrintable(QStringLiteral("m %1: %2 vs %3").arg(m).arg(fast[k]).arg(ref)));
     }
+}
+
+void TstAllanEstimators::computeCurves_threadsGiveSameCurves()
+{
+    std::vector<PhaseSeries> axes;
+    for (int a = 0; a < 3; ++a) {
+        std::vector<double> y = nbs1000Rate();
+        for (double &v : y)
+            v *= (a + 1);
+        axes.push_back(phaseFromRate(std::move(y), 1.0));
+    }
+    const std::vector<const PhaseSeries *> ptrs{&axes[0], &axes[1], &axes[2]};
+    const std::vector<std::int64_t> ms{1, 2, 4, 8};
+    const auto one = computeCurves(ptrs, ms, CurveOptions{}, 1);
+    const auto three = computeCurves(ptrs, ms, CurveOptions{}, 3);
+    QCOMPARE(one.size(), std::size_t{3});
+    for (std::size_t a = 0; a < 3; ++a)
+        for (std::size_t k = 0; k < ms.size(); ++k) {
+            QCOMPARE(three[a].points[k].dev, one[a].points[k].dev);
+            QCOMPARE(three[a].points[k].ci_hi, one[a].points[k].ci_hi);
+            QVERIFY(rel(one[a].points[k].dev, (a + 1) * one[0].points[k].dev) < 1e-12);
+        }
+}
+
+void TstAllanEstimators::computeCurves_errorReachesCaller()
+{
+    const PhaseSeries big = phaseFromRate(nbs1000Rate(), 1.0);
+    const PhaseSeries small = phaseFromRate(std::vector<double>{1, 2, 3, 4, 5}, 1.0);
+    // m = 100 is beyond the short channel: the worker's PreconditionError is rethrown here.
+    QVERIFY_THROWS_EXCEPTION(PreconditionError, computeCurves({&big, &small}, {1, 100}, CurveOptions{}, 2));
 }
 
 QTEST_APPLESS_MAIN(TstAllanEstimators)
