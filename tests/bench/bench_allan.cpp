@@ -86,8 +86,9 @@ std::vector<double> plainOadev(const std::vector<double> &x, double fs, const st
     return out;
 }
 
-// High-precision reference: long double throughout.
-std::vector<long double> longDoubleOadev(const std::vector<double> &y, double fs, const std::vector<std::int64_t> &ms)
+// High-precision reference: long double throughout, in sample units (phase x fs,
+// tau x fs), which gives the same deviation in rate units.
+std::vector<long double> longDoubleOadev(const std::vector<double> &y, const std::vector<std::int64_t> &ms)
 {
     long double mean = 0;
     for (double v : y)
@@ -105,10 +106,9 @@ std::vector<long double> longDoubleOadev(const std::vector<double> &y, double fs
             const long double d = x[i + 2 * m] - 2 * x[i + m] + x[i];
             s += d * d;
         }
-        const long double tau = static_cast<long double>(m);  // phase in units of 1/fs: tau in samples
-        out.push_back(std::sqrt(s / (2.0L * static_cast<long double>(n - 2 * m)) / (tau * tau)) * 1.0L);
+        const long double tau = static_cast<long double>(m);
+        out.push_back(std::sqrt(s / (2.0L * static_cast<long double>(n - 2 * m)) / (tau * tau)));
     }
-    (void)fs;
     return out;
 }
 
@@ -178,11 +178,10 @@ int main(int argc, char **argv)
 
     // Precision against long double.
     {
-        const auto ld = longDoubleOadev(y2, fs, oct);
+        const auto ld = longDoubleOadev(y2, oct);
         double worst = 0;
         std::int64_t worst_m = 0;
         for (std::size_t k = 0; k < oct.size(); ++k) {
-            // ld works in samples (phase x fs, tau x fs): the same deviation in rate units.
             const double exact = static_cast<double>(ld[k]);
             const double e = std::fabs(dev_oct[k] - exact) / exact;
             if (e > worst) {
