@@ -7,6 +7,7 @@
 #include "imualign/core/allan.h"
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -112,18 +113,32 @@ std::vector<long double> longDoubleOadev(const std::vector<double> &y, const std
     return out;
 }
 
-template <class F>
-double bestOf(int reps, F &&f, double *first = nullptr)
+double threadCpuSeconds()
 {
-    double best = 1e300;
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Best wall time of reps runs; *first gets the first run's wall time and *cpu
+// the best thread CPU time (the machine is shared: CPU time leaves out the
+// time this thread waited for a core).
+template <class F>
+double bestOf(int reps, F &&f, double *first = nullptr, double *cpu = nullptr)
+{
+    double best = 1e300, best_cpu = 1e300;
     for (int r = 0; r < reps; ++r) {
+        const double c0 = threadCpuSeconds();
         const auto a = Clock::now();
         f();
         const double t = seconds(a, Clock::now());
+        best_cpu = std::min(best_cpu, threadCpuSeconds() - c0);
         if (r == 0 && first)
             *first = t;
         best = std::min(best, t);
     }
+    if (cpu)
+        *cpu = best_cpu;
     return best;
 }
 
@@ -146,17 +161,18 @@ int main(int argc, char **argv)
     const auto dec = tauGridFactors(parseTauGrid("decade"), DevKind::OverlappingAllan, np, fs);
 
     std::vector<double> dev_oct, dev_dec;
-    double cold_oct = 0, cold_dec = 0;
-    const double fast_oct = bestOf(10, [&] { dev_oct = overlappingAllanMany(phase.x, fs, oct); }, &cold_oct);
-    const double fast_dec = bestOf(10, [&] { dev_dec = overlappingAllanMany(phase.x, fs, dec); }, &cold_dec);
+    double cold_oct = 0, cold_dec = 0, cpu_oct = 0, cpu_dec = 0;
+    const double fast_oct = bestOf(10, [&] { dev_oct = overlappingAllanMany(phase.x, fs, oct); }, &cold_oct, &cpu_oct);
+    const double fast_dec = bestOf(10, [&] { dev_dec = overlappingAllanMany(phase.x, fs, dec); }, &cold_dec, &cpu_dec);
     CurveOptions with_ci;
     DevCurve curve;
     const double fast_oct_ci = bestOf(3, [&] { curve = computeCurve(phase, oct, with_ci); });
     const double peak = maxRssBytes();
     std::printf("phase build (compensated cumulative sum, in place): %.1f ms\n", t_phase * 1e3);
-    std::printf("fast   octave (%zu taus): %.1f ms steady (first run %.1f ms); with noise ID + CI: %.1f ms\n",
-                oct.size(), fast_oct * 1e3, cold_oct * 1e3, fast_oct_ci * 1e3);
-    std::printf("fast   decade (%zu taus): %.1f ms steady (first run %.1f ms)\n", dec.size(), fast_dec * 1e3, cold_dec * 1e3);
+    std::printf("fast   octave (%zu taus): %.1f ms steady, %.1f ms thread CPU (first run %.1f ms); with noise ID + CI: %.1f ms\n",
+                oct.size(), fast_oct * 1e3, cpu_oct * 1e3, cold_oct * 1e3, fast_oct_ci * 1e3);
+    std::printf("fast   decade (%zu taus): %.1f ms steady, %.1f ms thread CPU (first run %.1f ms)\n", dec.size(),
+                fast_dec * 1e3, cpu_dec * 1e3, cold_dec * 1e3);
     std::printf("peak memory: maxrss %.1f MB, %.2f bytes/sample above the %.1f MB baseline (limit 1.3 x 8 = 10.4)\n",
                 peak / 1e6, (peak - rss0) / static_cast<double>(n), rss0 / 1e6);
 
@@ -166,12 +182,14 @@ int main(int argc, char **argv)
     std::vector<double> xr;
     t_ref_phase = bestOf(1, [&] { xr = plainPhase(y2, fs); });
     std::vector<double> ref_oct, ref_dec;
-    const double ref_oct_t = bestOf(2, [&] { ref_oct = plainOadev(xr, fs, oct); });
-    const double ref_dec_t = bestOf(2, [&] { ref_dec = plainOadev(xr, fs, dec); });
+    double ref_oct_cpu = 0, ref_dec_cpu = 0;
+    const double ref_oct_t = bestOf(2, [&] { ref_oct = plainOadev(xr, fs, oct); }, nullptr, &ref_oct_cpu);
+    const double ref_dec_t = bestOf(2, [&] { ref_dec = plainOadev(xr, fs, dec); }, nullptr, &ref_dec_cpu);
     double maxdiff = 0;
     for (std::size_t k = 0; k < oct.size(); ++k)
         maxdiff = std::max(maxdiff, std::fabs(ref_oct[k] - dev_oct[k]) / ref_oct[k]);
-    std::printf("plain  octave: %.1f ms, decade: %.1f ms (phase %.1f ms)\n", ref_oct_t * 1e3, ref_dec_t * 1e3, t_ref_phase * 1e3);
+    std::printf("plain  octave: %.1f ms (%.1f ms CPU), decade: %.1f ms (%.1f ms CPU) (phase %.1f ms)\n", ref_oct_t * 1e3,
+                ref_oct_cpu * 1e3, ref_dec_t * 1e3, ref_dec_cpu * 1e3, t_ref_phase * 1e3);
     std::printf("ratio plain / fast: octave %.1fx, decade %.1fx (goal: under 70 ms, 20x AllanTools' ~1.4 s)\n",
                 ref_oct_t / fast_oct, ref_dec_t / fast_dec);
     std::printf("fast vs plain max relative difference: %.2e\n", maxdiff);
