@@ -190,8 +190,8 @@ int main(int argc, char **argv)
         maxdiff = std::max(maxdiff, std::fabs(ref_oct[k] - dev_oct[k]) / ref_oct[k]);
     std::printf("plain  octave: %.1f ms (%.1f ms CPU), decade: %.1f ms (%.1f ms CPU) (phase %.1f ms)\n", ref_oct_t * 1e3,
                 ref_oct_cpu * 1e3, ref_dec_t * 1e3, ref_dec_cpu * 1e3, t_ref_phase * 1e3);
-    std::printf("ratio plain / fast: octave %.1fx, decade %.1fx (goal: under 70 ms, 20x AllanTools' ~1.4 s)\n",
-                ref_oct_t / fast_oct, ref_dec_t / fast_dec);
+    std::printf("ratio plain / fast: octave %.1fx, decade %.1fx wall; %.1fx, %.1fx thread CPU (goal: under 70 ms, 20x AllanTools' ~1.4 s)\n",
+                ref_oct_t / fast_oct, ref_dec_t / fast_dec, ref_oct_cpu / cpu_oct, ref_dec_cpu / cpu_dec);
     std::printf("fast vs plain max relative difference: %.2e\n", maxdiff);
 
     // Precision against long double.
