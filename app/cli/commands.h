@@ -11,5 +11,6 @@ int runBudget(const QStringList &args);
 int runRequirement(const QStringList &args);
 int runPlan(const QStringList &args);
 int runDb(const QStringList &args);
+int runAdev(const QStringList &args);
 
 }  // namespace imualign::cli

@@ -6,9 +6,15 @@
 #include "imualign/db/results_store.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <memory>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 
@@ -26,6 +32,7 @@ constexpr Verb kVerbs[] = {
     {"requirement", "allowable misalignment for a maneuver, or the error a given M causes (Example 2)",
      imualign::cli::runRequirement},
     {"plan", "averaging time for an alignment accuracy goal (Example 3)", imualign::cli::runPlan},
+    {"adev", "Allan deviation of a recording, confidence bounds and noise terms", imualign::cli::runAdev},
     {"db", "results database: history, export, stats, check", imualign::cli::runDb},
 };
 
@@ -43,11 +50,37 @@ void printError(const char *verb, const char *message)
     std::fprintf(stderr, "imualign %s: %s\n", verb, message);
 }
 
+// A verb that renders a plot (text needs fonts) gets a QGuiApplication on the
+// offscreen platform unless the caller chose one; all others stay QtCore only.
+bool wantsGui(int argc, char *argv[])
+{
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--plot") == 0 || std::strncmp(argv[i], "--plot=", 7) == 0)
+            return true;
+    return false;
+}
+
 }  // namespace
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    std::unique_ptr<QCoreApplication> app_holder;
+    if (wantsGui(argc, argv)) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        // Qt falls back to /tmp/runtime-<user> itself but warns on stderr;
+        // provide that directory so an error stays the only stderr line.
+        if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+            const QByteArray dir = QByteArray("/tmp/runtime-") + QByteArray::number(static_cast<qulonglong>(::getuid()));
+            ::mkdir(dir.constData(), 0700);
+            struct stat st {};
+            if (::stat(dir.constData(), &st) == 0 && st.st_uid == ::getuid() && (st.st_mode & 0777) == 0700)
+                qputenv("XDG_RUNTIME_DIR", dir);
+        }
+        app_holder = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        app_holder = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QCoreApplication::setApplicationName(QStringLiteral("imualign"));
     QCoreApplication::setApplicationVersion(QStringLiteral(IMUALIGN_VERSION));
     const QStringList args = QCoreApplication::arguments().mid(1);

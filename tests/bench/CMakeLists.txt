@@ -8,3 +8,7 @@ target_link_libraries(bench_db PRIVATE imualign::db Qt6::Sql)
 
 add_executable(bench_imu_decode bench_imu_decode.cpp)
 target_link_libraries(bench_imu_decode PRIVATE imualign::core)
+
+# bench_allan: Allan engine speed/memory/precision (issue 3).
+add_executable(bench_allan bench_allan.cpp)
+target_link_libraries(bench_allan PRIVATE imualign::core)

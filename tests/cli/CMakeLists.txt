@@ -7,3 +7,7 @@ add_dependencies(tst_cli_calculators imualign)
 imualign_add_qtest(tst_cli_db SOURCES tst_cli_db.cpp LIBS imualign::db Qt6::Sql LABELS integration)
 target_compile_definitions(tst_cli_db PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_db imualign)
+
+imualign_add_qtest(tst_cli_adev SOURCES tst_cli_adev.cpp LIBS Qt6::Core LABELS integration)
+target_compile_definitions(tst_cli_adev PRIVATE IMUALIGN_BINARY="$<TARGET_FILE:imualign>")
+add_dependencies(tst_cli_adev imualign)

@@ -1,3 +1,9 @@
 foreach(t budget maneuver planner response_fit alignment two_axis imu_frame)
   imualign_add_qtest(tst_${t} SOURCES tst_${t}.cpp LIBS imualign::core LABELS unit)
 endforeach()
+
+imualign_add_qtest(tst_allan_estimators SOURCES tst_allan_estimators.cpp LIBS imualign::core)
+target_compile_definitions(tst_allan_estimators PRIVATE IMUALIGN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+foreach(t allan_confidence allan_taus allan_io allan_noise)
+  imualign_add_qtest(tst_${t} SOURCES tst_${t}.cpp LIBS imualign::core)
+endforeach()
