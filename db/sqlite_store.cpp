@@ -261,6 +261,9 @@ SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<
     wal.finish();
     run(db, what, options_.synchronous_full ? QStringLiteral("PRAGMA synchronous = FULL") : QStringLiteral("PRAGMA synchronous = OFF"));
     run(db, what, QStringLiteral("PRAGMA foreign_keys = ON"));
+    // Check each b-tree cell as pages are read, so damage that appears after
+    // the open-time scan is reported instead of misread.
+    run(db, what, QStringLiteral("PRAGMA cell_size_check = ON"));
 
     const int version = schemaVersion();
     if (version > kSchemaVersion)
