@@ -9,6 +9,7 @@ add_library(core STATIC
   alignment.cpp
   planner.cpp
   imu_frame.cpp
+  imu_model.cpp
   allan.cpp
   allan_estimators.cpp
   allan_confidence.cpp
