@@ -26,6 +26,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qt6 REQUIRED COMPONENTS Core Test)
 
+set(CMAKE_AUTOMOC ON)
+
 enable_testing()
 
 add_subdirectory(core)

@@ -8,6 +8,7 @@ add_library(core STATIC
   two_axis.cpp
   alignment.cpp
   planner.cpp
+  table_model.cpp
 )
 add_library(imualign::core ALIAS core)
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
