@@ -31,5 +31,6 @@ set(CMAKE_AUTOMOC ON)
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(devices)
 add_subdirectory(app)
 add_subdirectory(tests)

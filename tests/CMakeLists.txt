@@ -17,5 +17,6 @@ function(imualign_add_qtest name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(devices)
 add_subdirectory(cli)
 add_subdirectory(bench)
