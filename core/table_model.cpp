@@ -230,8 +230,9 @@ void TableModel::stepAxis(Internal &a, double dt_s)
         // Largest rate from which the axis can still brake to the target.
         const double v = std::min(s.command_rate_dps, std::sqrt(2.0 * accel * std::fabs(err)));
         desired = err >= 0 ? v : -v;
+        // Inside the band and slow enough to stop within it: settle on the target.
         if (std::fabs(err) <= std::max(p.position_band_deg, std::fabs(s.rate_dps) * dt_s) &&
-            std::fabs(s.rate_dps) <= accel * dt_s * 2.0)
+            std::fabs(s.rate_dps) <= std::sqrt(2.0 * accel * p.position_band_deg) + accel * dt_s)
             snap_to_target = true;
         break;
     }

@@ -7,6 +7,12 @@ pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)
 add_library(devices STATIC
   register_map.cpp
   register_codec.cpp
+  rate_table.cpp
+  modbus_link.cpp
+  modbus_rate_table.cpp
+  include/imualign/devices/modbus_rate_table.h
+  station_config.cpp
+  sim/sim_controller.cpp
 )
 qt_add_resources(devices devices_maps
   PREFIX /imualign/maps

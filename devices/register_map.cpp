@@ -13,7 +13,7 @@
 
 namespace imualign::devices {
 
-const char *toString(DeviceError::Code code)
+const char *codeName(DeviceError::Code code)
 {
     switch (code) {
     case DeviceError::Code::Config: return "config";
@@ -29,7 +29,7 @@ const char *toString(DeviceError::Code code)
     return "?";
 }
 
-const char *toString(RegisterKind kind)
+const char *kindName(RegisterKind kind)
 {
     switch (kind) {
     case RegisterKind::Holding: return "holding";
@@ -224,9 +224,9 @@ void validate(const RegisterMap &m)
             fail(std::string("missing required function '") + n.name + "'");
         if (n.writable && !s->writable())
             fail(std::string("function '") + n.name + "' is written by the driver: kind must be holding or coil, got " +
-                 toString(s->kind));
+                 kindName(s->kind));
         if (n.numeric && s->type == DataType::Bool)
-            fail(std::string("function '") + n.name + "' must be a register, not a " + toString(s->kind));
+            fail(std::string("function '") + n.name + "' must be a register, not a " + kindName(s->kind));
     }
     if (const RegisterSpec *s = m.find(fn::kMoveRate); s && (!s->writable() || s->type == DataType::Bool))
         fail("function 'move_rate' must be a holding register");
@@ -250,7 +250,7 @@ void validate(const RegisterMap &m)
                 const std::string me = "'" + name + "'" + (s.per_axis && m.axes > 1 ? " axis " + std::to_string(axis) : "");
                 auto [it, inserted] = owner.emplace(std::make_pair(s.kind, addr), me);
                 if (!inserted)
-                    fail("functions " + it->second + " and " + me + " overlap at " + toString(s.kind) + " address " +
+                    fail("functions " + it->second + " and " + me + " overlap at " + kindName(s.kind) + " address " +
                          std::to_string(addr));
             }
         }

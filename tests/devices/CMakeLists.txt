@@ -2,3 +2,5 @@ set(res_def IMUALIGN_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 imualign_add_qtest(tst_register_map SOURCES tst_register_map.cpp LIBS imualign::devices LABELS unit TIMEOUT 30)
 target_compile_definitions(tst_register_map PRIVATE ${res_def})
 imualign_add_qtest(tst_register_codec SOURCES tst_register_codec.cpp LIBS imualign::devices LABELS unit TIMEOUT 60)
+imualign_add_qtest(tst_modbus_rate_table SOURCES tst_modbus_rate_table.cpp table_test_support.h
+                   LIBS imualign::devices LABELS integration TIMEOUT 120)

@@ -30,7 +30,7 @@ struct DeviceError {
     std::string message() const { return context.empty() ? text : text + " (" + context + ")"; }
 };
 
-const char *toString(DeviceError::Code code);
+const char *codeName(DeviceError::Code code);
 
 // Either a value or a DeviceError.
 template <class T>

@@ -77,6 +77,6 @@ Outcome<RegisterMap> loadRegisterMap(const QString &path);
 RegisterMap defaultRegisterMap();
 QByteArray defaultRegisterMapJson();
 
-const char *toString(RegisterKind kind);
+const char *kindName(RegisterKind kind);
 
 }  // namespace imualign::devices

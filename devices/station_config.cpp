@@ -1,0 +1,160 @@
+#include "imualign/devices/station_config.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace imualign::devices {
+
+namespace {
+
+struct ConfigError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+class Reader {
+public:
+    Reader(const QJsonObject &o, std::string path, const std::set<QString> &known) : o_(o), path_(std::move(path))
+    {
+        for (auto it = o.begin(); it != o.end(); ++it)
+            if (!known.count(it.key()))
+                throw ConfigError("unknown key '" + key(it.key()) + "'");
+    }
+    std::string key(const QString &k) const { return path_.empty() ? k.toStdString() : path_ + "." + k.toStdString(); }
+    bool has(const char *k) const { return o_.contains(QLatin1String(k)); }
+    QJsonObject object(const char *k, bool required) const
+    {
+        const QJsonValue v = o_.value(QLatin1String(k));
+        if (v.isUndefined() && !required)
+            return {};
+        if (!v.isObject())
+            throw ConfigError("'" + key(QLatin1String(k)) + "' must be an object");
+        return v.toObject();
+    }
+    std::string text(const char *k, const std::string &fallback, bool required = false) const
+    {
+        const QJsonValue v = o_.value(QLatin1String(k));
+        if (v.isUndefined()) {
+            if (required)
+                throw ConfigError("missing key '" + key(QLatin1String(k)) + "'");
+            return fallback;
+        }
+        if (!v.isString())
+            throw ConfigError("'" + key(QLatin1String(k)) + "' must be a string");
+        return v.toString().toStdString();
+    }
+    double number(const char *k, double fallback, double lo, double hi, bool required = false, bool integer = false) const
+    {
+        const QJsonValue v = o_.value(QLatin1String(k));
+        if (v.isUndefined()) {
+            if (required)
+                throw ConfigError("missing key '" + key(QLatin1String(k)) + "'");
+            return fallback;
+        }
+        const double d = v.toDouble(std::nan(""));
+        if (!v.isDouble() || d < lo || d > hi || (integer && d != std::floor(d)))
+            throw ConfigError("'" + key(QLatin1String(k)) + "' must be " + (integer ? "an integer" : "a number") + " in [" +
+                              QString::number(lo).toStdString() + ", " + QString::number(hi).toStdString() + "]");
+        return d;
+    }
+    bool flag(const char *k, bool fallback) const
+    {
+        const QJsonValue v = o_.value(QLatin1String(k));
+        if (v.isUndefined())
+            return fallback;
+        if (!v.isBool())
+            throw ConfigError("'" + key(QLatin1String(k)) + "' must be true or false");
+        return v.toBool();
+    }
+
+private:
+    QJsonObject o_;
+    std::string path_;
+};
+
+}  // namespace
+
+Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString &source, const QString &base_dir)
+{
+    const std::string src = "station " + source.toStdString() + ": ";
+    QJsonParseError perr;
+    const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
+    if (perr.error != QJsonParseError::NoError || !doc.isObject())
+        return DeviceError{DeviceError::Code::Config, src + "not a JSON object: " + perr.errorString().toStdString(), {}};
+    StationConfig c;
+    try {
+        const Reader top(doc.object(), "", {"version", "name", "table", "limits", "comment"});
+        if (int(top.number("version", 0, 0, 1e6, true, true)) != 1)
+            throw ConfigError("version must be 1");
+        c.name = top.text("name", "");
+        const Reader t(top.object("table", true), "table",
+                       {"transport", "tcp", "rtu", "register_map", "response_timeout_ms", "byte_timeout_ms", "retries",
+                        "retry_backoff_ms", "heartbeat_period_ms", "disable_on_stop"});
+        ModbusSettings &l = c.table.link;
+        const std::string transport = t.text("transport", "", true);
+        if (transport == "tcp") {
+            l.transport = ModbusSettings::Transport::Tcp;
+            const Reader tcp(t.object("tcp", true), "table.tcp", {"host", "port", "unit_id"});
+            l.host = tcp.text("host", "", true);
+            l.port = int(tcp.number("port", 502, 1, 65535, true, true));
+            l.unit_id = int(tcp.number("unit_id", 1, 0, 255, false, true));
+        } else if (transport == "rtu") {
+            l.transport = ModbusSettings::Transport::Rtu;
+            const Reader rtu(t.object("rtu", true), "table.rtu", {"path", "baud", "parity", "data_bits", "stop_bits", "slave_id"});
+            l.path = rtu.text("path", "", true);
+            l.baud = int(rtu.number("baud", 115200, 50, 4000000, false, true));
+            const std::string parity = rtu.text("parity", "N");
+            if (parity != "N" && parity != "E" && parity != "O")
+                throw ConfigError("'table.rtu.parity' must be \"N\", \"E\" or \"O\"");
+            l.parity = parity[0];
+            l.data_bits = int(rtu.number("data_bits", 8, 5, 8, false, true));
+            l.stop_bits = int(rtu.number("stop_bits", 1, 1, 2, false, true));
+            l.unit_id = int(rtu.number("slave_id", 1, 1, 247, false, true));
+        } else {
+            throw ConfigError("'table.transport' must be \"tcp\" or \"rtu\"");
+        }
+        l.response_timeout_ms = int(t.number("response_timeout_ms", 200, 1, 60000, false, true));
+        l.byte_timeout_ms = int(t.number("byte_timeout_ms", 50, 1, 60000, false, true));
+        l.retries = int(t.number("retries", 2, 0, 10, false, true));
+        l.retry_backoff_ms = int(t.number("retry_backoff_ms", 20, 0, 10000, false, true));
+        c.table.heartbeat_period_ms = int(t.number("heartbeat_period_ms", 100, 1, 60000, false, true));
+        c.table.disable_on_stop = t.flag("disable_on_stop", true);
+
+        const QString map = QString::fromStdString(t.text("register_map", "", true));
+        if (map == QLatin1String("builtin")) {
+            c.register_map_path = map;
+            c.table.map = defaultRegisterMap();
+        } else {
+            c.register_map_path = QFileInfo(map).isAbsolute() ? map : QDir(base_dir).filePath(map);
+            Outcome<RegisterMap> m = loadRegisterMap(c.register_map_path);
+            if (!m)
+                throw ConfigError("table.register_map: " + m.error().message());
+            c.table.map = m.value();
+        }
+
+        const Reader lim(top.object("limits", true), "limits", {"max_rate_dps", "max_accel_dps2", "imu_range_dps"});
+        c.table.limits.max_rate_dps = lim.number("max_rate_dps", 0, 1e-9, 1e6, true);
+        c.table.limits.max_accel_dps2 = lim.number("max_accel_dps2", 0, 1e-9, 1e9, true);
+        c.table.limits.imu_range_dps = lim.number("imu_range_dps", 0, 1e-9, 1e6, true);
+    } catch (const ConfigError &e) {
+        return DeviceError{DeviceError::Code::Config, src + e.what(), {}};
+    }
+    return c;
+}
+
+Outcome<StationConfig> loadStationConfig(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return DeviceError{DeviceError::Code::Config,
+                           "station " + path.toStdString() + ": cannot read: " + f.errorString().toStdString(), {}};
+    return parseStationConfig(f.readAll(), path, QFileInfo(path).absolutePath());
+}
+
+}  // namespace imualign::devices

@@ -1,0 +1,94 @@
+#pragma once
+// Shared by the rate-table tests: a fast simulator (high tick rate, short
+// watchdog) on a real transport, and driver options that reach it.
+
+#include "imualign/devices/modbus_rate_table.h"
+#include "imualign/devices/sim_controller.h"
+
+#include <QString>
+#include <QTemporaryDir>
+
+#include <chrono>
+#include <memory>
+
+namespace imualign::test {
+
+using namespace std::chrono_literals;
+using devices::ModbusTableOptions;
+using devices::SimController;
+using devices::SimOptions;
+
+inline SimOptions fastSimOptions(SimOptions::Transport transport, const QString &rtu_link)
+{
+    SimOptions o;
+    o.transport = transport;
+    o.rtu_link = rtu_link.toStdString();
+    o.tick_hz = 2000;
+    o.model.watchdog_timeout_s = 0.3;
+    o.model.axis.settle_time_s = 0.05;
+    o.model.axis.max_accel_dps2 = 2000;
+    o.model.axis.overspeed_dps = 400;
+    return o;
+}
+
+inline ModbusTableOptions tableOptionsFor(const SimController &sim, SimOptions::Transport transport,
+                                          const QString &rtu_link)
+{
+    ModbusTableOptions t;
+    if (transport == SimOptions::Transport::Tcp) {
+        t.link.transport = devices::ModbusSettings::Transport::Tcp;
+        t.link.host = "127.0.0.1";
+        t.link.port = sim.port();
+    } else {
+        t.link.transport = devices::ModbusSettings::Transport::Rtu;
+        t.link.path = rtu_link.toStdString();
+        t.link.baud = 115200;
+    }
+    t.link.unit_id = 1;
+    t.link.response_timeout_ms = 100;
+    t.link.byte_timeout_ms = 20;
+    t.link.retries = 1;
+    t.link.retry_backoff_ms = 10;
+    t.map = devices::defaultRegisterMap();
+    t.limits = {300, 1000, 450};
+    t.heartbeat_period_ms = 50;
+    t.disable_on_stop = true;
+    return t;
+}
+
+// One simulator + one driver on a transport, for a test slot.
+struct Bench {
+    QTemporaryDir dir;
+    SimOptions::Transport transport;
+    QString link;
+    std::unique_ptr<SimController> sim;
+    std::unique_ptr<devices::ModbusRateTable> table;
+
+    explicit Bench(bool rtu, SimOptions options)
+        : transport(rtu ? SimOptions::Transport::Rtu : SimOptions::Transport::Tcp), link(dir.filePath(QStringLiteral("ttyTable")))
+    {
+        options.transport = transport;
+        options.rtu_link = link.toStdString();
+        sim = std::make_unique<SimController>(options);
+    }
+    explicit Bench(bool rtu) : Bench(rtu, fastSimOptions(SimOptions::Transport::Tcp, {})) {}
+
+    devices::Status start()
+    {
+        if (devices::Status s = sim->start(); !s)
+            return s;
+        table = std::make_unique<devices::ModbusRateTable>(tableOptionsFor(*sim, transport, link));
+        return devices::ok();
+    }
+    bool stopped(std::chrono::milliseconds within = 2000ms) const
+    {
+        return sim->waitUntil([](const TableModel &m) {
+            for (int a = 0; a < m.axes(); ++a)
+                if (m.axis(a).rate_dps != 0.0 || m.axis(a).mode != AxisMode::Idle)
+                    return false;
+            return true;
+        }, within);
+    }
+};
+
+}  // namespace imualign::test
