@@ -98,14 +98,19 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
                         "retry_backoff_ms", "heartbeat_period_ms", "disable_on_stop"});
         ModbusSettings &l = c.table.link;
         const std::string transport = t.text("transport", "", true);
-        if (transport == "tcp") {
-            l.transport = ModbusSettings::Transport::Tcp;
+        // Both sections are checked when present (a station may keep both); the
+        // transport picks the one in use.
+        if (transport != "tcp" && transport != "rtu")
+            throw ConfigError("'table.transport' must be \"tcp\" or \"rtu\"");
+        l.transport = transport == "tcp" ? ModbusSettings::Transport::Tcp : ModbusSettings::Transport::Rtu;
+        int tcp_unit = 1, rtu_slave = 1;
+        if (t.has("tcp") || transport == "tcp") {
             const Reader tcp(t.object("tcp", true), "table.tcp", {"host", "port", "unit_id"});
             l.host = tcp.text("host", "", true);
             l.port = int(tcp.number("port", 502, 1, 65535, true, true));
-            l.unit_id = int(tcp.number("unit_id", 1, 0, 255, false, true));
-        } else if (transport == "rtu") {
-            l.transport = ModbusSettings::Transport::Rtu;
+            tcp_unit = int(tcp.number("unit_id", 1, 0, 255, false, true));
+        }
+        if (t.has("rtu") || transport == "rtu") {
             const Reader rtu(t.object("rtu", true), "table.rtu", {"path", "baud", "parity", "data_bits", "stop_bits", "slave_id"});
             l.path = rtu.text("path", "", true);
             l.baud = int(rtu.number("baud", 115200, 50, 4000000, false, true));
@@ -115,10 +120,9 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
             l.parity = parity[0];
             l.data_bits = int(rtu.number("data_bits", 8, 5, 8, false, true));
             l.stop_bits = int(rtu.number("stop_bits", 1, 1, 2, false, true));
-            l.unit_id = int(rtu.number("slave_id", 1, 1, 247, false, true));
-        } else {
-            throw ConfigError("'table.transport' must be \"tcp\" or \"rtu\"");
+            rtu_slave = int(rtu.number("slave_id", 1, 1, 247, false, true));
         }
+        l.unit_id = transport == "tcp" ? tcp_unit : rtu_slave;
         l.response_timeout_ms = int(t.number("response_timeout_ms", 200, 1, 60000, false, true));
         l.byte_timeout_ms = int(t.number("byte_timeout_ms", 50, 1, 60000, false, true));
         l.retries = int(t.number("retries", 2, 0, 10, false, true));

@@ -1,0 +1,100 @@
+#include "imualign/devices/station_config.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
+
+using namespace imualign::devices;
+
+namespace {
+
+QJsonObject simStation()
+{
+    QFile f(QStringLiteral(IMUALIGN_RESOURCES_DIR "/stations/sim.json"));
+    f.open(QIODevice::ReadOnly);
+    return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+Outcome<StationConfig> parse(const QJsonObject &o)
+{
+    return parseStationConfig(QJsonDocument(o).toJson(), QStringLiteral("s.json"), QStringLiteral(IMUALIGN_RESOURCES_DIR "/stations"));
+}
+
+QJsonObject set(QJsonObject o, const QString &section, const QString &key, const QJsonValue &v)
+{
+    QJsonObject s = o.value(section).toObject();
+    if (v.isUndefined())
+        s.remove(key);
+    else
+        s[key] = v;
+    o[section] = s;
+    return o;
+}
+
+}  // namespace
+
+class TstStationConfig : public QObject {
+    Q_OBJECT
+private slots:
+    void simStation_loadsWithItsMap()
+    {
+        const Outcome<StationConfig> c = loadStationConfig(QStringLiteral(IMUALIGN_RESOURCES_DIR "/stations/sim.json"));
+        QVERIFY2(c.ok(), c.ok() ? "" : c.error().message().c_str());
+        QCOMPARE(c.value().table.link.transport, ModbusSettings::Transport::Tcp);
+        QCOMPARE(c.value().table.link.port, 1502);
+        QCOMPARE(c.value().table.link.path, std::string("/tmp/imualign-table"));
+        QCOMPARE(c.value().table.limits.max_rate_dps, 300.0);
+        QCOMPARE(c.value().table.limits.imu_range_dps, 450.0);
+        QCOMPARE(c.value().table.heartbeat_period_ms, 100);
+        QVERIFY(c.value().table.map.find(fn::kRateCommand));
+        QVERIFY(c.value().register_map_path.endsWith(QStringLiteral("stations/../maps/imualign-sim.json")));
+    }
+    void rtuTransport_readsSerialSettings()
+    {
+        const Outcome<StationConfig> c = parse(set(simStation(), QStringLiteral("table"), QStringLiteral("transport"), QStringLiteral("rtu")));
+        QVERIFY(c.ok());
+        QCOMPARE(c.value().table.link.transport, ModbusSettings::Transport::Rtu);
+        QCOMPARE(c.value().table.link.describe(), std::string("rtu /tmp/imualign-table 115200 8N1 slave 1"));
+    }
+    void builtinMap_isAccepted()
+    {
+        const Outcome<StationConfig> c = parse(set(simStation(), QStringLiteral("table"), QStringLiteral("register_map"), QStringLiteral("builtin")));
+        QVERIFY(c.ok());
+        QCOMPARE(c.value().register_map_path, QStringLiteral("builtin"));
+    }
+    void badStation_isRefusedNamingTheKey_data()
+    {
+        QTest::addColumn<QJsonObject>("station");
+        QTest::addColumn<QString>("message");
+        const QJsonObject d = simStation();
+        QJsonObject o = d;
+        o[QStringLiteral("colour")] = 1;
+        QTest::newRow("unknown top") << o << "station s.json: unknown key 'colour'";
+        QTest::newRow("unknown table key") << set(d, QStringLiteral("table"), QStringLiteral("baud"), 9600)
+                                           << "station s.json: unknown key 'table.baud'";
+        QTest::newRow("missing limit") << set(d, QStringLiteral("limits"), QStringLiteral("imu_range_dps"), QJsonValue::Undefined)
+                                       << "station s.json: missing key 'limits.imu_range_dps'";
+        QTest::newRow("bad transport") << set(d, QStringLiteral("table"), QStringLiteral("transport"), QStringLiteral("can"))
+                                       << "station s.json: 'table.transport' must be \"tcp\" or \"rtu\"";
+        QTest::newRow("negative limit") << set(d, QStringLiteral("limits"), QStringLiteral("max_rate_dps"), -1)
+                                        << "station s.json: 'limits.max_rate_dps' must be a number in";
+        QTest::newRow("missing map") << set(d, QStringLiteral("table"), QStringLiteral("register_map"), QStringLiteral("nope.json"))
+                                     << "station s.json: table.register_map: register map " IMUALIGN_RESOURCES_DIR "/stations/nope.json: cannot read";
+        o = d;
+        o[QStringLiteral("version")] = 7;
+        QTest::newRow("version") << o << "station s.json: version must be 1";
+    }
+    void badStation_isRefusedNamingTheKey()
+    {
+        QFETCH(QJsonObject, station);
+        QFETCH(QString, message);
+        const Outcome<StationConfig> c = parse(station);
+        QVERIFY(!c.ok());
+        QCOMPARE(c.error().code, DeviceError::Code::Config);
+        QVERIFY2(QString::fromStdString(c.error().message()).startsWith(message), c.error().message().c_str());
+    }
+};
+
+QTEST_APPLESS_MAIN(TstStationConfig)
+#include "tst_station_config.moc"
