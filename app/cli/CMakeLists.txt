@@ -5,8 +5,9 @@ add_executable(imualign
   cmd_budget.cpp
   cmd_requirement.cpp
   cmd_plan.cpp
+  cmd_table.cpp
 )
 target_compile_definitions(imualign PRIVATE
   IMUALIGN_VERSION="${PROJECT_VERSION}"
   IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
-target_link_libraries(imualign PRIVATE imualign::core Qt6::Core)
+target_link_libraries(imualign PRIVATE imualign::core imualign::devices Qt6::Core)

@@ -10,5 +10,6 @@ namespace imualign::cli {
 int runBudget(const QStringList &args);
 int runRequirement(const QStringList &args);
 int runPlan(const QStringList &args);
+int runTable(const QStringList &args);
 
 }  // namespace imualign::cli

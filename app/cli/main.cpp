@@ -25,6 +25,7 @@ constexpr Verb kVerbs[] = {
     {"requirement", "allowable misalignment for a maneuver, or the error a given M causes (Example 2)",
      imualign::cli::runRequirement},
     {"plan", "averaging time for an alignment accuracy goal (Example 3)", imualign::cli::runPlan},
+    {"table", "manual rate-table control: status, enable, disable, rate, position, stop", imualign::cli::runTable},
 };
 
 void printUsage(std::FILE *to)

@@ -1,0 +1,192 @@
+// imualign table, run as a child process against the simulator (in-process,
+// Modbus TCP on loopback): exit codes, messages, stop on SIGTERM, and the
+// controller's watchdog when the client is killed mid-rotation.
+#include "imualign/devices/sim_controller.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <csignal>
+
+using namespace imualign;
+using namespace imualign::devices;
+using namespace std::chrono_literals;
+
+namespace {
+
+SimOptions simOptions()
+{
+    SimOptions o;
+    o.tick_hz = 2000;
+    o.model.watchdog_timeout_s = 0.3;
+    o.model.axis.settle_time_s = 0.05;
+    o.model.axis.max_accel_dps2 = 2000;
+    return o;
+}
+
+}  // namespace
+
+class TstCliTable : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString station_;
+
+    QStringList args(const SimController &sim, QStringList rest) const
+    {
+        return QStringList{QStringLiteral("table"), QStringLiteral("--station"), station_, QStringLiteral("--tcp"),
+                           QStringLiteral("127.0.0.1:%1").arg(sim.port())} + rest;
+    }
+    struct Run {
+        int code;
+        QString out, err;
+    };
+    Run run(const QStringList &a)
+    {
+        QProcess p;
+        p.start(QStringLiteral(IMUALIGN_CLI), a);
+        if (!p.waitForFinished(20000))
+            return {-1, {}, QStringLiteral("timed out")};
+        return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+    }
+    static bool stopped(const SimController &sim, std::chrono::milliseconds within)
+    {
+        return sim.waitUntil([](const TableModel &m) { return m.axis(0).rate_dps == 0.0 && m.axis(0).mode == AxisMode::Idle; }, within);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(dir_.isValid());
+        station_ = dir_.filePath(QStringLiteral("station.json"));
+        const QJsonObject s{
+            {QStringLiteral("version"), 1},
+            {QStringLiteral("table"),
+             QJsonObject{{QStringLiteral("transport"), QStringLiteral("tcp")},
+                         {QStringLiteral("tcp"), QJsonObject{{QStringLiteral("host"), QStringLiteral("127.0.0.1")}, {QStringLiteral("port"), 1}}},
+                         {QStringLiteral("register_map"), QStringLiteral("builtin")},
+                         {QStringLiteral("response_timeout_ms"), 100},
+                         {QStringLiteral("retries"), 1},
+                         {QStringLiteral("heartbeat_period_ms"), 50}}},
+            {QStringLiteral("limits"), QJsonObject{{QStringLiteral("max_rate_dps"), 300}, {QStringLiteral("max_accel_dps2"), 1000},
+                                                   {QStringLiteral("imu_range_dps"), 450}}}};
+        QFile f(station_);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(s).toJson());
+    }
+    void status_printsStateAndExitsZero()
+    {
+        SimController sim(simOptions());
+        QVERIFY(sim.start().ok());
+        const Run r = run(args(sim, {QStringLiteral("status")}));
+        QCOMPARE(r.code, 0);
+        QCOMPARE(r.out, QStringLiteral("axis 0: rate 0.0000 deg/s  position 0.0000 deg  disabled  fault code 0\n"));
+    }
+    void beyondLimits_exitsTwoAndSendsNothing()
+    {
+        SimController sim(simOptions());
+        QVERIFY(sim.start().ok());
+        const Run r = run(args(sim, {QStringLiteral("rate"), QStringLiteral("-301")}));
+        QCOMPARE(r.code, 2);
+        QCOMPARE(r.err, QStringLiteral("imualign table: rate -301 deg/s exceeds the table limit max_rate_dps 300 (station limits)\n"));
+        QCOMPARE(sim.requests(), std::uint64_t(0));
+        QVERIFY(r.out.isEmpty());
+    }
+    void noController_exitsThree()
+    {
+        const Run r = run({QStringLiteral("table"), QStringLiteral("--station"), station_, QStringLiteral("status")});
+        QCOMPARE(r.code, 3);
+        QCOMPARE(r.err, QStringLiteral("imualign table: cannot connect to the table controller (tcp 127.0.0.1:1 unit 1: Connection refused)\n"));
+    }
+    void badStation_exitsTwoNamingTheKey()
+    {
+        const QString bad = dir_.filePath(QStringLiteral("bad.json"));
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"version": 1, "table": {"transport": "tcp", "tcp": {"host": "h", "port": 2}, "register_map": "builtin", "speed": 3}, "limits": {}})");
+        f.close();
+        const Run r = run({QStringLiteral("table"), QStringLiteral("--station"), bad, QStringLiteral("status")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("unknown key 'table.speed'")), qPrintable(r.err));
+    }
+    void refusedByController_exitsThreeWithReason()
+    {
+        SimController sim(simOptions());
+        QVERIFY(sim.start().ok());
+        const Run r = run(args(sim, {QStringLiteral("rate"), QStringLiteral("20")}));
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.startsWith(QStringLiteral("imualign table: controller refused the 'rate' command on axis 0: servo not enabled")),
+                 qPrintable(r.err));
+    }
+    void rateForDuration_endsStoppedAndDisabled()
+    {
+        SimController sim(simOptions());
+        QVERIFY(sim.start().ok());
+        QCOMPARE(run(args(sim, {QStringLiteral("enable")})).code, 0);
+        QVERIFY(sim.axis(0).enabled);
+        // Longer than the watchdog timeout: the CLI's heartbeat keeps it turning.
+        const Run r = run(args(sim, {QStringLiteral("rate"), QStringLiteral("-75.5"), QStringLiteral("--duration-s"), QStringLiteral("0.8")}));
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.out.contains(QStringLiteral("rate -75.5000 deg/s")), qPrintable(r.out));
+        QVERIFY(r.out.endsWith(QStringLiteral("disabled  fault code 0\n")));
+        QCOMPARE(sim.axis(0).rate_dps, 0.0);
+        QVERIFY(!sim.axis(0).enabled);
+        QVERIFY(!sim.axis(0).watchdog_tripped);
+    }
+    void position_movesAndExitsInPosition()
+    {
+        SimController sim(simOptions());
+        QVERIFY(sim.start().ok());
+        QCOMPARE(run(args(sim, {QStringLiteral("enable")})).code, 0);
+        const Run r = run(args(sim, {QStringLiteral("position"), QStringLiteral("30"), QStringLiteral("--move-rate-dps"), QStringLiteral("200")}));
+        QCOMPARE(r.code, 0);
+        QCOMPARE(sim.axis(0).position_deg, 30.0);
+    }
+    void sigterm_midRotation_stopsTable()
+    {
+        SimController sim(simOptions());
+        QVERIFY(sim.start().ok());
+        QCOMPARE(run(args(sim, {QStringLiteral("enable")})).code, 0);
+        QProcess p;
+        p.start(QStringLiteral(IMUALIGN_CLI), args(sim, {QStringLiteral("rate"), QStringLiteral("100")}));
+        QVERIFY(sim.waitUntil([](const TableModel &m) { return m.axis(0).at_rate; }, 5000ms));
+        ::kill(pid_t(p.processId()), SIGTERM);
+        QVERIFY(p.waitForFinished(5000));
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY(stopped(sim, 1000ms));
+        QVERIFY(!sim.axis(0).watchdog_tripped);  // stopped by the CLI itself
+        QVERIFY(!sim.axis(0).enabled);
+        QVERIFY(p.readAllStandardOutput().contains("signal 15: stopping the table"));
+    }
+    void sigkill_midRotation_watchdogStopsTable()
+    {
+        SimController sim(simOptions());
+        QVERIFY(sim.start().ok());
+        QCOMPARE(run(args(sim, {QStringLiteral("enable")})).code, 0);
+        QProcess p;
+        p.start(QStringLiteral(IMUALIGN_CLI), args(sim, {QStringLiteral("rate"), QStringLiteral("200"), QStringLiteral("--accel-dps2"), QStringLiteral("1000")}));
+        QVERIFY(sim.waitUntil([](const TableModel &m) { return m.axis(0).at_rate; }, 5000ms));
+        QVERIFY(!sim.waitUntil([](const TableModel &m) { return m.axis(0).watchdog_tripped; }, 400ms));  // heartbeat alive
+        QElapsedTimer t;
+        ::kill(pid_t(p.processId()), SIGKILL);
+        t.start();
+        QVERIFY(p.waitForFinished(5000));
+        // Watchdog 0.3 s, then braking from 200 deg/s at 1000 deg/s^2 = 0.2 s.
+        QVERIFY(sim.waitUntil([](const TableModel &m) { return m.axis(0).watchdog_tripped; }, 1000ms));
+        const qint64 trip_ms = t.elapsed();
+        QVERIFY(stopped(sim, 1000ms));
+        const qint64 stop_ms = t.elapsed();
+        qInfo("watchdog: tripped %lld ms after SIGKILL, table at rest %lld ms after SIGKILL (timeout 300 ms + 200 ms braking)",
+              trip_ms, stop_ms);
+        QVERIFY2(trip_ms <= 300 + 60, qPrintable(QString::number(trip_ms)));
+        QVERIFY2(stop_ms <= 300 + 200 + 60, qPrintable(QString::number(stop_ms)));
+        QVERIFY(trip_ms >= 300 - 60);  // it was the watchdog, not something sooner
+    }
+};
+
+QTEST_GUILESS_MAIN(TstCliTable)
+#include "tst_cli_table.moc"
