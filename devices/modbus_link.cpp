@@ -20,6 +20,11 @@ ModbusLink::ModbusLink(ModbusSettings settings) : settings_(std::move(settings))
 
 ModbusLink::~ModbusLink() { close(); }
 
+LinkCounters ModbusLink::counters() const
+{
+    return LinkCounters{requests_.load(), retries_.load(), timeouts_.load(), reconnects_.load()};
+}
+
 void ModbusLink::close()
 {
     if (ctx_) {
@@ -58,6 +63,16 @@ Status ModbusLink::open()
 
 namespace {
 
+// "reading state at input 10+5" (built with append: GCC 12 warns falsely on the operator+ chain).
+std::string describeRegisters(const char *verb, const std::string &what, RegisterKind kind, int address, int count)
+{
+    std::string s(verb);
+    s.append(" ").append(what).append(" at ").append(kindName(kind)).append(" ").append(std::to_string(address));
+    if (count > 1)
+        s.append("+").append(std::to_string(count - 1));
+    return s;
+}
+
 bool isException(int e) { return e > MODBUS_ENOBASE && e <= MODBUS_ENOBASE + MODBUS_EXCEPTION_GATEWAY_TARGET; }
 bool isProtocol(int e) { return e == EMBBADCRC || e == EMBBADDATA || e == EMBMDATA || e == EMBBADSLAVE || e == EMBBADEXC; }
 
@@ -78,13 +93,18 @@ Status ModbusLink::attempt(const std::string &context, Op op)
             modbus_flush(ctx_);
             flush_pending_ = false;
         }
+        if (i > 0)
+            ++retries_;
         if (!ctx_) {
+            if (i > 0)
+                ++reconnects_;
             if (Status o = open(); !o) {
                 last = o.error();
                 continue;
             }
         }
         errno = 0;
+        ++requests_;
         if (op(ctx_) >= 0)
             return ok();
         const int e = errno;
@@ -92,6 +112,7 @@ Status ModbusLink::attempt(const std::string &context, Op op)
         if (isException(e))
             return DeviceError{DeviceError::Code::Exception, "the controller answered with a Modbus exception", where};
         if (e == ETIMEDOUT) {
+            ++timeouts_;
             last = {DeviceError::Code::Timeout,
                     "no reply within " + std::to_string(s.response_timeout_ms) + " ms (" + std::to_string(i + 1) + " attempts)",
                     where};
@@ -115,8 +136,7 @@ Status ModbusLink::attempt(const std::string &context, Op op)
 
 Status ModbusLink::write(RegisterKind kind, int address, const std::vector<std::uint16_t> &words, const std::string &what)
 {
-    const std::string context = "writing " + what + " at " + kindName(kind) + " " + std::to_string(address) +
-                                (words.size() > 1 ? "+" + std::to_string(words.size() - 1) : "");
+    const std::string context = describeRegisters("writing", what, kind, address, int(words.size()));
     if (kind != RegisterKind::Holding && kind != RegisterKind::Coil)
         return DeviceError{DeviceError::Code::Config, "register kind is read-only", context};
     return attempt(context, [&](modbus_t *c) {
@@ -134,8 +154,7 @@ Status ModbusLink::write(RegisterKind kind, int address, const std::vector<std::
 
 Outcome<std::vector<std::uint16_t>> ModbusLink::read(RegisterKind kind, int address, int count, const std::string &what)
 {
-    const std::string context = "reading " + what + " at " + kindName(kind) + " " + std::to_string(address) +
-                                (count > 1 ? "+" + std::to_string(count - 1) : "");
+    const std::string context = describeRegisters("reading", what, kind, address, count);
     std::vector<std::uint16_t> out(static_cast<size_t>(count));
     Status s = attempt(context, [&](modbus_t *c) {
         int rc = -1;

@@ -207,6 +207,8 @@ public:
             heartbeat_->stop();
     }
 
+    LinkCounters counters() const { return link_.counters(); }
+
     void reportAsync(const DeviceError &e)
     {
         if (error_reported_)
@@ -250,6 +252,8 @@ std::chrono::milliseconds ModbusRateTable::callDeadline() const
     // The longest call (a refused command explained from the state) makes ~4 requests.
     return std::chrono::milliseconds(6 * per_request + 1000);
 }
+
+LinkCounters ModbusRateTable::linkCounters() const { return worker_->counters(); }
 
 template <class R>
 R ModbusRateTable::call(std::function<R(Worker &)> fn)

@@ -9,6 +9,8 @@
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <signal.h>
+#include <time.h>
 #include <pty.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -465,8 +467,12 @@ void SimController::Impl::loop()
         for (int c : clients)
             fds.push_back({c, POLLIN, 0});
         const auto next = last + std::chrono::duration_cast<Clock::duration>(period);
-        const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now()).count();
-        poll(fds.data(), nfds_t(fds.size()), int(std::max<long long>(0, wait)));
+        // ppoll: the tick period is often below a millisecond; poll()'s ms
+        // timeout would round it to 0 and spin.
+        const auto wait_ns = std::max<long long>(
+            0, std::chrono::duration_cast<std::chrono::nanoseconds>(next - Clock::now()).count());
+        const timespec ts{time_t(wait_ns / 1000000000), long(wait_ns % 1000000000)};
+        ppoll(fds.data(), nfds_t(fds.size()), &ts, nullptr);
 
         const auto now = Clock::now();
         if (now >= next) {

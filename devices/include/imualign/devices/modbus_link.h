@@ -8,6 +8,7 @@
 #include "imualign/devices/device_error.h"
 #include "imualign/devices/register_map.h"
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,6 +39,14 @@ struct ModbusSettings {
     std::string describe() const;  // "tcp 127.0.0.1:1502 unit 1" / "rtu /dev/x 115200 8N1 slave 1"
 };
 
+// Counts since construction; readable from any thread.
+struct LinkCounters {
+    std::uint64_t requests = 0;   // Modbus transactions attempted (including retries)
+    std::uint64_t retries = 0;    // attempts after the first
+    std::uint64_t timeouts = 0;   // attempts that got no (complete) reply
+    std::uint64_t reconnects = 0; // link re-opened after a break or a TCP timeout
+};
+
 class ModbusLink {
 public:
     explicit ModbusLink(ModbusSettings settings);
@@ -49,6 +58,7 @@ public:
     void close();
     bool isOpen() const { return ctx_ != nullptr; }
     const ModbusSettings &settings() const { return settings_; }
+    LinkCounters counters() const;
 
     // `what` names the function for error messages ("rate_command").
     Status write(RegisterKind kind, int address, const std::vector<std::uint16_t> &words, const std::string &what);
@@ -61,6 +71,7 @@ private:
     ModbusSettings settings_;
     _modbus *ctx_ = nullptr;
     bool flush_pending_ = false;
+    std::atomic<std::uint64_t> requests_{0}, retries_{0}, timeouts_{0}, reconnects_{0};
 };
 
 }  // namespace imualign::devices

@@ -64,6 +64,7 @@ public:
     // exhausting its retries, plus a margin.
     std::chrono::milliseconds callDeadline() const;
     const ModbusTableOptions &options() const { return options_; }
+    LinkCounters linkCounters() const;
 
 signals:
     void connectedChanged(bool connected);
