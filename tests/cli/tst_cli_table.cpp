@@ -146,6 +146,19 @@ private slots:
         QCOMPARE(r.code, 0);
         QCOMPARE(sim.axis(0).position_deg, 30.0);
     }
+    void driveFaultDuringRate_exitsThreeAndTableStops()
+    {
+        SimOptions o = simOptions();
+        o.drive_fault_after_s = 0.3;
+        SimController sim(o);
+        QVERIFY(sim.start().ok());
+        QCOMPARE(run(args(sim, {QStringLiteral("enable")})).code, 0);
+        const Run r = run(args(sim, {QStringLiteral("rate"), QStringLiteral("120")}));
+        QCOMPARE(r.code, 3);
+        QCOMPARE(r.err, QStringLiteral("imualign table: drive fault code 3\n"));
+        QVERIFY(stopped(sim, 1000ms));
+        QVERIFY(!sim.axis(0).watchdog_tripped);
+    }
     void sigterm_midRotation_stopsTable()
     {
         SimController sim(simOptions());

@@ -9,3 +9,7 @@ imualign_add_qtest(tst_sim_peer SOURCES tst_sim_peer.cpp table_test_support.h
 target_compile_definitions(tst_sim_peer PRIVATE ${res_def} IMUALIGN_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 imualign_add_qtest(tst_station_config SOURCES tst_station_config.cpp LIBS imualign::devices LABELS unit TIMEOUT 30)
 target_compile_definitions(tst_station_config PRIVATE ${res_def})
+imualign_add_qtest(tst_sim_app SOURCES tst_sim_app.cpp table_test_support.h
+                   LIBS imualign::devices LABELS integration TIMEOUT 120)
+target_compile_definitions(tst_sim_app PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>")
+add_dependencies(tst_sim_app imualign-sim)

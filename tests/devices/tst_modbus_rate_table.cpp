@@ -252,6 +252,54 @@ private slots:
         QVERIFY(!b.sim->axis(0).enabled);
     }
 
+    void linkBreak_reconnectsOnNextAttempt()
+    {
+        Bench b(false);
+        START(b);
+        const int port = b.sim->port();
+        b.sim->stop();  // the controller reboots: every connection is gone
+        SimOptions o = fastSimOptions(SimOptions::Transport::Tcp, {});
+        o.port = port;
+        SimController again(o);
+        QVERIFY_OK(again.start());
+        QVERIFY_OK(b.table->readState(0));
+        QVERIFY(b.table->linkCounters().reconnects >= 1);
+        QVERIFY_OK(b.table->enable(0));
+        QVERIFY(again.axis(0).enabled);
+    }
+    void threeAxes_commandsReachTheirAxis()
+    {
+        SimOptions o = fastSimOptions(SimOptions::Transport::Tcp, {});
+        o.map.axes = 3;
+        o.model.axes = 3;
+        o.model.watchdog_timeout_s = 0;
+        SimController sim(o);
+        QVERIFY_OK(sim.start());
+        ModbusTableOptions t = tableOptionsFor(sim, SimOptions::Transport::Tcp, {});
+        t.map.axes = 3;
+        ModbusRateTable table(t);
+        QVERIFY_OK(table.connect());
+        QCOMPARE(table.axes(), 3);
+        QVERIFY_OK(table.enable(0));
+        QVERIFY_OK(table.enable(2));
+        QVERIFY_OK(table.commandRate(2, 33, 1000));
+        QVERIFY_OK(table.commandRate(0, -10, 1000));
+        QVERIFY(sim.waitUntil([](const TableModel &m) { return m.axis(0).at_rate && m.axis(2).at_rate; }, 2000ms));
+        QCOMPARE(sim.axis(1).mode, AxisMode::Idle);
+        const Outcome<TableState> st = table.readState(2);
+        QVERIFY_OK(st);
+        QCOMPARE(st.value().measured_rate_dps, 33.0);
+        QCOMPARE(table.readState(0).value().measured_rate_dps, -10.0);
+        QVERIFY(!table.readState(1).value().enabled);
+        const Status bad = table.commandRate(3, 1, 1);
+        QVERIFY(!bad.ok());
+        QCOMPARE(QString::fromStdString(bad.error().text), QStringLiteral("axis 3 does not exist (the table has 3)"));
+        QVERIFY_OK(table.stopAll());
+        QVERIFY(sim.waitUntil([](const TableModel &m) {
+            return m.axis(0).mode == AxisMode::Idle && m.axis(2).mode == AxisMode::Idle && !m.axis(0).enabled && !m.axis(2).enabled;
+        }, 1000ms));
+    }
+
     // --- injected faults: reported clearly, within the timeout, table ends stopped ---
     void noReply_isTimeoutWithinDeadline_data() { transports(); }
     void noReply_isTimeoutWithinDeadline()

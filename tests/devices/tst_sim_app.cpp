@@ -1,0 +1,192 @@
+// imualign-sim as a child process: its options, its announcements, its
+// transports (TCP, RTU pty + symlink), fault options and clean shutdown.
+#include "table_test_support.h"
+
+#include "imualign/devices/sim_registers.h"
+
+#include <QFileInfo>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTest>
+
+#include <csignal>
+
+using namespace imualign;
+using namespace imualign::devices;
+using namespace imualign::test;
+
+#define QVERIFY_OK(expr)                                                             \
+    do {                                                                             \
+        const auto r_ = (expr);                                                      \
+        QVERIFY2(r_.ok(), r_.ok() ? "" : r_.error().message().c_str());              \
+    } while (0)
+
+namespace {
+
+// Starts imualign-sim and waits (on output, not a sleep) for "listening on".
+struct SimProcess {
+    QProcess p;
+    QString line;
+    bool start(const QStringList &args)
+    {
+        p.start(QStringLiteral(IMUALIGN_SIM), args);
+        if (!p.waitForStarted(5000))
+            return false;
+        while (!p.canReadLine())
+            if (!p.waitForReadyRead(5000))
+                return false;
+        line = QString::fromUtf8(p.readLine()).trimmed();
+        return line.startsWith(QStringLiteral("listening on "));
+    }
+    int port() const { return QRegularExpression(QStringLiteral(":(\\d+)$")).match(line).captured(1).toInt(); }
+    ~SimProcess()
+    {
+        if (p.state() != QProcess::NotRunning) {
+            p.kill();
+            p.waitForFinished(5000);
+        }
+    }
+};
+
+ModbusTableOptions tcpOptions(int port)
+{
+    ModbusTableOptions t;
+    t.link.host = "127.0.0.1";
+    t.link.port = port;
+    t.link.response_timeout_ms = 100;
+    t.link.retries = 1;
+    t.link.retry_backoff_ms = 10;
+    t.map = defaultRegisterMap();
+    t.limits = {300, 1000, 450};
+    return t;
+}
+
+}  // namespace
+
+class TstSimApp : public QObject {
+    Q_OBJECT
+private slots:
+    void help_documentsEveryOption()
+    {
+        QProcess p;
+        p.start(QStringLiteral(IMUALIGN_SIM), {QStringLiteral("--help")});
+        QVERIFY(p.waitForFinished(5000));
+        QCOMPARE(p.exitCode(), 0);
+        const QString help = QString::fromUtf8(p.readAllStandardOutput());
+        for (const char *o : {"--modbus-tcp", "--modbus-rtu", "--slave-id", "--map", "--axes", "--tick-hz", "--watchdog-ms",
+                              "--max-accel-dps2", "--overspeed-dps", "--settle-s", "--settle-band-dps", "--ripple-dps",
+                              "--ripple-per-rev", "--noise-dps", "--seed", "--reply-delay-ms", "--no-reply", "--exception",
+                              "--estop", "--door-open", "--stall", "--drive-fault-after-s"})
+            QVERIFY2(help.contains(QLatin1String(o)), o);
+    }
+    void badUsage_exitsTwo_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("no transport") << QStringList{} << "give exactly one of --modbus-tcp and --modbus-rtu";
+        QTest::newRow("bad port") << QStringList{QStringLiteral("--modbus-tcp"), QStringLiteral("localhost")} << "--modbus-tcp: 'localhost' is not HOST:PORT";
+        QTest::newRow("bad number") << QStringList{QStringLiteral("--modbus-tcp"), QStringLiteral("127.0.0.1:0"), QStringLiteral("--tick-hz"), QStringLiteral("fast")}
+                                    << "--tick-hz: 'fast' must be a number";
+        QTest::newRow("bad map") << QStringList{QStringLiteral("--modbus-tcp"), QStringLiteral("127.0.0.1:0"), QStringLiteral("--map"), QStringLiteral("/nonexistent.json")}
+                                 << "register map /nonexistent.json: cannot read";
+    }
+    void badUsage_exitsTwo()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        QProcess p;
+        p.start(QStringLiteral(IMUALIGN_SIM), args);
+        QVERIFY(p.waitForFinished(5000));
+        QCOMPARE(p.exitCode(), 2);
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        QVERIFY2(err.contains(message), qPrintable(err));
+    }
+    void tcp_servesDriverAndStopsOnSigterm()
+    {
+        SimProcess sim;
+        QVERIFY2(sim.start({QStringLiteral("--modbus-tcp"), QStringLiteral("127.0.0.1:0")}), qPrintable(sim.line));
+        ModbusRateTable table(tcpOptions(sim.port()));
+        const auto id = table.connect();
+        QVERIFY_OK(id);
+        QCOMPARE(id.value().model_id, int(devices::sim::kModelId));
+        QVERIFY_OK(table.enable(0));
+        table.disconnect();
+        ::kill(pid_t(sim.p.processId()), SIGTERM);
+        QVERIFY(sim.p.waitForFinished(5000));
+        QCOMPARE(sim.p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(sim.p.exitCode(), 0);
+    }
+    void rtu_createsSymlinkServesAndRemovesIt()
+    {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("ttyTable"));
+        SimProcess sim;
+        QVERIFY2(sim.start({QStringLiteral("--modbus-rtu"), link, QStringLiteral("--slave-id"), QStringLiteral("7")}), qPrintable(sim.line));
+        QVERIFY(QFileInfo(link).isSymLink());
+        QVERIFY(QFileInfo(link).symLinkTarget().startsWith(QStringLiteral("/dev/pts/")));
+        ModbusTableOptions o = tcpOptions(0);
+        o.link.transport = ModbusSettings::Transport::Rtu;
+        o.link.path = link.toStdString();
+        o.link.unit_id = 7;
+        {
+            ModbusRateTable table(o);
+            QVERIFY_OK(table.connect());
+            QVERIFY_OK(table.readState(0));
+        }
+        o.link.unit_id = 8;  // nobody answers for slave 8
+        {
+            ModbusRateTable other(o);
+            const auto id = other.connect();
+            QVERIFY(!id.ok());
+            QCOMPARE(id.error().code, DeviceError::Code::Timeout);
+        }
+        ::kill(pid_t(sim.p.processId()), SIGTERM);
+        QVERIFY(sim.p.waitForFinished(5000));
+        QCOMPARE(sim.p.exitCode(), 0);
+        QVERIFY(!QFileInfo::exists(link) && !QFileInfo(link).isSymLink());
+    }
+    void faultOptions_areReportedByDriver_data()
+    {
+        QTest::addColumn<QStringList>("options");
+        QTest::addColumn<int>("code");
+        QTest::addColumn<QString>("text");
+        QTest::newRow("no reply") << QStringList{QStringLiteral("--no-reply")} << int(DeviceError::Code::Timeout)
+                                  << "no reply within 100 ms (2 attempts)";
+        QTest::newRow("slow reply") << QStringList{QStringLiteral("--reply-delay-ms"), QStringLiteral("400")} << int(DeviceError::Code::Timeout)
+                                    << "no reply within 100 ms (2 attempts)";
+        QTest::newRow("exception") << QStringList{QStringLiteral("--exception"), QStringLiteral("2")} << int(DeviceError::Code::Exception)
+                                   << "the controller answered with a Modbus exception";
+    }
+    void faultOptions_areReportedByDriver()
+    {
+        QFETCH(QStringList, options);
+        QFETCH(int, code);
+        QFETCH(QString, text);
+        SimProcess sim;
+        QVERIFY(sim.start(QStringList{QStringLiteral("--modbus-tcp"), QStringLiteral("127.0.0.1:0")} + options));
+        ModbusRateTable table(tcpOptions(sim.port()));
+        const auto id = table.connect();
+        QVERIFY(!id.ok());
+        QCOMPARE(int(id.error().code), code);
+        QCOMPARE(QString::fromStdString(id.error().text), text);
+        QVERIFY2(id.error().context.find("reading model_id at input 0") == 0, id.error().context.c_str());
+        QVERIFY(!table.isConnected());
+    }
+    void estopAndDoorOptions_showInState()
+    {
+        SimProcess sim;
+        QVERIFY(sim.start({QStringLiteral("--modbus-tcp"), QStringLiteral("127.0.0.1:0"), QStringLiteral("--estop"), QStringLiteral("--door-open")}));
+        ModbusRateTable table(tcpOptions(sim.port()));
+        QVERIFY_OK(table.connect());
+        const auto st = table.readState(0);
+        QVERIFY_OK(st);
+        QVERIFY(st.value().estop);
+        QVERIFY(st.value().door_open);
+        const Status e = table.enable(0);
+        QVERIFY(!e.ok());
+        QCOMPARE(QString::fromStdString(e.error().text), QStringLiteral("controller refused the enable on axis 0: emergency stop active"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstSimApp)
+#include "tst_sim_app.moc"
