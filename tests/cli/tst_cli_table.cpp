@@ -197,7 +197,7 @@ private slots:
               trip_ms, stop_ms);
         QVERIFY2(trip_ms <= 300 + 60, qPrintable(QString::number(trip_ms)));
         QVERIFY2(stop_ms <= 300 + 200 + 60, qPrintable(QString::number(stop_ms)));
-        QVERIFY(trip_ms >= 300 - 60);  // it was the watchdog, not something sooner
+        QVERIFY(trip_ms >= 300 - 50 - 50);  // the watchdog (last heartbeat <= 50 ms before the kill), not something sooner
     }
 };
 

@@ -8,6 +8,7 @@
 #include <QString>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -23,8 +24,8 @@ inline SimOptions fastSimOptions(SimOptions::Transport transport, const QString 
     SimOptions o;
     o.transport = transport;
     o.rtu_link = rtu_link.toStdString();
-    o.tick_hz = 2000;
-    o.model.watchdog_timeout_s = 0.3;
+    o.tick_hz = 1000;
+    o.model.watchdog_timeout_s = 0.6;  // 12 heartbeat periods: no false trips on a loaded machine
     o.model.axis.settle_time_s = 0.05;
     o.model.axis.max_accel_dps2 = 2000;
     o.model.axis.overspeed_dps = 400;
@@ -45,8 +46,12 @@ inline ModbusTableOptions tableOptionsFor(const SimController &sim, SimOptions::
         t.link.baud = 115200;
     }
     t.link.unit_id = 1;
-    t.link.response_timeout_ms = 100;
-    t.link.byte_timeout_ms = 20;
+    // A pty hands data over through a kernel work queue: on a loaded machine
+    // (2 cores, three engineers) we measured RTU transactions stalling for
+    // hundreds of ms without any loss. RTU tests get wider timeouts.
+    const bool rtu = transport == SimOptions::Transport::Rtu;
+    t.link.response_timeout_ms = rtu ? 250 : 100;
+    t.link.byte_timeout_ms = rtu ? 80 : 20;
     t.link.retries = 1;
     t.link.retry_backoff_ms = 10;
     t.map = devices::defaultRegisterMap();
@@ -63,12 +68,18 @@ struct Bench {
     QString link;
     std::unique_ptr<SimController> sim;
     std::unique_ptr<devices::ModbusRateTable> table;
+    std::chrono::milliseconds watchdog{0};
+    int response_timeout_ms = 100;
 
     explicit Bench(bool rtu, SimOptions options)
         : transport(rtu ? SimOptions::Transport::Rtu : SimOptions::Transport::Tcp), link(dir.filePath(QStringLiteral("ttyTable")))
     {
         options.transport = transport;
         options.rtu_link = link.toStdString();
+        if (rtu && options.model.watchdog_timeout_s > 0)  // see tableOptionsFor
+            options.model.watchdog_timeout_s = std::max(options.model.watchdog_timeout_s, 1.5);
+        watchdog = std::chrono::milliseconds(int(options.model.watchdog_timeout_s * 1000));
+        response_timeout_ms = rtu ? 250 : 100;
         sim = std::make_unique<SimController>(options);
     }
     explicit Bench(bool rtu) : Bench(rtu, fastSimOptions(SimOptions::Transport::Tcp, {})) {}

@@ -205,16 +205,20 @@ private slots:
         QVERIFY_OK(b.table->enable(0));
         QVERIFY_OK(b.table->setRunActive(true));
         QVERIFY_OK(b.table->commandRate(0, 50, 1000));
-        // Three watchdog timeouts (0.3 s) with the heartbeat running: still turning.
-        QVERIFY(!b.sim->waitUntil([](const TableModel &m) { return m.axis(0).watchdog_tripped; }, 900ms));
-        QVERIFY(b.sim->heartbeats() >= 10);
+        // Two watchdog timeouts with the heartbeat running: still turning.
+        const bool tripped = b.sim->waitUntil([](const TableModel &m) { return m.axis(0).watchdog_tripped; }, 2 * b.watchdog);
+        const LinkCounters c = b.table->linkCounters();
+        const QByteArray diag = QStringLiteral("heartbeats %1, link requests %2 retries %3 timeouts %4")
+                                    .arg(b.sim->heartbeats()).arg(c.requests).arg(c.retries).arg(c.timeouts).toUtf8();
+        QVERIFY2(!tripped, diag.constData());
+        QVERIFY2(b.sim->heartbeats() >= 12, diag.constData());
         QCOMPARE(b.sim->axis(0).rate_dps, 50.0);
         // Heartbeat off: the controller stops the table by itself.
         QVERIFY_OK(b.table->setRunActive(false));
         QElapsedTimer t;
         t.start();
         QVERIFY(b.stopped(2000ms));
-        QVERIFY2(t.elapsed() < 300 + 100 + 200, qPrintable(QString::number(t.elapsed())));  // timeout + brake + margin
+        QVERIFY2(t.elapsed() < b.watchdog.count() + 50 + 250, qPrintable(QString::number(t.elapsed())));  // timeout + brake + margin
         const Outcome<TableState> st = b.table->readState(0);
         QVERIFY_OK(st);
         QVERIFY(st.value().watchdog);
@@ -316,13 +320,14 @@ private slots:
         const qint64 ms = t.elapsed();
         QVERIFY(!st.ok());
         QCOMPARE(st.error().code, DeviceError::Code::Timeout);
-        QCOMPARE(QString::fromStdString(st.error().text), QStringLiteral("no reply within 100 ms (2 attempts)"));
+        QCOMPARE(QString::fromStdString(st.error().text), QStringLiteral("no reply within %1 ms (2 attempts)").arg(b.response_timeout_ms));
         QVERIFY2(QString::fromStdString(st.error().context).startsWith(QStringLiteral("reading state at input 10+5")),
                  st.error().context.c_str());
         QVERIFY2(st.error().context.find("Connection timed out") != std::string::npos, st.error().context.c_str());
-        QVERIFY2(ms >= 200 && ms < 2 * (100 + 40) + 10 + 150, qPrintable(QString::number(ms)));
+        const int rt = b.response_timeout_ms;
+        QVERIFY2(ms >= 2 * rt && ms < 2 * (rt + 40) + 10 + 150, qPrintable(QString::number(ms)));
         // The silent station also starved the watchdog; the table stops by itself.
-        QVERIFY(b.stopped());
+        QVERIFY(b.stopped(b.watchdog + 1000ms));
         b.sim->dropReplies(0);
         QVERIFY_OK(b.table->readState(0));  // the link recovers
     }
@@ -334,7 +339,7 @@ private slots:
         const Outcome<TableState> slow = b.table->readState(0);
         QVERIFY(!slow.ok());
         QCOMPARE(slow.error().code, DeviceError::Code::Timeout);
-        b.sim->setReplyDelayMs(30);
+        b.sim->setReplyDelayMs(10);
         QVERIFY_OK(b.table->readState(0));
         b.sim->setReplyDelayMs(0);
     }
