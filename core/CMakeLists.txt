@@ -16,6 +16,7 @@ add_library(core STATIC
   allan_taus.cpp
   allan_noise.cpp
   allan_io.cpp
+  table_model.cpp
 )
 add_library(imualign::core ALIAS core)
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -8,9 +8,10 @@ add_executable(imualign
   cmd_db.cpp
   cmd_adev.cpp
   adev_plot.cpp
+  cmd_table.cpp
 )
 target_compile_definitions(imualign PRIVATE
   IMUALIGN_VERSION="${PROJECT_VERSION}"
   IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
 # QtGui only for adev --plot (QImage/QPainter); never QtWidgets.
-target_link_libraries(imualign PRIVATE imualign::core imualign::db Qt6::Core Qt6::Gui)
+target_link_libraries(imualign PRIVATE imualign::core imualign::db imualign::devices Qt6::Core Qt6::Gui)

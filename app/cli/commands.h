@@ -12,5 +12,6 @@ int runRequirement(const QStringList &args);
 int runPlan(const QStringList &args);
 int runDb(const QStringList &args);
 int runAdev(const QStringList &args);
+int runTable(const QStringList &args);
 
 }  // namespace imualign::cli

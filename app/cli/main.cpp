@@ -34,6 +34,7 @@ constexpr Verb kVerbs[] = {
     {"plan", "averaging time for an alignment accuracy goal (Example 3)", imualign::cli::runPlan},
     {"adev", "Allan deviation of a recording, confidence bounds and noise terms", imualign::cli::runAdev},
     {"db", "results database: history, export, stats, check", imualign::cli::runDb},
+    {"table", "manual rate-table control: status, enable, disable, rate, position, stop", imualign::cli::runTable},
 };
 
 void printUsage(std::FILE *to)

@@ -12,3 +12,6 @@ target_link_libraries(bench_imu_decode PRIVATE imualign::core)
 # bench_allan: Allan engine speed/memory/precision (issue 3).
 add_executable(bench_allan bench_allan.cpp)
 target_link_libraries(bench_allan PRIVATE imualign::core)
+
+add_executable(bench_table bench_table.cpp)
+target_link_libraries(bench_table PRIVATE imualign::devices Qt6::Core)

@@ -7,3 +7,5 @@ target_compile_definitions(tst_allan_estimators PRIVATE IMUALIGN_TEST_DATA_DIR="
 foreach(t allan_confidence allan_taus allan_io allan_noise)
   imualign_add_qtest(tst_${t} SOURCES tst_${t}.cpp LIBS imualign::core)
 endforeach()
+
+imualign_add_qtest(tst_table_model SOURCES tst_table_model.cpp LIBS imualign::core LABELS unit TIMEOUT 30)
