@@ -1,0 +1,93 @@
+#pragma once
+// Simulated IMUs: N units on the simulated fixture, each streaming the
+// station's binary frame on its own pty (DIR/imu0, DIR/imu1, ...), sensing the
+// motion of the simulated table through a seeded true response (core
+// ImuModel), with Earth rate, and with injectable faults. Writes the ground
+// truth so tests can judge the station's answers.
+//
+// Frames: the table turns about its +z axis; the fixture sits on it with
+// table_R_fixture (set by "mounting" it: the operator prompt of a single-axis
+// table); each slot's unit frame equals the fixture frame (nominal slot
+// rotation identity). The unit senses w_unit = table_R_fixture^T (w_table + earth_table).
+//
+// One thread streams all units, paced by the monotonic clock. Thread-safe.
+
+#include "imualign/core/imu_model.h"
+#include "imualign/devices/device_error.h"
+
+#include <Eigen/Core>
+
+#include <QJsonObject>
+
+#include <functional>
+#include <optional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace imualign::devices {
+
+// What the table is doing now: rate about its axis and its position.
+struct TableMotion {
+    double rate_dps = 0;
+    double position_deg = 0;
+};
+
+struct SimImuOptions {
+    std::string dir;                 // where the pty symlinks imu0 .. imuN-1 are made
+    int units = 1;                   // 1..16
+    double rate_hz = 2460.0;
+    std::uint64_t seed = 1;          // unit k's truth uses seed * 1000 + k
+    ImuNoiseParams noise;
+    double max_misalignment_deg = 1.0;
+    double max_scale = 0.005;
+    double latitude_deg = 45.0;      // Earth rate 15.041 deg/h; NaN disables it
+    double temperature_c = 25.0;
+    // Faults (probabilities per frame; times from start()).
+    double drop_frame_rate = 0;      // frames never sent (the reader sees a counter gap)
+    double corrupt_frame_rate = 0;   // one byte of the frame flipped (the reader sees a bad CRC)
+    int stop_unit = -1;              // this unit stops streaming after stop_after_s (port stays open)
+    double stop_after_s = 0;
+    int unplug_unit = -1;            // this unit's pty closes and its symlink goes after unplug_after_s
+    double unplug_after_s = 0;
+};
+
+struct SimImuStats {
+    std::uint64_t frames_sent = 0;       // written intact
+    std::uint64_t frames_dropped = 0;    // generated but not sent
+    std::uint64_t frames_corrupted = 0;  // written with a flipped byte
+    std::uint64_t trailing_faulty = 0;   // dropped/corrupted frames since the last intact one
+                                         // (no later frame reveals them to a reader yet)
+    bool stopped = false;
+    bool unplugged = false;
+};
+
+// table_R_fixture that puts fixture axis "+x", "-x", "+y", "-y", "+z" or "-z"
+// along the table's +z axis; empty for anything else.
+std::optional<Eigen::Matrix3d> mountRotation(const std::string &fixture_axis_up);
+
+class SimImuFarm {
+public:
+    SimImuFarm(SimImuOptions options, std::function<TableMotion()> motion);
+    ~SimImuFarm();
+    SimImuFarm(const SimImuFarm &) = delete;
+    SimImuFarm &operator=(const SimImuFarm &) = delete;
+
+    Status start();  // creates the ptys and symlinks, then streams
+    void pause();    // stops streaming; the ports stay open (readers can drain them)
+    void stop();     // pause(), then close the ptys and remove the symlinks
+
+    std::vector<std::string> portPaths() const;
+    void setMount(const Eigen::Matrix3d &table_R_fixture);
+    SimImuStats stats(int unit) const;
+    const ImuTruth &truth(int unit) const;
+    // {"rate_hz", "latitude_deg", "seed", "units": [{"slot", "serial", "M_true" (3x3 row-major,
+    //  unit frame), "bias_dps", "arw_deg_per_rt_h", "bias_instability_dph", "seed"}]}
+    QJsonObject truthJson() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+};
+
+}  // namespace imualign::devices

@@ -1,0 +1,268 @@
+#include "imualign/devices/sim_imus.h"
+
+#include "imualign/core/units.h"
+
+#include <QJsonArray>
+
+#include <Eigen/Geometry>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include <fcntl.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+namespace imualign::devices {
+namespace {
+
+constexpr double kEarthRateDph = 15.041067;
+
+struct Unit {
+    std::unique_ptr<ImuModel> model;
+    int master = -1;
+    int slave = -1;  // kept open so the pty survives between reader opens
+    std::string link;
+    SimImuStats stats;
+};
+
+QJsonArray matrixJson(const Eigen::Matrix3d &m)
+{
+    QJsonArray rows;
+    for (int i = 0; i < 3; ++i)
+        rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2)});
+    return rows;
+}
+
+bool writeAll(int fd, const std::uint8_t *p, std::size_t n)
+{
+    while (n > 0) {
+        const ssize_t w = ::write(fd, p, n);
+        if (w < 0) {
+            if (errno == EINTR)
+                continue;
+            return false;
+        }
+        p += w;
+        n -= std::size_t(w);
+    }
+    return true;
+}
+
+}  // namespace
+
+std::optional<Eigen::Matrix3d> mountRotation(const std::string &up)
+{
+    // Columns of table_R_fixture are the fixture axes in table coordinates.
+    const std::string axes = "xyz";
+    if (up.size() != 2 || (up[0] != '+' && up[0] != '-') || axes.find(up[1]) == std::string::npos)
+        return std::nullopt;
+    const int k = int(axes.find(up[1]));
+    const double sign = up[0] == '+' ? 1.0 : -1.0;
+    Eigen::Vector3d fixture_axis = Eigen::Vector3d::Zero();
+    fixture_axis[k] = sign;
+    // The rotation taking fixture_axis onto table +z (the identity for +z).
+    const Eigen::Matrix3d r = Eigen::Quaterniond::FromTwoVectors(fixture_axis, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (up == "-z")
+        return Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+    return r;
+}
+
+struct SimImuFarm::Impl {
+    SimImuOptions o;
+    std::function<TableMotion()> motion;
+    std::vector<Unit> units;
+    mutable std::mutex mutex;  // units' stats and the mount
+    Eigen::Matrix3d table_R_fixture = Eigen::Matrix3d::Identity();
+    std::thread thread;
+    std::atomic<bool> running{false};
+    std::mt19937_64 fault_rng;
+
+    void stream()
+    {
+        using clock = std::chrono::steady_clock;
+        const auto t0 = clock::now();
+        std::uint64_t sent = 0;
+        std::uniform_real_distribution<double> u01(0, 1);
+        const double lat = units::degToRad(o.latitude_deg);
+        const bool earth = std::isfinite(o.latitude_deg);
+        while (running.load()) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+            const auto due = std::uint64_t(elapsed * o.rate_hz);
+            if (due <= sent)
+                continue;
+            const TableMotion m = motion ? motion() : TableMotion{};
+            // Rate of the table frame: its own rotation plus Earth rate (ENU: north Omega cos(lat),
+            // up Omega sin(lat)) seen from a frame turned by the table's position about up.
+            Eigen::Vector3d w_table(0, 0, m.rate_dps);
+            if (earth) {
+                const double omega = units::dphToDps(kEarthRateDph);
+                const Eigen::Vector3d enu(0, omega * std::cos(lat), omega * std::sin(lat));
+                w_table += Eigen::AngleAxisd(-units::degToRad(m.position_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix() * enu;
+            }
+            Eigen::Matrix3d mount;
+            {
+                std::lock_guard lock(mutex);
+                mount = table_R_fixture;
+            }
+            const Eigen::Vector3d w_unit = mount.transpose() * w_table;
+            for (int k = 0; k < int(units.size()); ++k) {
+                Unit &u = units[k];
+                std::vector<std::uint8_t> bytes;
+                SimImuStats delta;
+                std::uint64_t trailing;
+                {
+                    std::lock_guard lock(mutex);
+                    trailing = u.stats.trailing_faulty;
+                }
+                for (std::uint64_t f = sent; f < due; ++f) {
+                    FrameFields fields = u.model->next(w_unit, o.temperature_c);
+                    if (u.stats.unplugged || u.stats.stopped)
+                        continue;
+                    if (o.drop_frame_rate > 0 && u01(fault_rng) < o.drop_frame_rate) {
+                        ++delta.frames_dropped;
+                        ++trailing;
+                        continue;
+                    }
+                    auto frame = encodeFrame(fields);
+                    if (o.corrupt_frame_rate > 0 && u01(fault_rng) < o.corrupt_frame_rate) {
+                        frame[10 + fault_rng() % 28] ^= std::uint8_t(1u << (fault_rng() % 8));
+                        ++delta.frames_corrupted;
+                        ++trailing;
+                    } else {
+                        ++delta.frames_sent;
+                        trailing = 0;
+                    }
+                    bytes.insert(bytes.end(), frame.begin(), frame.end());
+                }
+                if (!bytes.empty() && !writeAll(u.master, bytes.data(), bytes.size()))
+                    std::fprintf(stderr, "imualign-sim: writing IMU %d failed: %s\n", k, std::strerror(errno));
+                std::lock_guard lock(mutex);
+                u.stats.frames_sent += delta.frames_sent;
+                u.stats.frames_dropped += delta.frames_dropped;
+                u.stats.frames_corrupted += delta.frames_corrupted;
+                u.stats.trailing_faulty = trailing;
+                if (k == o.stop_unit && elapsed >= o.stop_after_s)
+                    u.stats.stopped = true;
+                if (k == o.unplug_unit && elapsed >= o.unplug_after_s && !u.stats.unplugged) {
+                    u.stats.unplugged = true;
+                    ::unlink(u.link.c_str());
+                    ::close(u.master);
+                    ::close(u.slave);
+                    u.master = u.slave = -1;
+                }
+            }
+            sent = due;
+        }
+    }
+};
+
+SimImuFarm::SimImuFarm(SimImuOptions options, std::function<TableMotion()> motion) : d_(std::make_unique<Impl>())
+{
+    d_->o = std::move(options);
+    d_->motion = std::move(motion);
+    d_->fault_rng.seed(d_->o.seed ^ 0xFA17ull);
+    for (int k = 0; k < d_->o.units; ++k) {
+        Unit u;
+        ImuTruth t = randomImuTruth(d_->o.seed * 1000 + std::uint64_t(k), d_->o.max_misalignment_deg, d_->o.max_scale);
+        t.noise = d_->o.noise;
+        t.sample_rate_hz = d_->o.rate_hz;
+        u.model = std::make_unique<ImuModel>(t);
+        d_->units.push_back(std::move(u));
+    }
+}
+
+SimImuFarm::~SimImuFarm() { stop(); }
+
+Status SimImuFarm::start()
+{
+    if (d_->o.units < 1 || d_->o.units > 16)
+        return DeviceError{DeviceError::Code::Config, "--units must be 1..16", std::to_string(d_->o.units)};
+    for (int k = 0; k < int(d_->units.size()); ++k) {
+        Unit &u = d_->units[k];
+        char name[256] = {};
+        termios raw{};
+        cfmakeraw(&raw);
+        if (::openpty(&u.master, &u.slave, name, &raw, nullptr) != 0)
+            return DeviceError{DeviceError::Code::Connection, "cannot create a pty for IMU " + std::to_string(k),
+                               std::strerror(errno)};
+        u.link = d_->o.dir + "/imu" + std::to_string(k);
+        ::unlink(u.link.c_str());
+        if (::symlink(name, u.link.c_str()) != 0)
+            return DeviceError{DeviceError::Code::Config, "cannot create the symlink " + u.link, std::strerror(errno)};
+    }
+    d_->running = true;
+    d_->thread = std::thread([this] { d_->stream(); });
+    return ok();
+}
+
+void SimImuFarm::pause()
+{
+    if (d_->running.exchange(false) && d_->thread.joinable())
+        d_->thread.join();
+}
+
+void SimImuFarm::stop()
+{
+    pause();
+    for (Unit &u : d_->units) {
+        if (!u.link.empty())
+            ::unlink(u.link.c_str());
+        if (u.master >= 0)
+            ::close(u.master);
+        if (u.slave >= 0)
+            ::close(u.slave);
+        u.master = u.slave = -1;
+    }
+}
+
+std::vector<std::string> SimImuFarm::portPaths() const
+{
+    std::vector<std::string> out;
+    for (const Unit &u : d_->units)
+        out.push_back(u.link);
+    return out;
+}
+
+void SimImuFarm::setMount(const Eigen::Matrix3d &table_R_fixture)
+{
+    std::lock_guard lock(d_->mutex);
+    d_->table_R_fixture = table_R_fixture;
+}
+
+SimImuStats SimImuFarm::stats(int unit) const
+{
+    std::lock_guard lock(d_->mutex);
+    return d_->units.at(std::size_t(unit)).stats;
+}
+
+const ImuTruth &SimImuFarm::truth(int unit) const { return d_->units.at(std::size_t(unit)).model->truth(); }
+
+QJsonObject SimImuFarm::truthJson() const
+{
+    QJsonArray units;
+    for (int k = 0; k < int(d_->units.size()); ++k) {
+        const ImuTruth &t = truth(k);
+        units.append(QJsonObject{{"slot", k},
+                                 {"serial", QStringLiteral("SIM-%1-%2").arg(d_->o.seed).arg(k)},
+                                 {"M_true", matrixJson(t.M)},
+                                 {"bias_dps", QJsonArray{t.bias_dps[0], t.bias_dps[1], t.bias_dps[2]}},
+                                 {"arw_deg_per_rt_h", t.noise.arw_deg_per_rt_h},
+                                 {"bias_instability_dph", t.noise.bias_instability_dph},
+                                 {"seed", QString::number(t.seed)}});
+    }
+    return QJsonObject{{"rate_hz", d_->o.rate_hz},
+                       {"latitude_deg", std::isfinite(d_->o.latitude_deg) ? QJsonValue(d_->o.latitude_deg) : QJsonValue()},
+                       {"seed", QString::number(d_->o.seed)},
+                       {"units", units}};
+}
+
+}  // namespace imualign::devices
