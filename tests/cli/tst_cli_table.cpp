@@ -159,21 +159,29 @@ private slots:
         QVERIFY(stopped(sim, 1000ms));
         QVERIFY(!sim.axis(0).watchdog_tripped);
     }
-    void sigterm_midRotation_stopsTable()
+    void stopSignal_midRotation_stopsTable_data()
     {
+        QTest::addColumn<int>("signal");
+        QTest::newRow("SIGTERM") << int(SIGTERM);
+        QTest::newRow("SIGINT") << int(SIGINT);
+    }
+    void stopSignal_midRotation_stopsTable()
+    {
+        QFETCH(int, signal);
         SimController sim(simOptions());
         QVERIFY(sim.start().ok());
         QCOMPARE(run(args(sim, {QStringLiteral("enable")})).code, 0);
         QProcess p;
         p.start(QStringLiteral(IMUALIGN_CLI), args(sim, {QStringLiteral("rate"), QStringLiteral("100")}));
         QVERIFY(sim.waitUntil([](const TableModel &m) { return m.axis(0).at_rate; }, 5000ms));
-        ::kill(pid_t(p.processId()), SIGTERM);
+        ::kill(pid_t(p.processId()), signal);
         QVERIFY(p.waitForFinished(5000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
         QCOMPARE(p.exitCode(), 0);
         QVERIFY(stopped(sim, 1000ms));
         QVERIFY(!sim.axis(0).watchdog_tripped);  // stopped by the CLI itself
         QVERIFY(!sim.axis(0).enabled);
-        QVERIFY(p.readAllStandardOutput().contains("signal 15: stopping the table"));
+        QVERIFY(p.readAllStandardOutput().contains(QStringLiteral("signal %1: stopping the table").arg(signal).toUtf8()));
     }
     void sigkill_midRotation_watchdogStopsTable()
     {
