@@ -304,6 +304,61 @@ private slots:
         }, 1000ms));
     }
 
+    void faultRegisters_overModbus_injectEachFault()
+    {
+        Bench b(false);
+        START(b);
+        ModbusSettings ls;
+        ls.port = b.sim->port();
+        ModbusLink injector(ls);  // a second client, like a test bench operator
+        QVERIFY_OK(injector.open());
+        auto poke = [&](int address, std::uint16_t v) { return injector.write(RegisterKind::Holding, address, {v}, "fault"); };
+
+        QVERIFY_OK(poke(sim::kFaultReplyDelayMs, 150));  // slow device: beyond the 100 ms timeout
+        const Outcome<TableState> slow = b.table->readState(0);
+        QVERIFY(!slow.ok());
+        QCOMPARE(slow.error().code, DeviceError::Code::Timeout);
+        QVERIFY_OK(poke(sim::kFaultReplyDelayMs, 0));  // fault registers themselves are never delayed
+
+        const std::uint64_t timeouts = b.table->linkCounters().timeouts;
+        QVERIFY_OK(poke(sim::kFaultDropReplies, 1));  // one lost reply: the retry recovers
+        QVERIFY_OK(b.table->readState(0));
+        QCOMPARE(b.table->linkCounters().timeouts, timeouts + 1);
+
+        QVERIFY_OK(poke(sim::kFaultExceptionCode, 3));
+        QVERIFY_OK(poke(sim::kFaultExceptionCount, 1));
+        const Outcome<TableState> ex = b.table->readState(0);
+        QVERIFY(!ex.ok());
+        QCOMPARE(ex.error().code, DeviceError::Code::Exception);
+        QVERIFY2(ex.error().context.find("Illegal data value") != std::string::npos, ex.error().context.c_str());
+        QVERIFY_OK(b.table->readState(0));  // only one
+
+        QVERIFY_OK(b.table->enable(0));
+        QVERIFY_OK(b.table->setRunActive(true));
+        QVERIFY_OK(poke(sim::kFaultStallAxis, 1));  // axis 0
+        QVERIFY_OK(b.table->commandRate(0, 20, 1000));
+        QVERIFY(b.sim->waitUntil([](const TableModel &m) { return m.axis(0).fault_code == kFaultFollowingError; }, 1000ms));
+        QVERIFY_OK(poke(sim::kFaultStallAxis, 0));
+        QVERIFY_OK(b.table->resetFault(0));
+        QVERIFY_OK(b.table->enable(0));
+        QVERIFY_OK(b.table->commandRate(0, 20, 1000));
+        QVERIFY(atRate(*b.sim, 20));
+        QVERIFY_OK(poke(sim::kFaultDriveFault, 1));
+        QVERIFY(b.stopped(500ms));
+        QCOMPARE(b.table->readState(0).value().fault_code, kFaultDrive);
+        QVERIFY_OK(b.table->resetFault(0));
+
+        QVERIFY_OK(poke(sim::kFaultDoorOpen, 1));
+        QVERIFY(b.table->readState(0).value().door_open);
+        QVERIFY_OK(poke(sim::kFaultDoorOpen, 0));
+        QVERIFY_OK(poke(sim::kFaultEStop, 1));
+        QVERIFY(b.table->readState(0).value().estop);
+        QVERIFY_OK(poke(sim::kFaultEStop, 0));
+        QVERIFY_OK(b.table->resetFault(0));
+        const TableState clear = b.table->readState(0).value();
+        QVERIFY(!clear.estop && !clear.door_open && !clear.fault);
+    }
+
     // --- injected faults: reported clearly, within the timeout, table ends stopped ---
     void noReply_isTimeoutWithinDeadline_data() { transports(); }
     void noReply_isTimeoutWithinDeadline()
