@@ -1,11 +1,19 @@
 // imualign-sim: the simulated station hardware. Serves the simulated rate-table
-// controller over Modbus TCP or RTU (a pty). The server logic lives in devices/.
+// controller over Modbus TCP or RTU (a pty) and the simulated IMUs on ptys,
+// sensing that table. The server logic lives in devices/.
 #include "imualign/devices/register_map.h"
 #include "imualign/devices/sim_controller.h"
+#include "imualign/devices/sim_imus.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QSaveFile>
 #include <QSocketNotifier>
+
+#include <limits>
+#include <memory>
 
 #include <csignal>
 #include <cstdio>
@@ -37,8 +45,10 @@ int main(int argc, char *argv[])
     QCoreApplication::setApplicationName(QStringLiteral("imualign-sim"));
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
-        "Simulated rate-table controller of the imualign station, a Modbus server.\n"
-        "Give exactly one of --modbus-tcp and --modbus-rtu. Prints 'listening on ...' once ready.\n"
+        "Simulated station hardware: the rate-table controller (a Modbus server) and the IMUs\n"
+        "on its fixture (one pty each, streaming the station's binary frame, sensing the table).\n"
+        "Give at most one of --modbus-tcp and --modbus-rtu, and --imu-ports for IMUs.\n"
+        "Prints 'listening on ...' and 'imu N on PATH' lines once ready.\n"
         "Stops on SIGINT/SIGTERM. Fault-injection registers: holding 900-907 (docs/rate-table.md)."));
     p.addHelpOption();
     auto opt = [&](const char *name, const char *help, const char *value = nullptr) {
@@ -69,6 +79,19 @@ int main(int argc, char *argv[])
     opt("door-open", "Fault: start with the door open (interlock).");
     opt("stall", "Fault: this axis is mechanically blocked (following-error fault).", "axis");
     opt("drive-fault-after-s", "Fault: drive fault on axis 0 this long after the first motion command.", "s");
+    opt("imu-ports", "Simulated IMUs: create their ptys as DIR/imu0, DIR/imu1, ...", "dir");
+    opt("units", "Number of simulated IMUs on the fixture, 1-16 (default 1).", "n");
+    opt("imu-rate-hz", "IMU output data rate (default 2460).", "hz");
+    opt("imu-seed", "Seed of the IMUs' true response, bias and noise (default 1).", "n");
+    opt("truth", "Write the IMUs' ground truth (true M per unit, biases, noise, seed) as JSON to FILE.", "file");
+    opt("arw", "IMU angle random walk (default 0.3).", "deg/sqrt(h)");
+    opt("bias-instability", "IMU bias instability (default 6).", "deg/h");
+    opt("latitude-deg", "Latitude for Earth rate (default 45; 'none' to leave it out).", "deg");
+    opt("mount", "Fixture axis along the table axis: +x, -x, +y, -y, +z, -z (default +z).", "axis");
+    opt("imu-drop-rate", "Fault: probability that an IMU frame is not sent (default 0).", "p");
+    opt("imu-corrupt-rate", "Fault: probability that an IMU frame has a flipped byte (default 0).", "p");
+    opt("imu-stop", "Fault: IMU UNIT stops streaming after S seconds.", "unit:s");
+    opt("imu-unplug", "Fault: IMU UNIT is unplugged (pty closed) after S seconds.", "unit:s");
     p.process(app);
 
     SimOptions o;
@@ -86,8 +109,11 @@ int main(int argc, char *argv[])
     };
     bool bad = false;
     const bool tcp = p.isSet(QStringLiteral("modbus-tcp")), rtu = p.isSet(QStringLiteral("modbus-rtu"));
-    if (tcp == rtu)
-        return usage(QStringLiteral("give exactly one of --modbus-tcp and --modbus-rtu"));
+    const bool imus = p.isSet(QStringLiteral("imu-ports"));
+    if (tcp && rtu)
+        return usage(QStringLiteral("give at most one of --modbus-tcp and --modbus-rtu"));
+    if (!tcp && !rtu && !imus)
+        return usage(QStringLiteral("nothing to simulate: give --modbus-tcp, --modbus-rtu or --imu-ports"));
     if (tcp) {
         const QString hp = p.value(QStringLiteral("modbus-tcp"));
         const qsizetype colon = hp.lastIndexOf(QLatin1Char(':'));
@@ -98,7 +124,7 @@ int main(int argc, char *argv[])
         o.transport = SimOptions::Transport::Tcp;
         o.host = hp.left(colon).toStdString();
         o.port = port;
-    } else {
+    } else if (rtu) {
         o.transport = SimOptions::Transport::Rtu;
         o.rtu_link = p.value(QStringLiteral("modbus-rtu")).toStdString();
         o.slave_id = int(number("slave-id", 1, 1, 247, &bad));
@@ -130,18 +156,90 @@ int main(int argc, char *argv[])
     o.door_open = p.isSet(QStringLiteral("door-open"));
     o.stall_axis = int(number("stall", -1, 0, o.map.axes - 1, &bad));
     o.drive_fault_after_s = number("drive-fault-after-s", -1, 0, 1e9, &bad);
+    SimImuOptions io;
+    Eigen::Matrix3d mount = Eigen::Matrix3d::Identity();
+    if (imus) {
+        io.dir = p.value(QStringLiteral("imu-ports")).toStdString();
+        if (!QFileInfo(QString::fromStdString(io.dir)).isDir())
+            return usage(QStringLiteral("--imu-ports: '%1' is not a directory").arg(QString::fromStdString(io.dir)));
+        io.units = int(number("units", 1, 1, 16, &bad));
+        io.rate_hz = number("imu-rate-hz", 2460, 1, 100000, &bad);
+        io.seed = std::uint64_t(number("imu-seed", 1, 0, 1e15, &bad));
+        io.noise.arw_deg_per_rt_h = number("arw", io.noise.arw_deg_per_rt_h, 0, 1e3, &bad);
+        io.noise.bias_instability_dph = number("bias-instability", io.noise.bias_instability_dph, 0, 1e5, &bad);
+        if (p.value(QStringLiteral("latitude-deg")) == QLatin1String("none"))
+            io.latitude_deg = std::numeric_limits<double>::quiet_NaN();
+        else
+            io.latitude_deg = number("latitude-deg", 45, -90, 90, &bad);
+        io.drop_frame_rate = number("imu-drop-rate", 0, 0, 1, &bad);
+        io.corrupt_frame_rate = number("imu-corrupt-rate", 0, 0, 1, &bad);
+        if (p.isSet(QStringLiteral("mount"))) {
+            const auto r = mountRotation(p.value(QStringLiteral("mount")).toStdString());
+            if (!r)
+                return usage(QStringLiteral("--mount: '%1' is not +x, -x, +y, -y, +z or -z").arg(p.value(QStringLiteral("mount"))));
+            mount = *r;
+        }
+        auto unitAt = [&](const char *name, int *unit, double *after) {
+            if (!p.isSet(QString::fromLatin1(name)))
+                return true;
+            const QStringList parts = p.value(QString::fromLatin1(name)).split(QLatin1Char(':'));
+            bool ok1 = false, ok2 = false;
+            if (parts.size() == 2) {
+                *unit = parts[0].toInt(&ok1);
+                *after = parts[1].toDouble(&ok2);
+            }
+            if (!ok1 || !ok2 || *unit < 0 || *unit >= io.units || *after < 0) {
+                usage(QStringLiteral("--%1: '%2' is not UNIT:SECONDS with UNIT in 0..%3")
+                          .arg(QLatin1String(name), p.value(QString::fromLatin1(name))).arg(io.units - 1));
+                return false;
+            }
+            return true;
+        };
+        if (!unitAt("imu-stop", &io.stop_unit, &io.stop_after_s) || !unitAt("imu-unplug", &io.unplug_unit, &io.unplug_after_s))
+            return 2;
+    }
     if (bad)
         return 2;
 
-    SimController sim(o);
-    if (Status s = sim.start(); !s) {
-        std::fprintf(stderr, "imualign-sim: %s\n", s.error().message().c_str());
-        return 3;
+    std::unique_ptr<SimController> sim;
+    if (tcp || rtu) {
+        sim = std::make_unique<SimController>(o);
+        if (Status s = sim->start(); !s) {
+            std::fprintf(stderr, "imualign-sim: %s\n", s.error().message().c_str());
+            return 3;
+        }
+        if (tcp)
+            std::printf("listening on %s:%d\n", o.host.c_str(), sim->port());
+        else
+            std::printf("listening on %s -> %s (slave %d)\n", o.rtu_link.c_str(), sim->ptyName().c_str(), o.slave_id);
     }
-    if (tcp)
-        std::printf("listening on %s:%d\n", o.host.c_str(), sim.port());
-    else
-        std::printf("listening on %s -> %s (slave %d)\n", o.rtu_link.c_str(), sim.ptyName().c_str(), o.slave_id);
+    std::unique_ptr<SimImuFarm> farm;
+    if (imus) {
+        // The IMUs sense the simulated table's axis 0 (a static fixture without a controller).
+        SimController *table = sim.get();
+        farm = std::make_unique<SimImuFarm>(io, [table] {
+            if (!table)
+                return TableMotion{};
+            const imualign::AxisState a = table->axis(0);
+            return TableMotion{a.rate_dps, a.position_deg};
+        });
+        farm->setMount(mount);
+        if (Status s = farm->start(); !s) {
+            std::fprintf(stderr, "imualign-sim: %s\n", s.error().message().c_str());
+            return 3;
+        }
+        if (p.isSet(QStringLiteral("truth"))) {
+            QSaveFile f(p.value(QStringLiteral("truth")));
+            const QByteArray json = QJsonDocument(farm->truthJson()).toJson();
+            if (!f.open(QIODevice::WriteOnly) || f.write(json) != json.size() || !f.commit()) {
+                std::fprintf(stderr, "imualign-sim: --truth: cannot write '%s'\n", qPrintable(f.fileName()));
+                return 3;
+            }
+        }
+        const auto paths = farm->portPaths();
+        for (std::size_t k = 0; k < paths.size(); ++k)
+            std::printf("imu %zu on %s\n", k, paths[k].c_str());
+    }
     std::fflush(stdout);
 
     if (pipe(g_signal_pipe) != 0)
@@ -151,6 +249,9 @@ int main(int argc, char *argv[])
     QSocketNotifier notifier(g_signal_pipe[0], QSocketNotifier::Read);
     QObject::connect(&notifier, &QSocketNotifier::activated, &app, [&] { app.quit(); });
     const int rc = app.exec();
-    sim.stop();
+    if (farm)
+        farm->stop();
+    if (sim)
+        sim->stop();
     return rc;
 }

@@ -41,19 +41,21 @@ QJsonArray matrixJson(const Eigen::Matrix3d &m)
     return rows;
 }
 
-bool writeAll(int fd, const std::uint8_t *p, std::size_t n)
+// Writes what the pty takes without blocking: like a real IMU, the simulator
+// never waits for a reader; bytes nobody takes are lost on the wire.
+std::size_t writeAvailable(int fd, const std::uint8_t *p, std::size_t n)
 {
-    while (n > 0) {
-        const ssize_t w = ::write(fd, p, n);
+    std::size_t done = 0;
+    while (done < n) {
+        const ssize_t w = ::write(fd, p + done, n - done);
         if (w < 0) {
             if (errno == EINTR)
                 continue;
-            return false;
+            break;  // EAGAIN (nobody reading fast enough) or the pty is gone
         }
-        p += w;
-        n -= std::size_t(w);
+        done += std::size_t(w);
     }
-    return true;
+    return done;
 }
 
 }  // namespace
@@ -118,10 +120,11 @@ struct SimImuFarm::Impl {
                 Unit &u = units[k];
                 std::vector<std::uint8_t> bytes;
                 SimImuStats delta;
-                std::uint64_t trailing;
+                std::uint64_t trailing, leading;
                 {
                     std::lock_guard lock(mutex);
                     trailing = u.stats.trailing_faulty;
+                    leading = u.stats.leading_faulty;
                 }
                 for (std::uint64_t f = sent; f < due; ++f) {
                     FrameFields fields = u.model->next(w_unit, o.temperature_c);
@@ -139,17 +142,29 @@ struct SimImuFarm::Impl {
                         ++trailing;
                     } else {
                         ++delta.frames_sent;
+                        if (u.stats.frames_sent + delta.frames_sent == 1)
+                            leading = trailing;  // faulty frames before the first intact one
                         trailing = 0;
                     }
                     bytes.insert(bytes.end(), frame.begin(), frame.end());
                 }
-                if (!bytes.empty() && !writeAll(u.master, bytes.data(), bytes.size()))
-                    std::fprintf(stderr, "imualign-sim: writing IMU %d failed: %s\n", k, std::strerror(errno));
+                if (!bytes.empty()) {
+                    const std::size_t written = writeAvailable(u.master, bytes.data(), bytes.size());
+                    if (written < bytes.size()) {
+                        // Frames not (fully) written never reach a reader: unread, not sent.
+                        const std::uint64_t lost = (bytes.size() - written + kFrameBytes - 1) / kFrameBytes;
+                        delta.frames_unread += lost;
+                        delta.frames_sent -= std::min(delta.frames_sent, lost);
+                        trailing = 0;
+                    }
+                }
                 std::lock_guard lock(mutex);
                 u.stats.frames_sent += delta.frames_sent;
                 u.stats.frames_dropped += delta.frames_dropped;
                 u.stats.frames_corrupted += delta.frames_corrupted;
+                u.stats.frames_unread += delta.frames_unread;
                 u.stats.trailing_faulty = trailing;
+                u.stats.leading_faulty = leading;
                 if (k == o.stop_unit && elapsed >= o.stop_after_s)
                     u.stats.stopped = true;
                 if (k == o.unplug_unit && elapsed >= o.unplug_after_s && !u.stats.unplugged) {
@@ -194,6 +209,7 @@ Status SimImuFarm::start()
         if (::openpty(&u.master, &u.slave, name, &raw, nullptr) != 0)
             return DeviceError{DeviceError::Code::Connection, "cannot create a pty for IMU " + std::to_string(k),
                                std::strerror(errno)};
+        ::fcntl(u.master, F_SETFL, ::fcntl(u.master, F_GETFL) | O_NONBLOCK);
         u.link = d_->o.dir + "/imu" + std::to_string(k);
         ::unlink(u.link.c_str());
         if (::symlink(name, u.link.c_str()) != 0)

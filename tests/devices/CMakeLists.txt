@@ -15,3 +15,4 @@ imualign_add_qtest(tst_sim_app SOURCES tst_sim_app.cpp table_test_support.h
                    LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_sim_app PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>")
 add_dependencies(tst_sim_app imualign-sim)
+imualign_add_qtest(tst_sim_imus SOURCES tst_sim_imus.cpp LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)

@@ -56,6 +56,9 @@ struct SimImuStats {
     std::uint64_t frames_sent = 0;       // written intact
     std::uint64_t frames_dropped = 0;    // generated but not sent
     std::uint64_t frames_corrupted = 0;  // written with a flipped byte
+    std::uint64_t frames_unread = 0;     // the pty was full (nobody reading): lost on the wire
+    std::uint64_t leading_faulty = 0;    // dropped/corrupted before the first intact frame
+                                         // (a reader starts counting at its first frame)
     std::uint64_t trailing_faulty = 0;   // dropped/corrupted frames since the last intact one
                                          // (no later frame reveals them to a reader yet)
     bool stopped = false;
