@@ -73,7 +73,7 @@ private slots:
         QVERIFY(p.waitForFinished(5000));
         QCOMPARE(p.exitCode(), 0);
         const QString help = QString::fromUtf8(p.readAllStandardOutput());
-        for (const char *o : {"--modbus-tcp", "--modbus-rtu", "--slave-id", "--map", "--axes", "--tick-hz", "--watchdog-ms",
+        for (const char *o : {"--modbus-tcp", "--modbus-rtu", "--imu-ports", "--units", "--truth", "--mount", "--imu-unplug", "--slave-id", "--map", "--axes", "--tick-hz", "--watchdog-ms",
                               "--max-accel-dps2", "--overspeed-dps", "--settle-s", "--settle-band-dps", "--ripple-dps",
                               "--ripple-per-rev", "--noise-dps", "--seed", "--reply-delay-ms", "--no-reply", "--exception",
                               "--estop", "--door-open", "--stall", "--drive-fault-after-s"})
@@ -83,7 +83,14 @@ private slots:
     {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("message");
-        QTest::newRow("no transport") << QStringList{} << "give exactly one of --modbus-tcp and --modbus-rtu";
+        QTest::newRow("nothing to simulate") << QStringList{} << "nothing to simulate: give --modbus-tcp, --modbus-rtu or --imu-ports";
+        QTest::newRow("both transports") << QStringList{"--modbus-tcp", "127.0.0.1:0", "--modbus-rtu", "/tmp/x"}
+                                         << "give at most one of --modbus-tcp and --modbus-rtu";
+        QTest::newRow("imu dir missing") << QStringList{"--imu-ports", "/nonexistent/dir"} << "--imu-ports: '/nonexistent/dir' is not a directory";
+        QTest::newRow("too many units") << QStringList{"--imu-ports", "/tmp", "--units", "17"} << "--units: '17' must be a number in [1, 16]";
+        QTest::newRow("bad mount") << QStringList{"--imu-ports", "/tmp", "--mount", "up"} << "--mount: 'up' is not +x, -x, +y, -y, +z or -z";
+        QTest::newRow("unplug unknown unit") << QStringList{"--imu-ports", "/tmp", "--units", "2", "--imu-unplug", "5:1"}
+                                             << "--imu-unplug: '5:1' is not UNIT:SECONDS with UNIT in 0..1";
         QTest::newRow("bad port") << QStringList{QStringLiteral("--modbus-tcp"), QStringLiteral("localhost")} << "--modbus-tcp: 'localhost' is not HOST:PORT";
         QTest::newRow("bad number") << QStringList{QStringLiteral("--modbus-tcp"), QStringLiteral("127.0.0.1:0"), QStringLiteral("--tick-hz"), QStringLiteral("fast")}
                                     << "--tick-hz: 'fast' must be a number";
