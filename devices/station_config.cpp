@@ -4,7 +4,10 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
+#include <QJsonArray>
 #include <QJsonObject>
+
+#include <Eigen/LU>
 
 #include <cmath>
 #include <set>
@@ -89,7 +92,7 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
         return DeviceError{DeviceError::Code::Config, src + "not a JSON object: " + perr.errorString().toStdString(), {}};
     StationConfig c;
     try {
-        const Reader top(doc.object(), "", {"version", "name", "table", "limits", "comment"});
+        const Reader top(doc.object(), "", {"version", "name", "table", "limits", "fixture", "comment"});
         if (int(top.number("version", 0, 0, 1e6, true, true)) != 1)
             throw ConfigError("version must be 1");
         c.name = top.text("name", "");
@@ -146,6 +149,50 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
         c.table.limits.max_rate_dps = lim.number("max_rate_dps", 0, 1e-9, 1e6, true);
         c.table.limits.max_accel_dps2 = lim.number("max_accel_dps2", 0, 1e-9, 1e9, true);
         c.table.limits.imu_range_dps = lim.number("imu_range_dps", 0, 1e-9, 1e6, true);
+        if (top.has("fixture")) {
+            const QJsonObject fo = top.object("fixture", true);
+            const Reader fx(fo, "fixture", {"id", "slots", "comment"});
+            c.fixture_id = QString::fromStdString(fx.text("id", "", true));
+            const QJsonValue sv = fo.value(QLatin1String("slots"));
+            if (!sv.isArray() || sv.toArray().isEmpty() || sv.toArray().size() > 16)
+                throw ConfigError("'fixture.slots' must be a list of 1 to 16 slots");
+            const QJsonArray arr = sv.toArray();
+            for (int k = 0; k < arr.size(); ++k) {
+                const std::string where = "fixture.slots[" + std::to_string(k) + "]";
+                if (!arr[k].isObject())
+                    throw ConfigError("'" + where + "' must be an object");
+                const Reader sr(arr[k].toObject(), where, {"port", "decoder", "baud", "fixture_R_unit", "comment"});
+                FixtureSlot slot;
+                slot.port = QString::fromStdString(sr.text("port", "", true));
+                slot.decoder = QString::fromStdString(sr.text("decoder", "binary"));
+                if (slot.decoder != QLatin1String("binary") && slot.decoder != QLatin1String("text"))
+                    throw ConfigError("'" + where + ".decoder' must be \"binary\" or \"text\"");
+                slot.baud = int(sr.number("baud", 921600, 50, 20000000, false, true));
+                const QJsonValue rv = arr[k].toObject().value(QLatin1String("fixture_R_unit"));
+                if (!rv.isUndefined()) {
+                    const QJsonArray rows = rv.toArray();
+                    bool shape = rv.isArray() && rows.size() == 3;
+                    for (int i = 0; shape && i < 3; ++i) {
+                        const QJsonArray row = rows[i].toArray();
+                        shape = rows[i].isArray() && row.size() == 3;
+                        for (int j = 0; shape && j < 3; ++j) {
+                            shape = row[j].isDouble();
+                            slot.fixture_R_unit(i, j) = row[j].toDouble();
+                        }
+                    }
+                    if (!shape)
+                        throw ConfigError("'" + where + ".fixture_R_unit' must be a 3x3 list of numbers (row-major)");
+                    const Eigen::Matrix3d r = slot.fixture_R_unit;
+                    if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+                        std::abs(r.determinant() - 1) > 1e-6)
+                        throw ConfigError("'" + where + ".fixture_R_unit' is not a rotation (orthonormal, determinant +1)");
+                }
+                for (const FixtureSlot &other : c.fixture_slots)
+                    if (other.port == slot.port)
+                        throw ConfigError("'" + where + ".port' " + slot.port.toStdString() + " is used by another slot");
+                c.fixture_slots.push_back(slot);
+            }
+        }
     } catch (const ConfigError &e) {
         return DeviceError{DeviceError::Code::Config, src + e.what(), {}};
     }

@@ -1,6 +1,7 @@
 #include "imualign/devices/station_config.h"
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTest>
@@ -62,6 +63,55 @@ private slots:
         const Outcome<StationConfig> c = parse(set(simStation(), QStringLiteral("table"), QStringLiteral("register_map"), QStringLiteral("builtin")));
         QVERIFY(c.ok());
         QCOMPARE(c.value().register_map_path, QStringLiteral("builtin"));
+    }
+    void fixture_slotsRead()
+    {
+        const Outcome<StationConfig> c = parse(simStation());
+        QVERIFY(c.ok());
+        QCOMPARE(c.value().fixture_id, QStringLiteral("fx-sim-4"));
+        QCOMPARE(c.value().fixture_slots.size(), std::size_t(4));
+        QCOMPARE(c.value().fixture_slots[2].port, QStringLiteral("/tmp/imualign-sim/imu2"));
+        QVERIFY(c.value().fixture_slots[0].fixture_R_unit == Eigen::Matrix3d::Identity());
+        QJsonObject o = simStation();
+        QJsonObject fx = o["fixture"].toObject();
+        QJsonArray slot_list = fx["slots"].toArray();
+        QJsonObject s1 = slot_list[1].toObject();
+        s1["fixture_R_unit"] = QJsonArray{QJsonArray{0, -1, 0}, QJsonArray{1, 0, 0}, QJsonArray{0, 0, 1}};  // 90 deg about z
+        slot_list[1] = s1;
+        fx["slots"] = slot_list;
+        o["fixture"] = fx;
+        const Outcome<StationConfig> r = parse(o);
+        QVERIFY2(r.ok(), r.ok() ? "" : r.error().message().c_str());
+        QCOMPARE(r.value().fixture_slots[1].fixture_R_unit(1, 0), 1.0);
+    }
+    void badFixture_isRefusedNamingTheKey_data()
+    {
+        QTest::addColumn<QJsonObject>("slot");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("no port") << QJsonObject{{"decoder", "binary"}} << "missing key 'fixture.slots[1].port'";
+        QTest::newRow("bad decoder") << QJsonObject{{"port", "/dev/x"}, {"decoder", "vendor"}} << "'fixture.slots[1].decoder' must be";
+        QTest::newRow("unknown key") << QJsonObject{{"port", "/dev/x"}, {"serial", "SN1"}} << "unknown key 'fixture.slots[1].serial'";
+        QTest::newRow("not a rotation") << QJsonObject{{"port", "/dev/x"}, {"fixture_R_unit", QJsonArray{QJsonArray{2, 0, 0}, QJsonArray{0, 1, 0}, QJsonArray{0, 0, 1}}}}
+                                        << "'fixture.slots[1].fixture_R_unit' is not a rotation";
+        QTest::newRow("mirror") << QJsonObject{{"port", "/dev/x"}, {"fixture_R_unit", QJsonArray{QJsonArray{-1, 0, 0}, QJsonArray{0, 1, 0}, QJsonArray{0, 0, 1}}}}
+                                << "'fixture.slots[1].fixture_R_unit' is not a rotation";
+        QTest::newRow("bad shape") << QJsonObject{{"port", "/dev/x"}, {"fixture_R_unit", QJsonArray{1, 0, 0}}}
+                                   << "'fixture.slots[1].fixture_R_unit' must be a 3x3 list";
+        QTest::newRow("duplicate port") << QJsonObject{{"port", "/tmp/imualign-sim/imu0"}} << "'fixture.slots[1].port' /tmp/imualign-sim/imu0 is used by another slot";
+    }
+    void badFixture_isRefusedNamingTheKey()
+    {
+        QFETCH(QJsonObject, slot);
+        QFETCH(QString, message);
+        QJsonObject o = simStation();
+        QJsonObject fx = o["fixture"].toObject();
+        QJsonArray slot_list = fx["slots"].toArray();
+        slot_list[1] = slot;
+        fx["slots"] = slot_list;
+        o["fixture"] = fx;
+        const Outcome<StationConfig> c = parse(o);
+        QVERIFY(!c.ok());
+        QVERIFY2(QString::fromStdString(c.error().message()).contains(message), c.error().message().c_str());
     }
     void badStation_isRefusedNamingTheKey_data()
     {

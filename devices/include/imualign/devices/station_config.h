@@ -11,10 +11,26 @@
 #include <QByteArray>
 #include <QString>
 
+#include <Eigen/Core>
+
+#include <vector>
+
 namespace imualign::devices {
+
+// One slot of the fixture: where its unit streams and how the unit sits.
+struct FixtureSlot {
+    QString port;                      // serial port path
+    QString decoder = QStringLiteral("binary");  // "binary" or "text"
+    qint32 baud = 921600;
+    // Nominal rotation from the unit frame to the fixture frame (M is then
+    // expressed in the unit's own frame); identity by default.
+    Eigen::Matrix3d fixture_R_unit = Eigen::Matrix3d::Identity();
+};
 
 struct StationConfig {
     std::string name;
+    QString fixture_id;                // empty when the station file has no fixture
+    std::vector<FixtureSlot> fixture_slots;  // 0..16 slots, in slot order
     ModbusTableOptions table;      // link, map (loaded), limits, heartbeat, disable_on_stop
     QString register_map_path;     // as resolved ("builtin" for the compiled-in map)
 };
