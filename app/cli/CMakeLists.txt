@@ -9,6 +9,7 @@ add_executable(imualign
   cmd_adev.cpp
   adev_plot.cpp
   cmd_table.cpp
+  cmd_record.cpp
 )
 target_compile_definitions(imualign PRIVATE
   IMUALIGN_VERSION="${PROJECT_VERSION}"

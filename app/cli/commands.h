@@ -13,5 +13,6 @@ int runPlan(const QStringList &args);
 int runDb(const QStringList &args);
 int runAdev(const QStringList &args);
 int runTable(const QStringList &args);
+int runRecord(const QStringList &args);
 
 }  // namespace imualign::cli

@@ -35,6 +35,7 @@ constexpr Verb kVerbs[] = {
     {"adev", "Allan deviation of a recording, confidence bounds and noise terms", imualign::cli::runAdev},
     {"db", "results database: history, export, stats, check", imualign::cli::runDb},
     {"table", "manual rate-table control: status, enable, disable, rate, position, stop", imualign::cli::runTable},
+    {"record", "static capture of every fixture slot into raw recordings", imualign::cli::runRecord},
 };
 
 void printUsage(std::FILE *to)
