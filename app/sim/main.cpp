@@ -88,6 +88,9 @@ int main(int argc, char *argv[])
     opt("bias-instability", "IMU bias instability (default 6).", "deg/h");
     opt("latitude-deg", "Latitude for Earth rate (default 45; 'none' to leave it out).", "deg");
     opt("mount", "Fixture axis along the table axis: +x, -x, +y, -y, +z, -z (default +z).", "axis");
+    opt("temp-rise-c", "IMU self-heating after start: T0 + rise (1 - exp(-t/tau)) (default 5; 0 = constant).", "degC");
+    opt("temp-tau-s", "Time constant of the self-heating (default 600).", "s");
+    opt("temp-coeff-dps-per-c", "Largest bias temperature coefficient per gyro, seeded (default 0.001).", "deg/s/degC");
     opt("imu-drop-rate", "Fault: probability that an IMU frame is not sent (default 0).", "p");
     opt("imu-corrupt-rate", "Fault: probability that an IMU frame has a flipped byte (default 0).", "p");
     opt("imu-stop", "Fault: IMU UNIT stops streaming after S seconds.", "unit:s");
@@ -171,6 +174,9 @@ int main(int argc, char *argv[])
             io.latitude_deg = std::numeric_limits<double>::quiet_NaN();
         else
             io.latitude_deg = number("latitude-deg", 45, -90, 90, &bad);
+        io.temperature_rise_c = number("temp-rise-c", io.temperature_rise_c, -50, 100, &bad);
+        io.temperature_tau_s = number("temp-tau-s", io.temperature_tau_s, 1e-3, 1e7, &bad);
+        io.max_temp_coeff_dps_per_c = number("temp-coeff-dps-per-c", io.max_temp_coeff_dps_per_c, 0, 10, &bad);
         io.drop_frame_rate = number("imu-drop-rate", 0, 0, 1, &bad);
         io.corrupt_frame_rate = number("imu-corrupt-rate", 0, 0, 1, &bad);
         if (p.isSet(QStringLiteral("mount"))) {

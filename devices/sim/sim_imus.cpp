@@ -116,6 +116,8 @@ struct SimImuFarm::Impl {
                 mount = table_R_fixture;
             }
             const Eigen::Vector3d w_unit = mount.transpose() * w_table;
+            const double temperature_c =
+                o.temperature_c + o.temperature_rise_c * (1.0 - std::exp(-elapsed / std::max(o.temperature_tau_s, 1e-9)));
             for (int k = 0; k < int(units.size()); ++k) {
                 Unit &u = units[k];
                 std::vector<std::uint8_t> bytes;
@@ -127,7 +129,7 @@ struct SimImuFarm::Impl {
                     leading = u.stats.leading_faulty;
                 }
                 for (std::uint64_t f = sent; f < due; ++f) {
-                    FrameFields fields = u.model->next(w_unit, o.temperature_c);
+                    FrameFields fields = u.model->next(w_unit, temperature_c);
                     if (u.stats.unplugged || u.stats.stopped)
                         continue;
                     if (o.drop_frame_rate > 0 && u01(fault_rng) < o.drop_frame_rate) {
@@ -189,6 +191,11 @@ SimImuFarm::SimImuFarm(SimImuOptions options, std::function<TableMotion()> motio
         Unit u;
         ImuTruth t = randomImuTruth(d_->o.seed * 1000 + std::uint64_t(k), d_->o.max_misalignment_deg, d_->o.max_scale);
         t.noise = d_->o.noise;
+        std::mt19937_64 tc_rng(t.seed ^ 0x7E3Cull);
+        std::uniform_real_distribution<double> tc(-d_->o.max_temp_coeff_dps_per_c, d_->o.max_temp_coeff_dps_per_c);
+        for (int i = 0; i < 3; ++i)
+            t.noise.temp_coeff_dps_per_c[i] = tc(tc_rng);
+        t.reference_temperature_c = d_->o.temperature_c;
         t.sample_rate_hz = d_->o.rate_hz;
         u.model = std::make_unique<ImuModel>(t);
         d_->units.push_back(std::move(u));
@@ -273,9 +280,15 @@ QJsonObject SimImuFarm::truthJson() const
                                  {"bias_dps", QJsonArray{t.bias_dps[0], t.bias_dps[1], t.bias_dps[2]}},
                                  {"arw_deg_per_rt_h", t.noise.arw_deg_per_rt_h},
                                  {"bias_instability_dph", t.noise.bias_instability_dph},
+                                 {"temp_coeff_dps_per_c", QJsonArray{t.noise.temp_coeff_dps_per_c[0], t.noise.temp_coeff_dps_per_c[1],
+                                                                     t.noise.temp_coeff_dps_per_c[2]}},
+                                 {"reference_temperature_c", t.reference_temperature_c},
                                  {"seed", QString::number(t.seed)}});
     }
     return QJsonObject{{"rate_hz", d_->o.rate_hz},
+                       {"temperature_c", d_->o.temperature_c},
+                       {"temperature_rise_c", d_->o.temperature_rise_c},
+                       {"temperature_tau_s", d_->o.temperature_tau_s},
                        {"latitude_deg", std::isfinite(d_->o.latitude_deg) ? QJsonValue(d_->o.latitude_deg) : QJsonValue()},
                        {"seed", QString::number(d_->o.seed)},
                        {"units", units}};

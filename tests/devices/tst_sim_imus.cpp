@@ -85,6 +85,7 @@ private slots:
         o.noise.arw_deg_per_rt_h = 0;
         o.noise.bias_instability_dph = 0;
         o.latitude_deg = std::numeric_limits<double>::quiet_NaN();  // no Earth rate
+        o.temperature_rise_c = 0;                                   // constant temperature: constant bias
         SimImuFarm farm(o, [] { return TableMotion{100.0, 0.0}; });
         farm.setMount(*mountRotation("+y"));  // fixture +y along the table axis
         QVERIFY(farm.start());
@@ -101,6 +102,35 @@ private slots:
         const QJsonObject truth = farm.truthJson();
         QCOMPARE(truth["units"].toArray().size(), 2);
         QCOMPARE(truth["units"].toArray()[1].toObject()["M_true"].toArray()[0].toArray()[1].toDouble(), farm.truth(1).M(0, 1));
+    }
+
+    void warmUp_biasFollowsTemperature()
+    {
+        QTemporaryDir dir;
+        SimImuOptions o;
+        o.dir = dir.path().toStdString();
+        o.seed = 9;
+        o.noise.arw_deg_per_rt_h = 0;
+        o.noise.bias_instability_dph = 0;
+        o.latitude_deg = std::numeric_limits<double>::quiet_NaN();
+        o.temperature_rise_c = 10;
+        o.temperature_tau_s = 0.5;  // a fast warm-up, so the test sees it
+        o.max_temp_coeff_dps_per_c = 0.01;
+        SimImuFarm farm(o, [] { return TableMotion{}; });
+        QVERIFY(farm.start());
+        auto readers = openReaders(farm);
+        QCOMPARE(readers.size(), std::size_t(1));
+        QTRY_VERIFY_WITH_TIMEOUT(readers[0]->status().counters.frames_ok > 2460 * 3, 20000);
+        farm.stop();
+        const std::vector<ImuSample> s = readers[0]->buffer().take();
+        const ImuTruth &t = farm.truth(0);
+        // Late samples: near T0 + 10 degC; the gyro output follows bias + coefficient * (T - T0).
+        const ImuSample &last = s.back();
+        QVERIFY2(last.temperature_c > 34 && last.temperature_c <= 35.01, qPrintable(QString::number(last.temperature_c)));
+        for (int i = 0; i < 3; ++i)
+            QCOMPARE_LE(std::abs(last.gyro_dps[i] - (t.bias_dps[i] + t.noise.temp_coeff_dps_per_c[i] * (last.temperature_c - 25.0))),
+                        3 * FrameScale{}.gyro_lsb_dps + std::abs(t.noise.temp_coeff_dps_per_c[i]) * 0.006);
+        QVERIFY(farm.truthJson()["units"].toArray()[0].toObject()["temp_coeff_dps_per_c"].toArray().size() == 3);
     }
 
     void unpluggedUnit_reportedNeighboursContinue()

@@ -42,7 +42,12 @@ struct SimImuOptions {
     double max_misalignment_deg = 1.0;
     double max_scale = 0.005;
     double latitude_deg = 45.0;      // Earth rate 15.041 deg/h; NaN disables it
-    double temperature_c = 25.0;
+    double temperature_c = 25.0;     // at start
+    // Self-heating after power-up: T(t) = T0 + rise (1 - exp(-t / tau)); the
+    // bias follows through each unit's temperature coefficient.
+    double temperature_rise_c = 5.0;
+    double temperature_tau_s = 600.0;
+    double max_temp_coeff_dps_per_c = 0.001;  // per gyro, seeded in +/- this
     // Faults (probabilities per frame; times from start()).
     double drop_frame_rate = 0;      // frames never sent (the reader sees a counter gap)
     double corrupt_frame_rate = 0;   // one byte of the frame flipped (the reader sees a bad CRC)
