@@ -10,12 +10,16 @@
 #include <QStandardPaths>
 #include <QSysInfo>
 #include <QUuid>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
 
 #include <cmath>
 #include <optional>
 #include <set>
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 // Q_INIT_RESOURCE declares a function in the current namespace, so it must be
@@ -33,6 +37,48 @@ constexpr int kMaxIdChars = 256;         // ids, names, versions, serials
 constexpr int kMaxMessageChars = 65536;  // messages and reasons
 
 QAtomicInteger<quint64> g_connection_counter;
+
+QString cleanMarkerPath(const QString &path) { return path + QStringLiteral(".clean"); }
+
+// Size and modification time (ns) of the database file; empty if it is missing.
+std::optional<std::pair<qint64, qint64>> fileStamp(const QString &path)
+{
+    struct stat st {};
+    if (::stat(QFile::encodeName(path).constData(), &st) != 0)
+        return std::nullopt;
+    return std::pair<qint64, qint64>{qint64(st.st_size), qint64(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec};
+}
+
+void writeCleanMarker(const QString &path, const QDateTime &last_full_check)
+{
+    const auto stamp = fileStamp(path);
+    if (!stamp || QFileInfo(path + QStringLiteral("-wal")).size() > 0)
+        return;  // not a clean close: the next open scans
+    QSaveFile f(cleanMarkerPath(path));
+    const QByteArray json = QJsonDocument(QJsonObject{{"size", stamp->first},
+                                                      {"mtime_ns", QString::number(stamp->second)},
+                                                      {"last_full_check_utc", last_full_check.toUTC().toString(Qt::ISODateWithMs)}})
+                                .toJson(QJsonDocument::Compact);
+    if (f.open(QIODevice::WriteOnly) && f.write(json) == json.size())
+        f.commit();
+}
+
+// The time of the last full scan when the marker proves a clean close of this
+// very file within the interval; invalid otherwise.
+QDateTime trustedCleanClose(const QString &path, int interval_days)
+{
+    QFile f(cleanMarkerPath(path));
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+    const auto stamp = fileStamp(path);
+    const QDateTime checked = QDateTime::fromString(o.value(QLatin1String("last_full_check_utc")).toString(), Qt::ISODateWithMs);
+    if (!stamp || o.value(QLatin1String("size")).toInteger(-1) != stamp->first ||
+        o.value(QLatin1String("mtime_ns")).toString() != QString::number(stamp->second) || !checked.isValid() ||
+        checked.addDays(interval_days) < QDateTime::currentDateTimeUtc() || QFileInfo(path + QStringLiteral("-wal")).size() > 0)
+        return {};
+    return checked;
+}
 
 // The kernel's start time of a process (clock ticks since boot, /proc/PID/stat
 // field 22): with the pid it names a process unambiguously, even after pid reuse.
@@ -247,14 +293,23 @@ SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<
                                                                : QStringLiteral(" (use a newer imualign)")));
         return;
     }
-    QSqlQuery qc = run(db, what, QStringLiteral("PRAGMA quick_check"));
-    QStringList problems;
-    while (qc.next())
-        problems << qc.value(0).toString();
-    qc.finish();
-    if (problems != QStringList{QStringLiteral("ok")})
-        throw StoreError(QStringLiteral("database '%1' fails its integrity check (%2); refusing to write into it")
-                             .arg(path, problems.mid(0, 3).join(QStringLiteral("; "))));
+    // A clean close by the last writer (and nothing touched since) lets the
+    // full scan wait until its interval is up; the marker goes now, so a crash
+    // from here on means a scan at the next open.
+    last_full_check_ = trustedCleanClose(path, options_.full_check_interval_days);
+    QFile::remove(cleanMarkerPath(path));
+    scanned_ = !last_full_check_.isValid();
+    if (scanned_) {
+        QSqlQuery qc = run(db, what, QStringLiteral("PRAGMA quick_check"));
+        QStringList problems;
+        while (qc.next())
+            problems << qc.value(0).toString();
+        qc.finish();
+        if (problems != QStringList{QStringLiteral("ok")})
+            throw StoreError(QStringLiteral("database '%1' fails its integrity check (%2); refusing to write into it")
+                                 .arg(path, problems.mid(0, 3).join(QStringLiteral("; "))));
+        last_full_check_ = QDateTime::currentDateTimeUtc();
+    }
     QSqlQuery wal = run(db, what, QStringLiteral("PRAGMA journal_mode = WAL"));
     if (!wal.next() || wal.value(0).toString().toLower() != QLatin1String("wal"))
         throw StoreError(QStringLiteral("database '%1': cannot switch to WAL journal mode").arg(path));
@@ -316,9 +371,12 @@ SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<
 SqliteStore::~SqliteStore()
 {
     const QString name = impl_->connection;
-    impl_->db.close();
+    const bool writer = impl_->db.isOpen() && !options_.read_only && last_full_check_.isValid();
+    impl_->db.close();  // the last connection checkpoints and removes the WAL
     impl_->db = QSqlDatabase();
     QSqlDatabase::removeDatabase(name);
+    if (writer)
+        writeCleanMarker(options_.path, last_full_check_);
 }
 
 int SqliteStore::schemaVersion() const

@@ -208,8 +208,17 @@ int main(int argc, char **argv)
         std::printf("open for reading (CLI verbs): %.1f ms\n", ms(Clock::now() - t));
     }
     t = Clock::now();
+    {
+        SqliteStore first({path});
+        std::printf("open for writing, %s: %.0f ms\n",
+                    first.integrityScanned() ? "full integrity scan (no clean-close marker)" : "after a clean close (scan skipped)",
+                    ms(Clock::now() - t));
+    }
+    t = Clock::now();
     SqliteStore store({path});
-    std::printf("open for writing (quick_check of the whole file, pragmas, recovery scan): %.0f ms\n", ms(Clock::now() - t));
+    std::printf("open for writing again, %s: %.1f ms\n",
+                store.integrityScanned() ? "full integrity scan" : "after the clean close just made (scan skipped)",
+                ms(Clock::now() - t));
 
     std::mt19937_64 rng(7);
     std::uniform_int_distribution<qint64> pick(0, present * 4 * 9 / 10);

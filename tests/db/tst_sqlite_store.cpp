@@ -211,6 +211,45 @@ private slots:
         QVERIFY2(e.contains("integrity check") || e.contains("malformed"), qPrintable(e));
     }
 
+    // The full scan is skipped only after a clean close of this very file.
+    void integrityScan_skippedOnlyAfterACleanClose()
+    {
+        const QString path = freshPath("scan.sqlite");
+        {
+            SqliteStore store({path});
+            QVERIFY(store.integrityScanned());  // new file: no marker
+            writeRun(store, 1);
+        }
+        QVERIFY(QFile::exists(path + ".clean"));
+        {
+            SqliteStore store({path});
+            QVERIFY(!store.integrityScanned());           // clean close, recent scan
+            QVERIFY(!QFile::exists(path + ".clean"));     // gone while a writer has the file
+            writeRun(store, 2);
+        }
+        {
+            SqliteOptions o{path};
+            o.full_check_interval_days = 0;  // the last scan is always too old
+            SqliteStore store(o);
+            QVERIFY(store.integrityScanned());
+        }
+        // A crash leaves no marker.
+        QFile::remove(path + ".clean");
+        { SqliteStore store({path}); QVERIFY(store.integrityScanned()); }
+        // The file changed while closed (copied over, restored, touched).
+        QVERIFY(QFile::exists(path + ".clean"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.setFileTime(QDateTime::currentDateTimeUtc().addSecs(-3600), QFileDevice::FileModificationTime));
+        f.close();
+        { SqliteStore store({path}); QVERIFY(store.integrityScanned()); QVERIFY(store.check().ok()); }
+        // Readers neither need nor touch the marker.
+        SqliteOptions ro{path};
+        ro.read_only = true;
+        { SqliteStore reader(ro); QVERIFY(!reader.integrityScanned()); }
+        QVERIFY(QFile::exists(path + ".clean"));
+    }
+
     void newerSchema_refused()
     {
         const QString path = freshPath("newer.sqlite");

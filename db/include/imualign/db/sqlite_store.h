@@ -2,8 +2,9 @@
 // The embedded results store: one SQLite file on the station.
 //
 // At open for writing: refuses a file that is not an SQLite database, fails
-// its quick integrity check (PRAGMA quick_check reads the whole file: about
-// 7 ms per MB here), or carries a newer schema than this build knows; applies
+// its integrity scan (PRAGMA quick_check, about 7-20 ms per MB here; see
+// SqliteOptions::full_check_interval_days for when it is skipped), or carries a
+// newer schema than this build knows; applies
 // forward migrations (PRAGMA user_version); sets WAL, synchronous=FULL,
 // foreign keys and a busy timeout; marks runs whose writing process is gone
 // as aborted (the crash-recovery rule). Not thread-safe: one store per thread.
@@ -30,6 +31,12 @@ struct SqliteOptions {
     // false only for bulk imports and benchmarks: a station always syncs each
     // commit to disk (synchronous=FULL) so a power cut loses no committed step.
     bool synchronous_full = true;
+    // The writer's full integrity scan (PRAGMA quick_check) reads the whole
+    // file. It is skipped when the file was closed cleanly by a writer (a
+    // "<path>.clean" marker with the file's size and modification time, which
+    // both still match, and no WAL left over) and the last full scan is younger
+    // than this; a crash, a file changed while closed, or an old scan means a scan.
+    int full_check_interval_days = 7;
 };
 
 // The schema version this build writes; migrations 1..kSchemaVersion ship in
@@ -67,6 +74,8 @@ public:
     // Runs marked aborted by the crash-recovery rule when this store opened.
     const QStringList &recoveredRuns() const { return recovered_; }
     int schemaVersion() const;
+    // Whether this open ran the full integrity scan (false: trusted a clean close).
+    bool integrityScanned() const { return scanned_; }
     QString path() const { return options_.path; }
 
 private:
@@ -74,6 +83,8 @@ private:
     std::unique_ptr<Impl> impl_;
     SqliteOptions options_;
     QStringList recovered_;
+    bool scanned_ = false;
+    QDateTime last_full_check_;
 };
 
 }  // namespace imualign::db
