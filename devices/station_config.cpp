@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonArray>
+#include <QRegularExpression>
 #include <QJsonObject>
 
 #include <Eigen/LU>
@@ -92,10 +93,19 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
         return DeviceError{DeviceError::Code::Config, src + "not a JSON object: " + perr.errorString().toStdString(), {}};
     StationConfig c;
     try {
-        const Reader top(doc.object(), "", {"version", "name", "table", "limits", "fixture", "comment"});
+        const Reader top(doc.object(), "", {"version", "name", "id", "table", "limits", "fixture", "database", "comment"});
         if (int(top.number("version", 0, 0, 1e6, true, true)) != 1)
             throw ConfigError("version must be 1");
         c.name = top.text("name", "");
+        c.station_id = QString::fromStdString(top.text("id", c.name));
+        if (top.has("database")) {
+            const Reader dbr(top.object("database", true), "database", {"path", "serial_pattern", "comment"});
+            const QString db_path = QString::fromStdString(dbr.text("path", ""));
+            c.database_path = db_path.isEmpty() || QFileInfo(db_path).isAbsolute() ? db_path : QDir(base_dir).filePath(db_path);
+            c.serial_pattern = QString::fromStdString(dbr.text("serial_pattern", ""));
+            if (!c.serial_pattern.isEmpty() && !QRegularExpression(c.serial_pattern).isValid())
+                throw ConfigError("'database.serial_pattern' is not a valid regular expression");
+        }
         const Reader t(top.object("table", true), "table",
                        {"transport", "tcp", "rtu", "register_map", "response_timeout_ms", "byte_timeout_ms", "retries",
                         "retry_backoff_ms", "heartbeat_period_ms", "disable_on_stop"});

@@ -98,11 +98,13 @@ int runExport(const QStringList &args)
                                 "Exit code 1 when the unit has no passing run."));
     p.addPositional(QStringLiteral("SERIAL"), QStringLiteral("The unit's serial number."));
     addDbOption(p);
-    p.addValueOption(QStringLiteral("format"), QStringLiteral("json, csv or c-header."), QStringLiteral("format"));
+    p.addValueOption(QStringLiteral("format"), QStringLiteral("json, csv or c-header (--json alone means json)."), QStringLiteral("format"));
     p.addValueOption(QStringLiteral("output"), QStringLiteral("Write to this file (atomically) instead of stdout."), QStringLiteral("file"));
     if (!p.parse(args))
         return kExitOk;
-    const QString format_text = p.text(QStringLiteral("format"));
+    if (p.json() && p.isSet(QStringLiteral("format")) && p.text(QStringLiteral("format")) != QLatin1String("json"))
+        throw UsageError(QStringLiteral("--json and --format %1 contradict each other").arg(p.text(QStringLiteral("format"))));
+    const QString format_text = p.json() && !p.isSet(QStringLiteral("format")) ? QStringLiteral("json") : p.text(QStringLiteral("format"));
     const auto format = exportFormatFromString(format_text);
     if (!format)
         throw UsageError(QStringLiteral("--format: '%1' is not json, csv or c-header").arg(format_text));

@@ -135,6 +135,8 @@ private slots:
         QTest::newRow("unknown sub-command") << QStringList{"db", "drop"} << 2 << "unknown db command 'drop'";
         QTest::newRow("missing serial") << QStringList{"db", "history"} << 2 << "missing argument SERIAL";
         QTest::newRow("bad format") << QStringList{"db", "export", "SN1", "--format", "xml"} << 2 << "--format: 'xml'";
+        QTest::newRow("json against format") << QStringList{"db", "export", "SN1", "--json", "--format", "csv"} << 2
+                                             << "--json and --format csv contradict each other";
         QTest::newRow("bad date") << QStringList{"db", "stats", "--since", "yesterday"} << 2 << "--since: 'yesterday'";
         QTest::newRow("missing database") << QStringList{"db", "check", "--db", "/nonexistent/x.sqlite"} << 3
                                           << "database '/nonexistent/x.sqlite' does not exist";

@@ -84,6 +84,21 @@ private slots:
         QVERIFY2(r.ok(), r.ok() ? "" : r.error().message().c_str());
         QCOMPARE(r.value().fixture_slots[1].fixture_R_unit(1, 0), 1.0);
     }
+    void database_keysRead()
+    {
+        QJsonObject o = simStation();
+        QCOMPARE(parse(o).value().station_id, QStringLiteral("sim-01"));
+        QVERIFY(parse(o).value().database_path.isEmpty());  // the default location
+        o["database"] = QJsonObject{{"path", "results/line1.sqlite"}, {"serial_pattern", "SN[0-9]{6}"}};
+        const Outcome<StationConfig> c = parse(o);
+        QVERIFY(c.ok());
+        QCOMPARE(c.value().database_path, QStringLiteral(IMUALIGN_RESOURCES_DIR "/stations/results/line1.sqlite"));
+        QCOMPARE(c.value().serial_pattern, QStringLiteral("SN[0-9]{6}"));
+        o["database"] = QJsonObject{{"serial_pattern", "SN[0-9"}};
+        QVERIFY(QString::fromStdString(parse(o).error().message()).contains("'database.serial_pattern' is not a valid regular expression"));
+        o["database"] = QJsonObject{{"file", "x"}};
+        QVERIFY(QString::fromStdString(parse(o).error().message()).contains("unknown key 'database.file'"));
+    }
     void badFixture_isRefusedNamingTheKey_data()
     {
         QTest::addColumn<QJsonObject>("slot");

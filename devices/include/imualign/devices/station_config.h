@@ -29,6 +29,9 @@ struct FixtureSlot {
 
 struct StationConfig {
     std::string name;
+    QString station_id;                // "id": the station's name in the results database
+    QString database_path;             // "database.path"; empty: the user's data directory default
+    QString serial_pattern;            // "database.serial_pattern"; empty: the store's default
     QString fixture_id;                // empty when the station file has no fixture
     std::vector<FixtureSlot> fixture_slots;  // 0..16 slots, in slot order
     ModbusTableOptions table;      // link, map (loaded), limits, heartbeat, disable_on_stop
