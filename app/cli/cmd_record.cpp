@@ -67,7 +67,7 @@ int runRecord(const QStringList &args)
         throw UsageError(QStringLiteral("--out: cannot create '%1'").arg(parent.filePath(name)));
     const QDir dir(parent.filePath(name));
 
-    if (::pipe(g_pipe) != 0)
+    if (g_pipe[0] < 0 && ::pipe(g_pipe) != 0)
         throw UsageError(QStringLiteral("cannot set up signal handling"));
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -114,6 +114,8 @@ int runRecord(const QStringList &args)
         // counters are taken as the baseline of this recording.
         QTimer::singleShot(300, &loop, &QEventLoop::quit);
         loop.exec();
+    }
+    if (fault.isEmpty()) {
         for (std::size_t k = 0; k < units.size(); ++k) {
             units[k].reader->buffer().take();
             at_start[k] = units[k].reader->status().counters;
