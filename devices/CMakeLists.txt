@@ -14,6 +14,7 @@ add_library(devices STATIC
   include/imualign/devices/modbus_rate_table.h
   station_config.cpp
   sim/sim_controller.cpp
+  sim/sim_controller_registers.cpp
   sim/sim_imus.cpp
   recording.cpp
   imu_reader.cpp

@@ -1,5 +1,7 @@
 #include "imualign/devices/sim_controller.h"
 
+#include "sim_controller_impl.h"
+
 #include "imualign/devices/register_codec.h"
 #include "imualign/devices/sim_registers.h"
 
@@ -33,14 +35,7 @@ SimOptions::SimOptions() : map(defaultRegisterMap()) {}
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-struct Setpoints {
-    double rate_dps = 0;
-    double accel_dps2 = 0;
-    double position_deg = 0;
-    double move_rate_dps = 0;
-};
+using Clock = SimClock;
 
 DeviceError sysError(const std::string &what)
 {
@@ -48,46 +43,6 @@ DeviceError sysError(const std::string &what)
 }
 
 }  // namespace
-
-struct SimController::Impl {
-    explicit Impl(SimOptions o) : opt(std::move(o)), model(opt.model), setpoints(size_t(opt.model.axes)) {}
-
-    SimOptions opt;
-    mutable std::mutex mutex;  // guards model, mapping, faults, counters
-    mutable std::condition_variable ticked;
-    TableModel model;
-    std::vector<Setpoints> setpoints;
-    modbus_t *ctx = nullptr;
-    modbus_mapping_t *mapping = nullptr;
-    int listen_fd = -1;
-    int pty_master = -1;
-    int pty_slave = -1;
-    std::string pty_name;
-    int bound_port = 0;
-    int wake[2] = {-1, -1};
-    std::thread thread;
-    std::atomic<bool> running{false};
-
-    // Faults
-    int reply_delay_ms = 0;
-    int drop_count = 0;
-    int exception_code = 0;
-    int exception_count = 0;
-    double drive_fault_at_s = -1;
-    std::uint64_t heartbeat_count = 0;
-    std::uint64_t request_count = 0;
-
-    Status setup();
-    void loop();
-    bool serveOne(int fd);  // false: the TCP client went away
-    void tick(double dt_s);
-    void publish();
-    bool applyFaultRegister(int address, std::uint16_t value);
-    int onWrite(bool bits, int address, int count);  // returns exception code or 0
-    std::vector<std::uint16_t> readWords(const RegisterSpec &s, int axis) const;
-    void writeWords(const RegisterSpec &s, int axis, const std::vector<std::uint16_t> &w);
-    void teardown();
-};
 
 Status SimController::Impl::setup()
 {
@@ -169,196 +124,6 @@ Status SimController::Impl::setup()
         model.setStall(opt.stall_axis, true);
     publish();
     return ok();
-}
-
-std::vector<std::uint16_t> SimController::Impl::readWords(const RegisterSpec &s, int axis) const
-{
-    const int a = opt.map.address(s, axis);
-    std::vector<std::uint16_t> w(size_t(s.words()));
-    for (int i = 0; i < s.words(); ++i) {
-        switch (s.kind) {
-        case RegisterKind::Holding: w[size_t(i)] = mapping->tab_registers[a + i]; break;
-        case RegisterKind::Input: w[size_t(i)] = mapping->tab_input_registers[a + i]; break;
-        case RegisterKind::Coil: w[size_t(i)] = mapping->tab_bits[a + i]; break;
-        case RegisterKind::Discrete: w[size_t(i)] = mapping->tab_input_bits[a + i]; break;
-        }
-    }
-    return w;
-}
-
-void SimController::Impl::writeWords(const RegisterSpec &s, int axis, const std::vector<std::uint16_t> &w)
-{
-    const int a = opt.map.address(s, axis);
-    for (int i = 0; i < s.words(); ++i) {
-        switch (s.kind) {
-        case RegisterKind::Holding: mapping->tab_registers[a + i] = w[size_t(i)]; break;
-        case RegisterKind::Input: mapping->tab_input_registers[a + i] = w[size_t(i)]; break;
-        case RegisterKind::Coil: mapping->tab_bits[a + i] = std::uint8_t(w[size_t(i)] != 0); break;
-        case RegisterKind::Discrete: mapping->tab_input_bits[a + i] = std::uint8_t(w[size_t(i)] != 0); break;
-        }
-    }
-}
-
-void SimController::Impl::publish()
-{
-    const RegisterMap &m = opt.map;
-    auto put = [&](const char *name, int axis, double value) {
-        if (const RegisterSpec *s = m.find(name)) {
-            if (auto w = encodeValue(*s, value))
-                writeWords(*s, axis, w.value());
-        }
-    };
-    put(fn::kModelId, 0, sim::kModelId);
-    put(fn::kFirmware, 0, sim::kFirmwareVersion);
-    for (int axis = 0; axis < model.axes(); ++axis) {
-        const AxisState &st = model.axis(axis);
-        put(fn::kMeasuredRate, axis, st.measured_rate_dps);
-        // Position register rounds to its resolution; keep it inside [0, 360).
-        put(fn::kPosition, axis, st.position_deg);
-        const RegisterSpec &status = m.at(fn::kStatus);
-        std::uint32_t bits = 0;
-        auto flag = [&](const char *bit, bool on) {
-            const auto it = status.bits.find(bit);
-            if (it != status.bits.end() && on)
-                bits |= 1u << it->second;
-        };
-        flag("enabled", st.enabled);
-        flag("in_motion", st.in_motion);
-        flag("at_rate", st.at_rate);
-        flag("in_position", st.in_position);
-        flag("fault", st.fault);
-        flag("estop", st.estop);
-        flag("door_open", st.door_open);
-        flag("watchdog", st.watchdog_tripped);
-        writeWords(status, axis, encodeRaw(status, bits));
-        put(fn::kFaultCode, axis, st.fault_code);
-        // A real drive shows its enable state on the enable coil too.
-        const RegisterSpec &en = m.at(fn::kServoEnable);
-        if (en.kind == RegisterKind::Coil)
-            writeWords(en, axis, {std::uint16_t(st.enabled)});
-    }
-}
-
-void SimController::Impl::tick(double dt_s)
-{
-    const double step = 1.0 / opt.tick_hz;
-    while (dt_s > 1e-12) {
-        const double h = std::min(step, dt_s);
-        model.step(h);
-        dt_s -= h;
-    }
-    if (drive_fault_at_s >= 0 && model.time_s() >= drive_fault_at_s) {
-        model.injectDriveFault(0, kFaultDrive);
-        drive_fault_at_s = -2;  // once
-    }
-    publish();
-}
-
-bool SimController::Impl::applyFaultRegister(int address, std::uint16_t v)
-{
-    switch (address) {
-    case sim::kFaultReplyDelayMs: reply_delay_ms = v; return true;
-    case sim::kFaultDropReplies: drop_count = v; return true;
-    case sim::kFaultExceptionCode: exception_code = v; return true;
-    case sim::kFaultExceptionCount: exception_count = v; return true;
-    case sim::kFaultEStop:
-        if (v)
-            model.emergencyStop();
-        else
-            model.releaseEStop();
-        return true;
-    case sim::kFaultDoorOpen: model.setDoorOpen(v != 0); return true;
-    case sim::kFaultStallAxis:
-        for (int a = 0; a < model.axes(); ++a)
-            model.setStall(a, v == a + 1);
-        return true;
-    case sim::kFaultDriveFault:
-        if (v >= 1 && v <= model.axes())
-            model.injectDriveFault(v - 1, kFaultDrive);
-        return true;
-    default: return false;
-    }
-}
-
-int SimController::Impl::onWrite(bool bits, int address, int count)
-{
-    int exception = 0;
-    for (int a = address; a < address + count; ++a)
-        if (!bits && a >= sim::kFaultBase && a < sim::kFaultEnd)
-            applyFaultRegister(a, mapping->tab_registers[a]);
-    const RegisterMap &m = opt.map;
-    auto touched = [&](const RegisterSpec &s, int axis) {
-        const bool isBits = s.kind == RegisterKind::Coil;
-        if (isBits != bits || (s.kind != RegisterKind::Holding && s.kind != RegisterKind::Coil))
-            return false;
-        const int lo = m.address(s, axis), hi = lo + s.words();
-        return lo < address + count && address < hi;
-    };
-    auto value = [&](const RegisterSpec &s, int axis) { return decodeValue(s, readWords(s, axis)); };
-    const bool first_motion = drive_fault_at_s == -1;
-    bool motion = false;
-    for (int axis = 0; axis < model.axes(); ++axis) {
-        Setpoints &sp = setpoints[size_t(axis)];
-        const AxisState &st = model.axis(axis);
-        // Set points first, then enable and command, whatever their address order.
-        bool rate_changed = false;
-        if (const RegisterSpec &s = m.at(fn::kRateCommand); touched(s, axis)) {
-            sp.rate_dps = value(s, axis);
-            rate_changed = true;
-        }
-        if (const RegisterSpec &s = m.at(fn::kAccelLimit); touched(s, axis)) {
-            sp.accel_dps2 = value(s, axis);
-            rate_changed = true;
-        }
-        if (const RegisterSpec &s = m.at(fn::kPositionCommand); touched(s, axis))
-            sp.position_deg = value(s, axis);
-        if (const RegisterSpec *s = m.find(fn::kMoveRate); s && touched(*s, axis))
-            sp.move_rate_dps = value(*s, axis);
-        // A drive in rate mode follows a new set point at once.
-        if (rate_changed && st.mode == AxisMode::Rate)
-            model.commandRate(axis, sp.rate_dps, sp.accel_dps2 > 0 ? sp.accel_dps2 : opt.model.axis.max_accel_dps2);
-        if (const RegisterSpec &s = m.at(fn::kServoEnable); touched(s, axis)) {
-            const CommandResult r = value(s, axis) != 0 ? model.enable(axis) : model.disable(axis);
-            if (r != CommandResult::Accepted)
-                exception = MODBUS_EXCEPTION_SLAVE_OR_SERVER_FAILURE;
-        }
-        if (const RegisterSpec &s = m.at(fn::kCommand); touched(s, axis)) {
-            const auto code = int(decodeRaw(s, readWords(s, axis)));
-            std::string name;
-            for (const auto &[n, v] : s.values)
-                if (v == code)
-                    name = n;
-            CommandResult r = CommandResult::BadValue;
-            const double accel = sp.accel_dps2 > 0 ? sp.accel_dps2 : opt.model.axis.max_accel_dps2;
-            if (name == "rate") {
-                r = model.commandRate(axis, sp.rate_dps, accel);
-                motion = true;
-            } else if (name == "position") {
-                r = model.moveTo(axis, sp.position_deg, sp.move_rate_dps, accel);
-                motion = true;
-            } else if (name == "stop") {
-                r = model.stop(axis);
-            } else if (name == "estop") {
-                model.emergencyStop();
-                r = CommandResult::Accepted;
-            } else if (name == "reset") {
-                r = model.resetFault(axis);
-            } else if (code == 0) {
-                r = CommandResult::Accepted;  // "no command"
-            }
-            if (r != CommandResult::Accepted)
-                exception = code == 0 || name.empty() ? MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE
-                                                      : MODBUS_EXCEPTION_SLAVE_OR_SERVER_FAILURE;
-            else if (motion && first_motion && opt.drive_fault_after_s >= 0)
-                drive_fault_at_s = model.time_s() + opt.drive_fault_after_s;
-        }
-    }
-    if (const RegisterSpec &s = m.at(fn::kHeartbeat); touched(s, 0)) {
-        model.heartbeat();
-        ++heartbeat_count;
-    }
-    publish();
-    return exception;
 }
 
 bool SimController::Impl::serveOne(int fd)

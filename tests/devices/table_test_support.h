@@ -6,13 +6,30 @@
 #include "imualign/devices/sim_controller.h"
 
 #include <QString>
+#include <QTest>
 #include <QTemporaryDir>
 
 #include <algorithm>
 #include <chrono>
 #include <memory>
 
+// A device call that returns Outcome/Status must succeed; the message names why not.
+#define QVERIFY_OK(expr)                                                             \
+    do {                                                                             \
+        const auto r_ = (expr);                                                      \
+        QVERIFY2(r_.ok(), r_.ok() ? "" : r_.error().message().c_str());              \
+    } while (0)
+
 namespace imualign::test {
+
+// Data rows for a test that runs over both transports.
+inline void addTransportRows()
+{
+    QTest::addColumn<bool>("rtu");
+    QTest::newRow("tcp") << false;
+    QTest::newRow("rtu") << true;
+}
+
 
 using namespace std::chrono_literals;
 using devices::ModbusTableOptions;

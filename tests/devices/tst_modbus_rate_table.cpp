@@ -24,12 +24,6 @@ using namespace imualign::test;
         QVERIFY2(id_.ok(), id_.ok() ? "" : id_.error().message().c_str());           \
     } while (0)
 
-#define QVERIFY_OK(expr)                                                             \
-    do {                                                                             \
-        const auto r_ = (expr);                                                      \
-        QVERIFY2(r_.ok(), r_.ok() ? "" : r_.error().message().c_str());              \
-    } while (0)
-
 namespace {
 
 bool atRate(SimController &sim, double rate, std::chrono::milliseconds within = 2000ms)
@@ -41,16 +35,8 @@ bool atRate(SimController &sim, double rate, std::chrono::milliseconds within = 
 
 class TstModbusRateTable : public QObject {
     Q_OBJECT
-private:
-    void transports()
-    {
-        QTest::addColumn<bool>("rtu");
-        QTest::newRow("tcp") << false;
-        QTest::newRow("rtu") << true;
-    }
-
 private slots:
-    void connect_identifiesController_data() { transports(); }
+    void connect_identifiesController_data() { addTransportRows(); }
     void connect_identifiesController()
     {
         QFETCH(bool, rtu);
@@ -95,7 +81,7 @@ private slots:
         QVERIFY2(id.error().context.find("rtu /nonexistent/ttyTable 115200 8N1 slave 1") != std::string::npos,
                  id.error().context.c_str());
     }
-    void commandRate_reachesRateAndStops_data() { transports(); }
+    void commandRate_reachesRateAndStops_data() { addTransportRows(); }
     void commandRate_reachesRateAndStops()
     {
         QFETCH(bool, rtu);
@@ -127,7 +113,7 @@ private slots:
         QVERIFY(!st.value().at_rate);
         QVERIFY_OK(b.table->stopAll());
     }
-    void moveTo_reachesPosition_data() { transports(); }
+    void moveTo_reachesPosition_data() { addTransportRows(); }
     void moveTo_reachesPosition()
     {
         QFETCH(bool, rtu);
@@ -196,7 +182,7 @@ private slots:
         QVERIFY(!s.ok());
         QCOMPARE(s.error().code, DeviceError::Code::NotConnected);
     }
-    void heartbeat_keepsWatchdogQuiet_data() { transports(); }
+    void heartbeat_keepsWatchdogQuiet_data() { addTransportRows(); }
     void heartbeat_keepsWatchdogQuiet()
     {
         QFETCH(bool, rtu);
@@ -223,7 +209,7 @@ private slots:
         QVERIFY_OK(st);
         QVERIFY(st.value().watchdog);
     }
-    void destructor_stopsTable_data() { transports(); }
+    void destructor_stopsTable_data() { addTransportRows(); }
     void destructor_stopsTable()
     {
         QFETCH(bool, rtu);
@@ -360,7 +346,7 @@ private slots:
     }
 
     // --- injected faults: reported clearly, within the timeout, table ends stopped ---
-    void noReply_isTimeoutWithinDeadline_data() { transports(); }
+    void noReply_isTimeoutWithinDeadline_data() { addTransportRows(); }
     void noReply_isTimeoutWithinDeadline()
     {
         QFETCH(bool, rtu);
@@ -398,7 +384,7 @@ private slots:
         QVERIFY_OK(b.table->readState(0));
         b.sim->setReplyDelayMs(0);
     }
-    void exceptionReply_isReportedWithLibmodbusMessage_data() { transports(); }
+    void exceptionReply_isReportedWithLibmodbusMessage_data() { addTransportRows(); }
     void exceptionReply_isReportedWithLibmodbusMessage()
     {
         QFETCH(bool, rtu);
@@ -414,7 +400,7 @@ private slots:
         QVERIFY_OK(b.table->stopAll());
         QVERIFY(b.stopped());
     }
-    void estopMidRun_stopsAndRefusesCommands_data() { transports(); }
+    void estopMidRun_stopsAndRefusesCommands_data() { addTransportRows(); }
     void estopMidRun_stopsAndRefusesCommands()
     {
         QFETCH(bool, rtu);
@@ -470,7 +456,7 @@ private slots:
         QCOMPARE(QString::fromStdString(s.error().text),
                  QStringLiteral("controller refused the 'rate' command on axis 0: door open (interlock)"));
     }
-    void stall_isFollowingErrorFault_data() { transports(); }
+    void stall_isFollowingErrorFault_data() { addTransportRows(); }
     void stall_isFollowingErrorFault()
     {
         QFETCH(bool, rtu);
@@ -487,7 +473,7 @@ private slots:
         QCOMPARE(st.value().fault_code, kFaultFollowingError);
         QVERIFY(b.stopped());
     }
-    void driveFaultMidRun_isReportedAndTableStops_data() { transports(); }
+    void driveFaultMidRun_isReportedAndTableStops_data() { addTransportRows(); }
     void driveFaultMidRun_isReportedAndTableStops()
     {
         QFETCH(bool, rtu);

@@ -15,12 +15,6 @@ using namespace imualign;
 using namespace imualign::devices;
 using namespace imualign::test;
 
-#define QVERIFY_OK(expr)                                                             \
-    do {                                                                             \
-        const auto r_ = (expr);                                                      \
-        QVERIFY2(r_.ok(), r_.ok() ? "" : r_.error().message().c_str());              \
-    } while (0)
-
 namespace {
 
 // Starts imualign-sim and waits (on output, not a sleep) for "listening on".

@@ -18,12 +18,6 @@ using namespace imualign;
 using namespace imualign::devices;
 using namespace imualign::test;
 
-#define QVERIFY_OK(expr)                                                             \
-    do {                                                                             \
-        const auto r_ = (expr);                                                      \
-        QVERIFY2(r_.ok(), r_.ok() ? "" : r_.error().message().c_str());              \
-    } while (0)
-
 namespace {
 
 struct PeerResult {
@@ -85,16 +79,8 @@ SimOptions quietSim()
 
 class TstSimPeer : public QObject {
     Q_OBJECT
-private:
-    void transports()
-    {
-        QTest::addColumn<bool>("rtu");
-        QTest::newRow("tcp") << false;
-        QTest::newRow("rtu") << true;
-    }
-
 private slots:
-    void peer_agreesWithDriverOnEveryValue_data() { transports(); }
+    void peer_agreesWithDriverOnEveryValue_data() { addTransportRows(); }
     void peer_agreesWithDriverOnEveryValue()
     {
         QFETCH(bool, rtu);
@@ -141,7 +127,7 @@ private slots:
         QVERIFY(int(value(q, "status")) & 8);  // in position
         QVERIFY(at.value().in_position);
     }
-    void peerCommands_driverSeesMotion_data() { transports(); }
+    void peerCommands_driverSeesMotion_data() { addTransportRows(); }
     void peerCommands_driverSeesMotion()
     {
         QFETCH(bool, rtu);
