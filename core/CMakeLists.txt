@@ -1,5 +1,6 @@
-# core: the station's mathematics and domain model. Eigen only: no Qt, no
-# devices, no database, no widgets.
+# core: the station's mathematics and domain model. Eigen, and QtCore privately
+# where it pays (the profile's JSON and its SHA-256): no devices, no database,
+# no widgets.
 add_library(core STATIC
   errors.cpp
   budget.cpp
@@ -17,9 +18,14 @@ add_library(core STATIC
   allan_noise.cpp
   allan_io.cpp
   table_model.cpp
+  sim_physics.cpp
+  profile.cpp
+  run_analysis.cpp
+  run_engine.cpp
+  virtual_rig.cpp
 )
 add_library(imualign::core ALIAS core)
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
+target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads Qt6::Core)
 target_compile_features(core PUBLIC cxx_std_20)

@@ -23,8 +23,6 @@
 namespace imualign::devices {
 namespace {
 
-constexpr double kEarthRateDph = 15.041067;
-
 struct Unit {
     std::unique_ptr<ImuModel> model;
     int master = -1;
@@ -60,23 +58,6 @@ std::size_t writeAvailable(int fd, const std::uint8_t *p, std::size_t n)
 
 }  // namespace
 
-std::optional<Eigen::Matrix3d> mountRotation(const std::string &up)
-{
-    // Columns of table_R_fixture are the fixture axes in table coordinates.
-    const std::string axes = "xyz";
-    if (up.size() != 2 || (up[0] != '+' && up[0] != '-') || axes.find(up[1]) == std::string::npos)
-        return std::nullopt;
-    const int k = int(axes.find(up[1]));
-    const double sign = up[0] == '+' ? 1.0 : -1.0;
-    Eigen::Vector3d fixture_axis = Eigen::Vector3d::Zero();
-    fixture_axis[k] = sign;
-    // The rotation taking fixture_axis onto table +z (the identity for +z).
-    const Eigen::Matrix3d r = Eigen::Quaterniond::FromTwoVectors(fixture_axis, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    if (up == "-z")
-        return Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-    return r;
-}
-
 struct SimImuFarm::Impl {
     SimImuOptions o;
     std::function<TableMotion()> motion;
@@ -93,8 +74,6 @@ struct SimImuFarm::Impl {
         const auto t0 = clock::now();
         std::uint64_t sent = 0;
         std::uniform_real_distribution<double> u01(0, 1);
-        const double lat = units::degToRad(o.latitude_deg);
-        const bool earth = std::isfinite(o.latitude_deg);
         while (running.load()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
             const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
@@ -102,22 +81,13 @@ struct SimImuFarm::Impl {
             if (due <= sent)
                 continue;
             const TableMotion m = motion ? motion() : TableMotion{};
-            // Rate of the table frame: its own rotation plus Earth rate (ENU: north Omega cos(lat),
-            // up Omega sin(lat)) seen from a frame turned by the table's position about up.
-            Eigen::Vector3d w_table(0, 0, m.rate_dps);
-            if (earth) {
-                const double omega = units::dphToDps(kEarthRateDph);
-                const Eigen::Vector3d enu(0, omega * std::cos(lat), omega * std::sin(lat));
-                w_table += Eigen::AngleAxisd(-units::degToRad(m.position_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix() * enu;
-            }
             Eigen::Matrix3d mount;
             {
                 std::lock_guard lock(mutex);
                 mount = table_R_fixture;
             }
-            const Eigen::Vector3d w_unit = mount.transpose() * w_table;
-            const double temperature_c =
-                o.temperature_c + o.temperature_rise_c * (1.0 - std::exp(-elapsed / std::max(o.temperature_tau_s, 1e-9)));
+            const Eigen::Vector3d w_unit = fixtureFrameRateDps(m.rate_dps, m.position_deg, mount, o.latitude_deg);
+            const double temperature_c = selfHeatingC(o.temperature_c, o.temperature_rise_c, o.temperature_tau_s, elapsed);
             for (int k = 0; k < int(units.size()); ++k) {
                 Unit &u = units[k];
                 std::vector<std::uint8_t> bytes;
@@ -189,14 +159,16 @@ SimImuFarm::SimImuFarm(SimImuOptions options, std::function<TableMotion()> motio
     d_->fault_rng.seed(d_->o.seed ^ 0xFA17ull);
     for (int k = 0; k < d_->o.units; ++k) {
         Unit u;
-        ImuTruth t = randomImuTruth(d_->o.seed * 1000 + std::uint64_t(k), d_->o.max_misalignment_deg, d_->o.max_scale);
-        t.noise = d_->o.noise;
-        std::mt19937_64 tc_rng(t.seed ^ 0x7E3Cull);
-        std::uniform_real_distribution<double> tc(-d_->o.max_temp_coeff_dps_per_c, d_->o.max_temp_coeff_dps_per_c);
-        for (int i = 0; i < 3; ++i)
-            t.noise.temp_coeff_dps_per_c[i] = tc(tc_rng);
-        t.reference_temperature_c = d_->o.temperature_c;
-        t.sample_rate_hz = d_->o.rate_hz;
+        SimUnitSpec spec;
+        spec.farm_seed = d_->o.seed;
+        spec.unit = k;
+        spec.max_misalignment_deg = k == d_->o.misalign_unit ? d_->o.misalign_unit_deg : d_->o.max_misalignment_deg;
+        spec.max_scale = d_->o.max_scale;
+        spec.noise = d_->o.noise;
+        spec.max_temp_coeff_dps_per_c = d_->o.max_temp_coeff_dps_per_c;
+        spec.reference_temperature_c = d_->o.temperature_c;
+        spec.rate_hz = d_->o.rate_hz;
+        const ImuTruth t = simulatedUnitTruth(spec);
         u.model = std::make_unique<ImuModel>(t);
         d_->units.push_back(std::move(u));
     }

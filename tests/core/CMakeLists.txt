@@ -9,3 +9,6 @@ foreach(t allan_confidence allan_taus allan_io allan_noise)
 endforeach()
 
 imualign_add_qtest(tst_table_model SOURCES tst_table_model.cpp LIBS imualign::core LABELS unit TIMEOUT 30)
+
+imualign_add_qtest(tst_run_engine SOURCES tst_run_engine.cpp LIBS imualign::core LABELS unit TIMEOUT 300)
+target_compile_definitions(tst_run_engine PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")

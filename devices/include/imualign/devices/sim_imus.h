@@ -13,6 +13,7 @@
 // One thread streams all units, paced by the monotonic clock. Thread-safe.
 
 #include "imualign/core/imu_model.h"
+#include "imualign/core/sim_physics.h"
 #include "imualign/devices/device_error.h"
 
 #include <Eigen/Core>
@@ -41,6 +42,8 @@ struct SimImuOptions {
     ImuNoiseParams noise;
     double max_misalignment_deg = 1.0;
     double max_scale = 0.005;
+    int misalign_unit = -1;          // this unit's misalignments are drawn up to misalign_unit_deg instead
+    double misalign_unit_deg = 0;    // (an out-of-spec unit for tests and training)
     double latitude_deg = 45.0;      // Earth rate 15.041 deg/h; NaN disables it
     double temperature_c = 25.0;     // at start
     // Self-heating after power-up: T(t) = T0 + rise (1 - exp(-t / tau)); the
@@ -70,9 +73,8 @@ struct SimImuStats {
     bool unplugged = false;
 };
 
-// table_R_fixture that puts fixture axis "+x", "-x", "+y", "-y", "+z" or "-z"
-// along the table's +z axis; empty for anything else.
-std::optional<Eigen::Matrix3d> mountRotation(const std::string &fixture_axis_up);
+// The mount rotation lives in core (shared with the virtual rig).
+using imualign::mountRotation;
 
 class SimImuFarm {
 public:

@@ -1,0 +1,142 @@
+#pragma once
+// From a run's raw material to each unit's answer: window statistics, the
+// static capture's noise, the averaging time, M and M^-1 with uncertainty, the
+// verification residuals and the verdict against the profile's limits.
+// Pure functions: the live engine and `imualign analyze` (which recomputes a
+// run from its recordings) call exactly these, so both print the same table.
+//
+// Frames: windows carry the table axis in the fixture frame; each unit's
+// fixture_R_unit (its slot's nominal rotation) brings it to the unit's frame,
+// in which M is expressed (G = M w_unit + b). Rates deg/s, times s, angles deg.
+
+#include "imualign/core/alignment.h"
+#include "imualign/core/allan_noise.h"
+#include "imualign/core/allan_types.h"
+#include "imualign/core/imu_frame.h"
+#include "imualign/core/profile.h"
+#include "imualign/core/response_fit.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace imualign {
+
+// Statistics of one unit's samples inside one averaging window.
+struct WindowStats {
+    int window = 0;                      // index into the expanded plan (-1: static capture)
+    int step = 0;                        // index into Profile::steps
+    StepPhase phase = StepPhase::Calibration;
+    std::string axis;                    // fixture axis "+x" ...
+    Eigen::Vector3d axis_fixture = Eigen::Vector3d::UnitZ();
+    double commanded_rate_dps = 0;
+    double table_rate_dps = 0;           // mean of the table's measured rate over the window
+    int table_reads = 0;
+    std::int64_t t_start_ns = 0;         // window [start, end) on the host clock
+    std::int64_t t_end_ns = 0;
+    std::int64_t samples = 0;
+    Eigen::Vector3d mean_dps = Eigen::Vector3d::Zero();
+    Eigen::Vector3d std_dps = Eigen::Vector3d::Zero();   // sample standard deviation
+    double temperature_c = 0;
+    std::int64_t saturated = 0;
+    std::int64_t sequence_span = 0;      // last - first device sequence + 1 (frames the window should hold)
+    double windowS() const { return double(t_end_ns - t_start_ns) * 1e-9; }
+};
+
+// Accumulates samples with host_time_ns in [t_start_ns, t_end_ns) into a window
+// (two-pass mean and deviation: exact for the short windows of a run).
+class WindowAccumulator {
+public:
+    WindowAccumulator(std::int64_t t_start_ns, std::int64_t t_end_ns) : t0_(t_start_ns), t1_(t_end_ns) {}
+    // Keeps the samples inside the window; returns true once a sample at or after its end was seen.
+    bool add(std::span<const ImuSample> samples);
+    bool complete() const { return complete_; }
+    // Fills the sample fields of `w` (mean, std, counts, temperature, times).
+    void finish(WindowStats &w) const;
+
+private:
+    std::int64_t t0_, t1_;
+    std::vector<ImuSample> kept_;
+    bool complete_ = false;
+};
+
+// The static capture of one unit: a deviation curve and noise terms per gyro.
+struct StaticNoise {
+    double sample_rate_hz = 0;                // from the device timestamps
+    std::int64_t samples = 0;
+    std::array<DevCurve, 3> curves;           // overlapping Allan, octave grid, deg/s
+    std::array<NoiseTerms, 3> terms;
+    // Standard uncertainty of a mean over tau seconds for gyro i: the white part
+    // from the window's own sample deviation (std^2 / n) plus the coloured part
+    // of the fitted noise model at tau.
+    double colouredVariance(int gyro, double tau_s) const;
+};
+
+// Precondition: at least 64 samples with increasing device time.
+StaticNoise characteriseStatic(std::span<const ImuSample> samples);
+
+// Averaging time per rotation rate, from the static captures (Auto) or the
+// profile (Fixed), clamped and rounded as the profile says.
+struct AveragingDecision {
+    std::vector<double> rates_dps;            // distinct rate magnitudes of the plan
+    std::vector<double> time_s;               // one per rate
+    std::vector<std::string> basis;           // how each time was chosen, in words
+    std::vector<std::string> unit_failure;    // per unit: why it cannot meet the goal (empty: it can)
+};
+AveragingDecision decideAveraging(const Profile &profile, const std::vector<PlannedWindow> &plan,
+                                  const std::vector<const StaticNoise *> &units);
+// The averaging time of one window of the plan under the decision.
+double windowAveragingS(const PlannedWindow &window, const AveragingDecision &decision);
+
+// Everything known of one unit at the end of a run.
+struct UnitRunData {
+    int slot = 0;
+    std::string serial;
+    Eigen::Matrix3d fixture_R_unit = Eigen::Matrix3d::Identity();
+    std::vector<WindowStats> windows;         // rotation windows, plan order
+    std::optional<StaticNoise> noise;
+    std::uint64_t frames_ok = 0;              // over the run
+    std::uint64_t dropped_frames = 0;
+    std::uint64_t corrupt_frames = 0;
+    std::string failure;                      // set when the unit failed during the run
+    std::string averaging_failure;            // from decideAveraging
+};
+
+struct VerificationAxis {
+    std::string axis;                         // fixture axis
+    double rate_dps = 0;
+    VerificationResidual residual;            // in the unit frame
+};
+
+struct UnitAnalysis {
+    int slot = 0;
+    std::string serial;
+    bool pass = false;
+    std::vector<std::string> reasons;         // why it failed; empty when it passed
+    bool has_matrix = false;
+    ResponseFit fit;                          // M, M_u, bias, ...
+    AlignmentMatrix alignment;                // A = M^-1
+    MisalignmentDecomposition decomposition;
+    std::vector<VerificationAxis> verification;
+    std::optional<double> residual_misalignment_deg;   // largest over the verification axes
+    std::optional<double> residual_misalignment_u_deg;
+    std::optional<double> residual_scale_error_ppm;    // largest |.|
+    std::optional<double> residual_scale_error_u_ppm;
+    double dropped_fraction = 0;
+    double max_angle_u_deg = 0;               // largest standard uncertainty of a misalignment angle
+    std::int64_t saturated_samples = 0;
+    std::string reasonText() const;           // "; "-joined
+};
+
+// M from the calibration windows (least squares with bias), A = M^-1, the
+// verification residuals with A applied, and the verdict.
+UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits);
+
+// The standard uncertainty of each gyro's window mean (see StaticNoise).
+Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise);
+
+}  // namespace imualign

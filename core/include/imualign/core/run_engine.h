@@ -1,0 +1,185 @@
+#pragma once
+// The calibration run: an explicit state machine that drives the table and
+// reads the fixture's IMUs through the ports of run_ports.h, and hands every
+// result to a RunSink (the results database). No UI, no Qt, no devices: the
+// CLI, the GUI and the tests run the same engine.
+//
+// States, in order (a state may be entered many times inside the step loop):
+//   Connect        the table connects and identifies itself
+//   Preflight      no alarm on the table, servo enabled, every unit streaming,
+//                  serials entered and unique; then the run is recorded (Running)
+//   StaticCapture  the table at rest; every unit's samples for the profile's duration
+//   SizeAveraging  Allan deviation of each capture -> averaging time per rate
+//   for each window of the expanded profile:
+//     Orient       table to rest and an operator prompt when the fixture axis changes
+//     Accelerate   rate command (skipped when the rate equals the previous window's)
+//     Settle       measured rate within tolerance for the settle time (timeout, retries)
+//     Average      samples by host timestamp over [t0, t0 + T), table rate read alongside
+//   ComputeM       per unit: M, M^-1 and uncertainty from the calibration windows
+//   Verify         per unit: verification windows with M^-1 applied
+//   Judge          per unit: the verdict against the profile's limits
+//   SafeStop       the table commanded to stop (entered on every way out, also
+//                  after a fault; before Store, so nothing slow runs first)
+//   Store          the outcome, results and raw-data references, in one commit
+//   Done | Aborted | Faulted   final
+//
+// Faults: a table alarm (fault, e-stop, interlock, watchdog), a table that does
+// not answer or does not settle after its retries, or a failing results store
+// end the run (Faulted: the run is recorded Aborted with the reason). A unit
+// that vanishes, falls silent or stops delivering samples fails that unit only;
+// the run ends early (Failed) when no unit is left. An abort request (operator,
+// signal) ends the run at the next poll (Aborted). In every case the table is
+// commanded to stop before run() returns.
+//
+// Threads: run() blocks on the calling thread; requestAbort() and state() may be
+// called from any other thread.
+
+#include "imualign/core/profile.h"
+#include "imualign/core/run_analysis.h"
+#include "imualign/core/run_ports.h"
+
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace imualign {
+
+enum class RunState {
+    Idle, Connect, Preflight, StaticCapture, SizeAveraging, Orient, Accelerate, Settle, Average,
+    ComputeM, Verify, Judge, Store, SafeStop, Done, Aborted, Faulted,
+};
+std::string toString(RunState state);
+
+struct EngineEvent {
+    enum class Kind {
+        State,      // entered `state`
+        Progress,   // window `window` of `windows` started; time_left_s estimated
+        Info,       // a line for the log (averaging decision, retries ...)
+        Warning,
+        UnitFailed, // `slot` failed; text says why
+        Fault,      // the run cannot go on; text says why
+        Prompt,     // an operator prompt was raised (text); the OperatorPort answers it
+    };
+    Kind kind = Kind::Info;
+    RunState state = RunState::Idle;
+    std::string text;
+    int slot = -1;
+    int window = -1;
+    int windows = 0;
+    double time_left_s = 0;
+};
+
+struct UnitSetup {
+    int slot = 0;
+    std::string serial;
+    Eigen::Matrix3d fixture_R_unit = Eigen::Matrix3d::Identity();
+};
+
+struct RunSetup {
+    Profile profile;
+    std::vector<UnitSetup> units;          // one per fixture slot in use, in slot order
+    StationCapabilities station;
+    double table_poll_s = 0.02;            // table read period while settling and averaging
+    double stream_timeout_s = 3.0;         // preflight: each unit must deliver samples within this
+    double unit_silence_s = 1.0;           // a unit with no sample this long during a window fails
+    double rest_tolerance_dps = 0.05;      // "at rest" before a mount prompt
+};
+
+enum class RunStatus { Passed, Failed, Aborted };
+
+struct RunReport {
+    RunStatus status = RunStatus::Aborted;
+    RunState final_state = RunState::Aborted;
+    std::vector<std::string> failure_codes;  // "table_fault", "estop", "operator_abort", "unit_failed", ...
+    std::string message;                     // why the run did not pass, for a person
+    std::string run_id;                      // from the sink
+    TableInfo table;
+    AveragingDecision averaging;
+    std::vector<UnitRunData> data;           // raw material per unit (what analyze recomputes from)
+    std::vector<UnitAnalysis> units;         // answers per unit (empty when the run aborted before ComputeM)
+    bool table_stopped = false;              // stopAll() succeeded on the way out
+    std::string stop_error;
+    double table_time_s = 0;                 // from the static capture's start to rest at the end
+    double physical_minimum_s = 0;           // the profile's ramps, settles, averages and static capture
+    std::int64_t started_ns = 0;
+};
+
+// The durable record of a run. Calls come from the engine's thread, in order:
+// begin, then windows and events, then finish (also after a fault, when begin
+// succeeded). A failure throws (std::exception) and faults the run.
+class RunSink {
+public:
+    virtual ~RunSink() = default;
+    virtual std::string begin(const RunSetup &setup) = 0;
+    // One table window (or the static capture) for every unit that took part.
+    virtual void windowDone(const std::vector<std::pair<int, WindowStats>> &per_slot) = 0;
+    virtual void event(const std::string &kind, const std::string &message) = 0;
+    virtual void finish(const RunReport &report) = 0;
+};
+
+class RunObserver {
+public:
+    virtual ~RunObserver() = default;
+    virtual void onEvent(const EngineEvent &event) = 0;
+};
+
+class RunEngine {
+public:
+    RunEngine(TablePort &table, SamplePort &imus, ClockPort &clock, OperatorPort &op, RunSink &sink,
+              RunObserver *observer = nullptr);
+
+    // Validates (throws PreconditionError naming every problem) and runs.
+    RunReport run(const RunSetup &setup);
+
+    void requestAbort(const std::string &why);
+    RunState state() const { return state_.load(); }
+
+    // The profile's physical minimum table time under an averaging decision:
+    // static capture + for each window ramp |dw| / accel, settle time after a
+    // ramp, averaging time; + ramps to rest for each remount and at the end.
+    static double physicalMinimumS(const Profile &profile, const std::vector<PlannedWindow> &plan,
+                                   const AveragingDecision &decision);
+
+private:
+    struct Fault;
+    struct Aborted;
+    void enter(RunState s);
+    void emit(EngineEvent::Kind kind, const std::string &text, int slot = -1);
+    void checkAbort();
+    TableReading readTable();
+    void pump();
+    void failUnit(std::size_t u, const std::string &why);
+    std::size_t aliveUnits() const;
+    void rampTo(double rate_dps, double accel_dps2, const SettleCriteria &settle, bool settle_needed);
+    void waitUntilNs(std::int64_t t_ns, bool read_table, double *rate_sum, int *reads);
+    // Runs a sink call; its failure becomes a "database" fault.
+    template <class F>
+    void record(F &&f);
+
+    TablePort &table_;
+    SamplePort &imus_;
+    ClockPort &clock_;
+    OperatorPort &op_;
+    RunSink &sink_;
+    RunObserver *observer_;
+    std::atomic<RunState> state_{RunState::Idle};
+    std::atomic<bool> abort_{false};
+    std::mutex abort_mutex_;
+    std::string abort_reason_;
+
+    // Per-run working state.
+    const RunSetup *setup_ = nullptr;
+    RunReport report_;
+    std::vector<std::vector<ImuSample>> static_samples_;
+    std::vector<std::optional<WindowAccumulator>> window_acc_;
+    std::vector<std::int64_t> last_sample_ns_;
+    std::vector<bool> collecting_static_;
+    std::vector<UnitHealth> baseline_;
+    double commanded_rate_ = 0;
+    bool sink_begun_ = false;
+};
+
+}  // namespace imualign

@@ -1,0 +1,104 @@
+#pragma once
+// The run engine's ports: the small interfaces it drives the station through
+// (ARCHITECTURE: "written against a rate table, an IMU sample source and a
+// clock"). devices/ adapts the Modbus table and the serial readers to them;
+// core/virtual_rig.h implements all of them in simulated time for tests.
+//
+// Every call may block for a bounded time and reports failure as a value.
+// Threads: the engine calls its ports from the one thread it runs on.
+
+#include "imualign/core/imu_frame.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace imualign {
+
+// A port call's result: ok, or what failed in words (naming the device).
+struct PortStatus {
+    bool ok = true;
+    std::string error;
+    static PortStatus success() { return {}; }
+    static PortStatus failure(std::string why) { return {false, std::move(why)}; }
+    explicit operator bool() const { return ok; }
+};
+
+struct TableInfo {
+    std::string identity;          // for the record: model, firmware, map
+    int axes = 1;
+};
+
+struct TableReading {
+    double measured_rate_dps = 0;  // encoder rate of the rotation axis
+    double position_deg = 0;
+    bool enabled = false;
+    bool in_motion = false;
+    bool fault = false;
+    bool estop = false;
+    bool door_open = false;
+    bool watchdog = false;
+    int fault_code = 0;
+    // Anything that forbids motion, in words; empty when the table may move.
+    std::string alarm() const;
+};
+
+// The rate table's rotation axis (axis 0).
+class TablePort {
+public:
+    virtual ~TablePort() = default;
+    virtual PortStatus connect(TableInfo &info) = 0;
+    virtual PortStatus enable() = 0;
+    virtual PortStatus commandRate(double rate_dps, double accel_dps2) = 0;
+    virtual PortStatus read(TableReading &out) = 0;
+    // Controlled stop of every axis (and disable where the station says so);
+    // tries every axis even after an error. Must be safe to call at any time.
+    virtual PortStatus stopAll() = 0;
+    // While active, the adapter keeps the controller's watchdog fed.
+    virtual void setRunActive(bool active) = 0;
+};
+
+struct UnitHealth {
+    DecodeCounters counters;       // since the source opened
+    std::uint64_t overflowed = 0;  // samples the consumer was too slow to take
+    bool open = false;
+    bool silent = false;
+    bool vanished = false;
+    std::string error;
+};
+
+// The IMUs on the fixture, one per slot. Samples carry host_time_ns on the
+// same clock as ClockPort::nowNs().
+class SamplePort {
+public:
+    virtual ~SamplePort() = default;
+    virtual int units() const = 0;
+    // Appends every sample received from `unit` since the last call.
+    virtual void take(int unit, std::vector<ImuSample> &out) = 0;
+    virtual UnitHealth health(int unit) const = 0;
+};
+
+class ClockPort {
+public:
+    virtual ~ClockPort() = default;
+    virtual std::int64_t nowNs() = 0;
+    // Waits until nowNs() >= t_ns (the virtual rig advances its world instead).
+    virtual void sleepUntilNs(std::int64_t t_ns) = 0;
+};
+
+// A question for the operator ("mount the fixture with +Y along the table
+// axis"). Blocks until answered.
+struct OperatorPrompt {
+    std::string id;               // "mount"
+    std::string text;             // for the person
+    std::string fixture_axis_up;  // for a mount prompt: "+y"
+};
+
+class OperatorPort {
+public:
+    virtual ~OperatorPort() = default;
+    // true: done, continue; false: the operator aborts the run.
+    virtual bool prompt(const OperatorPrompt &prompt) = 0;
+};
+
+}  // namespace imualign

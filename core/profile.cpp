@@ -1,0 +1,351 @@
+#include "imualign/core/profile.h"
+
+#include "imualign/core/errors.h"
+
+#include <QCryptographicHash>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace imualign {
+namespace {
+
+[[noreturn]] void fail(const std::string &where, const std::string &why)
+{
+    throw PreconditionError(where + ": " + why);
+}
+
+// A JSON object read strictly: every key must be consumed or declared known.
+class Reader {
+public:
+    Reader(const QJsonObject &o, std::string where) : o_(o), where_(std::move(where)) {}
+
+    std::string key(const char *k) const { return where_ + "." + k; }
+    bool has(const char *k) const { return o_.contains(QLatin1String(k)); }
+
+    QJsonValue take(const char *k, bool required)
+    {
+        used_.insert(k);
+        if (!o_.contains(QLatin1String(k))) {
+            if (required)
+                fail(key(k), "missing");
+            return QJsonValue(QJsonValue::Undefined);
+        }
+        return o_.value(QLatin1String(k));
+    }
+    double number(const char *k, bool required, double fallback, double lo, double hi)
+    {
+        const QJsonValue v = take(k, required);
+        if (v.isUndefined())
+            return fallback;
+        if (!v.isDouble())
+            fail(key(k), "must be a number");
+        const double x = v.toDouble();
+        if (!std::isfinite(x) || x < lo || x > hi)
+            fail(key(k), formatNumber(x) + " is outside [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+        return x;
+    }
+    int integer(const char *k, bool required, int fallback, int lo, int hi)
+    {
+        const double x = number(k, required, fallback, lo, hi);
+        if (x != std::floor(x))
+            fail(key(k), "must be a whole number");
+        return int(x);
+    }
+    std::string text(const char *k, bool required, const std::string &fallback)
+    {
+        const QJsonValue v = take(k, required);
+        if (v.isUndefined())
+            return fallback;
+        if (!v.isString())
+            fail(key(k), "must be a string");
+        return v.toString().toStdString();
+    }
+    bool boolean(const char *k, bool fallback)
+    {
+        const QJsonValue v = take(k, false);
+        if (v.isUndefined())
+            return fallback;
+        if (!v.isBool())
+            fail(key(k), "must be true or false");
+        return v.toBool();
+    }
+    QJsonObject object(const char *k, bool required)
+    {
+        const QJsonValue v = take(k, required);
+        if (v.isUndefined())
+            return {};
+        if (!v.isObject())
+            fail(key(k), "must be an object");
+        return v.toObject();
+    }
+    QJsonArray array(const char *k, bool required)
+    {
+        const QJsonValue v = take(k, required);
+        if (v.isUndefined())
+            return {};
+        if (!v.isArray())
+            fail(key(k), "must be a list");
+        return v.toArray();
+    }
+    // Unknown keys are errors: a typo must not silently fall back to a default.
+    void finish() const
+    {
+        for (auto it = o_.begin(); it != o_.end(); ++it) {
+            if (!used_.count(it.key().toStdString()))
+                fail(where_ + "." + it.key().toStdString(), "unknown key");
+        }
+    }
+
+private:
+    QJsonObject o_;
+    std::string where_;
+    std::set<std::string> used_;
+};
+
+SettleCriteria readSettle(const QJsonObject &o, const std::string &where, const SettleCriteria &base)
+{
+    Reader r(o, where);
+    SettleCriteria s = base;
+    s.tolerance_dps = r.number("tolerance_dps", false, base.tolerance_dps, 1e-6, 100);
+    s.time_s = r.number("time_s", false, base.time_s, 0, 600);
+    s.timeout_s = r.number("timeout_s", false, base.timeout_s, 0.01, 3600);
+    s.retries = r.integer("retries", false, base.retries, 0, 10);
+    r.finish();
+    return s;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> fixtureAxisVector(const std::string &axis)
+{
+    if (axis.size() != 2 || (axis[0] != '+' && axis[0] != '-'))
+        return std::nullopt;
+    const std::string names = "xyz";
+    const auto k = names.find(axis[1]);
+    if (k == std::string::npos)
+        return std::nullopt;
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    v[Eigen::Index(k)] = axis[0] == '+' ? 1.0 : -1.0;
+    return v;
+}
+
+std::string toString(StepPhase phase)
+{
+    return phase == StepPhase::Calibration ? "calibration" : "verification";
+}
+
+std::string toString(RateOrder order)
+{
+    return order == RateOrder::PlusMinus ? "+-" : "+--+";
+}
+
+Profile parseProfile(const std::string &json, const std::string &source)
+{
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &err);
+    if (doc.isNull())
+        fail(source, "not JSON: " + err.errorString().toStdString() + " at byte " + std::to_string(err.offset));
+    if (!doc.isObject())
+        fail(source, "the top level must be an object");
+    Reader top(doc.object(), source);
+    const std::string format = top.text("format", true, "");
+    if (format != "imualign profile")
+        fail(top.key("format"), "'" + format + "' is not \"imualign profile\"");
+    const int version = top.integer("version", true, 0, 0, 1000);
+    if (version != 1)
+        fail(top.key("version"), std::to_string(version) + " is not a version this software reads (1)");
+
+    Profile p;
+    p.name = top.text("name", true, "");
+    if (p.name.empty())
+        fail(top.key("name"), "must not be empty");
+    p.version = top.text("profile_version", true, "");
+    if (p.version.empty())
+        fail(top.key("profile_version"), "must not be empty");
+    p.description = top.text("description", false, "");
+    {
+        Reader r(top.object("static_capture", true), source + ".static_capture");
+        p.static_capture_s = r.number("duration_s", true, 0, 1, 24 * 3600);
+        r.finish();
+    }
+    {
+        Reader r(top.object("motion", true), source + ".motion");
+        p.accel_dps2 = r.number("accel_dps2", true, 0, 1e-3, 1e6);
+        if (r.has("settle"))
+            p.settle = readSettle(r.object("settle", true), source + ".motion.settle", p.settle);
+        r.finish();
+    }
+    {
+        Reader r(top.object("averaging", true), source + ".averaging");
+        AveragingSpec &a = p.averaging;
+        const std::string mode = r.text("mode", true, "");
+        if (mode == "fixed") {
+            a.mode = AveragingSpec::Mode::Fixed;
+            a.time_s = r.number("time_s", true, 0, 1e-3, 3600);
+        } else if (mode == "auto") {
+            a.mode = AveragingSpec::Mode::Auto;
+            a.accuracy_deg = r.number("accuracy_deg", true, 0, 1e-6, 10);
+            a.noise_ratio = r.number("noise_ratio", true, 0, 1, 1000);
+            a.min_s = r.number("min_s", true, 0, 1e-3, 3600);
+            a.max_s = r.number("max_s", true, 0, 1e-3, 3600);
+            if (a.max_s < a.min_s)
+                fail(r.key("max_s"), formatNumber(a.max_s) + " is less than min_s " + formatNumber(a.min_s));
+        } else {
+            fail(r.key("mode"), "'" + mode + "' is not \"fixed\" or \"auto\"");
+        }
+        a.whole_revolutions = r.boolean("whole_revolutions", a.whole_revolutions);
+        r.finish();
+    }
+    const QJsonArray steps = top.array("steps", true);
+    if (steps.isEmpty())
+        fail(top.key("steps"), "must list at least one step");
+    for (qsizetype i = 0; i < steps.size(); ++i) {
+        const std::string where = source + ".steps[" + std::to_string(i) + "]";
+        if (!steps[i].isObject())
+            fail(where, "must be an object");
+        Reader r(steps[i].toObject(), where);
+        ProfileStep s;
+        const std::string phase = r.text("phase", true, "");
+        if (phase == "calibration")
+            s.phase = StepPhase::Calibration;
+        else if (phase == "verification")
+            s.phase = StepPhase::Verification;
+        else
+            fail(r.key("phase"), "'" + phase + "' is not \"calibration\" or \"verification\"");
+        s.axis = r.text("axis", true, "");
+        if (!fixtureAxisVector(s.axis))
+            fail(r.key("axis"), "'" + s.axis + "' is not +x, -x, +y, -y, +z or -z");
+        const QJsonArray rates = r.array("rates_dps", true);
+        if (rates.isEmpty())
+            fail(r.key("rates_dps"), "must list at least one rate");
+        for (qsizetype k = 0; k < rates.size(); ++k) {
+            const std::string rk = r.key("rates_dps") + "[" + std::to_string(k) + "]";
+            if (!rates[k].isDouble() || !(rates[k].toDouble() > 0) || !std::isfinite(rates[k].toDouble()))
+                fail(rk, "must be a rate magnitude > 0 (both signs are run)");
+            s.rates_dps.push_back(rates[k].toDouble());
+        }
+        const std::string order = r.text("order", false, s.phase == StepPhase::Calibration ? "+--+" : "+-");
+        if (order == "+-")
+            s.order = RateOrder::PlusMinus;
+        else if (order == "+--+")
+            s.order = RateOrder::PlusMinusMinusPlus;
+        else
+            fail(r.key("order"), "'" + order + "' is not \"+-\" or \"+--+\"");
+        if (r.has("accel_dps2"))
+            s.accel_dps2 = r.number("accel_dps2", true, 0, 1e-3, 1e6);
+        if (r.has("settle"))
+            s.settle = readSettle(r.object("settle", true), r.key("settle"), p.settle);
+        if (r.has("averaging_s"))
+            s.averaging_s = r.number("averaging_s", true, 0, 1e-3, 3600);
+        r.finish();
+        p.steps.push_back(s);
+    }
+    {
+        Reader r(top.object("limits", true), source + ".limits");
+        ProfileLimits &l = p.limits;
+        l.version = r.text("version", true, "");
+        if (l.version.empty())
+            fail(r.key("version"), "must not be empty");
+        l.max_residual_misalignment_deg = r.number("max_residual_misalignment_deg", true, 0, 0, 90);
+        l.max_residual_scale_error_ppm = r.number("max_residual_scale_error_ppm", true, 0, 0, 1e6);
+        l.max_uncertainty_deg = r.number("max_uncertainty_deg", true, 0, 0, 90);
+        l.max_dropped_fraction = r.number("max_dropped_fraction", true, 0, 0, 1);
+        l.max_misalignment_deg = r.number("max_misalignment_deg", false, l.max_misalignment_deg, 0, 90);
+        l.max_scale_error_ppm = r.number("max_scale_error_ppm", false, l.max_scale_error_ppm, 0, 1e6);
+        r.finish();
+    }
+    top.finish();
+
+    // Every unit axis must be calibrated, or M cannot be determined.
+    std::set<char> calibrated;
+    for (const ProfileStep &s : p.steps) {
+        if (s.phase == StepPhase::Calibration)
+            calibrated.insert(s.axis[1]);
+    }
+    if (calibrated.size() != 3)
+        fail(top.key("steps"), "calibration steps must turn about all three fixture axes x, y and z");
+    p.sha256 = QCryptographicHash::hash(QByteArray::fromStdString(json), QCryptographicHash::Sha256).toHex().toStdString();
+    return p;
+}
+
+Profile loadProfile(const std::string &path)
+{
+    QFile f(QString::fromStdString(path));
+    if (!f.open(QIODevice::ReadOnly))
+        fail(path, "cannot read: " + f.errorString().toStdString());
+    return parseProfile(f.readAll().toStdString(), path);
+}
+
+std::vector<std::string> validateProfile(const Profile &p, const StationCapabilities &st)
+{
+    std::vector<std::string> problems;
+    auto add = [&](const std::string &key, const std::string &why) { problems.push_back(key + ": " + why); };
+    const double top_accel = p.accel_dps2;
+    if (top_accel > st.max_accel_dps2)
+        add("motion.accel_dps2", formatNumber(top_accel) + " deg/s^2 is beyond the table's " + formatNumber(st.max_accel_dps2));
+    double prev_rate = 0;  // the ramp into each window starts from the previous command
+    for (std::size_t i = 0; i < p.steps.size(); ++i) {
+        const ProfileStep &s = p.steps[i];
+        const std::string where = "steps[" + std::to_string(i) + "]";
+        if (std::find(st.mountable_axes.begin(), st.mountable_axes.end(), s.axis) == st.mountable_axes.end())
+            add(where + ".axis", "'" + s.axis + "' is not an orientation this station's fixture can be mounted in");
+        const double accel = s.accel_dps2.value_or(p.accel_dps2);
+        if (s.accel_dps2 && accel > st.max_accel_dps2)
+            add(where + ".accel_dps2", formatNumber(accel) + " deg/s^2 is beyond the table's " + formatNumber(st.max_accel_dps2));
+        const SettleCriteria settle = s.settle.value_or(p.settle);
+        for (std::size_t k = 0; k < s.rates_dps.size(); ++k) {
+            const double w = s.rates_dps[k];
+            const std::string rk = where + ".rates_dps[" + std::to_string(k) + "]";
+            if (w > st.max_rate_dps)
+                add(rk, formatNumber(w) + " deg/s is beyond the table's " + formatNumber(st.max_rate_dps));
+            else if (w > st.imu_range_dps)
+                add(rk, formatNumber(w) + " deg/s is beyond the IMU's range " + formatNumber(st.imu_range_dps));
+            // The longest ramp of this rate: from the previous command to +w, or +w to -w.
+            const double ramp = std::max(std::abs(w - prev_rate), 2 * w) / accel;
+            if (settle.timeout_s < ramp + settle.time_s) {
+                add((s.settle ? where + ".settle" : std::string("motion.settle")) + ".timeout_s",
+                    formatNumber(settle.timeout_s) + " s is shorter than the ramp (" + formatNumber(ramp) +
+                        " s at " + formatNumber(accel) + " deg/s^2) plus the settle time (" + formatNumber(settle.time_s) +
+                        " s) of " + rk);
+            }
+            prev_rate = s.order == RateOrder::PlusMinus ? -w : w;
+        }
+    }
+    return problems;
+}
+
+std::vector<PlannedWindow> expandProfile(const Profile &p)
+{
+    std::vector<PlannedWindow> out;
+    for (std::size_t i = 0; i < p.steps.size(); ++i) {
+        const ProfileStep &s = p.steps[i];
+        for (double w : s.rates_dps) {
+            std::vector<double> signs = s.order == RateOrder::PlusMinus ? std::vector<double>{1, -1}
+                                                                        : std::vector<double>{1, -1, -1, 1};
+            for (double sign : signs) {
+                PlannedWindow pw;
+                pw.step = int(i);
+                pw.phase = s.phase;
+                pw.axis = s.axis;
+                pw.axis_fixture = *fixtureAxisVector(s.axis);
+                pw.rate_dps = sign * w;
+                pw.accel_dps2 = s.accel_dps2.value_or(p.accel_dps2);
+                pw.settle = s.settle.value_or(p.settle);
+                if (s.averaging_s)
+                    pw.fixed_averaging_s = s.averaging_s;
+                else if (p.averaging.mode == AveragingSpec::Mode::Fixed)
+                    pw.fixed_averaging_s = p.averaging.time_s;
+                out.push_back(pw);
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace imualign

@@ -1,0 +1,190 @@
+#include "imualign/core/virtual_rig.h"
+
+#include <cmath>
+#include <string>
+
+namespace imualign {
+
+VirtualRigOptions::VirtualRigOptions()
+{
+    table.watchdog_timeout_s = 0;
+}
+
+struct VirtualRig::Unit {
+    std::unique_ptr<ImuModel> model;
+    BinaryFrameDecoder decoder;
+    std::vector<ImuSample> pending;
+    std::uint64_t generated = 0;
+    bool vanished = false;
+};
+
+VirtualRig::VirtualRig(VirtualRigOptions options) : o_(std::move(options)), table_(o_.table)
+{
+    for (int k = 0; k < o_.units; ++k) {
+        SimUnitSpec spec = o_.unit;
+        spec.unit = k;
+        if (k == o_.misalign_unit)
+            spec.max_misalignment_deg = o_.misalign_unit_deg;
+        auto u = std::make_unique<Unit>();
+        u->model = std::make_unique<ImuModel>(simulatedUnitTruth(spec));
+        units_.push_back(std::move(u));
+    }
+}
+
+VirtualRig::~VirtualRig() = default;
+
+const ImuTruth &VirtualRig::truth(int unit) const { return units_.at(std::size_t(unit))->model->truth(); }
+
+namespace {
+std::string refusal(CommandResult r)
+{
+    switch (r) {
+    case CommandResult::Accepted: return {};
+    case CommandResult::NotEnabled: return "virtual table: refused, the axis is not enabled";
+    case CommandResult::Faulted: return "virtual table: refused, the axis is faulted";
+    case CommandResult::EStop: return "virtual table: refused, e-stop";
+    case CommandResult::DoorOpen: return "virtual table: refused, door open";
+    case CommandResult::BadAxis: return "virtual table: refused, bad axis";
+    case CommandResult::BadValue: return "virtual table: refused, bad value";
+    }
+    return "virtual table: refused";
+}
+}  // namespace
+
+PortStatus VirtualRig::connect(TableInfo &info)
+{
+    info.identity = "virtual rate table (core TableModel), " + std::to_string(table_.axes()) + " axis";
+    info.axes = table_.axes();
+    return PortStatus::success();
+}
+
+PortStatus VirtualRig::enable()
+{
+    const CommandResult r = table_.enable(0);
+    return r == CommandResult::Accepted ? PortStatus::success() : PortStatus::failure(refusal(r));
+}
+
+PortStatus VirtualRig::commandRate(double rate_dps, double accel_dps2)
+{
+    const CommandResult r = table_.commandRate(0, rate_dps, accel_dps2);
+    if (r != CommandResult::Accepted)
+        return PortStatus::failure(refusal(r));
+    if (rate_dps != 0 && first_motion_s_ < 0)
+        first_motion_s_ = table_time_s_;
+    return PortStatus::success();
+}
+
+PortStatus VirtualRig::read(TableReading &out)
+{
+    const AxisState &a = table_.axis(0);
+    out.measured_rate_dps = a.measured_rate_dps;
+    out.position_deg = a.position_deg;
+    out.enabled = a.enabled;
+    out.in_motion = a.in_motion;
+    out.fault = a.fault;
+    out.estop = a.estop;
+    out.door_open = a.door_open;
+    out.watchdog = a.watchdog_tripped;
+    out.fault_code = a.fault_code;
+    return PortStatus::success();
+}
+
+PortStatus VirtualRig::stopAll()
+{
+    ++stop_calls_;
+    for (int axis = 0; axis < table_.axes(); ++axis) {
+        table_.stop(axis);
+    }
+    return PortStatus::success();
+}
+
+void VirtualRig::take(int unit, std::vector<ImuSample> &out)
+{
+    Unit &u = *units_.at(std::size_t(unit));
+    out.insert(out.end(), u.pending.begin(), u.pending.end());
+    u.pending.clear();
+}
+
+UnitHealth VirtualRig::health(int unit) const
+{
+    const Unit &u = *units_.at(std::size_t(unit));
+    UnitHealth h;
+    h.counters = u.decoder.counters();
+    h.open = !u.vanished;
+    h.vanished = u.vanished;
+    if (u.vanished)
+        h.error = "virtual unit " + std::to_string(unit) + " unplugged";
+    return h;
+}
+
+void VirtualRig::sleepUntilNs(std::int64_t t_ns)
+{
+    if (t_ns > now_ns_)
+        advanceTo(t_ns);
+}
+
+bool VirtualRig::prompt(const OperatorPrompt &p)
+{
+    ++prompts_;
+    if (o_.operator_aborts)
+        return false;
+    if (p.id == "mount") {
+        const auto r = mountRotation(p.fixture_axis_up);
+        if (!r)
+            return false;
+        table_R_fixture_ = *r;
+    }
+    if (o_.operator_s > 0)
+        advanceTo(now_ns_ + std::int64_t(o_.operator_s * 1e9));
+    return true;
+}
+
+void VirtualRig::advanceTo(std::int64_t t_ns)
+{
+    const double t_end = double(t_ns) * 1e-9;
+    const double fs = o_.unit.rate_hz;
+    std::vector<std::uint8_t> bytes;
+    while (table_time_s_ < t_end) {
+        const double dt = std::min(o_.tick_s, t_end - table_time_s_);
+        if (dt <= 0)
+            break;
+        table_.step(dt);
+        table_time_s_ += dt;
+        if (o_.drive_fault_after_s >= 0 && !drive_fault_done_ && first_motion_s_ >= 0 &&
+            table_time_s_ - first_motion_s_ >= o_.drive_fault_after_s) {
+            table_.injectDriveFault(0, kFaultDrive);
+            drive_fault_done_ = true;
+        }
+        if (o_.estop_at_s >= 0 && !estop_done_ && table_time_s_ >= o_.estop_at_s) {
+            table_.emergencyStop();
+            estop_done_ = true;
+        }
+        // A burst of frames, delivered when it ends: every sample due by then,
+        // sensing the table as it is now.
+        while (next_burst_s_ + o_.burst_s <= table_time_s_ + 1e-12) {
+            const double burst_end = next_burst_s_ + o_.burst_s;
+            const AxisState &a = table_.axis(0);
+            const Eigen::Vector3d w = fixtureFrameRateDps(a.rate_dps, a.position_deg, table_R_fixture_, o_.latitude_deg);
+            const double temp = selfHeatingC(o_.unit.reference_temperature_c, o_.temperature_rise_c, o_.temperature_tau_s,
+                                             next_burst_s_);
+            const auto stamp = std::int64_t(burst_end * 1e9);
+            for (std::size_t k = 0; k < units_.size(); ++k) {
+                Unit &u = *units_[k];
+                if (int(k) == o_.unplug_unit && next_burst_s_ >= o_.unplug_at_s)
+                    u.vanished = true;
+                const auto due = std::uint64_t(std::floor(burst_end * fs));
+                bytes.clear();
+                for (; u.generated < due; ++u.generated) {
+                    const auto f = encodeFrame(u.model->next(w, temp));
+                    bytes.insert(bytes.end(), f.begin(), f.end());
+                }
+                if (!u.vanished)
+                    u.decoder.feed(bytes, stamp, u.pending);
+            }
+            next_burst_s_ = burst_end;
+        }
+    }
+    now_ns_ = t_ns;
+}
+
+}  // namespace imualign

@@ -1,0 +1,56 @@
+#pragma once
+// A RunSink and RunObserver that keep what they were given, for the engine's
+// tests in simulated time (the database's own tests cover the real store).
+
+#include "imualign/core/run_engine.h"
+
+#include <string>
+#include <vector>
+
+namespace imualign::test {
+
+class RecordingSink : public RunSink {
+public:
+    std::string begin(const RunSetup &) override
+    {
+        ++begins;
+        return "run-" + std::to_string(begins);
+    }
+    void windowDone(const std::vector<std::pair<int, WindowStats>> &per_slot) override
+    {
+        if (fail_on_window >= 0 && int(windows.size()) == fail_on_window)
+            throw std::runtime_error("disk full (test)");
+        windows.push_back(per_slot);
+    }
+    void event(const std::string &kind, const std::string &message) override { events.emplace_back(kind, message); }
+    void finish(const RunReport &report) override
+    {
+        ++finishes;
+        finished_status = report.status;
+    }
+
+    int begins = 0;
+    int finishes = 0;
+    int fail_on_window = -1;
+    RunStatus finished_status = RunStatus::Aborted;
+    std::vector<std::vector<std::pair<int, WindowStats>>> windows;
+    std::vector<std::pair<std::string, std::string>> events;
+};
+
+class RecordingObserver : public RunObserver {
+public:
+    void onEvent(const EngineEvent &e) override
+    {
+        events.push_back(e);
+        if (e.kind == EngineEvent::Kind::State)
+            states.push_back(e.state);
+        if (abort_at_window >= 0 && e.kind == EngineEvent::Kind::Progress && e.window == abort_at_window && engine)
+            engine->requestAbort("test abort");
+    }
+    std::vector<EngineEvent> events;
+    std::vector<RunState> states;
+    int abort_at_window = -1;
+    RunEngine *engine = nullptr;
+};
+
+}  // namespace imualign::test

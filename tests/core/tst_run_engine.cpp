@@ -1,0 +1,290 @@
+// The run engine end to end in simulated time (core VirtualRig): the states in
+// order, the answers against the simulator's ground truth (uncertainty
+// coverage over 20 seeded runs, residual after correction), and every way out
+// of a run (fault, e-stop, unplug, operator abort, store failure) stopping the table.
+#include "engine_test_support.h"
+
+#include "imualign/core/errors.h"
+#include "imualign/core/run_engine.h"
+#include "imualign/core/units.h"
+#include "imualign/core/virtual_rig.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace imualign;
+using imualign::test::RecordingObserver;
+using imualign::test::RecordingSink;
+
+namespace {
+
+Profile profileNamed(const char *name)
+{
+    return loadProfile(std::string(IMUALIGN_PROFILE_DIR) + "/" + name + ".json");
+}
+
+RunSetup setupFor(const Profile &p, int units)
+{
+    RunSetup s;
+    s.profile = p;
+    s.station.max_rate_dps = 300;
+    s.station.max_accel_dps2 = 200;
+    s.station.imu_range_dps = 450;
+    for (int k = 0; k < units; ++k)
+        s.units.push_back(UnitSetup{k, "SN" + std::to_string(1000 + k), Eigen::Matrix3d::Identity()});
+    return s;
+}
+
+VirtualRigOptions rigOptions(std::uint64_t seed, int units = 4)
+{
+    VirtualRigOptions o;
+    o.units = units;
+    o.unit.farm_seed = seed;
+    o.table.seed = seed;
+    return o;
+}
+
+struct Outcome {
+    RunReport report;
+    RecordingSink sink;
+    RecordingObserver observer;
+    int stop_calls = 0;
+    std::vector<ImuTruth> truth;
+};
+
+void runOn(VirtualRig &rig, const RunSetup &setup, Outcome &out, int abort_at_window = -1)
+{
+    RunEngine engine(rig, rig, rig, rig, out.sink, &out.observer);
+    out.observer.engine = &engine;
+    out.observer.abort_at_window = abort_at_window;
+    out.report = engine.run(setup);
+    out.stop_calls = rig.stopCalls();
+    for (int k = 0; k < rig.units(); ++k)
+        out.truth.push_back(rig.truth(k));
+}
+
+// Largest off-diagonal angle (deg) of M_true A - I: the unit's true residual misalignment.
+double trueResidualDeg(const Eigen::Matrix3d &M_true, const Eigen::Matrix3d &A)
+{
+    const Eigen::Matrix3d E = M_true * A - Eigen::Matrix3d::Identity();
+    double worst = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (i != j)
+                worst = std::max(worst, units::radToDeg(std::abs(std::asin(E(i, j)))));
+    return worst;
+}
+
+bool contains(const std::vector<RunState> &states, RunState s)
+{
+    return std::find(states.begin(), states.end(), s) != states.end();
+}
+
+}  // namespace
+
+class TstRunEngine : public QObject {
+    Q_OBJECT
+private slots:
+    void shortProfile_everyUnitPassesCloseToTruth()
+    {
+        const RunSetup setup = setupFor(profileNamed("short"), 4);
+        VirtualRig rig(rigOptions(7));
+        Outcome out;
+        runOn(rig, setup, out);
+        QVERIFY(out.report.status == RunStatus::Passed);
+        QVERIFY(out.report.final_state == RunState::Done);
+        QVERIFY(out.report.table_stopped);
+        QVERIFY(out.stop_calls >= 1);
+        QCOMPARE(out.sink.begins, 1);
+        QCOMPARE(out.sink.finishes, 1);
+        // Static capture + every window of the plan, each with all four units.
+        const auto plan = expandProfile(setup.profile);
+        QCOMPARE(int(out.sink.windows.size()), 1 + int(plan.size()));
+        for (const auto &w : out.sink.windows)
+            QCOMPARE(int(w.size()), 4);
+        QCOMPARE(rig.prompts(), 3);  // +z, +x, +y
+        QCOMPARE(int(out.report.units.size()), 4);
+        for (int k = 0; k < 4; ++k) {
+            const UnitAnalysis &a = out.report.units[std::size_t(k)];
+            QVERIFY2(a.pass, a.reasonText().c_str());
+            const Eigen::Matrix3d err = a.fit.M - out.truth[std::size_t(k)].M;
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j)
+                    QVERIFY2(std::abs(err(i, j)) < 5 * a.fit.M_u(i, j),
+                             qPrintable(QStringLiteral("unit %1 M(%2,%3) error %4 u %5").arg(k).arg(i).arg(j).arg(err(i, j)).arg(a.fit.M_u(i, j))));
+            QVERIFY(a.residual_misalignment_deg.has_value());
+            QCOMPARE(int(a.verification.size()), 3);
+        }
+        // The states of the header, in that order.
+        const std::vector<RunState> order = {RunState::Connect, RunState::Preflight, RunState::StaticCapture,
+                                             RunState::SizeAveraging, RunState::Orient, RunState::Accelerate,
+                                             RunState::Settle, RunState::Average, RunState::ComputeM,
+                                             RunState::Verify, RunState::Judge, RunState::SafeStop,
+                                             RunState::Store, RunState::Done};
+        std::size_t at = 0;
+        for (RunState s : out.observer.states)
+            if (at < order.size() && s == order[at])
+                ++at;
+        QCOMPARE(at, order.size());
+        // Table time against the physical minimum: the engine adds polls only.
+        QVERIFY(out.report.physical_minimum_s > 20);
+        QVERIFY2(out.report.table_time_s < 1.10 * out.report.physical_minimum_s,
+                 qPrintable(QStringLiteral("%1 s vs %2 s").arg(out.report.table_time_s).arg(out.report.physical_minimum_s)));
+        QVERIFY(out.report.table_time_s >= out.report.physical_minimum_s - 0.5);
+    }
+
+    // The acceptance statistics: 20 seeded runs of the default profile, 4 units each.
+    void defaultProfile_uncertaintyIsHonestAndResidualSmall()
+    {
+        const RunSetup setup = setupFor(profileNamed("default"), 4);
+        int inside = 0, total = 0, verif_inside = 0, verif_total = 0;
+        double worst_residual = 0, worst_verif_z = 0;
+        for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+            VirtualRig rig(rigOptions(seed));
+            Outcome out;
+            runOn(rig, setup, out);
+            QVERIFY(out.report.status == RunStatus::Passed);
+            for (int k = 0; k < 4; ++k) {
+                const UnitAnalysis &a = out.report.units[std::size_t(k)];
+                const Eigen::Matrix3d &Mt = out.truth[std::size_t(k)].M;
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j) {
+                        ++total;
+                        inside += std::abs(a.fit.M(i, j) - Mt(i, j)) <= 1.959964 * a.fit.M_u(i, j) ? 1 : 0;
+                    }
+                worst_residual = std::max(worst_residual, trueResidualDeg(Mt, a.alignment.A));
+                // The station's verification estimate of the residual against the truth.
+                for (const VerificationAxis &v : a.verification) {
+                    const Eigen::Vector3d axis = v.residual.axis.normalized();
+                    const Eigen::Vector3d d_true = a.alignment.A * Mt * axis;
+                    const double true_deg = units::radToDeg(std::acos(std::clamp(d_true.normalized().dot(axis), -1.0, 1.0)));
+                    const double z = std::abs(v.residual.misalignment_deg - true_deg) / v.residual.misalignment_u_deg;
+                    worst_verif_z = std::max(worst_verif_z, z);
+                    ++verif_total;
+                    verif_inside += z <= 2.0 ? 1 : 0;
+                }
+            }
+        }
+        const double coverage = double(inside) / total;
+        qInfo("coverage of the 95 %% intervals: %d of %d = %.4f; worst true residual %.5f deg; verification within 2u: %d of %d, worst %.2f u",
+              inside, total, coverage, worst_residual, verif_inside, verif_total, worst_verif_z);
+        QVERIFY2(coverage >= 0.93 && coverage <= 0.97, qPrintable(QString::number(coverage)));
+        QVERIFY2(worst_residual <= 0.01, qPrintable(QString::number(worst_residual)));
+        QVERIFY(double(verif_inside) / verif_total >= 0.90);
+        QVERIFY2(worst_verif_z <= 4.5, qPrintable(QString::number(worst_verif_z)));
+    }
+
+    void outOfSpecUnit_failsWithReason_neighboursPass()
+    {
+        const RunSetup setup = setupFor(profileNamed("short"), 3);
+        VirtualRigOptions o = rigOptions(11, 3);
+        o.misalign_unit = 1;
+        o.misalign_unit_deg = 4.0;
+        VirtualRig rig(o);
+        Outcome out;
+        runOn(rig, setup, out);
+        QVERIFY(out.report.status == RunStatus::Failed);
+        QVERIFY(out.report.units[0].pass);
+        QVERIFY(!out.report.units[1].pass);
+        QVERIFY(out.report.units[2].pass);
+        QVERIFY2(out.report.units[1].reasonText().find("out of spec: misalignment") != std::string::npos,
+                 out.report.units[1].reasonText().c_str());
+        QVERIFY(out.report.units[1].has_matrix);  // measured, then refused
+        QVERIFY(out.report.table_stopped);
+    }
+
+    void faults_stopTheTableAndRecordTheReason_data()
+    {
+        QTest::addColumn<int>("fault");
+        QTest::addColumn<QString>("code");
+        QTest::newRow("drive fault") << 0 << "table_fault";
+        QTest::newRow("e-stop") << 1 << "estop";
+        QTest::newRow("operator abort at prompt") << 2 << "operator_abort";
+        QTest::newRow("abort request mid-run") << 3 << "operator_abort";
+        QTest::newRow("store fails") << 4 << "database";
+    }
+    void faults_stopTheTableAndRecordTheReason()
+    {
+        QFETCH(int, fault);
+        QFETCH(QString, code);
+        const RunSetup setup = setupFor(profileNamed("short"), 2);
+        VirtualRigOptions o = rigOptions(3, 2);
+        if (fault == 0)
+            o.drive_fault_after_s = 6.0;
+        if (fault == 1)
+            o.estop_at_s = 12.0;
+        if (fault == 2)
+            o.operator_aborts = true;
+        VirtualRig rig(o);
+        Outcome out;
+        if (fault == 4)
+            out.sink.fail_on_window = 3;
+        runOn(rig, setup, out, fault == 3 ? 5 : -1);
+        QVERIFY(out.report.status == RunStatus::Aborted);
+        QCOMPARE(QString::fromStdString(out.report.failure_codes.at(0)), code);
+        QVERIFY(!out.report.message.empty());
+        QVERIFY(out.stop_calls >= 1);
+        QVERIFY(contains(out.observer.states, RunState::SafeStop));
+        QVERIFY(out.report.final_state == RunState::Faulted || out.report.final_state == RunState::Aborted);
+        QVERIFY(out.report.units.empty());
+        QCOMPARE(out.sink.finishes, 1);
+        // After the stop the table spins down and stays down.
+        rig.sleepUntilNs(rig.nowNs() + 5'000'000'000);
+        QVERIFY(std::abs(rig.table().axis(0).rate_dps) < 1e-9);
+    }
+
+    void unplug_failsThatUnitOnly()
+    {
+        const RunSetup setup = setupFor(profileNamed("short"), 3);
+        VirtualRigOptions o = rigOptions(5, 3);
+        o.unplug_unit = 2;
+        o.unplug_at_s = 15.0;
+        VirtualRig rig(o);
+        Outcome out;
+        runOn(rig, setup, out);
+        QVERIFY(out.report.status == RunStatus::Failed);
+        QVERIFY(out.report.units[0].pass);
+        QVERIFY(out.report.units[1].pass);
+        QVERIFY(!out.report.units[2].pass);
+        QVERIFY2(out.report.units[2].reasonText().find("vanished") != std::string::npos, out.report.units[2].reasonText().c_str());
+        QVERIFY(!out.report.units[2].has_matrix);
+        QVERIFY(out.report.table_stopped);
+        // The unit's later windows are missing; its neighbours have all of them.
+        QVERIFY(out.report.data[2].windows.size() < out.report.data[0].windows.size());
+    }
+
+    void duplicateSerial_refusedBeforeAnythingMoves()
+    {
+        RunSetup setup = setupFor(profileNamed("short"), 2);
+        setup.units[1].serial = setup.units[0].serial;
+        VirtualRig rig(rigOptions(1, 2));
+        Outcome out;
+        runOn(rig, setup, out);
+        QVERIFY(out.report.status == RunStatus::Aborted);
+        QCOMPARE(QString::fromStdString(out.report.failure_codes.at(0)), QStringLiteral("config"));
+        QCOMPARE(out.sink.begins, 0);
+        QVERIFY(!rig.table().axis(0).in_motion);
+        QVERIFY(out.stop_calls >= 1);
+    }
+
+    void profileBeyondStation_refusedNamingTheKey()
+    {
+        RunSetup setup = setupFor(profileNamed("short"), 1);
+        setup.station.max_rate_dps = 80;  // the profile turns at 90
+        VirtualRig rig(rigOptions(1, 1));
+        RecordingSink sink;
+        RunEngine engine(rig, rig, rig, rig, sink);
+        try {
+            engine.run(setup);
+            QFAIL("no error");
+        } catch (const PreconditionError &e) {
+            QVERIFY2(std::string(e.what()).find("steps[0].rates_dps[0]: 90 deg/s is beyond the table's 80") != std::string::npos, e.what());
+        }
+        QCOMPARE(sink.begins, 0);
+        QCOMPARE(rig.stopCalls(), 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TstRunEngine)
+#include "tst_run_engine.moc"
