@@ -323,13 +323,44 @@ double equivalentDof(DevKind kind, int alpha, std::int64_t m, std::int64_t n_pha
     return 1;
 }
 
-Interval chiSquaredInterval(double dev, double edf, double ci)
+namespace {
+
+// Stable32's large-edf quantile: A&S 26.4.17 (Wilson-Hilferty) with the normal
+// deviate of A&S 26.2.22 (|error| < 3e-3 in x_p as printed), coefficient c1 as
+// in Stable32 (0.27601; A&S: 0.27061).
+double stable32LargeEdfQuantile(double p, double dof)
+{
+    constexpr double c0 = 2.30753, c1 = 0.27601, d1 = 0.99229, d2 = 0.04481;
+    const double upper = 1.0 - p;  // P(X > chi2) for the wanted quantile
+    const double q = std::min(upper, 1.0 - upper);
+    const double t = std::sqrt(-2.0 * std::log(q));
+    const double x = t - (c0 + c1 * t) / (1.0 + d1 * t + d2 * t * t);
+    const double xp = upper <= 0.5 ? x : -x;  // the normal deviate exceeded with probability `upper`
+    const double h = 2.0 / (9.0 * dof);
+    const double c = 1.0 - h + xp * std::sqrt(h);
+    return dof * c * c * c;
+}
+
+constexpr double kStable32IterativeEdfMax = 100;
+
+}  // namespace
+
+double chiSquaredQuantile(double p, double dof, ChiSquaredConvention convention)
+{
+    require(p > 0 && p < 1, "p", p, "must be in (0, 1)");
+    require(dof > 0 && std::isfinite(dof), "dof", dof, "must be > 0");
+    if (convention == ChiSquaredConvention::Stable32 && dof > kStable32IterativeEdfMax)
+        return stable32LargeEdfQuantile(p, dof);
+    return chiSquaredQuantile(p, dof);
+}
+
+Interval chiSquaredInterval(double dev, double edf, double ci, ChiSquaredConvention convention)
 {
     require(ci > 0 && ci < 1, "confidence level", ci, "must be in (0, 1)");
     require(edf > 0, "edf", edf, "must be > 0");
     const double pl = (1.0 - ci) / 2.0;
-    const double chi_lo = chiSquaredQuantile(pl, edf);
-    const double chi_hi = chiSquaredQuantile(1.0 - pl, edf);
+    const double chi_lo = chiSquaredQuantile(pl, edf, convention);
+    const double chi_hi = chiSquaredQuantile(1.0 - pl, edf, convention);
     return {dev * std::sqrt(edf / chi_hi), dev * std::sqrt(edf / chi_lo)};
 }
 

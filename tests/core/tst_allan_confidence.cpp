@@ -2,8 +2,12 @@
 #include "imualign/core/allan.h"
 #include "imualign/core/errors.h"
 
+#include "nbs1000.h"
+
+#include <QFile>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -18,6 +22,10 @@ private slots:
     void chiSquaredQuantile_twoDofIsExponential();
     void chiSquaredQuantile_inverseOfGammaP();
     void chiSquaredQuantile_badArguments_throw();
+    void chiSquaredQuantile_stable32Convention();
+    void nbs1000_stable32BoundsMatchPublished_data();
+    void nbs1000_stable32BoundsMatchPublished();
+    void nbs1000_exactQuantilesMissPublishedAboveEdf100();
     void totdevEdf_isSp1065Table7();
     void greenhallEdf_whiteFmLongSeries_approachesTable2();
     void greenhallEdf_whitePmFewTerms_joinsLongForm();
@@ -83,6 +91,135 @@ void TstAllanConfidence::chiSquaredQuantile_badArguments_throw()
     QVERIFY_THROWS_EXCEPTION(PreconditionError, chiSquaredQuantile(1.0, 3));
     QVERIFY_THROWS_EXCEPTION(PreconditionError, chiSquaredQuantile(0.5, 0));
     QVERIFY_THROWS_EXCEPTION(PreconditionError, chiSquaredInterval(1.0, 10, 1.5));
+}
+
+void TstAllanConfidence::chiSquaredQuantile_stable32Convention()
+{
+    // edf <= 100: Stable32 solves for the quantile; the convention is the exact quantile.
+    for (double dof : {0.8, 2.866, 50.0, 100.0})
+        for (double p : {0.158655, 0.5, 0.841345})
+            QCOMPARE(chiSquaredQuantile(p, dof, ChiSquaredConvention::Stable32), chiSquaredQuantile(p, dof));
+    // edf > 100: A&S 26.4.17 with 26.2.22 and c1 = 0.27601 (values worked out
+    // independently from the printed formulas, in double precision).
+    const double pl = (1 - 0.682689492137086) / 2;
+    const double lo = chiSquaredQuantile(pl, 782.03, ChiSquaredConvention::Stable32);
+    const double hi = chiSquaredQuantile(1 - pl, 782.03, ChiSquaredConvention::Stable32);
+    QVERIFY2(std::fabs(lo / 742.7134243716246 - 1) < 1e-12, qPrintable(QString::number(lo, 'g', 16)));
+    QVERIFY2(std::fabs(hi / 821.3317623336761 - 1) < 1e-12, qPrintable(QString::number(hi, 'g', 16)));
+    QVERIFY(std::fabs(chiSquaredQuantile(0.975, 1000.0, ChiSquaredConvention::Stable32) / 1089.3825476039362 - 1) < 1e-12);
+    // It is an approximation: close to the exact quantile, but not equal (the
+    // published bounds tell the two apart, see the NBS test below).
+    const double exact_lo = chiSquaredQuantile(pl, 782.03);
+    QVERIFY(std::fabs(lo / exact_lo - 1) > 2e-4 && std::fabs(lo / exact_lo - 1) < 5e-4);
+    const Interval s = chiSquaredInterval(1.0, 782.03, 0.682689492137086, ChiSquaredConvention::Stable32);
+    QVERIFY(std::fabs(s.lo - std::sqrt(782.03 / hi)) < 1e-15 && std::fabs(s.hi - std::sqrt(782.03 / lo)) < 1e-15);
+    QVERIFY_THROWS_EXCEPTION(PreconditionError, chiSquaredQuantile(1.0, 200, ChiSquaredConvention::Stable32));
+}
+
+namespace {
+
+struct BoundRow {
+    QString kind;
+    qint64 m = 0;
+    int alpha = 0;
+    double lo = 0, hi = 0;
+};
+
+// The rows of the NBS 1000-point fixture that carry published (Stable32) bounds.
+QList<BoundRow> publishedBounds()
+{
+    QList<BoundRow> rows;
+    QFile f(QFINDTESTDATA("data/nbs1000_reference.csv"));
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
+        return rows;
+    while (!f.atEnd()) {
+        const QString line = QString::fromUtf8(f.readLine()).trimmed();
+        if (line.isEmpty() || line.startsWith('#') || line.startsWith(QLatin1String("kind,")))
+            continue;
+        const QStringList c = line.split(',');
+        if (c.size() < 8 || c[5].isEmpty())
+            continue;
+        rows.append({c[0], c[1].toLongLong(), c[3].toInt(), c[5].toDouble(), c[6].toDouble()});
+    }
+    return rows;
+}
+
+constexpr double kOneSigma = 0.682689492137086;
+
+// Our bounds for a fixture row under a convention (dev and edf from the engine).
+struct Bounds {
+    double edf, lo, hi;
+};
+Bounds boundsFor(const BoundRow &r, ChiSquaredConvention convention)
+{
+    const PhaseSeries phase = phaseFromRate(nbs1000Rate(), 1.0);
+    const DevCurve c = computeCurve(phase, {r.m}, CurveOptions{*parseDevKind(r.kind.toStdString()), kOneSigma, r.alpha, true});
+    const DevPoint &p = c.points[0];
+    const Interval iv = chiSquaredInterval(p.dev, p.edf, kOneSigma, convention);
+    return {p.edf, iv.lo, iv.hi};
+}
+
+double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
+
+}  // namespace
+
+void TstAllanConfidence::nbs1000_stable32BoundsMatchPublished_data()
+{
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<qint64>("m");
+    QTest::addColumn<int>("alpha");
+    QTest::addColumn<double>("lo");
+    QTest::addColumn<double>("hi");
+    QTest::addColumn<double>("tol_hi");
+    const QList<BoundRow> rows = publishedBounds();  // count checked below
+    // Upper bounds at the last octave (edf 2.9 .. 9.6) that stay above 1e-4:
+    // there Stable32's own iterative quantile (to about 4 digits) is the
+    // difference, and oadev's edf at m = 64, 128 (Greenhall's Table 2 branch)
+    // is 0.08 % below ours in both bounds. Measured values, with a margin.
+    const QMap<QString, double> known = {{QStringLiteral("hdev 128"), 1.7e-4}, {QStringLiteral("oadev 128"), 1.6e-4},
+                                         {QStringLiteral("adev 128"), 1.3e-4}, {QStringLiteral("ohdev 128"), 1.1e-4},
+                                         {QStringLiteral("tdev 128"), 1.1e-4}};
+    for (const BoundRow &r : rows) {
+        const QString key = QStringLiteral("%1 %2").arg(r.kind).arg(r.m);
+        QTest::addRow("%s m=%lld", qPrintable(r.kind), r.m) << r.kind << r.m << r.alpha << r.lo << r.hi << known.value(key, 1e-4);
+    }
+}
+
+void TstAllanConfidence::nbs1000_stable32BoundsMatchPublished()
+{
+    QFETCH(QString, kind);
+    QFETCH(qint64, m);
+    QFETCH(int, alpha);
+    QFETCH(double, lo);
+    QFETCH(double, hi);
+    QFETCH(double, tol_hi);
+    const Bounds b = boundsFor({kind, m, alpha, lo, hi}, ChiSquaredConvention::Stable32);
+    if (rel(b.lo, lo) > 1e-4 || rel(b.hi, hi) > tol_hi)
+        QFAIL(qPrintable(QStringLiteral("bounds %1 .. %2 (edf %3), published %4 .. %5, rel %6 / %7")
+                             .arg(b.lo, 0, 'g', 8).arg(b.hi, 0, 'g', 8).arg(b.edf).arg(lo).arg(hi)
+                             .arg(rel(b.lo, lo)).arg(rel(b.hi, hi))));
+}
+
+void TstAllanConfidence::nbs1000_exactQuantilesMissPublishedAboveEdf100()
+{
+    // The convention is what matches: with exact quantiles the rows with edf > 100
+    // miss the published bounds by up to ~4e-4, with Stable32's by < 5e-5.
+    const QList<BoundRow> rows = publishedBounds();
+    QCOMPARE(rows.size(), 57);  // 8 octave taus x 6 kinds + 9 for totdev
+    double worst_exact = 0, worst_stable32 = 0;
+    int large = 0;
+    for (const BoundRow &r : rows) {
+        const Bounds e = boundsFor(r, ChiSquaredConvention::Exact);
+        if (e.edf <= 100)
+            continue;
+        ++large;
+        const Bounds s = boundsFor(r, ChiSquaredConvention::Stable32);
+        worst_exact = std::max({worst_exact, rel(e.lo, r.lo), rel(e.hi, r.hi)});
+        worst_stable32 = std::max({worst_stable32, rel(s.lo, r.lo), rel(s.hi, r.hi)});
+    }
+    QVERIFY(large >= 25);
+    QVERIFY2(worst_exact > 3e-4, qPrintable(QString::number(worst_exact)));
+    QVERIFY2(worst_stable32 < 5e-5, qPrintable(QString::number(worst_stable32)));
 }
 
 void TstAllanConfidence::totdevEdf_isSp1065Table7()

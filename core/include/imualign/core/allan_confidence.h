@@ -33,14 +33,40 @@ double totdevEdf(int alpha, std::int64_t m, std::int64_t n_phase);
 // The EDF this engine uses for kind at m (tdev shares mdev's).
 double equivalentDof(DevKind kind, int alpha, std::int64_t m, std::int64_t n_phase);
 
+// How the chi-squared quantiles behind a confidence interval are computed.
+//  - Exact: the quantile of the chi-squared distribution (to ~1e-12 relative).
+//  - Stable32: the convention of W. Riley's Stable32 (the program behind the
+//    published reference bounds, e.g. for the NBS 1000-point set): for
+//    edf <= 100 the quantile is solved iteratively (here: exactly; Stable32's
+//    own iteration agrees to about 4 digits), for edf > 100 the Wilson-Hilferty
+//    cube of Abramowitz & Stegun 26.4.17,
+//        chi2(p, edf) = edf (1 - h + x_p sqrt(h))^3,  h = 2 / (9 edf),
+//    with the normal deviate x_p from the rational approximation A&S 26.2.22
+//    (t = sqrt(-2 ln q), x = t - (c0 + c1 t) / (1 + d1 t + d2 t^2) for the upper
+//    tail q <= 1/2) using Stable32's coefficient c1 = 0.27601 (A&S prints
+//    0.27061). Its bounds are narrower than the exact ones by 4.4e-4 relative
+//    just above edf = 100, 1.3e-4 at edf = 1000, 4e-5 at 1e4 (~1/sqrt(edf)),
+//    and jump at edf = 100.
+enum class ChiSquaredConvention {
+    Exact,
+    Stable32,
+};
+
+// chiSquaredQuantile under a convention (Exact: the function above).
+// Preconditions: 0 < p < 1, dof > 0.
+double chiSquaredQuantile(double p, double dof, ChiSquaredConvention convention);
+
 struct Interval {
     double lo = 0;
     double hi = 0;
 };
 // Two-sided interval of level ci (e.g. 0.683) on a deviation with edf degrees
-// of freedom: dev * sqrt(edf / chi2(1 - (1-ci)/2)) .. dev * sqrt(edf / chi2((1-ci)/2)).
+// of freedom: dev * sqrt(edf / chi2(1 - (1-ci)/2)) .. dev * sqrt(edf / chi2((1-ci)/2)),
+// the quantiles computed under convention (the engine's curves use Exact;
+// Stable32 reproduces Stable32's printed bounds, see above).
 // Preconditions: 0 < ci < 1, edf > 0, dev >= 0.
-Interval chiSquaredInterval(double dev, double edf, double ci);
+Interval chiSquaredInterval(double dev, double edf, double ci,
+                            ChiSquaredConvention convention = ChiSquaredConvention::Exact);
 
 // Dominant power-law noise at averaging factor m from the lag-1
 // autocorrelation of the phase (decimated by m, quadratic trend removed; or the
