@@ -115,7 +115,7 @@ void RunEngine::enter(RunState s)
         observer_->onEvent(e);
 }
 
-void RunEngine::emit(EngineEvent::Kind kind, const std::string &text, int slot)
+void RunEngine::notify(EngineEvent::Kind kind, const std::string &text, int slot)
 {
     EngineEvent e;
     e.kind = kind;
@@ -162,7 +162,7 @@ void RunEngine::failUnit(std::size_t u, const std::string &why)
     d.failure = why;
     window_acc_[u].reset();
     collecting_static_[u] = false;
-    emit(EngineEvent::Kind::UnitFailed, "slot " + std::to_string(d.slot) + " (" + d.serial + "): " + why, d.slot);
+    notify(EngineEvent::Kind::UnitFailed, "slot " + std::to_string(d.slot) + " (" + d.serial + "): " + why, d.slot);
     if (sink_begun_)
         record([&] { sink_.event("unit_failed", "slot " + std::to_string(d.slot) + " (" + d.serial + "): " + why); });
     if (aliveUnits() == 0)
@@ -260,7 +260,7 @@ void RunEngine::rampTo(double rate_dps, double accel_dps2, const SettleCriteria 
                                 fmt(settle.tolerance_dps, 4) + ")";
         if (attempt >= settle.retries)
             throw Fault{"settle_timeout", "table: " + why + " after " + std::to_string(attempt) + " retries"};
-        emit(EngineEvent::Kind::Warning, why + "; commanding it again");
+        notify(EngineEvent::Kind::Warning, why + "; commanding it again");
         record([&] { sink_.event("settle_retry", why); });
     }
 }
@@ -323,7 +323,7 @@ RunReport RunEngine::run(const RunSetup &setup)
         enter(RunState::Connect);
         if (PortStatus s = table_.connect(report_.table); !s)
             throw Fault{"table_comms", "table: " + s.error};
-        emit(EngineEvent::Kind::Info, "table: " + report_.table.identity);
+        notify(EngineEvent::Kind::Info, "table: " + report_.table.identity);
 
         enter(RunState::Preflight);
         {
@@ -427,12 +427,12 @@ RunReport RunEngine::run(const RunSetup &setup)
         for (std::size_t u = 0; u < n; ++u) {
             if (!report_.averaging.unit_failure[u].empty() && report_.data[u].failure.empty()) {
                 report_.data[u].averaging_failure = report_.averaging.unit_failure[u];
-                emit(EngineEvent::Kind::Warning, "slot " + std::to_string(report_.data[u].slot) + ": " +
+                notify(EngineEvent::Kind::Warning, "slot " + std::to_string(report_.data[u].slot) + ": " +
                                                      report_.averaging.unit_failure[u], report_.data[u].slot);
             }
         }
         for (const std::string &b : report_.averaging.basis) {
-            emit(EngineEvent::Kind::Info, "averaging time: " + b);
+            notify(EngineEvent::Kind::Info, "averaging time: " + b);
             record([&] { sink_.event("averaging", b); });
         }
         report_.physical_minimum_s = physicalMinimumS(setup.profile, plan, report_.averaging);
@@ -481,7 +481,7 @@ RunReport RunEngine::run(const RunSetup &setup)
                 p.id = "mount";
                 p.fixture_axis_up = w.axis;
                 p.text = "Mount the fixture with " + upperAxis(w.axis) + " along the table axis (pointing up), then continue";
-                emit(EngineEvent::Kind::Prompt, p.text);
+                notify(EngineEvent::Kind::Prompt, p.text);
                 record([&] { sink_.event("prompt", p.text); });
                 table_.setRunActive(true);
                 if (!op_.prompt(p))
@@ -584,7 +584,7 @@ RunReport RunEngine::run(const RunSetup &setup)
             const UnitAnalysis &a = report_.units.back();
             all_pass = all_pass && a.pass;
             if (!a.pass)
-                emit(EngineEvent::Kind::UnitFailed, "slot " + std::to_string(a.slot) + " (" + a.serial + ") FAIL: " + a.reasonText(), a.slot);
+                notify(EngineEvent::Kind::UnitFailed, "slot " + std::to_string(a.slot) + " (" + a.serial + ") FAIL: " + a.reasonText(), a.slot);
         }
         report_.status = all_pass ? RunStatus::Passed : RunStatus::Failed;
         if (!all_pass) {
@@ -596,20 +596,20 @@ RunReport RunEngine::run(const RunSetup &setup)
         report_.status = RunStatus::Aborted;
         report_.failure_codes.push_back(f.code);
         report_.message = f.message;
-        emit(EngineEvent::Kind::Fault, f.message);
+        notify(EngineEvent::Kind::Fault, f.message);
     } catch (const Aborted &a) {
         final_state = RunState::Aborted;
         report_.status = a.code == "unit_failed" ? RunStatus::Failed : RunStatus::Aborted;
         report_.failure_codes.push_back(a.code);
         report_.message = a.message;
-        emit(EngineEvent::Kind::Fault, a.message);
+        notify(EngineEvent::Kind::Fault, a.message);
     } catch (const std::exception &e) {
         // The store or a precondition inside the run: a fault like any other.
         final_state = RunState::Faulted;
         report_.status = RunStatus::Aborted;
         report_.failure_codes.push_back("internal");
         report_.message = e.what();
-        emit(EngineEvent::Kind::Fault, e.what());
+        notify(EngineEvent::Kind::Fault, e.what());
     }
 
     // Every way out stops the table first, then records.
@@ -619,7 +619,7 @@ RunReport RunEngine::run(const RunSetup &setup)
     report_.table_stopped = stopped.ok;
     report_.stop_error = stopped.error;
     if (!stopped)
-        emit(EngineEvent::Kind::Fault, "table: the stop command failed: " + stopped.error);
+        notify(EngineEvent::Kind::Fault, "table: the stop command failed: " + stopped.error);
     if (report_.table_time_s == 0 && table_t0 != 0)
         report_.table_time_s = double(clock_.nowNs() - table_t0) * 1e-9;
     if (report_.status != RunStatus::Aborted && final_state == RunState::Done)
@@ -632,7 +632,7 @@ RunReport RunEngine::run(const RunSetup &setup)
             report_.status = RunStatus::Aborted;
             report_.failure_codes.push_back("database");
             report_.message = std::string("results store: ") + e.what();
-            emit(EngineEvent::Kind::Fault, report_.message);
+            notify(EngineEvent::Kind::Fault, report_.message);
         }
     }
     report_.final_state = final_state;

@@ -4,6 +4,7 @@ add_library(db STATIC
   sqlite_store.cpp
   sqlite_queries.cpp
   exports.cpp
+  run_sink.cpp
 )
 add_library(imualign::db ALIAS db)
 target_include_directories(db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -19,6 +19,8 @@ add_library(devices STATIC
   recording.cpp
   imu_reader.cpp
   include/imualign/devices/imu_reader.h
+  run_ports.cpp
+  run_manifest.cpp
 )
 qt_add_resources(devices devices_maps
   PREFIX /imualign/maps

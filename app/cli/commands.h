@@ -14,5 +14,7 @@ int runDb(const QStringList &args);
 int runAdev(const QStringList &args);
 int runTable(const QStringList &args);
 int runRecord(const QStringList &args);
+int runRun(const QStringList &args);
+int runAnalyze(const QStringList &args);
 
 }  // namespace imualign::cli

@@ -28,6 +28,8 @@ struct Verb {
 };
 
 constexpr Verb kVerbs[] = {
+    {"run", "calibrate the fixture's units: the station's main job (--simulate for the simulator)", imualign::cli::runRun},
+    {"analyze", "recompute a run from its raw recordings and print its table", imualign::cli::runAnalyze},
     {"budget", "misalignment budget of a mounting (article Example 1)", imualign::cli::runBudget},
     {"requirement", "allowable misalignment for a maneuver, or the error a given M causes (Example 2)",
      imualign::cli::runRequirement},

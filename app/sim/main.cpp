@@ -4,6 +4,7 @@
 #include "imualign/devices/register_map.h"
 #include "imualign/devices/sim_controller.h"
 #include "imualign/devices/sim_imus.h"
+#include "imualign/devices/sim_registers.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -11,6 +12,7 @@
 #include <QJsonDocument>
 #include <QSaveFile>
 #include <QSocketNotifier>
+#include <QTimer>
 
 #include <limits>
 #include <memory>
@@ -95,6 +97,7 @@ int main(int argc, char *argv[])
     opt("imu-corrupt-rate", "Fault: probability that an IMU frame has a flipped byte (default 0).", "p");
     opt("imu-stop", "Fault: IMU UNIT stops streaming after S seconds.", "unit:s");
     opt("imu-unplug", "Fault: IMU UNIT is unplugged (pty closed) after S seconds.", "unit:s");
+    opt("imu-misalign", "IMU UNIT's misalignments are drawn up to DEG instead of 1 deg (an out-of-spec unit).", "unit:deg");
     p.process(app);
 
     SimOptions o;
@@ -201,8 +204,11 @@ int main(int argc, char *argv[])
             }
             return true;
         };
-        if (!unitAt("imu-stop", &io.stop_unit, &io.stop_after_s) || !unitAt("imu-unplug", &io.unplug_unit, &io.unplug_after_s))
+        if (!unitAt("imu-stop", &io.stop_unit, &io.stop_after_s) || !unitAt("imu-unplug", &io.unplug_unit, &io.unplug_after_s) ||
+            !unitAt("imu-misalign", &io.misalign_unit, &io.misalign_unit_deg))
             return 2;
+        if (io.misalign_unit >= 0 && io.misalign_unit_deg > 45)
+            return usage(QStringLiteral("--imu-misalign: %1 deg is more than 45").arg(io.misalign_unit_deg));
     }
     if (bad)
         return 2;
@@ -247,6 +253,23 @@ int main(int argc, char *argv[])
             std::printf("imu %zu on %s\n", k, paths[k].c_str());
     }
     std::fflush(stdout);
+
+    // The simulated operator remounts the fixture by writing the mount register
+    // (holding 908): the IMUs then sense the table about that fixture axis.
+    QTimer mount_poll;
+    std::uint16_t mount_code = 0;
+    if (farm && sim) {
+        QObject::connect(&mount_poll, &QTimer::timeout, &app, [&] {
+            const std::uint16_t code = sim->holdingRegister(imualign::devices::sim::kSimMount);
+            if (code == mount_code || code < 1 || code > 6)
+                return;
+            mount_code = code;
+            farm->setMount(*mountRotation(imualign::devices::sim::kMountAxes[code - 1]));
+            std::printf("mounted %s up\n", imualign::devices::sim::kMountAxes[code - 1]);
+            std::fflush(stdout);
+        });
+        mount_poll.start(2);
+    }
 
     if (pipe(g_signal_pipe) != 0)
         return 3;

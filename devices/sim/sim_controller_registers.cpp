@@ -115,6 +115,7 @@ bool SimController::Impl::applyFaultRegister(int address, std::uint16_t v)
         if (v >= 1 && v <= model.axes())
             model.injectDriveFault(v - 1, kFaultDrive);
         return true;
+    case sim::kSimMount: return true;  // kept in the table for the IMU simulator
     default: return false;
     }
 }

@@ -147,7 +147,7 @@ private:
     struct Fault;
     struct Aborted;
     void enter(RunState s);
-    void emit(EngineEvent::Kind kind, const std::string &text, int slot = -1);
+    void notify(EngineEvent::Kind kind, const std::string &text, int slot = -1);
     void checkAbort();
     TableReading readTable();
     void pump();

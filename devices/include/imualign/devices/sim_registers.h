@@ -5,6 +5,7 @@
 // holding registers at kFaultBase.. (global, not per axis).
 
 #include <cstdint>
+#include <string>
 
 namespace imualign::devices::sim {
 
@@ -21,7 +22,20 @@ enum FaultRegister : int {
     kFaultDoorOpen = kFaultBase + 5,      // 1 = door open (interlock)
     kFaultStallAxis = kFaultBase + 6,     // 1 + axis = that axis stalls, 0 = none
     kFaultDriveFault = kFaultBase + 7,    // write 1 + axis: drive fault on that axis now
-    kFaultEnd = kFaultBase + 8,
+    // Not a fault: how the simulated operator mounted the fixture (the IMU
+    // simulator reads it). 0 = as started, 1..6 = +x, -x, +y, -y, +z, -z up.
+    kSimMount = kFaultBase + 8,
+    kFaultEnd = kFaultBase + 9,
 };
+
+inline constexpr const char *kMountAxes[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+// 1..6 for "+x" .. "-z"; 0 for anything else.
+inline std::uint16_t mountCode(const std::string &axis)
+{
+    for (std::uint16_t k = 0; k < 6; ++k)
+        if (axis == kMountAxes[k])
+            return std::uint16_t(k + 1);
+    return 0;
+}
 
 }  // namespace imualign::devices::sim

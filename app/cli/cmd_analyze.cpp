@@ -1,0 +1,98 @@
+// imualign analyze: recomputes a run from its raw recordings (the run
+// directory: run.json + slotK.imr) with the same analysis the live run used,
+// and prints the same per-unit table.
+#include "cli_common.h"
+#include "commands.h"
+#include "run_table.h"
+
+#include "imualign/core/run_analysis.h"
+#include "imualign/devices/recording.h"
+#include "imualign/devices/run_manifest.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+
+namespace imualign::cli {
+
+int runAnalyze(const QStringList &args)
+{
+    VerbParser p(QStringLiteral("analyze"),
+                 QStringLiteral("Recompute a run from its raw recordings: RUN_DIR holds run.json and one slotK.imr per unit\n"
+                                "(imualign run writes them under the recordings directory, one folder per run uuid).\n"
+                                "Exit codes: 0 every unit passes, 1 a unit fails, 2 unreadable or inconsistent files."));
+    p.addPositional(QStringLiteral("run_dir"), QStringLiteral("The run's recording directory."));
+    if (!p.parse(args))
+        return kExitOk;
+    const QDir dir(p.positional(0));
+    QString error;
+    const auto manifest = devices::readManifest(dir.filePath(QStringLiteral("run.json")), &error);
+    if (!manifest)
+        throw UsageError(error);
+    const Profile profile = parseProfile(manifest->profile_json.toStdString(), (dir.filePath(QStringLiteral("run.json")) + QStringLiteral(": profile_json")).toStdString());
+
+    std::vector<UnitRunData> units;
+    std::vector<std::optional<StaticNoise>> noise(manifest->units.size());
+    for (std::size_t k = 0; k < manifest->units.size(); ++k) {
+        const devices::ManifestUnit &mu = manifest->units[k];
+        const QString path = dir.filePath(mu.recording);
+        const auto rec = devices::readRecording(path, &error);
+        if (!rec)
+            throw UsageError(error);
+        if (!rec->damage.isEmpty())
+            throw UsageError(QStringLiteral("%1: %2").arg(path, rec->damage));
+        UnitRunData d;
+        d.slot = mu.slot;
+        d.serial = mu.serial.toStdString();
+        d.fixture_R_unit = mu.fixture_R_unit;
+        d.failure = mu.failure.toStdString();
+        d.frames_ok = mu.frames_ok;
+        d.dropped_frames = mu.dropped_frames;
+        d.corrupt_frames = mu.corrupt_frames;
+        std::vector<ImuSample> stat;
+        for (const ImuSample &s : rec->samples)
+            if (s.host_time_ns >= manifest->static_start_ns && s.host_time_ns < manifest->static_end_ns)
+                stat.push_back(s);
+        if (d.failure.empty() || stat.size() >= 64) {
+            if (stat.size() < 64)
+                throw UsageError(QStringLiteral("%1: only %2 samples in the static capture").arg(path).arg(stat.size()));
+            d.noise = characteriseStatic(stat);
+        }
+        for (const WindowStats &plan : manifest->windows) {
+            WindowAccumulator acc(plan.t_start_ns, plan.t_end_ns);
+            acc.add(rec->samples);
+            WindowStats w = plan;
+            acc.finish(w);
+            if (w.samples == 0 && !d.failure.empty())
+                break;  // the unit had failed: the live run has no more windows from it
+            d.windows.push_back(w);
+        }
+        units.push_back(std::move(d));
+    }
+    std::vector<const StaticNoise *> noises;
+    for (const UnitRunData &d : units)
+        noises.push_back(d.noise ? &*d.noise : nullptr);
+    const AveragingDecision decision = decideAveraging(profile, expandProfile(profile), noises);
+    for (std::size_t k = 0; k < units.size(); ++k)
+        if (units[k].failure.empty())
+            units[k].averaging_failure = decision.unit_failure[k];
+
+    bool all_pass = true;
+    QJsonArray json_units;
+    QString t = QStringLiteral("Run %1 recomputed from %2 (profile %3 %4, limits %5; recorded status %6)\n\n")
+                    .arg(manifest->run_uuid, dir.path(), QString::fromStdString(profile.name), QString::fromStdString(profile.version),
+                         QString::fromStdString(profile.limits.version), manifest->status);
+    for (const UnitRunData &d : units) {
+        const UnitAnalysis a = analyzeUnit(d, profile.limits);
+        all_pass = all_pass && a.pass;
+        json_units.append(unitToJson(a, profile.limits));
+        t += unitTable(a, profile.limits) + QLatin1Char('\n');
+    }
+    if (p.json())
+        printJson(QJsonObject{{"run_uuid", manifest->run_uuid}, {"recorded_status", manifest->status}, {"units", json_units}});
+    else
+        printText(t);
+    return all_pass ? kExitOk : kExitNotMet;
+}
+
+}  // namespace imualign::cli

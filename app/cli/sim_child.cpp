@@ -1,0 +1,91 @@
+#include "sim_child.h"
+
+#include <QCoreApplication>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QFileInfo>
+#include <QRegularExpression>
+
+#include <csignal>
+#include <sys/prctl.h>
+#include <unistd.h>
+
+namespace imualign::cli {
+
+QString simExecutablePath()
+{
+    return QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("imualign-sim"));
+}
+
+SimChild::~SimChild() { stop(); }
+
+void SimChild::stop()
+{
+    if (process_.state() != QProcess::NotRunning) {
+        process_.terminate();
+        if (!process_.waitForFinished(3000)) {
+            process_.kill();
+            process_.waitForFinished(3000);
+        }
+    }
+    if (!dir_.isEmpty()) {
+        QDir(dir_).removeRecursively();
+        dir_.clear();
+    }
+}
+
+QString SimChild::errorOutput()
+{
+    return QString::fromLocal8Bit(process_.readAllStandardError()).trimmed();
+}
+
+QString SimChild::start(const SimChildOptions &o)
+{
+    const QString exe = simExecutablePath();
+    if (!QFileInfo(exe).isExecutable())
+        return QStringLiteral("--simulate: the simulator '%1' is not there (build the imualign-sim target)").arg(exe);
+    QString tmpl = QDir::temp().filePath(QStringLiteral("imualign-sim-XXXXXX"));
+    QByteArray buf = tmpl.toLocal8Bit();
+    if (!::mkdtemp(buf.data()))
+        return QStringLiteral("--simulate: cannot create a directory for the simulated IMU ports in %1").arg(QDir::tempPath());
+    dir_ = QString::fromLocal8Bit(buf);
+    QStringList args{QStringLiteral("--modbus-tcp"), QStringLiteral("127.0.0.1:0"),
+                     QStringLiteral("--imu-ports"), dir_,
+                     QStringLiteral("--units"), QString::number(o.units),
+                     QStringLiteral("--imu-seed"), QString::number(o.seed),
+                     QStringLiteral("--seed"), QString::number(o.seed)};
+    if (!o.truth_path.isEmpty())
+        args << QStringLiteral("--truth") << o.truth_path;
+    args << o.extra_args;
+    process_.setProgram(exe);
+    process_.setArguments(args);
+    // The simulator must not outlive us, even after a SIGKILL.
+    process_.setChildProcessModifier([] { ::prctl(PR_SET_PDEATHSIG, SIGTERM); });
+    process_.start();
+    if (!process_.waitForStarted(5000))
+        return QStringLiteral("--simulate: cannot start '%1': %2").arg(exe, process_.errorString());
+    const QRegularExpression listening(QStringLiteral("^listening on 127\\.0\\.0\\.1:(\\d+)$"));
+    const QRegularExpression imu(QStringLiteral("^imu (\\d+) on (.+)$"));
+    QDeadlineTimer deadline(10000);
+    QByteArray pending;
+    while (port_ == 0 || int(imu_ports_.size()) < o.units) {
+        if (process_.state() == QProcess::NotRunning || deadline.hasExpired()) {
+            const QString err = errorOutput();
+            return QStringLiteral("--simulate: the simulator did not come up%1").arg(err.isEmpty() ? QString() : QStringLiteral(": ") + err);
+        }
+        process_.waitForReadyRead(int(std::max<qint64>(1, deadline.remainingTime())));
+        pending += process_.readAllStandardOutput();
+        qsizetype nl;
+        while ((nl = pending.indexOf('\n')) >= 0) {
+            const QString line = QString::fromLocal8Bit(pending.left(nl)).trimmed();
+            pending.remove(0, nl + 1);
+            if (const auto m = listening.match(line); m.hasMatch())
+                port_ = m.captured(1).toInt();
+            else if (const auto m2 = imu.match(line); m2.hasMatch())
+                imu_ports_.push_back(m2.captured(2));
+        }
+    }
+    return {};
+}
+
+}  // namespace imualign::cli

@@ -1,0 +1,50 @@
+#pragma once
+// `imualign run --simulate`: imualign-sim as a child process with real
+// transports (Modbus TCP on a free loopback port, one pty per unit), stopped
+// when this object goes away, whatever happened (and by the kernel when this
+// process dies: PR_SET_PDEATHSIG).
+
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+namespace imualign::cli {
+
+struct SimChildOptions {
+    int units = 1;
+    quint64 seed = 1;
+    QString truth_path;            // --truth for the child
+    QStringList extra_args;        // --sim-arg values, passed through
+};
+
+class SimChild {
+public:
+    SimChild() = default;
+    ~SimChild();  // SIGTERM, then SIGKILL after 3 s
+    SimChild(const SimChild &) = delete;
+    SimChild &operator=(const SimChild &) = delete;
+
+    // Starts the child and waits (10 s at most) until it prints its port and
+    // every pty. Returns an error message, empty on success.
+    QString start(const SimChildOptions &options);
+    void stop();
+
+    int modbusPort() const { return port_; }
+    const std::vector<QString> &imuPorts() const { return imu_ports_; }
+    QString portDir() const { return dir_; }
+    // What the child printed on stderr (for an error message).
+    QString errorOutput();
+
+private:
+    QProcess process_;
+    QString dir_;
+    int port_ = 0;
+    std::vector<QString> imu_ports_;
+};
+
+// imualign-sim beside this executable.
+QString simExecutablePath();
+
+}  // namespace imualign::cli

@@ -1,0 +1,41 @@
+#pragma once
+// The run engine's RunSink on the results store: the run is recorded Running
+// before anything moves, each table window's steps commit as they complete,
+// and the outcome with every unit's results and the raw-data references
+// commits in one transaction at the end (ResultsStore's guarantees).
+// Use it on the thread that opened the store (QtSql connections are per thread).
+
+#include "imualign/core/run_engine.h"
+#include "imualign/db/results_store.h"
+
+#include <functional>
+
+namespace imualign::db {
+
+class StoreRunSink final : public RunSink {
+public:
+    // header: provenance; units are filled from the setup at begin().
+    // raw_data: called at finish() for the recordings' references (closing them).
+    StoreRunSink(ResultsStore &store, RunHeader header, std::function<std::vector<RawDataRef>()> raw_data = {});
+
+    std::string begin(const RunSetup &setup) override;
+    void windowDone(const std::vector<std::pair<int, WindowStats>> &per_slot) override;
+    void event(const std::string &kind, const std::string &message) override;
+    void finish(const RunReport &report) override;
+
+    const QString &runUuid() const { return uuid_; }
+
+private:
+    ResultsStore &store_;
+    RunHeader header_;
+    std::function<std::vector<RawDataRef>()> raw_data_;
+    QString uuid_;
+    std::int64_t t0_ns_ = 0;
+    std::vector<Eigen::Matrix3d> unit_R_fixture_;  // per slot index
+    std::vector<int> slots_;
+};
+
+// The unit's result record from the engine's analysis.
+UnitResult toUnitResult(const UnitAnalysis &analysis, const UnitRunData &data);
+
+}  // namespace imualign::db

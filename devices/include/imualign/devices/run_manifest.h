@@ -1,0 +1,51 @@
+#pragma once
+// The run manifest: run.json beside a run's raw recordings (one slotK.imr per
+// unit), holding what `imualign analyze` needs to recompute the run from the
+// samples alone: the profile's own text, each unit's slot, serial and slot
+// rotation, the static capture's and every window's host-clock interval with
+// the table's measured rate over it, the frame counts, and how the run ended.
+// Format in docs/run.md; written atomically (QSaveFile) after every window.
+
+#include "imualign/core/run_analysis.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+namespace imualign::devices {
+
+struct ManifestUnit {
+    int slot = 0;
+    QString serial;
+    Eigen::Matrix3d fixture_R_unit = Eigen::Matrix3d::Identity();
+    QString recording;            // file name inside the run directory
+    QString failure;              // why the unit failed during the run (empty: it did not)
+    quint64 frames_ok = 0;        // over the run
+    quint64 dropped_frames = 0;
+    quint64 corrupt_frames = 0;
+};
+
+struct RunManifest {
+    QString run_uuid;
+    QString station_id;
+    QString started_utc;
+    QString profile_source;
+    QString profile_json;         // the profile file's bytes, as run
+    QString status = QStringLiteral("running");
+    QStringList failure_codes;
+    QString message;
+    std::vector<ManifestUnit> units;
+    qint64 static_start_ns = 0;
+    qint64 static_end_ns = 0;
+    std::vector<WindowStats> windows;  // timing, rates and plan fields only (per table window)
+};
+
+bool writeManifest(const QString &path, const RunManifest &manifest, QString *error);
+// nullopt with `error` naming the file and the key when it cannot be read.
+std::optional<RunManifest> readManifest(const QString &path, QString *error);
+
+}  // namespace imualign::devices

@@ -1,0 +1,77 @@
+#pragma once
+// The run engine's ports (core/run_ports.h) on the station's real devices:
+// the Modbus rate table, the serial IMU readers (with the raw recorder tapped
+// in), the host's monotonic clock, and the simulated operator who remounts
+// the simulated fixture through the simulator's mount register.
+
+#include "imualign/core/run_ports.h"
+#include "imualign/devices/imu_reader.h"
+#include "imualign/devices/modbus_link.h"
+#include "imualign/devices/rate_table.h"
+#include "imualign/devices/recording.h"
+
+#include <QString>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace imualign::devices {
+
+// Axis 0 of a RateTable. Errors carry the DeviceError's message (what and where).
+class TablePortAdapter final : public TablePort {
+public:
+    explicit TablePortAdapter(RateTable &table) : table_(table) {}
+    PortStatus connect(TableInfo &info) override;
+    PortStatus enable() override;
+    PortStatus commandRate(double rate_dps, double accel_dps2) override;
+    PortStatus read(TableReading &out) override;
+    PortStatus stopAll() override;
+    void setRunActive(bool active) override;
+
+private:
+    RateTable &table_;
+};
+
+// The fixture's readers; every batch taken is appended to the unit's raw
+// recording when one is attached (the recording holds exactly what the run saw).
+class ReaderSamplePort final : public SamplePort {
+public:
+    explicit ReaderSamplePort(std::vector<ImuReader *> readers) : readers_(std::move(readers)), writers_(readers_.size()) {}
+    int units() const override { return int(readers_.size()); }
+    void take(int unit, std::vector<ImuSample> &out) override;
+    UnitHealth health(int unit) const override;
+
+    // Attaches a recording to a unit from now on (nullptr detaches).
+    void record(int unit, RecordingWriter *writer);
+    // The first recording error, if any (the run goes on; the store says so).
+    QString recordingError() const;
+
+private:
+    std::vector<ImuReader *> readers_;
+    std::vector<RecordingWriter *> writers_;
+    mutable std::mutex mutex_;
+    QString recording_error_;
+};
+
+class SteadyClock final : public ClockPort {
+public:
+    std::int64_t nowNs() override { return monotonicNs(); }
+    void sleepUntilNs(std::int64_t t_ns) override;
+};
+
+// Answers mount prompts in simulation: writes the simulator's mount register
+// over its own Modbus connection and continues. Any other prompt continues.
+class SimOperatorPort final : public OperatorPort {
+public:
+    explicit SimOperatorPort(ModbusSettings link) : link_(std::move(link)) {}
+    bool prompt(const OperatorPrompt &prompt) override;
+    QString lastError() const { return error_; }
+
+private:
+    ModbusLink link_;
+    QString error_;
+};
+
+}  // namespace imualign::devices

@@ -1,0 +1,183 @@
+#include "imualign/devices/run_manifest.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+namespace imualign::devices {
+namespace {
+
+QJsonArray matrixJson(const Eigen::Matrix3d &m)
+{
+    QJsonArray rows;
+    for (int i = 0; i < 3; ++i)
+        rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2)});
+    return rows;
+}
+
+bool matrixFrom(const QJsonValue &v, Eigen::Matrix3d *m)
+{
+    const QJsonArray rows = v.toArray();
+    if (rows.size() != 3)
+        return false;
+    for (int i = 0; i < 3; ++i) {
+        const QJsonArray r = rows[i].toArray();
+        if (r.size() != 3)
+            return false;
+        for (int j = 0; j < 3; ++j) {
+            if (!r[j].isDouble())
+                return false;
+            (*m)(i, j) = r[j].toDouble();
+        }
+    }
+    return true;
+}
+
+// 64-bit nanosecond times do not fit a JSON double exactly: stored as strings.
+QString ns(qint64 v) { return QString::number(v); }
+
+}  // namespace
+
+bool writeManifest(const QString &path, const RunManifest &m, QString *error)
+{
+    QJsonArray units;
+    for (const ManifestUnit &u : m.units) {
+        units.append(QJsonObject{{"slot", u.slot},
+                                 {"serial", u.serial},
+                                 {"fixture_R_unit", matrixJson(u.fixture_R_unit)},
+                                 {"recording", u.recording},
+                                 {"failure", u.failure},
+                                 {"frames_ok", QString::number(u.frames_ok)},
+                                 {"dropped_frames", QString::number(u.dropped_frames)},
+                                 {"corrupt_frames", QString::number(u.corrupt_frames)}});
+    }
+    QJsonArray windows;
+    for (const WindowStats &w : m.windows) {
+        windows.append(QJsonObject{{"window", w.window},
+                                   {"step", w.step},
+                                   {"phase", QString::fromStdString(toString(w.phase))},
+                                   {"axis", QString::fromStdString(w.axis)},
+                                   {"t_start_ns", ns(w.t_start_ns)},
+                                   {"t_end_ns", ns(w.t_end_ns)},
+                                   {"commanded_rate_dps", w.commanded_rate_dps},
+                                   {"table_rate_dps", w.table_rate_dps},
+                                   {"table_reads", w.table_reads}});
+    }
+    const QJsonObject root{{"format", "imualign run manifest"},
+                           {"version", 1},
+                           {"run_uuid", m.run_uuid},
+                           {"station_id", m.station_id},
+                           {"started_utc", m.started_utc},
+                           {"profile_source", m.profile_source},
+                           {"profile_json", m.profile_json},
+                           {"status", m.status},
+                           {"failure_codes", QJsonArray::fromStringList(m.failure_codes)},
+                           {"message", m.message},
+                           {"units", units},
+                           {"static_capture", QJsonObject{{"t_start_ns", ns(m.static_start_ns)}, {"t_end_ns", ns(m.static_end_ns)}}},
+                           {"windows", windows}};
+    QSaveFile f(path);
+    const QByteArray bytes = QJsonDocument(root).toJson();
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+        *error = QStringLiteral("cannot write the run manifest '%1': %2").arg(path, f.errorString());
+        return false;
+    }
+    return true;
+}
+
+std::optional<RunManifest> readManifest(const QString &path, QString *error)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: cannot read: %2").arg(path, f.errorString());
+        return std::nullopt;
+    }
+    QJsonParseError pe{};
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
+    if (!doc.isObject()) {
+        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, pe.errorString());
+        return std::nullopt;
+    }
+    const QJsonObject o = doc.object();
+    auto bad = [&](const QString &key, const QString &why) {
+        *error = QStringLiteral("%1: %2: %3").arg(path, key, why);
+        return std::nullopt;
+    };
+    if (o.value("format").toString() != QLatin1String("imualign run manifest") || o.value("version").toInt() != 1)
+        return bad(QStringLiteral("format"), QStringLiteral("not an imualign run manifest, version 1"));
+    RunManifest m;
+    m.run_uuid = o.value("run_uuid").toString();
+    m.station_id = o.value("station_id").toString();
+    m.started_utc = o.value("started_utc").toString();
+    m.profile_source = o.value("profile_source").toString();
+    m.profile_json = o.value("profile_json").toString();
+    m.status = o.value("status").toString();
+    m.message = o.value("message").toString();
+    for (const QJsonValue &c : o.value("failure_codes").toArray())
+        m.failure_codes << c.toString();
+    if (m.profile_json.isEmpty())
+        return bad(QStringLiteral("profile_json"), QStringLiteral("missing"));
+    bool ok = true;
+    auto number64 = [&](const QJsonValue &v, const QString &key) -> qint64 {
+        bool good = false;
+        const qint64 x = v.toString().toLongLong(&good);
+        if (!good && ok) {
+            ok = false;
+            *error = QStringLiteral("%1: %2: not a 64-bit integer string").arg(path, key);
+        }
+        return x;
+    };
+    const QJsonArray units = o.value("units").toArray();
+    if (units.isEmpty())
+        return bad(QStringLiteral("units"), QStringLiteral("missing or empty"));
+    for (qsizetype k = 0; k < units.size(); ++k) {
+        const QJsonObject u = units[k].toObject();
+        const QString key = QStringLiteral("units[%1]").arg(k);
+        ManifestUnit mu;
+        mu.slot = u.value("slot").toInt(-1);
+        mu.serial = u.value("serial").toString();
+        mu.recording = u.value("recording").toString();
+        mu.failure = u.value("failure").toString();
+        if (mu.slot < 0 || mu.serial.isEmpty() || mu.recording.isEmpty())
+            return bad(key, QStringLiteral("needs slot, serial and recording"));
+        if (!matrixFrom(u.value("fixture_R_unit"), &mu.fixture_R_unit))
+            return bad(key + QStringLiteral(".fixture_R_unit"), QStringLiteral("not a 3x3 matrix"));
+        mu.frames_ok = quint64(number64(u.value("frames_ok"), key + QStringLiteral(".frames_ok")));
+        mu.dropped_frames = quint64(number64(u.value("dropped_frames"), key + QStringLiteral(".dropped_frames")));
+        mu.corrupt_frames = quint64(number64(u.value("corrupt_frames"), key + QStringLiteral(".corrupt_frames")));
+        m.units.push_back(mu);
+    }
+    const QJsonObject st = o.value("static_capture").toObject();
+    m.static_start_ns = number64(st.value("t_start_ns"), QStringLiteral("static_capture.t_start_ns"));
+    m.static_end_ns = number64(st.value("t_end_ns"), QStringLiteral("static_capture.t_end_ns"));
+    const QJsonArray windows = o.value("windows").toArray();
+    for (qsizetype k = 0; k < windows.size(); ++k) {
+        const QJsonObject w = windows[k].toObject();
+        const QString key = QStringLiteral("windows[%1]").arg(k);
+        WindowStats ws;
+        ws.window = w.value("window").toInt();
+        ws.step = w.value("step").toInt();
+        const QString phase = w.value("phase").toString();
+        if (phase != QLatin1String("calibration") && phase != QLatin1String("verification"))
+            return bad(key + QStringLiteral(".phase"), QStringLiteral("'%1' is not calibration or verification").arg(phase));
+        ws.phase = phase == QLatin1String("calibration") ? StepPhase::Calibration : StepPhase::Verification;
+        ws.axis = w.value("axis").toString().toStdString();
+        const auto axis = fixtureAxisVector(ws.axis);
+        if (!axis)
+            return bad(key + QStringLiteral(".axis"), QStringLiteral("'%1' is not a fixture axis").arg(QString::fromStdString(ws.axis)));
+        ws.axis_fixture = *axis;
+        ws.t_start_ns = number64(w.value("t_start_ns"), key + QStringLiteral(".t_start_ns"));
+        ws.t_end_ns = number64(w.value("t_end_ns"), key + QStringLiteral(".t_end_ns"));
+        ws.commanded_rate_dps = w.value("commanded_rate_dps").toDouble();
+        ws.table_rate_dps = w.value("table_rate_dps").toDouble();
+        ws.table_reads = w.value("table_reads").toInt();
+        m.windows.push_back(ws);
+    }
+    if (!ok)
+        return std::nullopt;
+    return m;
+}
+
+}  // namespace imualign::devices

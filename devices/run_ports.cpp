@@ -1,0 +1,138 @@
+#include "imualign/devices/run_ports.h"
+
+#include "imualign/devices/sim_registers.h"
+
+#include <chrono>
+#include <thread>
+
+namespace imualign::devices {
+namespace {
+
+PortStatus fromStatus(const Status &s)
+{
+    return s ? PortStatus::success() : PortStatus::failure(s.error().message());
+}
+
+}  // namespace
+
+PortStatus TablePortAdapter::connect(TableInfo &info)
+{
+    const Outcome<TableIdentity> id = table_.connect();
+    if (!id)
+        return PortStatus::failure(id.error().message());
+    const TableIdentity &t = id.value();
+    info.axes = t.axes;
+    info.identity = "model 0x" + QString::number(t.model_id, 16).toUpper().toStdString() +
+                    (t.firmware_version >= 0 ? ", firmware " + std::to_string(t.firmware_version >> 8) + "." +
+                                                   std::to_string(t.firmware_version & 0xFF)
+                                             : std::string()) +
+                    ", " + std::to_string(t.axes) + " axis, map '" + t.map_name + "'";
+    return PortStatus::success();
+}
+
+PortStatus TablePortAdapter::enable() { return fromStatus(table_.enable(0)); }
+
+PortStatus TablePortAdapter::commandRate(double rate_dps, double accel_dps2)
+{
+    return fromStatus(table_.commandRate(0, rate_dps, accel_dps2));
+}
+
+PortStatus TablePortAdapter::read(TableReading &out)
+{
+    const Outcome<TableState> s = table_.readState(0);
+    if (!s)
+        return PortStatus::failure(s.error().message());
+    const TableState &t = s.value();
+    out.measured_rate_dps = t.measured_rate_dps;
+    out.position_deg = t.position_deg;
+    out.enabled = t.enabled;
+    out.in_motion = t.in_motion;
+    out.fault = t.fault;
+    out.estop = t.estop;
+    out.door_open = t.door_open;
+    out.watchdog = t.watchdog;
+    out.fault_code = t.fault_code;
+    return PortStatus::success();
+}
+
+PortStatus TablePortAdapter::stopAll() { return fromStatus(table_.stopAll()); }
+
+void TablePortAdapter::setRunActive(bool active) { table_.setRunActive(active); }
+
+void ReaderSamplePort::take(int unit, std::vector<ImuSample> &out)
+{
+    ImuReader *r = readers_.at(std::size_t(unit));
+    std::vector<ImuSample> batch = r->buffer().take();
+    if (batch.empty())
+        return;
+    RecordingWriter *w = nullptr;
+    {
+        std::lock_guard lock(mutex_);
+        w = writers_[std::size_t(unit)];
+    }
+    if (w && !w->append(batch, r->status().counters)) {
+        std::lock_guard lock(mutex_);
+        if (recording_error_.isEmpty())
+            recording_error_ = w->error();
+        writers_[std::size_t(unit)] = nullptr;
+    }
+    out.insert(out.end(), batch.begin(), batch.end());
+}
+
+UnitHealth ReaderSamplePort::health(int unit) const
+{
+    const ReaderStatus s = readers_.at(std::size_t(unit))->status();
+    UnitHealth h;
+    h.counters = s.counters;
+    h.overflowed = s.overflowed;
+    h.open = s.open;
+    h.silent = s.silent;
+    h.vanished = s.vanished;
+    h.error = s.error.toStdString();
+    return h;
+}
+
+void ReaderSamplePort::record(int unit, RecordingWriter *writer)
+{
+    std::lock_guard lock(mutex_);
+    writers_.at(std::size_t(unit)) = writer;
+}
+
+QString ReaderSamplePort::recordingError() const
+{
+    std::lock_guard lock(mutex_);
+    return recording_error_;
+}
+
+void SteadyClock::sleepUntilNs(std::int64_t t_ns)
+{
+    const std::int64_t now = monotonicNs();
+    if (t_ns > now)
+        std::this_thread::sleep_for(std::chrono::nanoseconds(t_ns - now));
+}
+
+bool SimOperatorPort::prompt(const OperatorPrompt &p)
+{
+    if (p.id != "mount")
+        return true;
+    const std::uint16_t code = sim::mountCode(p.fixture_axis_up);
+    if (code == 0) {
+        error_ = QStringLiteral("simulated operator: cannot mount '%1'").arg(QString::fromStdString(p.fixture_axis_up));
+        return false;
+    }
+    if (!link_.isOpen()) {
+        if (Status s = link_.open(); !s) {
+            error_ = QStringLiteral("simulated operator: %1").arg(QString::fromStdString(s.error().message()));
+            return false;
+        }
+    }
+    if (Status s = link_.write(RegisterKind::Holding, sim::kSimMount, {code}, "sim_mount"); !s) {
+        error_ = QStringLiteral("simulated operator: %1").arg(QString::fromStdString(s.error().message()));
+        return false;
+    }
+    // The simulator applies the mount within its 2 ms poll; the ramp that
+    // follows takes far longer, and no window starts before it has settled.
+    return true;
+}
+
+}  // namespace imualign::devices
