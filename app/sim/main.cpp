@@ -81,6 +81,7 @@ int main(int argc, char *argv[])
     opt("door-open", "Fault: start with the door open (interlock).");
     opt("stall", "Fault: this axis is mechanically blocked (following-error fault).", "axis");
     opt("drive-fault-after-s", "Fault: drive fault on axis 0 this long after the first motion command.", "s");
+    opt("estop-after-s", "Fault: the e-stop is pressed this long after the first motion command.", "s");
     opt("imu-ports", "Simulated IMUs: create their ptys as DIR/imu0, DIR/imu1, ...", "dir");
     opt("units", "Number of simulated IMUs on the fixture, 1-16 (default 1).", "n");
     opt("imu-rate-hz", "IMU output data rate (default 2460).", "hz");
@@ -162,6 +163,7 @@ int main(int argc, char *argv[])
     o.door_open = p.isSet(QStringLiteral("door-open"));
     o.stall_axis = int(number("stall", -1, 0, o.map.axes - 1, &bad));
     o.drive_fault_after_s = number("drive-fault-after-s", -1, 0, 1e9, &bad);
+    o.estop_after_s = number("estop-after-s", -1, 0, 1e9, &bad);
     SimImuOptions io;
     Eigen::Matrix3d mount = Eigen::Matrix3d::Identity();
     if (imus) {

@@ -51,6 +51,7 @@ struct SimController::Impl {
     int exception_code = 0;
     int exception_count = 0;
     double drive_fault_at_s = -1;
+    double estop_at_s = -1;
     std::uint64_t heartbeat_count = 0;
     std::uint64_t request_count = 0;
 

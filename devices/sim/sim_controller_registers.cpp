@@ -90,6 +90,10 @@ void SimController::Impl::tick(double dt_s)
         model.injectDriveFault(0, kFaultDrive);
         drive_fault_at_s = -2;  // once
     }
+    if (estop_at_s >= 0 && model.time_s() >= estop_at_s) {
+        model.emergencyStop();
+        estop_at_s = -2;  // once
+    }
     publish();
 }
 
@@ -136,6 +140,7 @@ int SimController::Impl::onWrite(bool bits, int address, int count)
     };
     auto value = [&](const RegisterSpec &s, int axis) { return decodeValue(s, readWords(s, axis)); };
     const bool first_motion = drive_fault_at_s == -1;
+    const bool first_motion_estop = estop_at_s == -1;
     bool motion = false;
     for (int axis = 0; axis < model.axes(); ++axis) {
         SimSetpoints &sp = setpoints[size_t(axis)];
@@ -189,8 +194,12 @@ int SimController::Impl::onWrite(bool bits, int address, int count)
             if (r != CommandResult::Accepted)
                 exception = code == 0 || name.empty() ? MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE
                                                       : MODBUS_EXCEPTION_SLAVE_OR_SERVER_FAILURE;
-            else if (motion && first_motion && opt.drive_fault_after_s >= 0)
-                drive_fault_at_s = model.time_s() + opt.drive_fault_after_s;
+            else if (motion) {
+                if (first_motion && opt.drive_fault_after_s >= 0)
+                    drive_fault_at_s = model.time_s() + opt.drive_fault_after_s;
+                if (first_motion_estop && opt.estop_after_s >= 0)
+                    estop_at_s = model.time_s() + opt.estop_after_s;
+            }
         }
     }
     if (const RegisterSpec &s = m.at(fn::kHeartbeat); touched(s, 0)) {

@@ -19,3 +19,9 @@ add_dependencies(tst_cli_table imualign)
 imualign_add_qtest(tst_cli_record SOURCES tst_cli_record.cpp LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_cli_record PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>" IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>")
 add_dependencies(tst_cli_record imualign imualign-sim)
+
+# Whole simulated calibrations over real transports: a few minutes.
+imualign_add_qtest(tst_cli_run SOURCES tst_cli_run.cpp LIBS imualign::db Qt6::Sql LABELS integration TIMEOUT 900 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_cli_run PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
+  IMUALIGN_PROFILES="${PROJECT_SOURCE_DIR}/resources/profiles")
+add_dependencies(tst_cli_run imualign imualign-sim)

@@ -40,6 +40,7 @@ struct SimOptions {
     bool door_open = false;
     int stall_axis = -1;
     double drive_fault_after_s = -1;  // drive fault on axis 0 this long after the first motion command
+    double estop_after_s = -1;        // the e-stop is pressed this long after the first motion command
 
     SimOptions();
 };

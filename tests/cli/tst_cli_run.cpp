@@ -1,0 +1,274 @@
+// imualign run --simulate end to end over the real transports (imualign-sim as
+// a child: Modbus TCP on loopback, one pty per unit), judged against the
+// simulator's ground truth; the faults that must stop the table; the records
+// it leaves (database, recordings, manifest) and analyze recomputing them.
+#include "cli_runner.h"
+
+#include "imualign/db/sqlite_store.h"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <csignal>
+#include <cmath>
+
+using imualign::test::CliRun;
+using imualign::test::runCli;
+
+namespace {
+
+// The last line of a --json event stream: the result event.
+QJsonObject resultEvent(const QString &out)
+{
+    const QStringList lines = out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    if (lines.isEmpty())
+        return {};
+    const QJsonObject o = QJsonDocument::fromJson(lines.last().toUtf8()).object();
+    return o.value("event").toString() == QLatin1String("result") ? o : QJsonObject();
+}
+
+double at(const QJsonValue &m, int i, int j) { return m.toArray()[i].toArray()[j].toDouble(); }
+
+QString runStatusInDb(const QString &db, const QString &uuid)
+{
+    const QString name = QStringLiteral("check-%1").arg(uuid);
+    QString status;
+    {
+        QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        d.setDatabaseName(db);
+        if (d.open()) {
+            QSqlQuery q(d);
+            q.prepare(QStringLiteral("SELECT status FROM runs WHERE uuid = ?"));
+            q.addBindValue(uuid);
+            if (q.exec() && q.next())
+                status = q.value(0).toString();
+        }
+    }
+    QSqlDatabase::removeDatabase(name);
+    return status;
+}
+
+}  // namespace
+
+class TstCliRun : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+    QString db() const { return tmp_.filePath(QStringLiteral("results.sqlite")); }
+
+private slots:
+    void simulatedRun_matchesTruth_recordsAndReanalyzes()
+    {
+        const QString truth_path = tmp_.filePath(QStringLiteral("truth.json"));
+        const CliRun r = runCli({"run", "--simulate", "--seed", "42", "--profile", "short", "--units", "A1,A2,A3,A4",
+                                 "--db", db(), "--sim-truth", truth_path, "--json", "--operator", "tester"},
+                                180000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err + r.out.right(2000)));
+        const QJsonObject result = resultEvent(r.out);
+        QCOMPARE(result.value("status").toString(), QStringLiteral("passed"));
+        QVERIFY(result.value("table_stopped").toBool());
+        // Progress events came before the result, one per window (18 in the short profile).
+        QCOMPARE(r.out.count(QStringLiteral("\"event\":\"progress\"")), 18);
+
+        QFile tf(truth_path);
+        QVERIFY(tf.open(QIODevice::ReadOnly));
+        const QJsonArray truth = QJsonDocument::fromJson(tf.readAll()).object().value("units").toArray();
+        const QJsonArray units = result.value("units").toArray();
+        QCOMPARE(units.size(), 4);
+        QCOMPARE(truth.size(), 4);
+        int inside = 0;
+        for (int k = 0; k < 4; ++k) {
+            const QJsonObject u = units[k].toObject();
+            QCOMPARE(u.value("serial").toString(), truth[k].toObject().value("serial").toString());
+            QCOMPARE(u.value("verdict").toString(), QStringLiteral("pass"));
+            QVERIFY(u.contains("Minv") && u.contains("misalignment_deg"));
+            const QJsonValue Mt = truth[k].toObject().value("M_true");
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) {
+                    const double e = std::abs(at(u.value("M"), i, j) - at(Mt, i, j));
+                    const double uu = at(u.value("M_u"), i, j);
+                    QVERIFY2(e < 5 * uu, qPrintable(QStringLiteral("unit %1 M(%2,%3): error %4, u %5").arg(k).arg(i).arg(j).arg(e).arg(uu)));
+                    inside += e <= 1.96 * uu ? 1 : 0;
+                }
+        }
+        QVERIFY2(inside >= 28, qPrintable(QString::number(inside)));  // of 36; 95 % expects 34.2
+
+        // The database holds the run as passed, with its provenance.
+        const QString uuid = result.value("run_uuid").toString();
+        QCOMPARE(runStatusInDb(db(), uuid), QStringLiteral("passed"));
+        const CliRun h = runCli({"db", "history", "A3", "--db", db()});
+        QCOMPARE(h.exit_code, 0);
+        QVERIFY(h.out.contains(uuid));
+
+        // analyze recomputes the same matrices from the raw recordings.
+        const QString dir = result.value("recordings").toString();
+        QVERIFY(QFile::exists(QDir(dir).filePath("run.json")));
+        const CliRun a = runCli({"analyze", dir, "--json"});
+        QVERIFY2(a.exit_code == 0, qPrintable(a.err));
+        const QJsonArray again = QJsonDocument::fromJson(a.out.toUtf8()).object().value("units").toArray();
+        QCOMPARE(again.size(), 4);
+        for (int k = 0; k < 4; ++k)
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j)
+                    QVERIFY(std::abs(at(again[k].toObject().value("M"), i, j) - at(units[k].toObject().value("M"), i, j)) < 1e-12);
+    }
+
+    void outOfSpecAndUnplug_failThoseUnitsOnly_data()
+    {
+        QTest::addColumn<QString>("sim_arg");
+        QTest::addColumn<int>("bad_slot");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("out-of-spec M") << "--imu-misalign=1:4" << 1 << "out of spec: misalignment";
+        QTest::newRow("unit unplugged mid-run") << "--imu-unplug=2:14" << 2 << "vanished";
+    }
+    void outOfSpecAndUnplug_failThoseUnitsOnly()
+    {
+        QFETCH(QString, sim_arg);
+        QFETCH(int, bad_slot);
+        QFETCH(QString, reason);
+        const CliRun r = runCli({"run", "--simulate", "--seed", "5", "--profile", "short", "--units", "B1,B2,B3",
+                                 "--db", db(), "--json", "--sim-arg=" + sim_arg},
+                                180000);
+        QVERIFY2(r.exit_code == 1, qPrintable(r.err + r.out.right(1500)));
+        const QJsonObject result = resultEvent(r.out);
+        QCOMPARE(result.value("status").toString(), QStringLiteral("failed"));
+        QVERIFY(result.value("table_stopped").toBool());
+        const QJsonArray units = result.value("units").toArray();
+        for (int k = 0; k < 3; ++k) {
+            const QJsonObject u = units[k].toObject();
+            if (k == bad_slot) {
+                QCOMPARE(u.value("verdict").toString(), QStringLiteral("fail"));
+                const QString reasons = QJsonDocument(u.value("reasons").toArray()).toJson();
+                QVERIFY2(reasons.contains(reason), qPrintable(reasons));
+            } else {
+                QCOMPARE(u.value("verdict").toString(), QStringLiteral("pass"));
+            }
+        }
+        QCOMPARE(runStatusInDb(db(), result.value("run_uuid").toString()), QStringLiteral("failed"));
+    }
+
+    void tableFaults_abortWithTheTableStopped_data()
+    {
+        QTest::addColumn<QString>("sim_arg");
+        QTest::addColumn<QString>("code");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("drive fault mid-run") << "--drive-fault-after-s=8" << "table_fault" << "table fault (code 3)";
+        QTest::newRow("e-stop mid-run") << "--estop-after-s=8" << "estop" << "emergency stop pressed";
+    }
+    void tableFaults_abortWithTheTableStopped()
+    {
+        QFETCH(QString, sim_arg);
+        QFETCH(QString, code);
+        QFETCH(QString, message);
+        const CliRun r = runCli({"run", "--simulate", "--profile", "short", "--units", "C1,C2", "--db", db(), "--json",
+                                 "--sim-arg=" + sim_arg},
+                                120000);
+        QCOMPARE(r.exit_code, 3);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+        const QJsonObject result = resultEvent(r.out);
+        QCOMPARE(result.value("status").toString(), QStringLiteral("aborted"));
+        QCOMPARE(result.value("failure_codes").toArray().first().toString(), code);
+        QVERIFY(result.value("table_stopped").toBool());
+        QCOMPARE(runStatusInDb(db(), result.value("run_uuid").toString()), QStringLiteral("aborted"));
+        QVERIFY(r.out.contains(QStringLiteral("\"state\":\"safe stop\"")));
+    }
+
+    void sigterm_abortsRecordsAndStopsTheSimulator()
+    {
+        QProcess p;
+        p.start(QStringLiteral(IMUALIGN_CLI), {"run", "--simulate", "--profile", "short", "--units", "D1", "--db", db(), "--json"});
+        QVERIFY(p.waitForStarted());
+        // Wait (on the event stream, with a deadline) for the rotation windows to begin.
+        QByteArray out;
+        QDeadlineTimer deadline(60000);
+        while (!out.contains("\"window\":3") && !deadline.hasExpired()) {
+            p.waitForReadyRead(1000);
+            out += p.readAllStandardOutput();
+        }
+        QVERIFY2(out.contains("\"window\":3"), out.constData());
+        const qint64 cli_pid = p.processId();
+        QProcess pg;
+        pg.start(QStringLiteral("pgrep"), {"-P", QString::number(cli_pid), "imualign-sim"});
+        QVERIFY(pg.waitForFinished());
+        const qint64 sim_pid = pg.readAllStandardOutput().trimmed().toLongLong();
+        QVERIFY(sim_pid > 0);
+        ::kill(pid_t(cli_pid), SIGTERM);
+        QVERIFY(p.waitForFinished(20000));
+        out += p.readAllStandardOutput();
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        QCOMPARE(p.exitCode(), 3);
+        QVERIFY2(err.contains(QStringLiteral("terminated (SIGTERM)")), qPrintable(err));
+        const QJsonObject result = resultEvent(QString::fromUtf8(out));
+        QCOMPARE(result.value("status").toString(), QStringLiteral("aborted"));
+        QVERIFY(result.value("table_stopped").toBool());
+        QCOMPARE(runStatusInDb(db(), result.value("run_uuid").toString()), QStringLiteral("aborted"));
+        // The simulator child is gone: run stopped it before exiting.
+        QVERIFY(::kill(pid_t(sim_pid), 0) != 0 && errno == ESRCH);
+    }
+
+    void badInput_exit2NamingTheProblem_nothingWritten_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("no units") << QStringList{"run", "--simulate"} << "--units";
+        QTest::newRow("duplicate serial") << QStringList{"run", "--simulate", "--units", "X1,X1"} << "given twice";
+        QTest::newRow("bad serial") << QStringList{"run", "--simulate", "--units", "bad serial"} << "does not match";
+        QTest::newRow("too many units") << QStringList{"run", "--simulate", "--units", "a,b,c,d,e"} << "has 4 slots";
+        QTest::newRow("unknown profile") << QStringList{"run", "--simulate", "--units", "a", "--profile", "nope"} << "neither a file";
+        QTest::newRow("seed without simulate") << QStringList{"run", "--units", "a", "--seed", "3"} << "need --simulate";
+        QTest::newRow("bad seed") << QStringList{"run", "--simulate", "--units", "a", "--seed", "x"} << "--seed";
+    }
+    void badInput_exit2NamingTheProblem_nothingWritten()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const QString fresh = tmp_.filePath(QStringLiteral("never.sqlite"));
+        const CliRun r = runCli(args + QStringList{"--db", fresh});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+        QVERIFY(r.out.isEmpty());
+        QVERIFY(!QFile::exists(fresh));
+    }
+
+    void badProfile_exit2NamingTheKey_data()
+    {
+        QTest::addColumn<QString>("edit_from");
+        QTest::addColumn<QString>("edit_to");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("unknown key") << "\"order\": \"+-\"}" << "\"order\": \"+-\", \"rats\": 1}" << "steps[1].rats: unknown key";
+        QTest::newRow("rate beyond table") << "\"rates_dps\": [90]" << "\"rates_dps\": [400]" << "steps[0].rates_dps[0]: 400 deg/s is beyond the table's 300";
+        QTest::newRow("settle shorter than ramp") << "\"timeout_s\": 3" << "\"timeout_s\": 0.5" << "motion.settle.timeout_s: 0.5 s is shorter than the ramp";
+        QTest::newRow("bad axis") << "\"axis\": \"+y\"" << "\"axis\": \"+w\"" << "axis: '+w' is not";
+    }
+    void badProfile_exit2NamingTheKey()
+    {
+        QFETCH(QString, edit_from);
+        QFETCH(QString, edit_to);
+        QFETCH(QString, message);
+        QFile src(QStringLiteral(IMUALIGN_PROFILES "/short.json"));
+        QVERIFY(src.open(QIODevice::ReadOnly));
+        QString text = QString::fromUtf8(src.readAll());
+        QVERIFY(text.contains(edit_from));
+        text.replace(text.indexOf(edit_from), edit_from.size(), edit_to);
+        const QString path = tmp_.filePath(QStringLiteral("edited.json"));
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        out.write(text.toUtf8());
+        out.close();
+        const CliRun r = runCli({"run", "--simulate", "--units", "P1", "--profile", path, "--db", tmp_.filePath("never2.sqlite")});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QVERIFY(!QFile::exists(tmp_.filePath("never2.sqlite")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstCliRun)
+#include "tst_cli_run.moc"
