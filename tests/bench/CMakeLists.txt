@@ -19,3 +19,9 @@ target_link_libraries(bench_table PRIVATE imualign::devices Qt6::Core)
 add_executable(bench_imu_stream bench_imu_stream.cpp)
 target_link_libraries(bench_imu_stream PRIVATE imualign::devices Qt6::Core)
 add_dependencies(bench_imu_stream imualign-sim)
+
+# bench_run_cycle: the run's table time against its profile's physical minimum,
+# over the real transports (issue 6). Needs imualign and imualign-sim built.
+add_executable(bench_run_cycle bench_run_cycle.cpp)
+target_link_libraries(bench_run_cycle PRIVATE Qt6::Core)
+add_dependencies(bench_run_cycle imualign imualign-sim)

@@ -1,0 +1,91 @@
+// bench_run_cycle: the calibration run's cycle time over the real transports.
+// Runs `imualign run --simulate` (imualign-sim child: Modbus TCP on loopback,
+// one pty per unit) and prints the run's table time against the physical
+// minimum of its profile (static capture + every ramp, settle and averaging
+// window + the spin-downs), i.e. the engine's overhead; with --runs N it also
+// reports how often the true M elements (the simulator's ground truth) fall
+// inside the reported 95 % intervals.
+//
+//   bench_run_cycle [--profile default|short|FILE] [--units N] [--runs N] [--seed S]
+#include <QCoreApplication>
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <cmath>
+#include <cstdio>
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    QString profile = QStringLiteral("default");
+    int units = 4, runs = 1;
+    qint64 seed = 1;
+    const QStringList a = app.arguments();
+    for (int i = 1; i + 1 < a.size(); i += 2) {
+        if (a[i] == QLatin1String("--profile"))
+            profile = a[i + 1];
+        else if (a[i] == QLatin1String("--units"))
+            units = a[i + 1].toInt();
+        else if (a[i] == QLatin1String("--runs"))
+            runs = a[i + 1].toInt();
+        else if (a[i] == QLatin1String("--seed"))
+            seed = a[i + 1].toLongLong();
+    }
+    const QString cli = QDir(app.applicationDirPath()).filePath(QStringLiteral("../bin/imualign"));
+    QTemporaryDir tmp;
+    QStringList serials;
+    for (int k = 0; k < units; ++k)
+        serials << QStringLiteral("BENCH-%1").arg(k);
+    double sum_table = 0, sum_min = 0;
+    int inside = 0, elements = 0;
+    std::printf("bench_run_cycle: profile %s, %d units, %d run(s) from seed %lld, real transports\n", qPrintable(profile), units, runs,
+                static_cast<long long>(seed));
+    for (int r = 0; r < runs; ++r) {
+        const QString truth = tmp.filePath(QStringLiteral("truth%1.json").arg(r));
+        QProcess p;
+        p.start(cli, {"run", "--simulate", "--seed", QString::number(seed + r), "--profile", profile, "--units", serials.join(','),
+                      "--db", tmp.filePath("bench.sqlite"), "--sim-truth", truth, "--json"});
+        if (!p.waitForFinished(30 * 60 * 1000)) {
+            std::fprintf(stderr, "run %d did not finish\n", r);
+            return 1;
+        }
+        const QStringList lines = QString::fromUtf8(p.readAllStandardOutput()).split('\n', Qt::SkipEmptyParts);
+        const QJsonObject res = lines.isEmpty() ? QJsonObject() : QJsonDocument::fromJson(lines.last().toUtf8()).object();
+        if (res.value("event").toString() != QLatin1String("result")) {
+            std::fprintf(stderr, "run %d: no result (exit %d): %s\n", r, p.exitCode(), p.readAllStandardError().constData());
+            return 1;
+        }
+        const double tt = res.value("table_time_s").toDouble(), pm = res.value("physical_minimum_s").toDouble();
+        sum_table += tt;
+        sum_min += pm;
+        QFile tf(truth);
+        tf.open(QIODevice::ReadOnly);
+        const QJsonArray tu = QJsonDocument::fromJson(tf.readAll()).object().value("units").toArray();
+        const QJsonArray ru = res.value("units").toArray();
+        int in_run = 0, el_run = 0;
+        for (qsizetype k = 0; k < ru.size() && k < tu.size(); ++k) {
+            const QJsonArray M = ru[k].toObject().value("M").toArray(), U = ru[k].toObject().value("M_u").toArray();
+            const QJsonArray T = tu[k].toObject().value("M_true").toArray();
+            for (int i = 0; i < 3 && !M.isEmpty(); ++i)
+                for (int j = 0; j < 3; ++j) {
+                    const double e = std::abs(M[i].toArray()[j].toDouble() - T[i].toArray()[j].toDouble());
+                    in_run += e <= 1.959964 * U[i].toArray()[j].toDouble() ? 1 : 0;
+                    ++el_run;
+                }
+        }
+        inside += in_run;
+        elements += el_run;
+        std::printf("  run %2d seed %lld: %s, table time %.2f s, physical minimum %.2f s, overhead %.2f %%, %d/%d elements inside 95 %%\n",
+                    r, static_cast<long long>(seed + r), qPrintable(res.value("status").toString()), tt, pm, 100 * (tt / pm - 1), in_run, el_run);
+        std::fflush(stdout);
+    }
+    std::printf("total: table time %.2f s, physical minimum %.2f s, overhead %.2f %% (goal <= 10 %%)\n", sum_table, sum_min,
+                100 * (sum_table / sum_min - 1));
+    if (elements)
+        std::printf("coverage of the 95 %% intervals: %d of %d = %.4f\n", inside, elements, double(inside) / elements);
+    return 0;
+}
