@@ -453,8 +453,7 @@ RunReport RunEngine::run(const RunSetup &setup)
                 e.window = int(i);
                 e.windows = int(plan.size());
                 e.time_left_s = physicalMinimumS(none, rest, report_.averaging);
-                e.text = "window " + std::to_string(i + 1) + " of " + std::to_string(plan.size()) + ": " +
-                         toString(w.phase) + " about " + w.axis + " at " + fmt(w.rate_dps, 1) + " deg/s for " + fmt(T, 2) + " s";
+                e.text = toString(w.phase) + " about " + w.axis + " at " + fmt(w.rate_dps, 1) + " deg/s for " + fmt(T, 2) + " s";
                 if (observer_)
                     observer_->onEvent(e);
             }

@@ -24,6 +24,13 @@ using imualign::test::runCli;
 
 namespace {
 
+// The simulated IMUs stream at a third of their 2460 Hz here: on a loaded
+// 2-core CI machine a starved reader thread loses frames at the pty, which
+// the run rightly fails on (dropped-frame limit); throughput at the full rate
+// is bench_imu_stream's job. The estimates do not depend on the rate (white
+// noise density is per sqrt(Hz)).
+const QString kSimRate = QStringLiteral("--sim-arg=--imu-rate-hz=820");
+
 // The last line of a --json event stream: the result event.
 QJsonObject resultEvent(const QString &out)
 {
@@ -67,7 +74,7 @@ private slots:
     {
         const QString truth_path = tmp_.filePath(QStringLiteral("truth.json"));
         const CliRun r = runCli({"run", "--simulate", "--seed", "42", "--profile", "short", "--units", "A1,A2,A3,A4",
-                                 "--db", db(), "--sim-truth", truth_path, "--json", "--operator", "tester"},
+                                 "--db", db(), "--sim-truth", truth_path, "--json", "--operator", "tester", kSimRate},
                                 180000);
         QVERIFY2(r.exit_code == 0, qPrintable(r.err + r.out.right(2000)));
         const QJsonObject result = resultEvent(r.out);
@@ -133,7 +140,7 @@ private slots:
         QFETCH(int, bad_slot);
         QFETCH(QString, reason);
         const CliRun r = runCli({"run", "--simulate", "--seed", "5", "--profile", "short", "--units", "B1,B2,B3",
-                                 "--db", db(), "--json", "--sim-arg=" + sim_arg},
+                                 "--db", db(), "--json", "--sim-arg=" + sim_arg, kSimRate},
                                 180000);
         QVERIFY2(r.exit_code == 1, qPrintable(r.err + r.out.right(1500)));
         const QJsonObject result = resultEvent(r.out);
@@ -167,7 +174,7 @@ private slots:
         QFETCH(QString, code);
         QFETCH(QString, message);
         const CliRun r = runCli({"run", "--simulate", "--profile", "short", "--units", "C1,C2", "--db", db(), "--json",
-                                 "--sim-arg=" + sim_arg},
+                                 "--sim-arg=" + sim_arg, kSimRate},
                                 120000);
         QCOMPARE(r.exit_code, 3);
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
@@ -183,7 +190,7 @@ private slots:
     void sigterm_abortsRecordsAndStopsTheSimulator()
     {
         QProcess p;
-        p.start(QStringLiteral(IMUALIGN_CLI), {"run", "--simulate", "--profile", "short", "--units", "D1", "--db", db(), "--json"});
+        p.start(QStringLiteral(IMUALIGN_CLI), {"run", "--simulate", "--profile", "short", "--units", "D1", "--db", db(), "--json", kSimRate});
         QVERIFY(p.waitForStarted());
         // Wait (on the event stream, with a deadline) for the rotation windows to begin.
         QByteArray out;
