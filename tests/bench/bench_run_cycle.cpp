@@ -77,6 +77,11 @@ int main(int argc, char *argv[])
                     ++el_run;
                 }
         }
+        for (const QJsonValue &u : ru) {
+            if (u.toObject().value("verdict").toString() != QLatin1String("pass"))
+                std::printf("    slot %d failed: %s\n", u.toObject().value("slot").toInt(),
+                            QJsonDocument(u.toObject().value("reasons").toArray()).toJson(QJsonDocument::Compact).constData());
+        }
         inside += in_run;
         elements += el_run;
         std::printf("  run %2d seed %lld: %s, table time %.2f s, physical minimum %.2f s, overhead %.2f %%, %d/%d elements inside 95 %%\n",

@@ -11,6 +11,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QCryptographicHash>
+#include <QRandomGenerator>
+#include <QSqlRecord>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -62,6 +65,33 @@ QString runStatusInDb(const QString &db, const QString &uuid)
     return status;
 }
 
+// Rows of a query on the results file (read-only use).
+QList<QVariantList> rows(const QString &db, const QString &sql, const QVariantList &binds)
+{
+    const QString name = QStringLiteral("rows-%1").arg(QRandomGenerator::global()->generate());
+    QList<QVariantList> out;
+    {
+        QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        d.setDatabaseName(db);
+        if (d.open()) {
+            QSqlQuery q(d);
+            q.prepare(sql);
+            for (const QVariant &b : binds)
+                q.addBindValue(b);
+            if (q.exec()) {
+                while (q.next()) {
+                    QVariantList r;
+                    for (int i = 0; i < q.record().count(); ++i)
+                        r << q.value(i);
+                    out << r;
+                }
+            }
+        }
+    }
+    QSqlDatabase::removeDatabase(name);
+    return out;
+}
+
 }  // namespace
 
 class TstCliRun : public QObject {
@@ -109,6 +139,27 @@ private slots:
         // The database holds the run as passed, with its provenance.
         const QString uuid = result.value("run_uuid").toString();
         QCOMPARE(runStatusInDb(db(), uuid), QStringLiteral("passed"));
+        // Provenance, every window of every unit as a step, the raw recordings' SHA-256.
+        const auto run = rows(db(), "SELECT profile_name, profile_version, length(profile_sha256), limits_version, "
+                                    "length(station_config_sha256), sim_seed, operator FROM runs WHERE uuid = ?", {uuid});
+        QCOMPARE(run.size(), 1);
+        QCOMPARE(run[0][0].toString(), QStringLiteral("short"));
+        QCOMPARE(run[0][2].toInt(), 64);
+        QCOMPARE(run[0][3].toString(), QStringLiteral("L-short-1"));
+        QCOMPARE(run[0][4].toInt(), 64);
+        QCOMPARE(run[0][5].toLongLong(), 42);
+        QCOMPARE(run[0][6].toString(), QStringLiteral("tester"));
+        const auto steps = rows(db(), "SELECT count(*) FROM steps JOIN runs ON runs.id = steps.run_id WHERE runs.uuid = ?", {uuid});
+        QCOMPARE(steps[0][0].toInt(), 4 * (1 + 18));
+        const auto raw = rows(db(), "SELECT path, sha256, bytes FROM raw_data JOIN runs ON runs.id = raw_data.run_id WHERE runs.uuid = ? ORDER BY slot", {uuid});
+        QCOMPARE(raw.size(), 4);
+        for (const QVariantList &r : raw) {
+            QFile f(r[0].toString());
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QByteArray bytes = f.readAll();
+            QCOMPARE(qint64(bytes.size()), r[2].toLongLong());
+            QCOMPARE(QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex()), r[1].toString());
+        }
         const CliRun h = runCli({"db", "history", "A3", "--db", db()});
         QCOMPARE(h.exit_code, 0);
         QVERIFY(h.out.contains(uuid));

@@ -12,3 +12,5 @@ imualign_add_qtest(tst_table_model SOURCES tst_table_model.cpp LIBS imualign::co
 
 imualign_add_qtest(tst_run_engine SOURCES tst_run_engine.cpp LIBS imualign::core LABELS unit TIMEOUT 300)
 target_compile_definitions(tst_run_engine PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+imualign_add_qtest(tst_profile SOURCES tst_profile.cpp LIBS imualign::core Qt6::Core LABELS unit)
+target_compile_definitions(tst_profile PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")

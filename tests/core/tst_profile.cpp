@@ -1,0 +1,156 @@
+// Profiles: strict parsing with errors naming the key, validation against the
+// station, the expanded window plan, and the averaging decision.
+#include "imualign/core/errors.h"
+#include "imualign/core/profile.h"
+#include "imualign/core/run_analysis.h"
+
+#include <QFile>
+#include <QtTest>
+
+using namespace imualign;
+
+namespace {
+
+std::string shortText()
+{
+    QFile f(QStringLiteral(IMUALIGN_PROFILE_DIR "/short.json"));
+    f.open(QIODevice::ReadOnly);
+    return f.readAll().toStdString();
+}
+
+std::string edited(std::string text, const std::string &from, const std::string &to)
+{
+    const auto at = text.find(from);
+    if (at == std::string::npos)
+        throw std::logic_error("test edit: '" + from + "' not in the profile");
+    return text.replace(at, from.size(), to);
+}
+
+StationCapabilities station()
+{
+    StationCapabilities s;
+    s.max_rate_dps = 300;
+    s.max_accel_dps2 = 200;
+    s.imu_range_dps = 450;
+    return s;
+}
+
+}  // namespace
+
+class TstProfile : public QObject {
+    Q_OBJECT
+private slots:
+    void shippedProfiles_parseAndRunOnTheSimulatedStation_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("windows");
+        QTest::newRow("default") << "default" << 18;
+        QTest::newRow("short") << "short" << 18;
+    }
+    void shippedProfiles_parseAndRunOnTheSimulatedStation()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, windows);
+        const Profile p = loadProfile((QStringLiteral(IMUALIGN_PROFILE_DIR "/") + name + ".json").toStdString());
+        QCOMPARE(QString::fromStdString(p.name), name);
+        QCOMPARE(p.sha256.size(), std::size_t(64));
+        QVERIFY(validateProfile(p, station()).empty());
+        const auto plan = expandProfile(p);
+        QCOMPARE(int(plan.size()), windows);
+        // + - - + then + - per axis.
+        QCOMPARE(plan[0].rate_dps, p.steps[0].rates_dps[0]);
+        QCOMPARE(plan[1].rate_dps, -p.steps[0].rates_dps[0]);
+        QCOMPARE(plan[2].rate_dps, -p.steps[0].rates_dps[0]);
+        QCOMPARE(plan[3].rate_dps, p.steps[0].rates_dps[0]);
+        QVERIFY(plan[4].phase == StepPhase::Verification);
+        QCOMPARE(plan[5].rate_dps, -p.steps[1].rates_dps[0]);
+    }
+
+    void badProfile_errorNamesTheKey_data()
+    {
+        QTest::addColumn<QString>("from");
+        QTest::addColumn<QString>("to");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("not json") << "{" << "[" << "not JSON";
+        QTest::newRow("format") << "\"imualign profile\"" << "\"profile\"" << "src.format: 'profile' is not";
+        QTest::newRow("version") << "\"version\": 1" << "\"version\": 2" << "src.version: 2 is not a version";
+        QTest::newRow("unknown top key") << "\"name\": \"short\"" << "\"name\": \"short\", \"nmae\": 1" << "src.nmae: unknown key";
+        QTest::newRow("unknown settle key") << "\"retries\": 1" << "\"retries\": 1, \"retry\": 2" << "src.motion.settle.retry: unknown key";
+        QTest::newRow("missing static") << "\"static_capture\"" << "\"static_capturex\"" << "src.static_capture: missing";
+        QTest::newRow("bad mode") << "\"mode\": \"fixed\"" << "\"mode\": \"often\"" << "src.averaging.mode: 'often'";
+        QTest::newRow("negative rate") << "\"rates_dps\": [90]" << "\"rates_dps\": [-90]" << "src.steps[0].rates_dps[0]: must be a rate magnitude";
+        QTest::newRow("bad order") << "\"order\": \"+-\"}" << "\"order\": \"++\"}" << "src.steps[1].order: '++'";
+        QTest::newRow("text for a number") << "\"duration_s\": 4" << "\"duration_s\": \"4\"" << "src.static_capture.duration_s: must be a number";
+        QTest::newRow("axis never calibrated") << "\"phase\": \"calibration\", \"axis\": \"+y\"" << "\"phase\": \"calibration\", \"axis\": \"-x\""
+                                               << "src.steps: calibration steps must turn about all three";
+        QTest::newRow("limit out of range") << "\"max_dropped_fraction\": 0.001" << "\"max_dropped_fraction\": 2" << "src.limits.max_dropped_fraction: 2 is outside [0, 1]";
+    }
+    void badProfile_errorNamesTheKey()
+    {
+        QFETCH(QString, from);
+        QFETCH(QString, to);
+        QFETCH(QString, message);
+        try {
+            parseProfile(edited(shortText(), from.toStdString(), to.toStdString()), "src");
+            QFAIL("accepted");
+        } catch (const PreconditionError &e) {
+            QVERIFY2(QString::fromUtf8(e.what()).contains(message), e.what());
+        }
+    }
+
+    void validation_namesEveryProblem()
+    {
+        Profile p = parseProfile(shortText(), "src");
+        StationCapabilities s = station();
+        s.imu_range_dps = 80;        // 90 deg/s saturates the unit
+        s.max_accel_dps2 = 100;      // the profile accelerates at 200
+        s.mountable_axes = {"+x", "+y", "+z"};
+        p.steps[3].axis = "-x";
+        const auto problems = validateProfile(p, s);
+        auto has = [&](const std::string &what) {
+            for (const std::string &x : problems)
+                if (x.find(what) != std::string::npos)
+                    return true;
+            return false;
+        };
+        QVERIFY(has("motion.accel_dps2: 200 deg/s^2 is beyond the table's 100"));
+        QVERIFY(has("steps[0].rates_dps[0]: 90 deg/s is beyond the IMU's range 80"));
+        QVERIFY(has("steps[3].axis: '-x' is not an orientation"));
+        QVERIFY(!has("steps[1].rates_dps[0]"));  // 60 deg/s is within both
+    }
+
+    void averagingDecision_fixedRoundsToWholeRevolutions()
+    {
+        Profile p = parseProfile(shortText(), "src");
+        p.averaging.whole_revolutions = true;
+        p.averaging.time_s = 0.5;
+        const auto plan = expandProfile(p);
+        const AveragingDecision d = decideAveraging(p, plan, {});
+        QCOMPARE(int(d.rates_dps.size()), 2);
+        // 90 deg/s: one revolution is 4 s; 60 deg/s: 6 s.
+        QCOMPARE(windowAveragingS(plan[0], d), 4.0);
+        QCOMPARE(windowAveragingS(plan[4], d), 6.0);
+    }
+
+    void windowAccumulator_keepsExactlyTheInterval()
+    {
+        std::vector<ImuSample> s(10);
+        for (int k = 0; k < 10; ++k) {
+            s[std::size_t(k)].host_time_ns = k * 100;
+            s[std::size_t(k)].device_sequence = std::uint64_t(k);
+            s[std::size_t(k)].gyro_dps = Eigen::Vector3d::Constant(k);
+        }
+        WindowAccumulator acc(200, 500);  // samples 2, 3, 4
+        QVERIFY(!acc.add(std::span(s).first(4)));
+        QVERIFY(acc.add(std::span(s).subspan(4)));
+        WindowStats w;
+        acc.finish(w);
+        QCOMPARE(w.samples, std::int64_t(3));
+        QCOMPARE(w.mean_dps[0], 3.0);
+        QCOMPARE(w.std_dps[1], 1.0);
+        QCOMPARE(w.sequence_span, std::int64_t(3));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstProfile)
+#include "tst_profile.moc"
