@@ -1,6 +1,7 @@
 #include "imualign/core/errors.h"
 
 #include <charconv>
+#include <sstream>
 
 namespace imualign {
 
@@ -15,6 +16,15 @@ void require(bool ok, const std::string &what, double value, const std::string &
 {
     if (!ok)
         throw PreconditionError(what + " = " + formatNumber(value) + ": " + rule);
+}
+
+std::string formatFixed(double value, int decimals)
+{
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(decimals);
+    s << value;
+    return s.str();
 }
 
 }  // namespace imualign

@@ -12,15 +12,6 @@
 namespace imualign {
 namespace {
 
-std::string fmt(double v, int decimals)
-{
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(decimals);
-    s << v;
-    return s.str();
-}
-
 const char *kGyro[3] = {"x", "y", "z"};
 
 }  // namespace
@@ -119,7 +110,7 @@ AveragingDecision decideAveraging(const Profile &profile, const std::vector<Plan
         double t = a.time_s;
         std::string basis;
         if (a.mode == AveragingSpec::Mode::Fixed) {
-            basis = "fixed " + fmt(t, 3) + " s";
+            basis = "fixed " + formatFixed(t, 3) + " s";
         } else {
             double need = 0;
             std::string governing;
@@ -141,7 +132,7 @@ AveragingDecision decideAveraging(const Profile &profile, const std::vector<Plan
                     } else {
                         if (d.unit_failure[u].empty())
                             d.unit_failure[u] = "gyro " + std::string(kGyro[g]) + " noise floor " +
-                                                formatNumber(plan.floor_dps) + " deg/s at " + fmt(plan.floor_tau_s, 2) +
+                                                formatNumber(plan.floor_dps) + " deg/s at " + formatFixed(plan.floor_tau_s, 2) +
                                                 " s is above the limit " + formatNumber(plan.noise_limit_dps) +
                                                 " deg/s at " + formatNumber(rate) + " deg/s";
                         continue;
@@ -153,7 +144,7 @@ AveragingDecision decideAveraging(const Profile &profile, const std::vector<Plan
                 }
             }
             t = std::clamp(need, a.min_s, a.max_s);
-            basis = "auto: " + fmt(need, 3) + " s needed (" + (governing.empty() ? std::string("no unit") : governing) +
+            basis = "auto: " + formatFixed(need, 3) + " s needed (" + (governing.empty() ? std::string("no unit") : governing) +
                     ", Psi_T " + formatNumber(a.accuracy_deg) + " deg, k " + formatNumber(a.noise_ratio) +
                     "), clamped to [" + formatNumber(a.min_s) + ", " + formatNumber(a.max_s) + "]";
         }
@@ -168,7 +159,7 @@ AveragingDecision decideAveraging(const Profile &profile, const std::vector<Plan
             basis += ", whole revolutions";
         }
         d.time_s.push_back(t);
-        d.basis.push_back(basis + " -> " + fmt(t, 3) + " s");
+        d.basis.push_back(basis + " -> " + formatFixed(t, 3) + " s");
     }
     return d;
 }
@@ -263,10 +254,10 @@ UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits)
             a.max_angle_u_deg = std::max(a.max_angle_u_deg, d.phi_u_deg(i, j));
             if (std::abs(d.phi_deg(i, j)) > limits.max_misalignment_deg)
                 a.reasons.push_back("out of spec: misalignment phi_" + std::string(kGyro[i]) + kGyro[j] + " " +
-                                    fmt(d.phi_deg(i, j), 4) + " deg is beyond " + formatNumber(limits.max_misalignment_deg) + " deg");
+                                    formatFixed(d.phi_deg(i, j), 4) + " deg is beyond " + formatNumber(limits.max_misalignment_deg) + " deg");
         }
         if (std::abs(d.scale_error_ppm[i]) > limits.max_scale_error_ppm)
-            a.reasons.push_back("out of spec: scale error of gyro " + std::string(kGyro[i]) + " " + fmt(d.scale_error_ppm[i], 0) +
+            a.reasons.push_back("out of spec: scale error of gyro " + std::string(kGyro[i]) + " " + formatFixed(d.scale_error_ppm[i], 0) +
                                 " ppm is beyond " + formatNumber(limits.max_scale_error_ppm) + " ppm");
     }
     if (a.max_angle_u_deg > limits.max_uncertainty_deg)
@@ -340,10 +331,10 @@ UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits)
             }
         }
         if (*a.residual_misalignment_deg > limits.max_residual_misalignment_deg)
-            a.reasons.push_back("verification: residual misalignment " + fmt(*a.residual_misalignment_deg, 4) +
+            a.reasons.push_back("verification: residual misalignment " + formatFixed(*a.residual_misalignment_deg, 4) +
                                 " deg is above " + formatNumber(limits.max_residual_misalignment_deg) + " deg");
         if (std::abs(*a.residual_scale_error_ppm) > limits.max_residual_scale_error_ppm)
-            a.reasons.push_back("verification: residual scale error " + fmt(*a.residual_scale_error_ppm, 0) +
+            a.reasons.push_back("verification: residual scale error " + formatFixed(*a.residual_scale_error_ppm, 0) +
                                 " ppm is above " + formatNumber(limits.max_residual_scale_error_ppm) + " ppm");
     }
     a.pass = a.reasons.empty();

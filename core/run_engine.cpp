@@ -22,15 +22,6 @@ struct RunEngine::Aborted {
 
 namespace {
 
-std::string fmt(double v, int decimals)
-{
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(decimals);
-    s << v;
-    return s.str();
-}
-
 std::string upperAxis(const std::string &axis)
 {
     std::string s = axis;
@@ -194,7 +185,7 @@ void RunEngine::pump()
         else if (h.overflowed > baseline_[u].overflowed)
             failUnit(u, std::to_string(h.overflowed - baseline_[u].overflowed) + " samples lost: the station read too slowly");
         else if (double(now - last_sample_ns_[u]) * 1e-9 > setup_->unit_silence_s)
-            failUnit(u, "no samples for " + fmt(double(now - last_sample_ns_[u]) * 1e-9, 2) + " s");
+            failUnit(u, "no samples for " + formatFixed(double(now - last_sample_ns_[u]) * 1e-9, 2) + " s");
     }
 }
 
@@ -255,9 +246,9 @@ void RunEngine::rampTo(double rate_dps, double accel_dps2, const SettleCriteria 
             clock_.sleepUntilNs(std::min(deadline, now + poll_ns));
             pump();
         }
-        const std::string why = "the table did not settle at " + fmt(rate_dps, 3) + " deg/s within " +
-                                fmt(settle.timeout_s, 2) + " s (measured " + fmt(last_rate, 4) + " deg/s, tolerance " +
-                                fmt(settle.tolerance_dps, 4) + ")";
+        const std::string why = "the table did not settle at " + formatFixed(rate_dps, 3) + " deg/s within " +
+                                formatFixed(settle.timeout_s, 2) + " s (measured " + formatFixed(last_rate, 4) + " deg/s, tolerance " +
+                                formatFixed(settle.tolerance_dps, 4) + ")";
         if (attempt >= settle.retries)
             throw Fault{"settle_timeout", "table: " + why + " after " + std::to_string(attempt) + " retries"};
         notify(EngineEvent::Kind::Warning, why + "; commanding it again");
@@ -369,7 +360,7 @@ RunReport RunEngine::run(const RunSetup &setup)
                 for (std::size_t u = 0; u < n; ++u)
                     if (!streaming[u])
                         silent += (silent.empty() ? "" : ", ") + std::to_string(setup.units[u].slot);
-                throw Fault{"unit_port", "no samples within " + fmt(setup.stream_timeout_s, 1) + " s from slot(s) " + silent};
+                throw Fault{"unit_port", "no samples within " + formatFixed(setup.stream_timeout_s, 1) + " s from slot(s) " + silent};
             }
             clock_.sleepUntilNs(now + std::int64_t(setup.table_poll_s * 1e9));
         }
@@ -453,7 +444,7 @@ RunReport RunEngine::run(const RunSetup &setup)
                 e.window = int(i);
                 e.windows = int(plan.size());
                 e.time_left_s = physicalMinimumS(none, rest, report_.averaging);
-                e.text = toString(w.phase) + " about " + w.axis + " at " + fmt(w.rate_dps, 1) + " deg/s for " + fmt(T, 2) + " s";
+                e.text = toString(w.phase) + " about " + w.axis + " at " + formatFixed(w.rate_dps, 1) + " deg/s for " + formatFixed(T, 2) + " s";
                 if (observer_)
                     observer_->onEvent(e);
             }
@@ -472,7 +463,7 @@ RunReport RunEngine::run(const RunSetup &setup)
                     if (std::abs(r.measured_rate_dps) <= setup.rest_tolerance_dps && !r.in_motion)
                         break;
                     if (clock_.nowNs() >= deadline)
-                        throw Fault{"settle_timeout", "table: not at rest within " + fmt(w.settle.timeout_s, 1) + " s"};
+                        throw Fault{"settle_timeout", "table: not at rest within " + formatFixed(w.settle.timeout_s, 1) + " s"};
                     clock_.sleepUntilNs(clock_.nowNs() + std::int64_t(setup.table_poll_s * 1e9));
                     pump();
                 }
@@ -559,7 +550,7 @@ RunReport RunEngine::run(const RunSetup &setup)
                 if (std::abs(r.measured_rate_dps) <= setup.rest_tolerance_dps && !r.in_motion)
                     break;
                 if (clock_.nowNs() >= deadline)
-                    throw Fault{"settle_timeout", "table: not at rest within " + fmt(plan.back().settle.timeout_s, 1) + " s"};
+                    throw Fault{"settle_timeout", "table: not at rest within " + formatFixed(plan.back().settle.timeout_s, 1) + " s"};
                 clock_.sleepUntilNs(clock_.nowNs() + std::int64_t(setup.table_poll_s * 1e9));
             }
         }

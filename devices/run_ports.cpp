@@ -2,6 +2,9 @@
 
 #include "imualign/devices/sim_registers.h"
 
+#include <QCoreApplication>
+#include <QThread>
+
 #include <chrono>
 #include <thread>
 
@@ -106,6 +109,10 @@ QString ReaderSamplePort::recordingError() const
 
 void SteadyClock::sleepUntilNs(std::int64_t t_ns)
 {
+    // The engine's thread may own objects that receive queued signals (the
+    // readers' notifications): deliver them while waiting so none pile up.
+    if (QCoreApplication::instance() && QThread::currentThread() == QCoreApplication::instance()->thread())
+        QCoreApplication::processEvents();
     const std::int64_t now = monotonicNs();
     if (t_ns > now)
         std::this_thread::sleep_for(std::chrono::nanoseconds(t_ns - now));

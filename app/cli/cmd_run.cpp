@@ -159,9 +159,9 @@ private:
 // unit, attached when the run is recorded) and the run manifest beside them.
 class StationSink final : public RunSink {
 public:
-    StationSink(db::StoreRunSink &store, ReaderSamplePort &samples, QString run_dir, RunManifest manifest,
-                QJsonObject recording_meta)
-        : store_(store), samples_(samples), dir_(std::move(run_dir)), manifest_(std::move(manifest)),
+    StationSink(db::StoreRunSink &store, std::vector<db::RawDataRef> &raw_out, ReaderSamplePort &samples, QString run_dir,
+                RunManifest manifest, QJsonObject recording_meta)
+        : store_(store), raw_out_(raw_out), samples_(samples), dir_(std::move(run_dir)), manifest_(std::move(manifest)),
           meta_(std::move(recording_meta))
     {
     }
@@ -221,10 +221,9 @@ public:
             manifest_.units[k].corrupt_frames = report.data[k].corrupt_frames;
         }
         writeManifest();
-        raw_ = refs;
+        raw_out_ = refs;
         store_.finish(report);
     }
-    std::vector<db::RawDataRef> rawData() const { return raw_; }
     const QString &dir() const { return dir_; }
 
 private:
@@ -235,12 +234,12 @@ private:
             throw std::runtime_error(error.toStdString());
     }
     db::StoreRunSink &store_;
+    std::vector<db::RawDataRef> &raw_out_;
     ReaderSamplePort &samples_;
     QString dir_;
     RunManifest manifest_;
     QJsonObject meta_;
     std::vector<std::unique_ptr<RecordingWriter>> writers_;
-    std::vector<db::RawDataRef> raw_;
 };
 
 QString sha256Of(const QByteArray &bytes)
@@ -425,7 +424,10 @@ int runRun(const QStringList &args)
     header.station_config_sha256 = sha256Of(station_bytes);
     if (simulate)
         header.sim_seed = qint64(seed);
-    db::StoreRunSink store_sink(store, header);
+    // The raw recordings' references reach the store from the station sink,
+    // which closes the recordings (SHA-256) just before the outcome commits.
+    std::vector<db::RawDataRef> raw_refs;
+    db::StoreRunSink store_sink(store, header, [&raw_refs] { return raw_refs; });
 
     RunManifest manifest;
     manifest.run_uuid = header.uuid;
@@ -442,7 +444,7 @@ int runRun(const QStringList &args)
                                      {"started_utc", manifest.started_utc},
                                      {"software", QStringLiteral(IMUALIGN_VERSION " (" IMUALIGN_SOURCE_REVISION ")")}};
     ReaderSamplePort samples(reader_ptrs);
-    StationSink sink(store_sink, samples, QDir(recordings_parent).filePath(header.uuid), manifest, recording_meta);
+    StationSink sink(store_sink, raw_refs, samples, QDir(recordings_parent).filePath(header.uuid), manifest, recording_meta);
 
     TablePortAdapter table_port(table);
     SteadyClock clock;

@@ -29,6 +29,8 @@ struct Unit {
     int slave = -1;  // kept open so the pty survives between reader opens
     std::string link;
     SimImuStats stats;
+    std::vector<std::uint8_t> backlog;  // generated, not yet taken by the pty
+    std::uint64_t bytes_out = 0;        // written to the pty so far
 };
 
 QJsonArray matrixJson(const Eigen::Matrix3d &m)
@@ -120,18 +122,29 @@ struct SimImuFarm::Impl {
                     }
                     bytes.insert(bytes.end(), frame.begin(), frame.end());
                 }
-                if (!bytes.empty()) {
-                    const std::size_t written = writeAvailable(u.master, bytes.data(), bytes.size());
-                    if (written < bytes.size()) {
-                        // Frames not (fully) written never reach a reader: unread, not sent.
-                        const std::uint64_t lost = (bytes.size() - written + kFrameBytes - 1) / kFrameBytes;
-                        delta.frames_unread += lost;
-                        delta.frames_sent -= std::min(delta.frames_sent, lost);
-                        trailing = 0;
-                    }
+                // The device's output buffer (a USB-serial adapter's): what the pty
+                // cannot take now waits, up to backlog_s of frames; beyond that the
+                // oldest whole frames are lost on the wire (unread, not sent).
+                u.backlog.insert(u.backlog.end(), bytes.begin(), bytes.end());
+                if (!u.backlog.empty() && u.master >= 0) {
+                    const std::size_t written = writeAvailable(u.master, u.backlog.data(), u.backlog.size());
+                    u.backlog.erase(u.backlog.begin(), u.backlog.begin() + std::ptrdiff_t(written));
+                    u.bytes_out += written;
+                }
+                const auto limit = std::size_t(std::max(0.0, o.backlog_s) * o.rate_hz) * kFrameBytes;
+                if (u.backlog.size() > limit) {
+                    // Keep the rest of a frame the pty already has the start of.
+                    const std::size_t pos = std::size_t(u.bytes_out % kFrameBytes);
+                    const std::size_t keep = std::min(u.backlog.size(), pos ? kFrameBytes - pos : 0);
+                    const std::size_t frames = (u.backlog.size() - keep - limit + kFrameBytes - 1) / kFrameBytes;
+                    const std::size_t drop = std::min(u.backlog.size() - keep, frames * kFrameBytes);
+                    u.backlog.erase(u.backlog.begin() + std::ptrdiff_t(keep), u.backlog.begin() + std::ptrdiff_t(keep + drop));
+                    delta.frames_unread += frames;
+                    trailing = 0;
                 }
                 std::lock_guard lock(mutex);
                 u.stats.frames_sent += delta.frames_sent;
+                u.stats.frames_sent -= std::min(u.stats.frames_sent, delta.frames_unread);  // generated intact, lost on the wire
                 u.stats.frames_dropped += delta.frames_dropped;
                 u.stats.frames_corrupted += delta.frames_corrupted;
                 u.stats.frames_unread += delta.frames_unread;

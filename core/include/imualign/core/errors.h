@@ -30,6 +30,9 @@ private:
 // Shortest decimal text that reads back to the same double ("0.2", not "0.200000").
 std::string formatNumber(double value);
 
+// Fixed-point text with `decimals` digits after the point ("0.020").
+std::string formatFixed(double value, int decimals);
+
 // Throws PreconditionError("<what> = <value>: <rule>") unless ok.
 void require(bool ok, const std::string &what, double value, const std::string &rule);
 

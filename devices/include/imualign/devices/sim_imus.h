@@ -51,6 +51,11 @@ struct SimImuOptions {
     double temperature_rise_c = 5.0;
     double temperature_tau_s = 600.0;
     double max_temp_coeff_dps_per_c = 0.001;  // per gyro, seeded in +/- this
+    // Output buffering of each unit's serial adapter: frames the pty cannot take
+    // at once wait this long before the oldest are lost (frames_unread). It keeps
+    // a simulator starved by a loaded machine from losing frames a real device
+    // would not, while a reader that stops reading still loses them.
+    double backlog_s = 0.5;
     // Faults (probabilities per frame; times from start()).
     double drop_frame_rate = 0;      // frames never sent (the reader sees a counter gap)
     double corrupt_frame_rate = 0;   // one byte of the frame flipped (the reader sees a bad CRC)
