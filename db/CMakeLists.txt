@@ -1,15 +1,23 @@
-# db: the production results store (QtSql; SQLite on the station).
+# db: the production results store (QtSql; SQLite on the station, PostgreSQL for the line).
 add_library(db STATIC
   records.cpp
   sqlite_store.cpp
   sqlite_queries.cpp
   exports.cpp
+  store_queries.cpp
+  outbox.cpp
+  central_config.cpp
+  postgres_store.cpp
+  replicator.cpp
 )
 add_library(imualign::db ALIAS db)
 target_include_directories(db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(db PUBLIC imualign::core Qt6::Core Eigen3::Eigen PRIVATE Qt6::Sql)
+# Qt6::Sql is public: the outbox payload (outbox.h) carries QSqlRecord rows.
+target_link_libraries(db PUBLIC imualign::core Qt6::Core Qt6::Sql Eigen3::Eigen)
 # Schema migrations live in resources/db/ and are compiled in.
 qt_add_resources(db db_migrations
   PREFIX /imualign/db
   BASE ${PROJECT_SOURCE_DIR}/resources/db
-  FILES ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0001_initial.sql)
+  FILES ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0001_initial.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0002_outbox.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0001_initial.sql)

@@ -38,7 +38,10 @@ QDateTime fromIsoUtc(const QString &s);
 // `overrides` replaces columns of the run's row (used while sealing a run,
 // before its final values are written).
 using RunOverrides = QHash<QString, QVariant>;
-QString canonicalRunText(const QSqlDatabase &db, qint64 run_id, const RunOverrides &overrides = {});
+// `extra_excluded` names columns of the runs row outside the hashed content
+// (the central copy's origin and arrival time).
+QString canonicalRunText(const QSqlDatabase &db, qint64 run_id, const RunOverrides &overrides = {},
+                         const QStringList &extra_excluded = {});
 QString chainHash(const QString &previous_hash, const QString &canonical_text);
 inline const QString kChainGenesis = QString(64, QLatin1Char('0'));
 

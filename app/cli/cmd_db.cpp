@@ -1,9 +1,12 @@
 // imualign db: the results store from the command line (history, export,
 // statistics, integrity and hash-chain check).
 #include "cli_common.h"
+#include "cmd_db_central.h"
 #include "commands.h"
 
 #include "imualign/db/exports.h"
+#include "imualign/db/outbox.h"
+#include "imualign/db/postgres_store.h"
 #include "imualign/db/sqlite_store.h"
 
 #include <QFileInfo>
@@ -36,6 +39,27 @@ std::unique_ptr<SqliteStore> openExisting(const VerbParser &p)
     return std::make_unique<SqliteStore>(options);
 }
 
+void addCentralOptions(VerbParser &p)
+{
+    p.addFlag(QStringLiteral("central"), QStringLiteral("Query the line's central database instead of --db."));
+    addCentralConfigOption(p);
+}
+
+// The station's store, or the central one with --central.
+std::unique_ptr<ResultsStore> openStore(const VerbParser &p, QString *where)
+{
+    if (p.isSet(QStringLiteral("central"))) {
+        if (p.isSet(QStringLiteral("db")))
+            throw UsageError(QStringLiteral("--central and --db contradict each other"));
+        auto central = openCentral(p);
+        *where = QStringLiteral("central ") + central->describe();
+        return central;
+    }
+    auto local = openExisting(p);
+    *where = local->path();
+    return local;
+}
+
 QString timeText(const QDateTime &t) { return t.isValid() ? t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")) : QStringLiteral("-"); }
 
 QDateTime parseDate(const VerbParser &p, const QString &name)
@@ -57,10 +81,12 @@ int runHistory(const QStringList &args)
     VerbParser p(QStringLiteral("db history"), QStringLiteral("Every run of a unit, oldest first. Exit code 1 when the serial has none."));
     p.addPositional(QStringLiteral("SERIAL"), QStringLiteral("The unit's serial number."));
     addDbOption(p);
+    addCentralOptions(p);
     if (!p.parse(args))
         return kExitOk;
     const QString serial = p.positional(0);
-    const auto store = openExisting(p);
+    QString where;
+    const auto store = openStore(p, &where);
     const auto rows = store->unitHistory(serial);
     if (p.json()) {
         QJsonArray runs;
@@ -136,6 +162,7 @@ int runStats(const QStringList &args)
     p.addValueOption(QStringLiteral("since"), QStringLiteral("From this UTC date or time (inclusive)."), QStringLiteral("date"));
     p.addValueOption(QStringLiteral("until"), QStringLiteral("Up to this UTC date or time (exclusive)."), QStringLiteral("date"));
     p.addValueOption(QStringLiteral("station"), QStringLiteral("Only this station."), QStringLiteral("id"));
+    addCentralOptions(p);
     if (!p.parse(args))
         return kExitOk;
     StatsFilter f;
@@ -145,8 +172,14 @@ int runStats(const QStringList &args)
         f.until_utc = parseDate(p, QStringLiteral("until"));
     if (p.isSet(QStringLiteral("station")))
         f.station_id = p.text(QStringLiteral("station"));
-    const auto store = openExisting(p);
+    QString where;
+    const auto store = openStore(p, &where);
     const StatsReport r = store->stats(f);
+    // The station's outbox: what the central database does not have yet.
+    std::optional<OutboxBacklog> backlog;
+    if (!p.isSet(QStringLiteral("central")))
+        backlog = Outbox(where, /*read_only=*/true).backlog();
+    const QDateTime now = QDateTime::currentDateTimeUtc();
 
     auto yieldJson = [](const std::vector<YieldRow> &rows) {
         QJsonArray a;
@@ -165,7 +198,18 @@ int runStats(const QStringList &args)
                               {"distributions", dists},
                               {"serials_tested", r.serials_tested},
                               {"serials_retested", r.serials_retested},
-                              {"retest_rate", r.retestRate()}});
+                              {"retest_rate", r.retestRate()},
+                              {"outbox", backlog ? QJsonValue(QJsonObject{
+                                                       {"pending_runs", backlog->pending},
+                                                       {"sent_runs", backlog->sent},
+                                                       {"oldest_pending_utc", backlog->oldest_pending_utc.isValid()
+                                                                                  ? QJsonValue(backlog->oldest_pending_utc.toString(Qt::ISODateWithMs))
+                                                                                  : QJsonValue()},
+                                                       {"oldest_pending_age_s", backlog->oldestAgeS(now)},
+                                                       {"pending_events", backlog->pending_events},
+                                                       {"failed_attempts", backlog->failed_attempts},
+                                                       {"last_error", backlog->last_error}})
+                                                 : QJsonValue()}});
         return kExitOk;
     }
     QString out;
@@ -187,6 +231,18 @@ int runStats(const QStringList &args)
                    .arg(d.min, 11, 'g', 5).arg(d.max, 11, 'g', 5);
     out += QStringLiteral("Retest rate: %1 of %2 serials tested more than once (%3 %)\n")
                .arg(r.serials_retested).arg(r.serials_tested).arg(fixed(100 * r.retestRate(), 1));
+    if (backlog) {
+        out += QStringLiteral("Central outbox: %1 run(s) not yet sent").arg(backlog->pending);
+        if (backlog->pending)
+            out += QStringLiteral(", oldest queued %1 (%2 s ago)")
+                       .arg(timeText(backlog->oldest_pending_utc)).arg(qint64(backlog->oldestAgeS(now)));
+        out += QStringLiteral("; %1 sent; %2 event(s) pending\n").arg(backlog->sent).arg(backlog->pending_events);
+        if (!backlog->last_error.isEmpty())
+            out += QStringLiteral("  last failed send %1 (%2 failed attempt(s)): %3\n")
+                       .arg(timeText(backlog->last_attempt_utc)).arg(backlog->failed_attempts).arg(backlog->last_error);
+    } else {
+        out += QStringLiteral("From %1\n").arg(where);
+    }
     printText(out);
     return kExitOk;
 }
@@ -222,16 +278,16 @@ int runCheck(const QStringList &args)
 int runDb(const QStringList &args)
 {
     static const QStringList kSub = {QStringLiteral("history"), QStringLiteral("export"), QStringLiteral("stats"),
-                                     QStringLiteral("check")};
+                                     QStringLiteral("check"), QStringLiteral("sync")};
     const QString sub = args.value(1);
     if (sub.isEmpty())
-        throw UsageError(QStringLiteral("missing db command (history, export, stats, check)"));
+        throw UsageError(QStringLiteral("missing db command (history, export, stats, check, sync)"));
     if (sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
-        printText(QStringLiteral("Usage: imualign db <history|export|stats|check> [options]   (imualign db <command> --help)\n"));
+        printText(QStringLiteral("Usage: imualign db <history|export|stats|check|sync> [options]   (imualign db <command> --help)\n"));
         return kExitOk;
     }
     if (!kSub.contains(sub))
-        throw UsageError(QStringLiteral("unknown db command '%1' (history, export, stats, check)").arg(sub));
+        throw UsageError(QStringLiteral("unknown db command '%1' (history, export, stats, check, sync)").arg(sub));
     const QStringList rest = args.mid(1);  // rest[0] is the sub-verb
     if (sub == QLatin1String("history"))
         return runHistory(rest);
@@ -239,6 +295,8 @@ int runDb(const QStringList &args)
         return runExport(rest);
     if (sub == QLatin1String("stats"))
         return runStats(rest);
+    if (sub == QLatin1String("sync"))
+        return runDbSync(rest);
     return runCheck(rest);
 }
 

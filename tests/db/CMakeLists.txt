@@ -8,3 +8,20 @@ target_compile_definitions(tst_db_crash PRIVATE DB_CRASH_WRITER="$<TARGET_FILE:d
 add_dependencies(tst_db_crash db_crash_writer)
 imualign_add_qtest(tst_db_migrations SOURCES tst_db_migrations.cpp LIBS imualign::db Qt6::Sql LABELS unit)
 imualign_add_qtest(tst_db_exports SOURCES tst_db_exports.cpp LIBS imualign::db Qt6::Sql LABELS unit)
+
+# Central PostgreSQL database (issue 8): a real server, started by scripts/test
+# (scripts/pg-throwaway) and handed over in IMUALIGN_TEST_PG_*; the tests fail
+# without it. They take turns (RESOURCE_LOCK): one of them stops and restarts it.
+find_package(Qt6 REQUIRED COMPONENTS Network)  # the test's TCP proxy ("the network")
+add_executable(central_station central_station.cpp)
+target_link_libraries(central_station PRIVATE imualign::db)
+set_target_properties(central_station PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+imualign_add_qtest(tst_central_store SOURCES tst_central_store.cpp LIBS imualign::db LABELS integration
+                   RESOURCE_LOCK central_pg TIMEOUT 300)
+imualign_add_qtest(tst_central_replication SOURCES tst_central_replication.cpp LIBS imualign::db Qt6::Network
+                   LABELS integration RESOURCE_LOCK central_pg TIMEOUT 600)
+foreach(t tst_central_store tst_central_replication)
+  target_compile_definitions(${t} PRIVATE CENTRAL_STATION="$<TARGET_FILE:central_station>"
+    IMUALIGN_CLI="$<TARGET_FILE:imualign>" PG_THROWAWAY="${PROJECT_SOURCE_DIR}/scripts/pg-throwaway")
+  add_dependencies(${t} central_station imualign)
+endforeach()

@@ -1,0 +1,185 @@
+// Read side of the results store, shared by both backends: the SQL here runs
+// unchanged on SQLite and PostgreSQL (same schema, portable expressions).
+#include "store_queries.h"
+
+#include <QSqlRecord>
+
+#include <cmath>
+
+namespace imualign::db::detail {
+
+std::vector<HistoryRow> unitHistory(const QSqlDatabase &db, const QString &serial)
+{
+    QSqlQuery q = run(db, QStringLiteral("unit history of '%1'").arg(serial.left(80)),
+                      QStringLiteral("SELECT r.uuid, r.station_id, r.fixture_id, u.slot, r.operator, r.profile_name, "
+                                     "r.profile_version, r.started_utc, r.ended_utc, r.status, u.verdict, u.failure_reason "
+                                     "FROM run_units u JOIN runs r ON r.id = u.run_id WHERE u.serial = ? "
+                                     "ORDER BY r.started_utc, r.id"),
+                      {serial});
+    std::vector<HistoryRow> rows;
+    while (q.next()) {
+        HistoryRow h;
+        h.run_uuid = q.value(0).toString();
+        h.station_id = q.value(1).toString();
+        h.fixture_id = q.value(2).toString();
+        h.slot = q.value(3).toInt();
+        h.operator_name = q.value(4).toString();
+        h.profile_name = q.value(5).toString();
+        h.profile_version = q.value(6).toString();
+        h.started_utc = fromIsoUtc(q.value(7).toString());
+        if (!q.value(8).isNull())
+            h.ended_utc = fromIsoUtc(q.value(8).toString());
+        h.status = runStatusFromString(q.value(9).toString()).value_or(RunStatus::Error);
+        h.verdict = verdictFromString(q.value(10).toString()).value_or(Verdict::Error);
+        h.failure_reason = q.value(11).toString();
+        rows.push_back(h);
+    }
+    return rows;
+}
+
+std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, const QString &serial, Dialect dialect)
+{
+    QSqlQuery q = run(db, QStringLiteral("latest alignment of '%1'").arg(serial.left(80)),
+                      QStringLiteral("SELECT r.uuid, r.station_id, r.ended_utc, r.software_version, r.source_revision, "
+                                     "r.profile_name, r.profile_version, r.limits_version, r.chain_hash, res.* "
+                                     "FROM run_units u JOIN runs r ON r.id = u.run_id "
+                                     "JOIN results res ON res.run_id = u.run_id AND res.slot = u.slot "
+                                     "WHERE u.serial = ? AND u.verdict = 'pass' AND r.status <> 'running' "
+                                     "ORDER BY %1 LIMIT 1")
+                          .arg(dialect == Dialect::Sqlite ? QStringLiteral("r.chain_seq DESC")
+                                                          : QStringLiteral("r.ended_utc DESC, r.uuid DESC")),
+                      {serial});
+    if (!q.next())
+        return std::nullopt;
+    UnitAlignment a;
+    a.serial = serial;
+    a.run_uuid = q.value(0).toString();
+    a.station_id = q.value(1).toString();
+    a.ended_utc = fromIsoUtc(q.value(2).toString());
+    a.software_version = q.value(3).toString();
+    a.source_revision = q.value(4).toString();
+    a.profile_name = q.value(5).toString();
+    a.profile_version = q.value(6).toString();
+    a.limits_version = q.value(7).toString();
+    a.chain_hash = q.value(8).toString();
+    const QSqlRecord rec = q.record();
+    auto val = [&](const QString &name) { return rec.value(name).toDouble(); };
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const QString ij = QString::number(i + 1) + QString::number(j + 1);
+            a.M(i, j) = val(QStringLiteral("m") + ij);
+            a.M_inv(i, j) = val(QStringLiteral("minv") + ij);
+            a.M_u(i, j) = val(QStringLiteral("m_u") + ij);
+        }
+    const char *axes = "xyz";
+    for (int i = 0; i < 3; ++i) {
+        a.bias_dps[i] = val(QStringLiteral("bias_%1_dps").arg(QChar(axes[i])));
+        a.scale_error_ppm[i] = val(QStringLiteral("scale_error_%1_ppm").arg(QChar(axes[i])));
+        for (int j = 0; j < 3; ++j)
+            if (i != j)
+                a.phi_deg(i, j) = val(QStringLiteral("phi_%1%2_deg").arg(QChar(axes[i])).arg(QChar(axes[j])));
+    }
+    return a;
+}
+
+namespace {
+
+// WHERE clause for a period and station; `whole_days` compares YYYY-MM-DD
+// dates (the daily aggregate) instead of ISO times.
+QString periodClause(const StatsFilter &f, const QString &time_column, const QString &station_column, QVariantList &binds,
+                     bool whole_days = false)
+{
+    auto bound = [whole_days](const QDateTime &t) {
+        return whole_days ? t.toUTC().date().toString(Qt::ISODate) : isoUtc(t);
+    };
+    QStringList parts;
+    if (f.since_utc.isValid()) {
+        parts << time_column + QStringLiteral(" >= ?");
+        binds << bound(f.since_utc);
+    }
+    if (f.until_utc.isValid()) {
+        parts << time_column + QStringLiteral(" < ?");
+        binds << bound(f.until_utc);
+    }
+    if (!f.station_id.isEmpty()) {
+        parts << station_column + QStringLiteral(" = ?");
+        binds << f.station_id;
+    }
+    return parts.isEmpty() ? QStringLiteral("1 = 1") : parts.join(QStringLiteral(" AND "));
+}
+
+std::vector<YieldRow> yieldRows(QSqlQuery &q)
+{
+    std::vector<YieldRow> rows;
+    while (q.next())
+        rows.push_back({q.value(0).toString(), q.value(1).toLongLong(), q.value(2).toLongLong()});
+    return rows;
+}
+
+}  // namespace
+
+std::vector<YieldRow> yield(const QSqlDatabase &db, const StatsFilter &f, YieldGroup group)
+{
+    // From the daily aggregate.
+    QVariantList binds;
+    const QString where = periodClause(f, QStringLiteral("day"), QStringLiteral("station_id"), binds, true);
+    const QString key = group == YieldGroup::Day       ? QStringLiteral("day")
+                        : group == YieldGroup::Station ? QStringLiteral("station_id")
+                                                       : QStringLiteral("fixture_id || '/' || slot");
+    QSqlQuery q = run(db, QStringLiteral("yield"),
+                      QStringLiteral("SELECT %1 AS g, SUM(tested), SUM(passed) FROM yield_daily WHERE %2 GROUP BY g ORDER BY g")
+                          .arg(key, where),
+                      binds);
+    return yieldRows(q);
+}
+
+std::vector<Distribution> distributions(const QSqlDatabase &db, const StatsFilter &f)
+{
+    QVariantList binds;
+    const QString where = periodClause(f, QStringLiteral("r.started_utc"), QStringLiteral("r.station_id"), binds);
+    const QStringList quantities = {"phi_xy_deg", "phi_xz_deg", "phi_yx_deg", "phi_yz_deg", "phi_zx_deg",
+                                    "phi_zy_deg", "scale_error_x_ppm", "scale_error_y_ppm", "scale_error_z_ppm"};
+    QStringList cols;
+    for (const QString &c : quantities)
+        cols << QStringLiteral("COUNT(res.%1), AVG(res.%1), AVG(res.%1 * res.%1), MIN(res.%1), MAX(res.%1)").arg(c);
+    QSqlQuery d = run(db, QStringLiteral("distributions"),
+                      QStringLiteral("SELECT %1 FROM results res JOIN run_units u ON u.run_id = res.run_id AND "
+                                     "u.slot = res.slot JOIN runs r ON r.id = res.run_id WHERE u.verdict = 'pass' AND %2")
+                          .arg(cols.join(QStringLiteral(", ")), where),
+                      binds);
+    std::vector<Distribution> out;
+    if (!d.next())
+        return out;
+    for (int k = 0; k < quantities.size(); ++k) {
+        Distribution dist;
+        dist.quantity = quantities[k];
+        dist.count = d.value(5 * k).toLongLong();
+        if (dist.count > 0) {
+            dist.mean = d.value(5 * k + 1).toDouble();
+            const double mean_sq = d.value(5 * k + 2).toDouble();
+            const double n = double(dist.count);
+            dist.std_dev = dist.count > 1 ? std::sqrt(std::max(0.0, (mean_sq - dist.mean * dist.mean) * n / (n - 1))) : 0.0;
+            dist.min = d.value(5 * k + 3).toDouble();
+            dist.max = d.value(5 * k + 4).toDouble();
+        }
+        out.push_back(dist);
+    }
+    return out;
+}
+
+std::pair<qint64, qint64> retests(const QSqlDatabase &db, const StatsFilter &f)
+{
+    QVariantList binds;
+    const QString where = periodClause(f, QStringLiteral("r.started_utc"), QStringLiteral("r.station_id"), binds);
+    QSqlQuery rt = run(db, QStringLiteral("retest rate"),
+                       QStringLiteral("SELECT COUNT(*), COALESCE(SUM(CASE WHEN n > 1 THEN 1 ELSE 0 END), 0) FROM (SELECT u.serial, COUNT(*) AS n "
+                                      "FROM run_units u JOIN runs r ON r.id = u.run_id WHERE r.status <> 'running' AND %1 "
+                                      "GROUP BY u.serial) per_serial")
+                           .arg(where),
+                       binds);
+    if (!rt.next())
+        return {0, 0};
+    return {rt.value(0).toLongLong(), rt.value(1).toLongLong()};
+}
+
+}  // namespace imualign::db::detail

@@ -1,0 +1,22 @@
+#pragma once
+// Private to db/: the read queries both backends run (portable SQL over the
+// same schema). `Dialect` selects the few differences.
+
+#include "imualign/db/sqlite_store.h"
+#include "sqlite_impl.h"
+
+#include <QSqlDatabase>
+
+namespace imualign::db::detail {
+
+enum class Dialect { Sqlite, Postgres };
+
+std::vector<HistoryRow> unitHistory(const QSqlDatabase &db, const QString &serial);
+// The latest passing matrix: SQLite by finishing order (chain), PostgreSQL
+// (runs of many stations) by end time.
+std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, const QString &serial, Dialect dialect);
+std::vector<YieldRow> yield(const QSqlDatabase &db, const StatsFilter &f, YieldGroup group);
+std::vector<Distribution> distributions(const QSqlDatabase &db, const StatsFilter &f);
+std::pair<qint64, qint64> retests(const QSqlDatabase &db, const StatsFilter &f);
+
+}  // namespace imualign::db::detail
