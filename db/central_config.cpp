@@ -128,6 +128,9 @@ QString CentralConfig::connectOptions() const
     // about 20 s instead of the kernel's two hours.
     parts << QStringLiteral("keepalives=1") << QStringLiteral("keepalives_idle=10")
           << QStringLiteral("keepalives_interval=5") << QStringLiteral("keepalives_count=2");
+    // Unacknowledged data (a stalled link mid-send) fails after 20 s too,
+    // instead of the kernel's retransmission limit (~15 min).
+    parts << QStringLiteral("tcp_user_timeout=20000");
     parts << QStringLiteral("application_name=imualign");
     for (const auto &[k, v] : tls)
         parts << k + QLatin1Char('=') + v;

@@ -127,11 +127,16 @@ QVariant optionalValue(const std::optional<double> &v) { return v ? QVariant(*v)
 // RAII transaction: rolls back unless committed.
 class Transaction {
 public:
+    // BEGIN IMMEDIATE: take the write lock first (waiting up to the busy
+    // timeout). A deferred BEGIN that reads and then writes fails at once
+    // (SQLITE_BUSY_SNAPSHOT) when another connection - the outbox's
+    // replicator - committed in between.
     Transaction(QSqlDatabase &db, const QString &what) : db_(db), what_(what)
     {
-        if (!db_.transaction())
+        QSqlQuery begin(db_);
+        if (!begin.exec(QStringLiteral("BEGIN IMMEDIATE")))
             throw StoreError(QStringLiteral("%1: cannot begin a transaction in %2: %3")
-                                 .arg(what_, db_.databaseName(), db_.lastError().text()));
+                                 .arg(what_, db_.databaseName(), begin.lastError().text()));
     }
     ~Transaction()
     {
