@@ -19,3 +19,10 @@ target_link_libraries(bench_table PRIVATE imualign::devices Qt6::Core)
 add_executable(bench_imu_stream bench_imu_stream.cpp)
 target_link_libraries(bench_imu_stream PRIVATE imualign::devices Qt6::Core)
 add_dependencies(bench_imu_stream imualign-sim)
+
+# bench_central: replication throughput and outage drain (issue 8); starts its own PostgreSQL.
+add_executable(bench_central bench_central.cpp)
+target_link_libraries(bench_central PRIVATE imualign::db)
+target_compile_definitions(bench_central PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
+  PG_THROWAWAY="${PROJECT_SOURCE_DIR}/scripts/pg-throwaway")
+add_dependencies(bench_central imualign)

@@ -386,6 +386,32 @@ private slots:
         QVERIFY2(bad.problems.join(" ").contains("results_no_update"), qPrintable(bad.problems.join("\n")));
     }
 
+    // A station database from before the outbox (schema 1) with finished
+    // runs: the migration queues its whole history.
+    void schemaOneStation_migrated_historyQueued()
+    {
+        const QString path = dir_.filePath("v1.sqlite");
+        writeRuns(path, "st-07", 0, 3);
+        {
+            RawConnection raw(path);
+            for (const char *sql : {"DROP TRIGGER runs_enqueue_finished", "DROP TRIGGER outbox_no_delete",
+                                    "DROP TRIGGER outbox_sent_final", "DROP TABLE outbox", "DROP TABLE replication",
+                                    "PRAGMA user_version = 1"}) {
+                QString error;
+                QVERIFY2(raw.exec(sql, &error), qPrintable(error));
+            }
+        }
+        {
+            SqliteStore store({path});
+            QCOMPARE(store.schemaVersion(), kSchemaVersion);
+            QVERIFY(store.check().ok());
+        }
+        Outbox outbox(path);
+        QCOMPARE(outbox.backlog().pending, 3);
+        QCOMPARE(outbox.origin().size(), 32);
+        QCOMPARE(outbox.nextPending()->run.value("chain_seq").toLongLong(), 1);
+    }
+
     // Station side: the outbox is filled by the finishing transaction itself,
     // crash-recovered runs included, and db check insists on it.
     void outbox_queuedByTheFinishTransaction_checkedByDbCheck()
