@@ -129,9 +129,11 @@ int runDbSync(const QStringList &args)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
-    std::printf("imualign db sync: %s -> %s (origin %s)\n", qPrintable(o.sqlite_path), qPrintable(o.central.describe()),
-                qPrintable(replicator.outbox().origin()));
-    std::fflush(stdout);
+    if (!p.json()) {
+        std::printf("imualign db sync: %s -> %s (origin %s)\n", qPrintable(o.sqlite_path), qPrintable(o.central.describe()),
+                    qPrintable(replicator.outbox().origin()));
+        std::fflush(stdout);
+    }
     db::SyncReport total;
     QString last_error;
     replicator.run([] { return g_stop != 0; },
@@ -140,6 +142,8 @@ int runDbSync(const QStringList &args)
                        total.runs_already_present += r.runs_already_present;
                        total.events_sent += r.events_sent;
                        total.backlog = r.backlog;
+                       if (p.json())
+                           return;  // one JSON object at the end, nothing else on stdout
                        // One line per change: progress, a new error, recovery; not one per retry.
                        if (r.failed && r.error != last_error)
                            std::printf("unreachable or refused (retrying with backoff, backlog %lld): %s\n",
