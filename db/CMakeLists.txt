@@ -4,6 +4,7 @@ add_library(db STATIC
   sqlite_store.cpp
   sqlite_queries.cpp
   exports.cpp
+  run_sink.cpp
   store_queries.cpp
   outbox.cpp
   central_config.cpp
