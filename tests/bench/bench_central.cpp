@@ -5,7 +5,7 @@
 //   2. one-hour outage of a 16-station line: each station finished one 4-unit
 //      run every 3 minutes while the server was down (20 runs each, 320 in
 //      all); time for all 16 replicators to drain once it is back.
-// Runs are generated through SqliteStore (the run engine does not exist yet):
+// Runs are generated through SqliteStore (a backlog in seconds, not hours):
 // 4 units, 6 averaging windows per unit, results, raw-data references,
 // events. The server: IMUALIGN_CENTRAL_* when set, otherwise a throwaway
 // PostgreSQL 15 started here with fsync on (scripts/pg-throwaway).

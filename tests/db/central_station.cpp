@@ -1,6 +1,6 @@
 // Test helper for the central-database tests and bench: one station process
 // writing generated runs into its own SQLite store through the SqliteStore
-// API (the run engine does not exist yet), with station-level events and a
+// API (faster than simulated calibrations), with station-level events and a
 // late event after some runs. Reports each finished run on stdout, flushed:
 //   finished <index> <uuid>
 // Usage: central_station DB STATION_ID FIRST_INDEX COUNT [--no-sync]
