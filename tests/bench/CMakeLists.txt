@@ -25,3 +25,10 @@ add_dependencies(bench_imu_stream imualign-sim)
 add_executable(bench_run_cycle bench_run_cycle.cpp)
 target_link_libraries(bench_run_cycle PRIVATE Qt6::Core)
 add_dependencies(bench_run_cycle imualign imualign-sim)
+
+# bench_central: replication throughput and outage drain (issue 8); starts its own PostgreSQL.
+add_executable(bench_central bench_central.cpp)
+target_link_libraries(bench_central PRIVATE imualign::db)
+target_compile_definitions(bench_central PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
+  PG_THROWAWAY="${PROJECT_SOURCE_DIR}/scripts/pg-throwaway")
+add_dependencies(bench_central imualign)
