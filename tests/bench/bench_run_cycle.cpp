@@ -6,7 +6,7 @@
 // reports how often the true M elements (the simulator's ground truth) fall
 // inside the reported 95 % intervals.
 //
-//   bench_run_cycle [--profile default|short|FILE] [--units N] [--runs N] [--seed S]
+//   bench_run_cycle [--profile default|short|FILE] [--units N] [--runs N] [--seed S] [--imu-rate-hz 2460]
 #include <QCoreApplication>
 #include <QDir>
 #include <QJsonArray>
@@ -24,6 +24,7 @@ int main(int argc, char *argv[])
     QString profile = QStringLiteral("default");
     int units = 4, runs = 1;
     qint64 seed = 1;
+    QString rate_arg = QStringLiteral("--sim-arg=--imu-rate-hz=2460");
     const QStringList a = app.arguments();
     for (int i = 1; i + 1 < a.size(); i += 2) {
         if (a[i] == QLatin1String("--profile"))
@@ -34,6 +35,8 @@ int main(int argc, char *argv[])
             runs = a[i + 1].toInt();
         else if (a[i] == QLatin1String("--seed"))
             seed = a[i + 1].toLongLong();
+        else if (a[i] == QLatin1String("--imu-rate-hz"))
+            rate_arg = QStringLiteral("--sim-arg=--imu-rate-hz=") + a[i + 1];
     }
     const QString cli = QDir(app.applicationDirPath()).filePath(QStringLiteral("../bin/imualign"));
     QTemporaryDir tmp;
@@ -48,7 +51,7 @@ int main(int argc, char *argv[])
         const QString truth = tmp.filePath(QStringLiteral("truth%1.json").arg(r));
         QProcess p;
         p.start(cli, {"run", "--simulate", "--seed", QString::number(seed + r), "--profile", profile, "--units", serials.join(','),
-                      "--db", tmp.filePath("bench.sqlite"), "--sim-truth", truth, "--json"});
+                      "--db", tmp.filePath("bench.sqlite"), "--sim-truth", truth, "--json", rate_arg});
         if (!p.waitForFinished(30 * 60 * 1000)) {
             std::fprintf(stderr, "run %d did not finish\n", r);
             return 1;
