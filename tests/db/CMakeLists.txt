@@ -25,3 +25,10 @@ foreach(t tst_central_store tst_central_replication)
     IMUALIGN_CLI="$<TARGET_FILE:imualign>" PG_THROWAWAY="${PROJECT_SOURCE_DIR}/scripts/pg-throwaway")
   add_dependencies(${t} central_station imualign)
 endforeach()
+
+# Simulated calibrations on several stations replicating to the central server.
+imualign_add_qtest(tst_central_line SOURCES tst_central_line.cpp LIBS imualign::db LABELS integration
+                   RESOURCE_LOCK "central_pg;modbus_transports" TIMEOUT 600)
+target_compile_definitions(tst_central_line PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
+  IMUALIGN_STATIONS="${PROJECT_SOURCE_DIR}/resources/stations")
+add_dependencies(tst_central_line imualign imualign-sim)
