@@ -18,6 +18,20 @@ const char *kGyro[3] = {"x", "y", "z"};
 
 // ---- windows -------------------------------------------------------------
 
+void SampleClock::correct(std::span<ImuSample> samples)
+{
+    for (ImuSample &s : samples) {
+        const double arrival_offset = double(s.host_time_ns) - s.device_time_s * 1e9;
+        const bool restarted = have_ && s.device_time_s < last_device_s_;
+        last_device_s_ = s.device_time_s;
+        if (!have_ || restarted || arrival_offset < offset_ns_) {
+            offset_ns_ = arrival_offset;
+            have_ = true;
+        }
+        s.host_time_ns = std::int64_t(std::llround(s.device_time_s * 1e9 + offset_ns_));
+    }
+}
+
 bool WindowAccumulator::add(std::span<const ImuSample> samples)
 {
     for (const ImuSample &s : samples) {

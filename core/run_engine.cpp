@@ -171,8 +171,9 @@ void RunEngine::pump()
             continue;
         batch.clear();
         imus_.take(int(u), batch);
+        clocks_[u].correct(batch);
         if (!batch.empty())
-            last_sample_ns_[u] = batch.back().host_time_ns;
+            last_sample_ns_[u] = std::max(last_sample_ns_[u], batch.back().host_time_ns);
         if (collecting_static_[u])
             static_samples_[u].insert(static_samples_[u].end(), batch.begin(), batch.end());
         if (window_acc_[u])
@@ -300,6 +301,7 @@ RunReport RunEngine::run(const RunSetup &setup)
     window_acc_.assign(n, std::nullopt);
     last_sample_ns_.assign(n, 0);
     collecting_static_.assign(n, false);
+    clocks_.assign(n, SampleClock{});
     baseline_.assign(n, UnitHealth{});
     commanded_rate_ = 0;
     sink_begun_ = false;
@@ -377,6 +379,7 @@ RunReport RunEngine::run(const RunSetup &setup)
             baseline_[u] = imus_.health(int(u));
             batch.clear();
             imus_.take(int(u), batch);  // start clean at t0
+            clocks_[u].correct(batch);  // (the recording holds these: analyze replays the same clock)
             last_sample_ns_[u] = table_t0;
             collecting_static_[u] = true;
         }
@@ -480,8 +483,10 @@ RunReport RunEngine::run(const RunSetup &setup)
                 // The prompt may have lasted long: drop what arrived while the fixture was handled.
                 for (std::size_t u = 0; u < n; ++u) {
                     batch.clear();
-                    if (report_.data[u].failure.empty())
+                    if (report_.data[u].failure.empty()) {
                         imus_.take(int(u), batch);
+                        clocks_[u].correct(batch);
+                    }
                     last_sample_ns_[u] = clock_.nowNs();
                 }
                 pump();

@@ -100,9 +100,13 @@ PortStatus VirtualRig::stopAll()
 
 void VirtualRig::take(int unit, std::vector<ImuSample> &out)
 {
+    // What has arrived by now (a stall holds samples back until it ends).
     Unit &u = *units_.at(std::size_t(unit));
-    out.insert(out.end(), u.pending.begin(), u.pending.end());
-    u.pending.clear();
+    std::size_t k = 0;
+    while (k < u.pending.size() && u.pending[k].host_time_ns <= now_ns_)
+        ++k;
+    out.insert(out.end(), u.pending.begin(), u.pending.begin() + std::ptrdiff_t(k));
+    u.pending.erase(u.pending.begin(), u.pending.begin() + std::ptrdiff_t(k));
 }
 
 UnitHealth VirtualRig::health(int unit) const
@@ -167,7 +171,13 @@ void VirtualRig::advanceTo(std::int64_t t_ns)
             const Eigen::Vector3d w = fixtureFrameRateDps(a.rate_dps, a.position_deg, table_R_fixture_, o_.latitude_deg);
             const double temp = selfHeatingC(o_.unit.reference_temperature_c, o_.temperature_rise_c, o_.temperature_tau_s,
                                              next_burst_s_);
-            const auto stamp = std::int64_t(burst_end * 1e9);
+            double arrival = burst_end;
+            if (o_.stall_every_s > 0 && o_.stall_s > 0) {
+                const double phase = std::fmod(burst_end, o_.stall_every_s);
+                if (phase < o_.stall_s)
+                    arrival = burst_end - phase + o_.stall_s;
+            }
+            const auto stamp = std::int64_t(arrival * 1e9);
             for (std::size_t k = 0; k < units_.size(); ++k) {
                 Unit &u = *units_[k];
                 if (int(k) == o_.unplug_unit && next_burst_s_ >= o_.unplug_at_s)

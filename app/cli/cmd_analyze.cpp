@@ -41,6 +41,11 @@ int runAnalyze(const QStringList &args)
             throw UsageError(error);
         if (!rec->damage.isEmpty())
             throw UsageError(QStringLiteral("%1: %2").arg(path, rec->damage));
+        // The live run put each sample at its measurement time (SampleClock over
+        // every sample it took, in order: exactly what the recording holds).
+        std::vector<ImuSample> samples = rec->samples;
+        SampleClock clock;
+        clock.correct(samples);
         UnitRunData d;
         d.slot = mu.slot;
         d.serial = mu.serial.toStdString();
@@ -50,7 +55,7 @@ int runAnalyze(const QStringList &args)
         d.dropped_frames = mu.dropped_frames;
         d.corrupt_frames = mu.corrupt_frames;
         std::vector<ImuSample> stat;
-        for (const ImuSample &s : rec->samples)
+        for (const ImuSample &s : samples)
             if (s.host_time_ns >= manifest->static_start_ns && s.host_time_ns < manifest->static_end_ns)
                 stat.push_back(s);
         if (d.failure.empty() || stat.size() >= 64) {
@@ -60,7 +65,7 @@ int runAnalyze(const QStringList &args)
         }
         for (const WindowStats &plan : manifest->windows) {
             WindowAccumulator acc(plan.t_start_ns, plan.t_end_ns);
-            acc.add(rec->samples);
+            acc.add(samples);
             WindowStats w = plan;
             acc.finish(w);
             if (w.samples == 0 && !d.failure.empty())

@@ -254,6 +254,49 @@ private slots:
         QVERIFY(out.report.data[2].windows.size() < out.report.data[0].windows.size());
     }
 
+    // A reader starved for 300 ms every 2 s: samples arrive late and in bursts,
+    // but each is placed at its measurement time by the device clock, so no
+    // sample of a ramp lands in a window and every unit still passes.
+    void starvedReader_samplesPlacedByDeviceTime()
+    {
+        const RunSetup setup = setupFor(profileNamed("short"), 2);
+        VirtualRigOptions o = rigOptions(9, 2);
+        o.stall_every_s = 2.0;
+        o.stall_s = 0.3;
+        VirtualRig rig(o);
+        Outcome out;
+        runOn(rig, setup, out);
+        QVERIFY2(out.report.status == RunStatus::Passed, out.report.message.c_str());
+        for (int k = 0; k < 2; ++k) {
+            const UnitAnalysis &a = out.report.units[std::size_t(k)];
+            QVERIFY2(a.pass, a.reasonText().c_str());
+            const Eigen::Matrix3d err = a.fit.M - out.truth[std::size_t(k)].M;
+            QVERIFY2((err.array().abs() < 5 * a.fit.M_u.array()).all(), "M outside 5 u with a starved reader");
+        }
+    }
+
+    void sampleClock_undoesArrivalDelay()
+    {
+        std::vector<ImuSample> s(200);
+        for (int k = 0; k < 200; ++k) {
+            s[std::size_t(k)].device_time_s = 100.0 + k * 1e-3;
+            // 2 ms base latency; every 50th batch of samples arrives 400 ms late.
+            const double delay = 2e-3 + ((k / 10) % 5 == 0 ? 0.4 : 0.0);
+            s[std::size_t(k)].host_time_ns = std::int64_t((5.0 + k * 1e-3 + delay) * 1e9);
+        }
+        SampleClock clock;
+        clock.correct(s);
+        // The first ten arrive late; after the first timely sample, every sample sits at device time + (5 s - 100 s + 2 ms).
+        for (int k = 10; k < 200; ++k)
+            QVERIFY(std::abs(s[std::size_t(k)].host_time_ns - std::llround((5.0 + k * 1e-3 + 2e-3) * 1e9)) <= 1);
+        // A restart (device time back to 0) starts the estimate again.
+        std::vector<ImuSample> r(1);
+        r[0].device_time_s = 0.5;
+        r[0].host_time_ns = std::int64_t(300e9);
+        clock.correct(r);
+        QCOMPARE(r[0].host_time_ns, std::int64_t(300e9));
+    }
+
     void duplicateSerial_refusedBeforeAnythingMoves()
     {
         RunSetup setup = setupFor(profileNamed("short"), 2);

@@ -26,6 +26,26 @@
 
 namespace imualign {
 
+// Puts each sample at the moment it was measured, on the host clock. The
+// reader stamps a sample when its bytes arrive; a reader starved by a loaded
+// machine, or a device's output buffer, delays arrival by up to hundreds of ms,
+// which would put samples taken during a ramp inside the next window. The
+// device's own clock does not lag: host = device_time + offset, with offset the
+// smallest (arrival - device time) seen so far (the least-delayed sample). A
+// device restart (its time going backwards) starts the estimate again. Apply it to every sample, in arrival order; the
+// live run and `imualign analyze` then agree exactly.
+class SampleClock {
+public:
+    void correct(std::span<ImuSample> samples);
+    bool valid() const { return have_; }
+    double offsetNs() const { return offset_ns_; }
+
+private:
+    bool have_ = false;
+    double offset_ns_ = 0;
+    double last_device_s_ = 0;
+};
+
 // Statistics of one unit's samples inside one averaging window.
 struct WindowStats {
     int window = 0;                      // index into the expanded plan (-1: static capture)

@@ -178,6 +178,7 @@ private:
     std::vector<std::int64_t> last_sample_ns_;
     std::vector<bool> collecting_static_;
     std::vector<UnitHealth> baseline_;
+    std::vector<SampleClock> clocks_;  // per unit, from the run's record on
     double commanded_rate_ = 0;
     bool sink_begun_ = false;
 };

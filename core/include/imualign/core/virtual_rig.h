@@ -36,6 +36,10 @@ struct VirtualRigOptions {
     double temperature_tau_s = 600.0;
     double burst_s = 0.002;            // frames are delivered in bursts of this length
     double operator_s = 0.0;           // how long a remount takes
+    // A starved reader: every stall_every_s, nothing arrives for stall_s; what
+    // was sent meanwhile arrives at once when the stall ends (arrival stamps late).
+    double stall_every_s = 0;
+    double stall_s = 0;
     // Faults (times from the first motion command / from the start of the world).
     double drive_fault_after_s = -1;   // after the first nonzero rate command
     double estop_at_s = -1;            // world time
