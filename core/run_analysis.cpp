@@ -3,6 +3,7 @@
 #include "imualign/core/allan.h"
 #include "imualign/core/errors.h"
 #include "imualign/core/planner.h"
+#include "imualign/core/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -195,14 +196,27 @@ double windowAveragingS(const PlannedWindow &window, const AveragingDecision &de
 
 // ---- per unit ----------------------------------------------------------------
 
-Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise)
+double earthResidualFraction(double rate_dps, double window_s)
+{
+    const double half_turn_rad = units::degToRad(std::abs(rate_dps) * window_s) / 2;
+    return half_turn_rad < 1e-12 ? 1.0 : std::abs(std::sin(half_turn_rad) / half_turn_rad);
+}
+
+Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise, const Eigen::Vector3d &axis_unit)
 {
     Eigen::Vector3d u = Eigen::Vector3d::Zero();
     const double n = double(std::max<std::int64_t>(w.samples, 1));
+    // The horizontal Earth rate turns with the table top; over a window of
+    // whole revolutions it averages to zero, otherwise a fraction of it stays,
+    // in an unknown direction across the axis (bounded by the full Earth rate:
+    // the station's latitude is not configured).
+    const double earth = units::dphToDps(units::kEarthRateDph) * earthResidualFraction(w.commanded_rate_dps, w.windowS());
+    const Eigen::Vector3d a = axis_unit.normalized();
     for (int g = 0; g < 3; ++g) {
         double var = w.std_dps[g] * w.std_dps[g] / n;
         if (noise)
             var += noise->colouredVariance(g, w.windowS());
+        var += earth * earth / 2 * (1 - a[g] * a[g]);
         u[g] = std::sqrt(var);
     }
     return u;
@@ -241,7 +255,7 @@ UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits)
         RateStep s;
         s.table_rate_dps = unit_R_fixture * w.axis_fixture * w.table_rate_dps;
         s.gyro_mean_dps = w.mean_dps;
-        s.gyro_mean_u_dps = windowMeanUncertainty(w, noise);
+        s.gyro_mean_u_dps = windowMeanUncertainty(w, noise, unit_R_fixture * w.axis_fixture);
         s.time_s = double(w.t_start_ns + w.t_end_ns) * 0.5e-9;
         cal.push_back(s);
     }
@@ -299,7 +313,7 @@ UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits)
             groups.push_back(Acc{w.step, mag, w.axis, unit_R_fixture * w.axis_fixture});
             it = groups.end() - 1;
         }
-        const Eigen::Vector3d u = windowMeanUncertainty(w, noise);
+        const Eigen::Vector3d u = windowMeanUncertainty(w, noise, unit_R_fixture * w.axis_fixture);
         if (w.commanded_rate_dps > 0) {
             it->pos += w.mean_dps;
             it->pos_var += u.cwiseAbs2();

@@ -175,6 +175,33 @@ private slots:
         QVERIFY2(worst_verif_z <= 4.5, qPrintable(QString::number(worst_verif_z)));
     }
 
+    // The short profile's 0.5 s windows at 90 deg/s turn 45 deg, not whole
+    // revolutions: part of the horizontal Earth rate stays in each window and
+    // the reported uncertainty must carry it (without that term: 0.939).
+    void shortProfile_uncertaintyHonestWithoutWholeRevolutions()
+    {
+        const RunSetup setup = setupFor(profileNamed("short"), 4);
+        int inside = 0, total = 0;
+        for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+            VirtualRig rig(rigOptions(100 + seed));
+            Outcome out;
+            runOn(rig, setup, out);
+            QVERIFY(out.report.status == RunStatus::Passed);
+            for (int k = 0; k < 4; ++k) {
+                const UnitAnalysis &a = out.report.units[std::size_t(k)];
+                const Eigen::Matrix3d &Mt = out.truth[std::size_t(k)].M;
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j) {
+                        ++total;
+                        inside += std::abs(a.fit.M(i, j) - Mt(i, j)) <= 1.959964 * a.fit.M_u(i, j) ? 1 : 0;
+                    }
+            }
+        }
+        const double coverage = double(inside) / total;
+        qInfo("short profile: %d of %d = %.4f inside the 95 %% intervals", inside, total, coverage);
+        QVERIFY2(coverage >= 0.93 && coverage <= 0.97, qPrintable(QString::number(coverage)));
+    }
+
     void outOfSpecUnit_failsWithReason_neighboursPass()
     {
         const RunSetup setup = setupFor(profileNamed("short"), 3);

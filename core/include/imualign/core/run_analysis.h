@@ -156,7 +156,14 @@ struct UnitAnalysis {
 // verification residuals with A applied, and the verdict.
 UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits);
 
-// The standard uncertainty of each gyro's window mean (see StaticNoise).
-Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise);
+// The standard uncertainty of each gyro's window mean: the white part from the
+// window's own sample deviation (std^2 / n), the coloured part of the static
+// capture's noise model at the window length, and the horizontal Earth rate a
+// window of not-whole revolutions leaves (a fraction |sinc(wT/2)| of up to
+// Earth rate, across axis_unit, the table axis in the unit frame).
+Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise, const Eigen::Vector3d &axis_unit);
+// The fraction of a rotating vector a window of |rate| * window_s degrees leaves:
+// |sin(x) / x| with x half the angle turned (0 for whole revolutions).
+double earthResidualFraction(double rate_dps, double window_s);
 
 }  // namespace imualign

@@ -9,6 +9,7 @@
 // table's rotating frame (ENU base: north Omega cos(lat), up Omega sin(lat)).
 
 #include "imualign/core/imu_model.h"
+#include "imualign/core/units.h"
 
 #include <Eigen/Core>
 
@@ -18,7 +19,7 @@
 
 namespace imualign {
 
-inline constexpr double kEarthRateDph = 15.041067;
+using units::kEarthRateDph;
 
 // table_R_fixture that puts fixture axis "+x", "-x", "+y", "-y", "+z" or "-z"
 // along the table's +z axis; empty for anything else.

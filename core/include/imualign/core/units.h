@@ -10,6 +10,7 @@ inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kRadPerDeg = kPi / 180.0;
 inline constexpr double kDegPerRad = 180.0 / kPi;
 inline constexpr double kSecondsPerHour = 3600.0;
+inline constexpr double kEarthRateDph = 15.041067;  // sidereal rotation of the Earth
 
 constexpr double degToRad(double deg) { return deg * kRadPerDeg; }
 constexpr double radToDeg(double rad) { return rad * kDegPerRad; }
