@@ -1,2 +1,3 @@
+add_subdirectory(station)
 add_subdirectory(cli)
 add_subdirectory(sim)

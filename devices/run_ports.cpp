@@ -111,7 +111,8 @@ void SteadyClock::sleepUntilNs(std::int64_t t_ns)
 {
     // The engine's thread may own objects that receive queued signals (the
     // readers' notifications): deliver them while waiting so none pile up.
-    if (QCoreApplication::instance() && QThread::currentThread() == QCoreApplication::instance()->thread())
+    // Any thread with an event loop: the CLI's main thread, the GUI's worker.
+    if (QCoreApplication::instance() && QThread::currentThread()->eventDispatcher())
         QCoreApplication::processEvents();
     const std::int64_t now = monotonicNs();
     if (t_ns > now)

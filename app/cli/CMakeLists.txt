@@ -14,18 +14,10 @@ add_executable(imualign
   cmd_run.cpp
   cmd_analyze.cpp
   run_table.cpp
-  sim_child.cpp
 )
-# The built-in profiles and the simulated station (its register map comes
-# compiled into devices under the same :/imualign prefix).
-qt_add_resources(imualign cli_resources
-  PREFIX /imualign
-  BASE ${PROJECT_SOURCE_DIR}/resources
-  FILES ${PROJECT_SOURCE_DIR}/resources/profiles/default.json
-        ${PROJECT_SOURCE_DIR}/resources/profiles/short.json
-        ${PROJECT_SOURCE_DIR}/resources/stations/sim.json)
+# The built-in profiles and the simulated station come with imualign::station.
 target_compile_definitions(imualign PRIVATE
   IMUALIGN_VERSION="${PROJECT_VERSION}"
   IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
 # QtGui only for adev --plot (QImage/QPainter); never QtWidgets.
-target_link_libraries(imualign PRIVATE imualign::core imualign::db imualign::devices Qt6::Core Qt6::Gui)
+target_link_libraries(imualign PRIVATE imualign::core imualign::db imualign::devices imualign::station Qt6::Core Qt6::Gui)

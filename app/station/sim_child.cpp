@@ -1,4 +1,4 @@
-#include "sim_child.h"
+#include "imualign/station/sim_child.h"
 
 #include <QCoreApplication>
 #include <QDeadlineTimer>
@@ -10,7 +10,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
-namespace imualign::cli {
+namespace imualign::station {
 
 QString simExecutablePath()
 {
@@ -41,7 +41,7 @@ QString SimChild::errorOutput()
 
 QString SimChild::start(const SimChildOptions &o)
 {
-    const QString exe = simExecutablePath();
+    const QString exe = o.executable.isEmpty() ? simExecutablePath() : o.executable;
     if (!QFileInfo(exe).isExecutable())
         return QStringLiteral("--simulate: the simulator '%1' is not there (build the imualign-sim target)").arg(exe);
     QString tmpl = QDir::temp().filePath(QStringLiteral("imualign-sim-XXXXXX"));
@@ -88,4 +88,4 @@ QString SimChild::start(const SimChildOptions &o)
     return {};
 }
 
-}  // namespace imualign::cli
+}  // namespace imualign::station

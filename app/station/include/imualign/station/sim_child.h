@@ -1,5 +1,5 @@
 #pragma once
-// `imualign run --simulate`: imualign-sim as a child process with real
+// `imualign run --simulate` and the GUI's Simulate: imualign-sim as a child process with real
 // transports (Modbus TCP on a free loopback port, one pty per unit), stopped
 // when this object goes away, whatever happened (and by the kernel when this
 // process dies: PR_SET_PDEATHSIG).
@@ -10,13 +10,14 @@
 
 #include <vector>
 
-namespace imualign::cli {
+namespace imualign::station {
 
 struct SimChildOptions {
     int units = 1;
     quint64 seed = 1;
     QString truth_path;            // --truth for the child
     QStringList extra_args;        // --sim-arg values, passed through
+    QString executable;            // empty: simExecutablePath()
 };
 
 class SimChild {
@@ -44,7 +45,7 @@ private:
     std::vector<QString> imu_ports_;
 };
 
-// imualign-sim beside this executable.
+// imualign-sim beside the running executable.
 QString simExecutablePath();
 
-}  // namespace imualign::cli
+}  // namespace imualign::station

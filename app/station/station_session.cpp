@@ -1,0 +1,320 @@
+#include "imualign/station/station_session.h"
+
+#include "imualign/db/run_sink.h"
+#include "imualign/db/sqlite_store.h"
+#include "imualign/devices/modbus_rate_table.h"
+#include "imualign/devices/run_manifest.h"
+#include "imualign/devices/run_ports.h"
+#include "imualign/station/sim_child.h"
+#include "imualign/station/station_sink.h"
+
+#include <QCryptographicHash>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QRegularExpression>
+#include <QSaveFile>
+#include <QUuid>
+
+#include <thread>
+#include <tuple>
+
+namespace imualign::station {
+
+using namespace imualign::devices;
+
+namespace {
+
+QByteArray readAllOf(const QString &path, const char *option)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        throw InputError(QStringLiteral("--%1: cannot read '%2': %3").arg(QLatin1String(option), path, f.errorString()));
+    return f.readAll();
+}
+
+QString sha256Of(const QByteArray &bytes)
+{
+    return QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+}
+
+}  // namespace
+
+StationFile loadStation(const QString &path_arg)
+{
+    StationFile f;
+    f.path = path_arg.isEmpty() ? kBuiltinStation : path_arg;
+    if (!QFileInfo::exists(f.path))
+        throw InputError(QStringLiteral("--station: cannot read '%1'").arg(f.path));
+    f.bytes = readAllOf(f.path, "station");
+    Outcome<StationConfig> cfg_or = loadStationConfig(f.path);
+    if (!cfg_or)
+        throw InputError(QString::fromStdString(cfg_or.error().message()));
+    f.config = cfg_or.value();
+    f.serial_pattern = f.config.serial_pattern.isEmpty() ? db::SqliteOptions().serial_pattern : f.config.serial_pattern;
+    return f;
+}
+
+std::pair<Profile, QString> loadProfileArg(const QString &arg)
+{
+    QString path = arg;
+    if (!QFileInfo::exists(path) && !arg.contains(QLatin1Char('/')))
+        path = QStringLiteral(":/imualign/profiles/%1.json").arg(arg);
+    if (!QFileInfo::exists(path))
+        throw InputError(QStringLiteral("--profile: '%1' is neither a file nor a built-in profile (default, short)").arg(arg));
+    const QByteArray bytes = readAllOf(path, "profile");
+    return {parseProfile(bytes.toStdString(), arg.toStdString()), QString::fromUtf8(bytes)};
+}
+
+StationCapabilities capabilitiesOf(const StationConfig &cfg)
+{
+    StationCapabilities caps;
+    caps.max_rate_dps = cfg.table.limits.max_rate_dps;
+    caps.max_accel_dps2 = cfg.table.limits.max_accel_dps2;
+    caps.imu_range_dps = cfg.table.limits.imu_range_dps;
+    caps.table_axes = cfg.table.map.axes;
+    return caps;
+}
+
+QString serialProblem(const QStringList &serials, qsizetype i, const QString &pattern)
+{
+    const QRegularExpression re(QRegularExpression::anchoredPattern(pattern));
+    if (!re.match(serials[i]).hasMatch())
+        return QStringLiteral("--units: serial '%1' (slot %2) does not match the station's pattern %3").arg(serials[i]).arg(i).arg(pattern);
+    if (serials.indexOf(serials[i]) != i)
+        return QStringLiteral("--units: serial '%1' is given twice").arg(serials[i]);
+    return {};
+}
+
+PreparedRun prepareRun(const RunRequest &rq)
+{
+    PreparedRun r;
+    r.station = loadStation(rq.station_path);
+    const StationConfig &cfg = r.station.config;
+    std::tie(r.profile, r.profile_text) = loadProfileArg(rq.profile);
+    r.profile_source = rq.profile;
+    r.caps = capabilitiesOf(cfg);
+    if (const auto problems = validateProfile(r.profile, r.caps); !problems.empty())
+        throw InputError(QStringLiteral("--profile: '%1' cannot run on station '%2': %3")
+                             .arg(QString::fromStdString(r.profile.name), QString::fromStdString(cfg.name),
+                                  QString::fromStdString(problems.front())) +
+                         (problems.size() > 1 ? QStringLiteral(" (and %1 more)").arg(problems.size() - 1) : QString()));
+    r.serials = rq.serials;
+    for (QString &s : r.serials)
+        s = s.trimmed();
+    for (qsizetype i = 0; i < r.serials.size(); ++i)
+        if (const QString why = serialProblem(r.serials, i, r.station.serial_pattern); !why.isEmpty())
+            throw InputError(why);
+    if (cfg.fixture_slots.empty())
+        throw InputError(QStringLiteral("--station: '%1' has no fixture section: no ports to read").arg(r.station.path));
+    if (r.serials.size() > qsizetype(cfg.fixture_slots.size()))
+        throw InputError(QStringLiteral("--units: %1 serials but the fixture '%2' has %3 slots")
+                             .arg(r.serials.size()).arg(cfg.fixture_id).arg(cfg.fixture_slots.size()));
+    r.db_path = !rq.db_path.isEmpty() ? rq.db_path : !cfg.database_path.isEmpty() ? cfg.database_path : db::defaultDatabasePath();
+    r.recordings_parent = !rq.recordings_parent.isEmpty() ? rq.recordings_parent
+                                                          : QFileInfo(r.db_path).absoluteDir().filePath(QStringLiteral("recordings"));
+    return r;
+}
+
+// Declared in the order they are built; destroyed in reverse (engine first,
+// store last), as the stack of the former cmd_run did.
+struct StationSession::Parts {
+    std::unique_ptr<db::SqliteStore> store;
+    SimChild sim;
+    std::unique_ptr<ModbusRateTable> table;
+    std::vector<std::unique_ptr<ImuReader>> readers;
+    RunSetup setup;
+    QString station_id;
+    std::vector<db::RawDataRef> raw_refs;
+    std::unique_ptr<db::StoreRunSink> store_sink;
+    std::unique_ptr<ReaderSamplePort> samples;
+    std::unique_ptr<StationSink> sink;
+    std::unique_ptr<TablePortAdapter> table_port;
+    SteadyClock clock;
+    std::unique_ptr<SimOperatorPort> sim_operator;
+    std::unique_ptr<RunEngine> engine;
+};
+
+StationSession::StationSession(PreparedRun run, SimulationOptions sim, Provenance provenance)
+    : run_(std::move(run)), sim_(std::move(sim)), provenance_(std::move(provenance))
+{
+}
+
+StationSession::~StationSession()
+{
+    std::unique_ptr<Parts> parts;
+    {
+        std::lock_guard lock(mutex_);
+        parts = std::move(parts_);
+    }
+}
+
+QString StationSession::open(RunObserver *observer, OperatorPort *manual_operator)
+{
+    auto p = std::make_unique<Parts>();
+    StationConfig cfg = run_.station.config;
+    const QStringList &serials = run_.serials;
+
+    // ---- database, simulator, table, ports ----
+    if (!QDir().mkpath(QFileInfo(run_.db_path).absolutePath()))
+        return QStringLiteral("cannot create the database directory '%1'").arg(QFileInfo(run_.db_path).absolutePath());
+    db::SqliteOptions so;
+    so.path = run_.db_path;
+    so.serial_pattern = run_.station.serial_pattern;
+    p->store = std::make_unique<db::SqliteStore>(so);
+
+    if (sim_.enabled) {
+        SimChildOptions so2;
+        so2.units = int(serials.size());
+        so2.seed = sim_.seed;
+        so2.extra_args = sim_.extra_args;
+        so2.executable = sim_.executable;
+        const QString truth_tmp = QDir::temp().filePath(QStringLiteral("imualign-truth-%1.json").arg(QUuid::createUuid().toString(QUuid::Id128)));
+        if (!sim_.truth_path.isEmpty())
+            so2.truth_path = truth_tmp;
+        if (const QString err = p->sim.start(so2); !err.isEmpty()) {
+            QFile::remove(truth_tmp);
+            return err;
+        }
+        if (!sim_.truth_path.isEmpty()) {
+            // The simulator's truth, keyed by the run's serials (slot order).
+            QFile tf(truth_tmp);
+            QJsonObject truth = tf.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(tf.readAll()).object() : QJsonObject();
+            tf.close();
+            QFile::remove(truth_tmp);
+            QJsonArray units = truth.value(QStringLiteral("units")).toArray();
+            for (qsizetype k = 0; k < units.size() && k < serials.size(); ++k) {
+                QJsonObject u = units[k].toObject();
+                u[QStringLiteral("serial")] = serials[k];
+                units[k] = u;
+            }
+            truth[QStringLiteral("units")] = units;
+            QSaveFile out(sim_.truth_path);
+            const QByteArray bytes = QJsonDocument(truth).toJson();
+            if (units.isEmpty() || !out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
+                return QStringLiteral("--sim-truth: cannot write '%1'").arg(out.fileName());
+        }
+        cfg.table.link.transport = ModbusSettings::Transport::Tcp;
+        cfg.table.link.host = "127.0.0.1";
+        cfg.table.link.port = p->sim.modbusPort();
+        for (qsizetype k = 0; k < serials.size(); ++k) {
+            cfg.fixture_slots[std::size_t(k)].port = p->sim.imuPorts()[std::size_t(k)];
+            cfg.fixture_slots[std::size_t(k)].decoder = QStringLiteral("binary");
+        }
+    }
+    p->table = std::make_unique<ModbusRateTable>(cfg.table);
+    std::vector<ImuReader *> reader_ptrs;
+    for (qsizetype k = 0; k < serials.size(); ++k) {
+        ImuPortSettings s;
+        s.port_path = cfg.fixture_slots[std::size_t(k)].port;
+        s.decoder = cfg.fixture_slots[std::size_t(k)].decoder;
+        s.baud = cfg.fixture_slots[std::size_t(k)].baud;
+        p->readers.push_back(std::make_unique<ImuReader>(s));
+        reader_ptrs.push_back(p->readers.back().get());
+        p->readers.back()->start();
+    }
+    // Ports open (or fail) on their threads; wait for all of them.
+    for (qsizetype k = 0; k < serials.size(); ++k) {
+        const std::int64_t deadline = monotonicNs() + 5'000'000'000;
+        for (;;) {
+            const ReaderStatus st = p->readers[std::size_t(k)]->status();
+            if (st.open)
+                break;
+            if (!st.error.isEmpty() || monotonicNs() > deadline)
+                return QStringLiteral("slot %1: %2").arg(k).arg(
+                    st.error.isEmpty() ? QStringLiteral("port '%1' did not open within 5 s").arg(cfg.fixture_slots[std::size_t(k)].port) : st.error);
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+    }
+
+    // ---- the run's setup and record ----
+    p->setup.profile = run_.profile;
+    p->setup.station = run_.caps;
+    for (qsizetype k = 0; k < serials.size(); ++k)
+        p->setup.units.push_back(UnitSetup{int(k), serials[k].toStdString(), cfg.fixture_slots[std::size_t(k)].fixture_R_unit});
+
+    db::RunHeader header;
+    header.uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
+    header.station_id = cfg.station_id.isEmpty() ? QString::fromStdString(cfg.name) : cfg.station_id;
+    header.fixture_id = cfg.fixture_id;
+    header.fixture_slots = int(cfg.fixture_slots.size());
+    header.operator_name = provenance_.operator_name;
+    header.software_version = provenance_.software_version;
+    header.source_revision = provenance_.source_revision;
+    header.station_config_sha256 = sha256Of(run_.station.bytes);
+    if (sim_.enabled)
+        header.sim_seed = qint64(sim_.seed);
+    p->station_id = header.station_id;
+    // The raw recordings' references reach the store from the station sink,
+    // which closes the recordings (SHA-256) just before the outcome commits.
+    Parts *pp = p.get();
+    p->store_sink = std::make_unique<db::StoreRunSink>(*p->store, header, [pp] { return pp->raw_refs; });
+
+    RunManifest manifest;
+    manifest.run_uuid = header.uuid;
+    manifest.station_id = header.station_id;
+    manifest.started_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
+    manifest.profile_source = run_.profile_source;
+    manifest.profile_json = run_.profile_text;
+    for (qsizetype k = 0; k < serials.size(); ++k)
+        manifest.units.push_back(ManifestUnit{int(k), serials[k], cfg.fixture_slots[std::size_t(k)].fixture_R_unit,
+                                              QStringLiteral("slot%1.imr").arg(k), {}, 0, 0, 0});
+    const QJsonObject recording_meta{{"format", "imualign raw recording 1"},
+                                     {"station", header.station_id},
+                                     {"fixture_id", cfg.fixture_id},
+                                     {"started_utc", manifest.started_utc},
+                                     {"software", QStringLiteral("%1 (%2)").arg(provenance_.software_version, provenance_.source_revision)}};
+    p->samples = std::make_unique<ReaderSamplePort>(reader_ptrs);
+    p->sink = std::make_unique<StationSink>(*p->store_sink, p->raw_refs, *p->samples, QDir(run_.recordings_parent).filePath(header.uuid),
+                                            manifest, recording_meta);
+    p->table_port = std::make_unique<TablePortAdapter>(*p->table);
+    p->sim_operator = std::make_unique<SimOperatorPort>(cfg.table.link);
+    OperatorPort *op = sim_.enabled ? p->sim_operator.get() : manual_operator;
+    if (!op)
+        return QStringLiteral("no operator to answer the prompts of a run on a real station");
+    p->engine = std::make_unique<RunEngine>(*p->table_port, *p->samples, p->clock, *op, *p->sink, observer);
+
+    std::lock_guard lock(mutex_);
+    parts_ = std::move(p);
+    if (!pending_abort_.empty())
+        parts_->engine->requestAbort(pending_abort_);
+    return {};
+}
+
+RunReport StationSession::run()
+{
+    if (!parts_ || !parts_->engine)
+        throw std::logic_error("StationSession::run() before a successful open()");
+    RunReport report = parts_->engine->run(parts_->setup);
+    for (auto &r : parts_->readers)
+        r->stop();
+    return report;
+}
+
+void StationSession::requestAbort(const std::string &why)
+{
+    std::lock_guard lock(mutex_);
+    if (parts_ && parts_->engine)
+        parts_->engine->requestAbort(why);
+    else if (pending_abort_.empty())
+        pending_abort_ = why;
+}
+
+std::vector<ReaderStatus> StationSession::unitStatus() const
+{
+    std::lock_guard lock(mutex_);
+    std::vector<ReaderStatus> out;
+    if (parts_)
+        for (const auto &r : parts_->readers)
+            out.push_back(r->status());
+    return out;
+}
+
+QString StationSession::stationId() const { return parts_ ? parts_->station_id : QString(); }
+QString StationSession::recordingsDir() const { return parts_ ? parts_->sink->dir() : QString(); }
+int StationSession::simModbusPort() const { return parts_ ? parts_->sim.modbusPort() : 0; }
+
+}  // namespace imualign::station
