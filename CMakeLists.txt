@@ -25,7 +25,7 @@ if(NOT IMUALIGN_SOURCE_REVISION)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Sql SerialPort Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Sql SerialPort Test)
 
 set(CMAKE_AUTOMOC ON)
 
@@ -35,4 +35,5 @@ add_subdirectory(core)
 add_subdirectory(db)
 add_subdirectory(devices)
 add_subdirectory(app)
+add_subdirectory(ui)
 add_subdirectory(tests)

@@ -1,3 +1,4 @@
 add_subdirectory(station)
 add_subdirectory(cli)
 add_subdirectory(sim)
+add_subdirectory(gui)

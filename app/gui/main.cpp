@@ -1,0 +1,42 @@
+// imualign-gui: the operator view of the station (Qt Widgets). The run is
+// the same engine and station wiring as `imualign run` (app/station).
+#include "imualign/ui/main_window.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+
+int main(int argc, char **argv)
+{
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("imualign"));
+    QApplication::setApplicationName(QStringLiteral("imualign-gui"));
+    QApplication::setApplicationVersion(QStringLiteral(IMUALIGN_VERSION " (source " IMUALIGN_SOURCE_REVISION ")"));
+
+    QCommandLineParser p;
+    p.setApplicationDescription(QApplication::translate("main", "The operator view of the IMU alignment station."));
+    p.addHelpOption();
+    p.addVersionOption();
+    const QCommandLineOption station({QStringLiteral("station")}, QApplication::translate("main", "Station configuration (default: the built-in simulated station)."), QStringLiteral("file"));
+    const QCommandLineOption profile({QStringLiteral("profile")}, QApplication::translate("main", "Profile file, or a built-in profile: default, short."), QStringLiteral("file|name"), QStringLiteral("default"));
+    const QCommandLineOption db({QStringLiteral("db")}, QApplication::translate("main", "Results database (default: the station's, else the user's data directory)."), QStringLiteral("file"));
+    const QCommandLineOption recordings({QStringLiteral("recordings")}, QApplication::translate("main", "Parent directory of the raw recordings."), QStringLiteral("dir"));
+    const QCommandLineOption op({QStringLiteral("operator")}, QApplication::translate("main", "Operator name for the record (default: $USER)."), QStringLiteral("name"));
+    const QCommandLineOption seed({QStringLiteral("seed")}, QApplication::translate("main", "Simulation seed."), QStringLiteral("n"), QStringLiteral("1"));
+    const QCommandLineOption sim_arg({QStringLiteral("sim-arg")}, QApplication::translate("main", "Pass an option to imualign-sim (repeatable)."), QStringLiteral("option"));
+    p.addOptions({station, profile, db, recordings, op, seed, sim_arg});
+    p.process(app);
+
+    imualign::ui::OperatorViewOptions o;
+    o.station_path = p.value(station);
+    o.profile = p.value(profile);
+    o.db_path = p.value(db);
+    o.recordings_parent = p.value(recordings);
+    o.operator_name = p.value(op);
+    o.sim_seed = p.value(seed).toULongLong();
+    o.sim_args = p.values(sim_arg);
+    o.software_version = QStringLiteral(IMUALIGN_VERSION);
+    o.source_revision = QStringLiteral(IMUALIGN_SOURCE_REVISION);
+    imualign::ui::MainWindow w(o);
+    w.show();
+    return app.exec();
+}

@@ -1,0 +1,17 @@
+# The operator view driven through its widgets (offscreen), over real
+# transports with imualign-sim: a whole simulated run, an abort, the inline
+# refusal of serials.
+imualign_add_qtest(tst_operator_view SOURCES tst_operator_view.cpp
+  LIBS imualign::ui Qt6::Sql LABELS integration TIMEOUT 600 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_operator_view PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
+  IMUALIGN_MAPS="${PROJECT_SOURCE_DIR}/resources/maps")
+add_dependencies(tst_operator_view imualign-sim)
+
+# Not a test: renders the operator view before, during and after a simulated
+# run into PNGs (scripts/screenshots writes docs/screenshots/).
+add_executable(render_operator_screenshots render_screenshots.cpp)
+target_link_libraries(render_operator_screenshots PRIVATE imualign::ui)
+target_compile_definitions(render_operator_screenshots PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
+  IMUALIGN_VERSION="${PROJECT_VERSION}" IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
+set_target_properties(render_operator_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(render_operator_screenshots imualign-sim)

@@ -1,0 +1,87 @@
+// Renders the operator view (offscreen QWidget::grab) before, during and
+// after a simulated run of the short profile into PNGs:
+//   render_operator_screenshots OUT_DIR
+// One unit is simulated out of spec (--imu-misalign) so the result shows
+// both verdicts. Used by scripts/screenshots for docs/screenshots/.
+#include "imualign/ui/operator_view.h"
+
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QFrame>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <functional>
+
+namespace {
+
+bool waitFor(const std::function<bool()> &done, int ms)
+{
+    QDeadlineTimer deadline(ms);
+    while (!done()) {
+        if (deadline.hasExpired())
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? QByteArray("offscreen") : qgetenv("QT_QPA_PLATFORM"));
+    QApplication app(argc, argv);
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: render_operator_screenshots OUT_DIR\n");
+        return 2;
+    }
+    const QDir out(QString::fromLocal8Bit(argv[1]));
+    QDir().mkpath(out.path());
+    QTemporaryDir tmp;
+    imualign::ui::OperatorViewOptions o;
+    o.profile = QStringLiteral("short");
+    o.db_path = tmp.filePath(QStringLiteral("results.sqlite"));
+    o.operator_name = QStringLiteral("demo");
+    o.sim_executable = QStringLiteral(IMUALIGN_SIM);
+    o.sim_args = {QStringLiteral("--imu-rate-hz=820"), QStringLiteral("--imu-misalign=2:4")};
+    o.sim_seed = 7;
+    o.software_version = QStringLiteral(IMUALIGN_VERSION);
+    o.source_revision = QStringLiteral(IMUALIGN_SOURCE_REVISION);
+    imualign::ui::OperatorView v(o);
+    v.resize(1280, 800);
+    v.show();
+    const QStringList serials{"IMU-24-0117", "IMU-24-0118", "IMU-24-0119", "IMU-24-0120"};
+    for (int k = 0; k < 4; ++k)
+        v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k))->setText(serials[k]);
+    QCoreApplication::processEvents();
+    v.grab().save(out.filePath(QStringLiteral("operator-ready.png")));
+
+    bool finished = false;
+    QObject::connect(&v, &imualign::ui::OperatorView::runFinished, [&] { finished = true; });
+    v.findChild<QPushButton *>(QStringLiteral("start"))->click();
+    auto *steps = v.findChild<QListWidget *>(QStringLiteral("steps"));
+    auto *prompt = v.findChild<QFrame *>(QStringLiteral("promptBanner"));
+    // During: a mount prompt after the first axis (the banner is up), else mid-run.
+    const auto doneSteps = [&] {
+        int n = 0;
+        for (int i = 0; i < steps->count(); ++i)
+            n += steps->item(i)->data(Qt::UserRole).toInt() == 2;
+        return n;
+    };
+    if (!waitFor([&] { return finished || (doneSteps() >= 5 && prompt->isVisible()); }, 120000))
+        waitFor([&] { return finished || doneSteps() >= 7; }, 60000);
+    v.grab().save(out.filePath(QStringLiteral("operator-running.png")));
+    if (!waitFor([&] { return finished; }, 240000)) {
+        std::fprintf(stderr, "the run did not finish\n");
+        return 1;
+    }
+    QCoreApplication::processEvents();
+    v.grab().save(out.filePath(QStringLiteral("operator-result.png")));
+    std::printf("wrote %s/operator-{ready,running,result}.png\n", qPrintable(out.path()));
+    return 0;
+}

@@ -1,0 +1,272 @@
+// The operator view through its widgets, offscreen: serials typed as a barcode
+// scanner does (text + Enter), Start clicked, the run on the worker thread
+// against imualign-sim over real transports, the PASS tiles and the database
+// record; an abort mid-run; serials refused inline. Waits are QTRY_* with
+// deadlines on the GUI's own event loop (which must never block).
+#include "imualign/station/sim_child.h"
+#include "imualign/ui/operator_view.h"
+
+#include <QCheckBox>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using imualign::ui::OperatorView;
+using imualign::ui::OperatorViewOptions;
+using imualign::ui::RunOutcome;
+
+namespace {
+
+// A third of the simulated IMUs' 2460 Hz, as tst_cli_run: a starved reader on
+// a loaded 2-core machine would drop frames and rightly fail the unit.
+const QString kSimRate = QStringLiteral("--imu-rate-hz=820");
+
+// The run's status; *units: its passing units that have a result row.
+QString runStatusInDb(const QString &db, const QString &uuid, int *units = nullptr)
+{
+    const QString name = QStringLiteral("check-%1").arg(uuid);
+    QString status;
+    {
+        QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        d.setDatabaseName(db);
+        if (d.open()) {
+            QSqlQuery q(d);
+            q.prepare(QStringLiteral("SELECT status FROM runs WHERE uuid = ?"));
+            q.addBindValue(uuid);
+            if (q.exec() && q.next())
+                status = q.value(0).toString();
+            if (units) {
+                QSqlQuery u(d);
+                u.prepare(QStringLiteral("SELECT COUNT(*) FROM run_units ru JOIN runs ON runs.id = ru.run_id "
+                                         "JOIN results r ON r.run_id = ru.run_id AND r.slot = ru.slot "
+                                         "WHERE runs.uuid = ? AND ru.verdict = 'pass'"));
+                u.addBindValue(uuid);
+                *units = u.exec() && u.next() ? u.value(0).toInt() : -1;
+            }
+        }
+    }
+    QSqlDatabase::removeDatabase(name);
+    return status;
+}
+
+void scan(OperatorView &v, int slot, const QString &serial)
+{
+    auto *e = v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(slot));
+    QVERIFY(e);
+    e->setFocus();
+    QTest::keyClicks(e, serial);
+    QTest::keyClick(e, Qt::Key_Return);
+}
+
+int stepsInState(OperatorView &v, int state)
+{
+    auto *steps = v.findChild<QListWidget *>(QStringLiteral("steps"));
+    int n = 0;
+    for (int i = 0; i < steps->count(); ++i)
+        n += steps->item(i)->data(Qt::UserRole).toInt() == state;
+    return n;
+}
+
+}  // namespace
+
+class TstOperatorView : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+
+    OperatorViewOptions options(const QString &db_name) const
+    {
+        OperatorViewOptions o;
+        o.profile = QStringLiteral("short");
+        o.db_path = tmp_.filePath(db_name);
+        o.operator_name = QStringLiteral("tester");
+        o.sim_executable = QStringLiteral(IMUALIGN_SIM);
+        o.sim_args = {kSimRate};
+        o.sim_seed = 42;
+        o.software_version = QStringLiteral("test");
+        o.source_revision = QStringLiteral("test");
+        return o;
+    }
+
+private slots:
+    void initTestCase() { QVERIFY(tmp_.isValid()); }
+
+    void serials_duplicateAndPatternMismatch_refusedInline()
+    {
+        OperatorView v(options(QStringLiteral("refuse.sqlite")));
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        auto *s1 = v.findChild<QLineEdit *>(QStringLiteral("serial1"));
+        auto *s2 = v.findChild<QLineEdit *>(QStringLiteral("serial2"));
+        auto *e1 = v.findChild<QLabel *>(QStringLiteral("serialError1"));
+        auto *e2 = v.findChild<QLabel *>(QStringLiteral("serialError2"));
+        QVERIFY(v.findChild<QCheckBox *>(QStringLiteral("simulate"))->isChecked());  // the built-in station is simulated
+
+        scan(v, 0, QStringLiteral("A1"));
+        QTRY_VERIFY(s1->hasFocus());  // Enter moved on to the next slot
+        scan(v, 1, QStringLiteral("A1"));
+        QVERIFY(e1->isVisible());
+        QVERIFY2(e1->text().contains(QStringLiteral("already in slot 1")), qPrintable(e1->text()));
+        QVERIFY(s1->hasFocus());  // refused: the operator scans again here
+        QCOMPARE(s1->property("refused").toBool(), true);
+
+        s1->clear();
+        QTest::keyClicks(s1, QStringLiteral("A2"));
+        QVERIFY(!e1->isVisible());  // editing clears the refusal
+        QTest::keyClick(s1, Qt::Key_Return);
+        QVERIFY(!e1->isVisible());
+        QTRY_VERIFY(s2->hasFocus());
+
+        scan(v, 2, QStringLiteral("bad serial!"));
+        QVERIFY(e2->isVisible());
+        QVERIFY2(e2->text().contains(QStringLiteral("pattern")), qPrintable(e2->text()));
+
+        // Start refuses too while a serial is refused: nothing runs.
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        QVERIFY(!v.running());
+        QVERIFY(!QFile::exists(tmp_.filePath(QStringLiteral("refuse.sqlite"))));
+    }
+
+    void simulatedRun_throughWidgets_passTilesAndDatabase()
+    {
+        OperatorView v(options(QStringLiteral("run.sqlite")));
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        QSignalSpy prompts(&v, &OperatorView::promptShown);
+        const QStringList serials{"A1", "A2", "A3", "A4"};
+        for (int k = 0; k < serials.size(); ++k)
+            scan(v, k, serials[k]);
+        QTRY_VERIFY(v.findChild<QPushButton *>(QStringLiteral("start"))->hasFocus());  // after the last slot
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        QVERIFY(v.running());
+        QVERIFY(!v.findChild<QLineEdit *>(QStringLiteral("serial0"))->isEnabled());
+
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 240000);
+        const RunOutcome o = finished.takeFirst().at(0).value<RunOutcome>();
+        QVERIFY2(o.opened, qPrintable(o.error));
+        QVERIFY2(o.report.status == imualign::RunStatus::Passed, o.report.message.c_str());
+        QVERIFY(o.report.table_stopped);
+        // A mount prompt per fixture axis, shown although the simulated operator answered them.
+        QVERIFY(prompts.count() >= 3);
+        QVERIFY2(prompts.first().at(0).toString().startsWith(QStringLiteral("Mount the fixture")), qPrintable(prompts.first().at(0).toString()));
+
+        QList<QFrame *> tiles;
+        for (QFrame *f : v.findChildren<QFrame *>())
+            if (f->property("verdict").isValid())
+                tiles << f;
+        QCOMPARE(tiles.size(), 4);
+        for (QFrame *t : tiles) {
+            QCOMPARE(t->property("verdict").toString(), QStringLiteral("pass"));
+            QVERIFY(t->isVisible());
+        }
+        auto *steps = v.findChild<QListWidget *>(QStringLiteral("steps"));
+        QCOMPARE(stepsInState(v, 2), steps->count());  // every step done
+        QVERIFY(!v.findChild<QFrame *>(QStringLiteral("faultBanner"))->isVisible());
+        QVERIFY(v.findChild<QLineEdit *>(QStringLiteral("serial0"))->isEnabled());
+
+        int units = 0;
+        QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("run.sqlite")), QString::fromStdString(o.report.run_id), &units),
+                 QStringLiteral("passed"));
+        QCOMPARE(units, 4);
+        QVERIFY(QFile::exists(QDir(o.recordings_dir).filePath(QStringLiteral("run.json"))));
+    }
+
+    void abortMidRun_tableStopped_recordedAborted()
+    {
+        OperatorView v(options(QStringLiteral("abort.sqlite")));
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        scan(v, 0, QStringLiteral("B1"));
+        scan(v, 1, QStringLiteral("B2"));
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        // Mid-run: the static capture and two windows done.
+        QTRY_VERIFY_WITH_TIMEOUT(stepsInState(v, 2) >= 3 || finished.count() > 0, 120000);
+        QCOMPARE(finished.count(), 0);
+        auto *abort = v.findChild<QPushButton *>(QStringLiteral("abort"));
+        QVERIFY(abort->isEnabled());
+        QTest::mouseClick(abort, Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        const RunOutcome o = finished.takeFirst().at(0).value<RunOutcome>();
+        QVERIFY2(o.opened, qPrintable(o.error));
+        QVERIFY(o.report.status == imualign::RunStatus::Aborted);
+        QVERIFY(o.report.table_stopped);
+        QVERIFY(std::find(o.report.failure_codes.begin(), o.report.failure_codes.end(), "operator_abort") != o.report.failure_codes.end());
+        QVERIFY(v.findChild<QFrame *>(QStringLiteral("faultBanner"))->isVisible());
+        QCOMPARE(v.findChild<QLabel *>(QStringLiteral("faultHeadline"))->text(), QStringLiteral("RUN ABORTED"));
+        QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("abort.sqlite")), QString::fromStdString(o.report.run_id)), QStringLiteral("aborted"));
+    }
+
+    // Off simulation the operator answers: the engine waits on the banner's
+    // Continue. The station file points at an imualign-sim started here (no
+    // simulated operator: the fixture is never remounted, so the run is only
+    // taken past the first prompt, then aborted).
+    void realStation_promptWaitsForContinue_thenAbort()
+    {
+        imualign::station::SimChild sim;
+        imualign::station::SimChildOptions so;
+        so.units = 1;
+        so.extra_args = {kSimRate};
+        so.executable = QStringLiteral(IMUALIGN_SIM);
+        const QString err = sim.start(so);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        QJsonObject tcp{{"host", "127.0.0.1"}, {"port", sim.modbusPort()}, {"unit_id", 1}};
+        QJsonObject table{{"transport", "tcp"}, {"tcp", tcp}, {"register_map", QStringLiteral(IMUALIGN_MAPS "/imualign-sim.json")},
+                          {"response_timeout_ms", 200}, {"byte_timeout_ms", 50}, {"retries", 2}, {"retry_backoff_ms", 20},
+                          {"heartbeat_period_ms", 100}, {"disable_on_stop", true}};
+        QJsonObject station{{"version", 1}, {"name", "bench station"}, {"id", "bench-01"}, {"table", table},
+                            {"limits", QJsonObject{{"max_rate_dps", 300}, {"max_accel_dps2", 200}, {"imu_range_dps", 450}}},
+                            {"fixture", QJsonObject{{"id", "fx-1"}, {"slots", QJsonArray{QJsonObject{{"port", sim.imuPorts()[0]}, {"decoder", "binary"}}}}}}};
+        const QString station_path = tmp_.filePath(QStringLiteral("bench.json"));
+        QFile f(station_path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(station).toJson());
+        f.close();
+
+        OperatorViewOptions o = options(QStringLiteral("real.sqlite"));
+        o.station_path = station_path;
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QVERIFY(!v.findChild<QCheckBox *>(QStringLiteral("simulate"))->isChecked());  // a station file: real devices
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        QSignalSpy prompts(&v, &OperatorView::promptShown);
+        scan(v, 0, QStringLiteral("C1"));
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(prompts.count() == 1 || finished.count() > 0, 60000);
+        QCOMPARE(finished.count(), 0);
+        auto *banner = v.findChild<QFrame *>(QStringLiteral("promptBanner"));
+        auto *go_on = v.findChild<QPushButton *>(QStringLiteral("promptContinue"));
+        auto *state = v.findChild<QLabel *>(QStringLiteral("stateLabel"));
+        QVERIFY(banner->isVisible());
+        QVERIFY(go_on->isEnabled());
+        QCOMPARE(state->text(), QStringLiteral("State: orient"));  // the engine waits for the answer
+        QTest::mouseClick(go_on, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(state->text() != QStringLiteral("State: orient") || finished.count() > 0, 30000);
+        QCOMPARE(finished.count(), 0);
+        QVERIFY(!banner->isVisible());
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("abort")), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        const RunOutcome out = finished.takeFirst().at(0).value<RunOutcome>();
+        QVERIFY2(out.opened, qPrintable(out.error));
+        QVERIFY(out.report.status == imualign::RunStatus::Aborted);
+        QVERIFY(out.report.table_stopped);
+        QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("real.sqlite")), QString::fromStdString(out.report.run_id)), QStringLiteral("aborted"));
+    }
+};
+
+QTEST_MAIN(TstOperatorView)
+#include "tst_operator_view.moc"

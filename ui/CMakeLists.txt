@@ -1,0 +1,13 @@
+# ui: the operator GUI's widgets (Qt Widgets) over the station session; the
+# run and its devices live on a worker thread (RunController).
+add_library(ui STATIC
+  run_controller.cpp
+  operator_view.cpp
+  main_window.cpp
+  include/imualign/ui/run_controller.h
+  include/imualign/ui/operator_view.h
+  include/imualign/ui/main_window.h
+)
+add_library(imualign::ui ALIAS ui)
+target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ui PUBLIC imualign::station Qt6::Widgets)

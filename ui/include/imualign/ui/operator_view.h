@@ -1,0 +1,112 @@
+#pragma once
+// The operator view: serial numbers per fixture slot, Start / Abort, the
+// prompt and fault banners, the step list with progress and time left, the
+// devices' status, and one PASS / FAIL tile per unit at the end. It shows
+// what the run engine reports (through RunController) and computes nothing.
+
+#include "imualign/station/station_session.h"
+#include "imualign/ui/run_controller.h"
+
+#include <QElapsedTimer>
+#include <QWidget>
+
+#include <optional>
+#include <vector>
+
+class QCheckBox;
+class QFrame;
+class QGridLayout;
+class QHBoxLayout;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+
+namespace imualign::ui {
+
+struct OperatorViewOptions {
+    QString station_path;                          // empty: the built-in simulated station
+    QString profile = QStringLiteral("default");   // a file or a built-in name
+    QString db_path;                               // empty: the station's, else the default
+    QString recordings_parent;                     // empty: beside the database
+    QString operator_name;
+    quint64 sim_seed = 1;
+    QStringList sim_args;                          // passed to imualign-sim
+    QString sim_executable;                        // empty: beside this executable
+    QString software_version;
+    QString source_revision;
+};
+
+class OperatorView : public QWidget {
+    Q_OBJECT
+public:
+    explicit OperatorView(OperatorViewOptions options, QWidget *parent = nullptr);
+    ~OperatorView() override;
+
+    bool running() const;
+
+signals:
+    void runFinished(const imualign::ui::RunOutcome &outcome);
+    // An operator prompt went up (also in simulation, where it is answered for the operator).
+    void promptShown(const QString &text);
+
+private:
+    void buildUi();
+    void loadStation();
+    void resetSteps();
+    // Checks slot k's serial; shows the reason inline. true when usable (or empty).
+    bool checkSlot(int k);
+    void onReturn(int k);
+    void onStart();
+    void onEvent(const EngineEvent &event);
+    void onFinished(const RunOutcome &outcome);
+    void setStepState(int step, int state);
+    void showFault(const QString &headline, const QString &text);
+    void showTiles(const RunOutcome &outcome);
+    void refreshDevices();
+    void setRunning(bool running);
+
+    OperatorViewOptions options_;
+    std::optional<station::StationFile> station_;
+    std::optional<Profile> profile_;
+    QString load_error_;
+    RunController controller_;
+    bool simulated_run_ = false;
+
+    QLabel *subtitle_ = nullptr;
+    QCheckBox *simulate_ = nullptr;
+    QFrame *prompt_banner_ = nullptr;
+    QLabel *prompt_text_ = nullptr;
+    QLabel *prompt_note_ = nullptr;
+    QPushButton *prompt_continue_ = nullptr;
+    QPushButton *prompt_abort_ = nullptr;
+    QFrame *fault_banner_ = nullptr;
+    QLabel *fault_headline_ = nullptr;
+    QLabel *fault_text_ = nullptr;
+    std::vector<QLineEdit *> serials_;
+    std::vector<QLabel *> serial_errors_;
+    QPushButton *start_ = nullptr;
+    QPushButton *abort_ = nullptr;
+    QListWidget *steps_ = nullptr;
+    QProgressBar *progress_ = nullptr;
+    QLabel *time_left_ = nullptr;
+    QLabel *state_ = nullptr;
+    QLabel *table_status_ = nullptr;
+    std::vector<QLabel *> unit_status_;
+    QFrame *results_ = nullptr;
+    QLabel *summary_ = nullptr;
+    QHBoxLayout *tiles_ = nullptr;
+    QTimer *device_timer_ = nullptr;
+
+    std::vector<int> step_states_;
+    int windows_ = 0;
+    int current_step_ = -1;
+    int run_units_ = 0;
+    std::vector<std::uint64_t> last_frames_;
+    QElapsedTimer device_clock_;
+    qint64 last_device_ms_ = 0;
+};
+
+}  // namespace imualign::ui

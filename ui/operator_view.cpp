@@ -1,0 +1,655 @@
+#include "imualign/ui/operator_view.h"
+
+#include <QCheckBox>
+#include <QFrame>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace imualign::ui {
+namespace {
+
+enum StepState { Pending, Running, Done, Failed };
+
+const char *kStyle = R"(
+imualign--ui--OperatorView { background: #eef1f5; }
+QLabel { color: #1f2933; }
+QLabel#title { font-size: 26pt; font-weight: 700; color: #102a43; }
+QLabel#subtitle { font-size: 12pt; color: #52606d; }
+QFrame#panel { background: white; border: 1px solid #d9e2ec; border-radius: 10px; }
+QLabel#panelTitle { font-size: 13pt; font-weight: 700; color: #334e68; letter-spacing: 1px; }
+QLabel#slotLabel { font-size: 15pt; font-weight: 600; color: #486581; }
+QLineEdit { font-size: 18pt; padding: 6px 10px; border: 2px solid #bcccdc; border-radius: 6px; background: #f8fafc; }
+QLineEdit:focus { border-color: #2680c2; background: white; }
+QLineEdit[refused="true"] { border-color: #d64545; background: #fff5f5; }
+QLineEdit:disabled { color: #243b53; background: #f0f4f8; }
+QLabel#serialError { color: #c62828; font-size: 12pt; font-weight: 600; }
+QPushButton#start { font-size: 24pt; font-weight: 800; color: white; background: #1b873f; border: none; border-radius: 10px; min-height: 76px; }
+QPushButton#start:disabled { background: #9fb3c8; }
+QPushButton#abort { font-size: 24pt; font-weight: 800; color: white; background: #c62828; border: none; border-radius: 10px; min-height: 76px; }
+QPushButton#abort:disabled { background: #d9a3a3; }
+QFrame#promptBanner { background: #ffb020; border-radius: 10px; }
+QFrame#promptBanner QLabel { color: #1f1300; }
+QLabel#promptText { font-size: 20pt; font-weight: 700; }
+QLabel#promptNote { font-size: 12pt; }
+QFrame#promptBanner QPushButton { font-size: 16pt; font-weight: 700; min-height: 48px; min-width: 150px; border-radius: 8px; }
+QPushButton#promptContinue { background: #1f1300; color: white; }
+QPushButton#promptContinue:disabled { background: #8c6d1f; color: #f5e6c4; }
+QPushButton#promptAbort { background: white; color: #c62828; }
+QFrame#faultBanner { background: #b71c1c; border-radius: 10px; }
+QFrame#faultBanner QLabel { color: white; }
+QLabel#faultHeadline { font-size: 28pt; font-weight: 900; }
+QLabel#faultText { font-size: 14pt; }
+QListWidget { font-size: 13pt; border: none; }
+QListWidget::item { padding: 3px 4px; }
+QProgressBar { font-size: 13pt; min-height: 30px; border: 1px solid #bcccdc; border-radius: 6px; text-align: center; background: #f0f4f8; }
+QProgressBar::chunk { background: #2680c2; border-radius: 5px; }
+QLabel#timeLeft { font-size: 16pt; font-weight: 600; color: #243b53; }
+QLabel#stateLabel { font-size: 12pt; color: #52606d; }
+QLabel#device { font-size: 13pt; }
+QLabel#summary { font-size: 16pt; font-weight: 700; color: #243b53; }
+QFrame#tilePass { background: #1b873f; border-radius: 12px; }
+QFrame#tileFail { background: #c62828; border-radius: 12px; }
+QFrame#tileNone { background: #7b8794; border-radius: 12px; }
+QFrame#tilePass QLabel, QFrame#tileFail QLabel, QFrame#tileNone QLabel { color: white; }
+QLabel#tileSerial { font-size: 16pt; font-weight: 700; }
+QLabel#tileVerdict { font-size: 46pt; font-weight: 900; }
+QLabel#tileReason { font-size: 12pt; }
+QLabel#tileAngles { font-size: 12pt; font-family: "DejaVu Sans Mono", monospace; }
+)";
+
+QFrame *panel(const QString &title, QVBoxLayout *&body, QWidget *parent)
+{
+    auto *f = new QFrame(parent);
+    f->setObjectName(QStringLiteral("panel"));
+    body = new QVBoxLayout(f);
+    body->setContentsMargins(16, 12, 16, 14);
+    body->setSpacing(8);
+    auto *t = new QLabel(title.toUpper(), f);
+    t->setObjectName(QStringLiteral("panelTitle"));
+    body->addWidget(t);
+    return f;
+}
+
+QString axisName(const std::string &axis) { return QString::fromStdString(axis).toUpper(); }
+
+}  // namespace
+
+OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidget(parent), options_(std::move(options))
+{
+    setObjectName(QStringLiteral("operatorView"));
+    setAttribute(Qt::WA_StyledBackground);
+    setStyleSheet(QLatin1String(kStyle));
+    loadStation();
+    buildUi();
+    connect(&controller_, &RunController::engineEvent, this, &OperatorView::onEvent);
+    connect(&controller_, &RunController::finished, this, &OperatorView::onFinished);
+    device_timer_ = new QTimer(this);
+    device_timer_->setInterval(500);
+    connect(device_timer_, &QTimer::timeout, this, &OperatorView::refreshDevices);
+    setRunning(false);
+}
+
+OperatorView::~OperatorView() = default;
+
+bool OperatorView::running() const { return controller_.running(); }
+
+void OperatorView::loadStation()
+{
+    try {
+        station_ = station::loadStation(options_.station_path);
+        profile_ = station::loadProfileArg(options_.profile).first;
+    } catch (const std::exception &e) {
+        load_error_ = QString::fromUtf8(e.what());
+    }
+}
+
+void OperatorView::buildUi()
+{
+    auto *root = new QVBoxLayout(this);
+    root->setContentsMargins(20, 16, 20, 16);
+    root->setSpacing(12);
+
+    // ---- header ----
+    auto *header = new QHBoxLayout;
+    auto *titles = new QVBoxLayout;
+    auto *title = new QLabel(tr("IMU alignment test"), this);
+    title->setObjectName(QStringLiteral("title"));
+    subtitle_ = new QLabel(this);
+    subtitle_->setObjectName(QStringLiteral("subtitle"));
+    if (station_ && profile_)
+        subtitle_->setText(tr("Station %1  ·  fixture %2 (%3 slots)  ·  profile %4 %5")
+                               .arg(station_->config.station_id.isEmpty() ? QString::fromStdString(station_->config.name) : station_->config.station_id,
+                                    station_->config.fixture_id)
+                               .arg(station_->config.fixture_slots.size())
+                               .arg(QString::fromStdString(profile_->name), QString::fromStdString(profile_->version)));
+    titles->addWidget(title);
+    titles->addWidget(subtitle_);
+    header->addLayout(titles, 1);
+    simulate_ = new QCheckBox(tr("Simulate"), this);
+    simulate_->setObjectName(QStringLiteral("simulate"));
+    simulate_->setStyleSheet(QStringLiteral("QCheckBox { font-size: 15pt; font-weight: 600; spacing: 10px; } QCheckBox::indicator { width: 24px; height: 24px; }"));
+    simulate_->setToolTip(tr("Run against imualign-sim (simulated table and IMUs) instead of the station's devices"));
+    simulate_->setChecked(options_.station_path.isEmpty() || options_.station_path == station::kBuiltinStation);
+    header->addWidget(simulate_, 0, Qt::AlignTop);
+    root->addLayout(header);
+
+    // ---- banners ----
+    prompt_banner_ = new QFrame(this);
+    prompt_banner_->setObjectName(QStringLiteral("promptBanner"));
+    {
+        auto *l = new QHBoxLayout(prompt_banner_);
+        l->setContentsMargins(18, 12, 18, 12);
+        auto *texts = new QVBoxLayout;
+        prompt_text_ = new QLabel(prompt_banner_);
+        prompt_text_->setObjectName(QStringLiteral("promptText"));
+        prompt_text_->setWordWrap(true);
+        prompt_note_ = new QLabel(prompt_banner_);
+        prompt_note_->setObjectName(QStringLiteral("promptNote"));
+        texts->addWidget(prompt_text_);
+        texts->addWidget(prompt_note_);
+        l->addLayout(texts, 1);
+        prompt_continue_ = new QPushButton(tr("Continue"), prompt_banner_);
+        prompt_continue_->setObjectName(QStringLiteral("promptContinue"));
+        prompt_abort_ = new QPushButton(tr("Abort"), prompt_banner_);
+        prompt_abort_->setObjectName(QStringLiteral("promptAbort"));
+        l->addWidget(prompt_continue_);
+        l->addWidget(prompt_abort_);
+        connect(prompt_continue_, &QPushButton::clicked, this, [this] {
+            prompt_continue_->setEnabled(false);
+            prompt_note_->setText(tr("Continuing…"));
+            controller_.answerPrompt(true);
+        });
+        connect(prompt_abort_, &QPushButton::clicked, this, [this] {
+            controller_.answerPrompt(false);
+            controller_.abort(tr("aborted by the operator"));
+        });
+    }
+    prompt_banner_->hide();
+    root->addWidget(prompt_banner_);
+
+    fault_banner_ = new QFrame(this);
+    fault_banner_->setObjectName(QStringLiteral("faultBanner"));
+    {
+        auto *l = new QVBoxLayout(fault_banner_);
+        l->setContentsMargins(18, 12, 18, 12);
+        fault_headline_ = new QLabel(fault_banner_);
+        fault_headline_->setObjectName(QStringLiteral("faultHeadline"));
+        fault_text_ = new QLabel(fault_banner_);
+        fault_text_->setObjectName(QStringLiteral("faultText"));
+        fault_text_->setWordWrap(true);
+        l->addWidget(fault_headline_);
+        l->addWidget(fault_text_);
+    }
+    fault_banner_->hide();
+    root->addWidget(fault_banner_);
+
+    // ---- units | steps | devices ----
+    auto *middle = new QHBoxLayout;
+    middle->setSpacing(12);
+    QVBoxLayout *units_body = nullptr;
+    QFrame *units = panel(tr("Units on the fixture"), units_body, this);
+    auto *grid = new QGridLayout;
+    grid->setHorizontalSpacing(10);
+    grid->setVerticalSpacing(2);
+    const int n_slots = station_ ? int(station_->config.fixture_slots.size()) : 0;
+    for (int k = 0; k < n_slots; ++k) {
+        auto *label = new QLabel(tr("Slot %1").arg(k + 1), units);
+        label->setObjectName(QStringLiteral("slotLabel"));
+        auto *edit = new QLineEdit(units);
+        edit->setObjectName(QStringLiteral("serial%1").arg(k));
+        edit->setPlaceholderText(tr("scan serial number"));
+        edit->setMinimumWidth(260);
+        auto *err = new QLabel(units);
+        err->setObjectName(QStringLiteral("serialError%1").arg(k));
+        err->setWordWrap(true);
+        err->hide();
+        grid->addWidget(label, 2 * k, 0);
+        grid->addWidget(edit, 2 * k, 1);
+        grid->addWidget(err, 2 * k + 1, 1);
+        connect(edit, &QLineEdit::returnPressed, this, [this, k] { onReturn(k); });
+        connect(edit, &QLineEdit::textEdited, this, [this, k] {
+            serial_errors_[std::size_t(k)]->hide();
+            serials_[std::size_t(k)]->setProperty("refused", false);
+            serials_[std::size_t(k)]->style()->polish(serials_[std::size_t(k)]);
+        });
+        serials_.push_back(edit);
+        serial_errors_.push_back(err);
+    }
+    units_body->addLayout(grid);
+    units_body->addStretch(1);
+    auto *buttons = new QHBoxLayout;
+    start_ = new QPushButton(tr("START"), units);
+    start_->setObjectName(QStringLiteral("start"));
+    abort_ = new QPushButton(tr("ABORT"), units);
+    abort_->setObjectName(QStringLiteral("abort"));
+    buttons->addWidget(start_, 3);
+    buttons->addWidget(abort_, 2);
+    units_body->addLayout(buttons);
+    connect(start_, &QPushButton::clicked, this, &OperatorView::onStart);
+    connect(abort_, &QPushButton::clicked, this, [this] { controller_.abort(tr("aborted by the operator")); });
+    middle->addWidget(units, 4);
+
+    QVBoxLayout *steps_body = nullptr;
+    QFrame *steps = panel(tr("Steps"), steps_body, this);
+    steps_ = new QListWidget(steps);
+    steps_->setObjectName(QStringLiteral("steps"));
+    steps_->setSelectionMode(QAbstractItemView::NoSelection);
+    steps_->setFocusPolicy(Qt::NoFocus);
+    steps_body->addWidget(steps_, 1);
+    progress_ = new QProgressBar(steps);
+    progress_->setObjectName(QStringLiteral("progress"));
+    steps_body->addWidget(progress_);
+    auto *below = new QHBoxLayout;
+    time_left_ = new QLabel(steps);
+    time_left_->setObjectName(QStringLiteral("timeLeft"));
+    state_ = new QLabel(steps);
+    state_->setObjectName(QStringLiteral("stateLabel"));
+    below->addWidget(time_left_, 1);
+    below->addWidget(state_);
+    steps_body->addLayout(below);
+    middle->addWidget(steps, 5);
+
+    QVBoxLayout *dev_body = nullptr;
+    QFrame *devices = panel(tr("Devices"), dev_body, this);
+    table_status_ = new QLabel(devices);
+    table_status_->setObjectName(QStringLiteral("device"));
+    table_status_->setWordWrap(true);
+    dev_body->addWidget(table_status_);
+    for (int k = 0; k < n_slots; ++k) {
+        auto *l = new QLabel(devices);
+        l->setObjectName(QStringLiteral("device"));
+        l->setWordWrap(true);
+        dev_body->addWidget(l);
+        unit_status_.push_back(l);
+    }
+    dev_body->addStretch(1);
+    middle->addWidget(devices, 3);
+    root->addLayout(middle, 1);
+
+    // ---- results ----
+    results_ = new QFrame(this);
+    auto *rl = new QVBoxLayout(results_);
+    rl->setContentsMargins(0, 0, 0, 0);
+    summary_ = new QLabel(results_);
+    summary_->setObjectName(QStringLiteral("summary"));
+    summary_->setWordWrap(true);
+    rl->addWidget(summary_);
+    tiles_ = new QHBoxLayout;
+    tiles_->setSpacing(12);
+    rl->addLayout(tiles_);
+    results_->hide();
+    root->addWidget(results_);
+
+    resetSteps();
+    refreshDevices();
+    if (!load_error_.isEmpty())
+        showFault(tr("STATION NOT READY"), load_error_);
+    if (!serials_.empty())
+        serials_.front()->setFocus();
+}
+
+void OperatorView::resetSteps()
+{
+    steps_->clear();
+    step_states_.clear();
+    current_step_ = -1;
+    windows_ = 0;
+    if (!profile_)
+        return;
+    steps_->addItem(tr("Static capture (%1 s)").arg(profile_->static_capture_s, 0, 'f', 0));
+    for (const PlannedWindow &w : expandProfile(*profile_)) {
+        steps_->addItem((w.phase == StepPhase::Calibration ? tr("Calibrate about %1 at %2 °/s") : tr("Verify about %1 at %2 °/s"))
+                            .arg(axisName(w.axis))
+                            .arg(w.rate_dps, 0, 'f', 0));
+        ++windows_;
+    }
+    steps_->addItem(tr("Compute M and M⁻¹, verify, judge"));
+    steps_->addItem(tr("Stop the table, store the results"));
+    step_states_.assign(std::size_t(steps_->count()), Pending);
+    for (int i = 0; i < steps_->count(); ++i)
+        setStepState(i, Pending);
+    progress_->setRange(0, steps_->count());
+    progress_->setValue(0);
+    progress_->setFormat(tr("%v of %m steps"));
+    time_left_->clear();
+    state_->clear();
+}
+
+void OperatorView::setStepState(int step, int state)
+{
+    if (step < 0 || step >= steps_->count())
+        return;
+    step_states_[std::size_t(step)] = state;
+    QListWidgetItem *it = steps_->item(step);
+    QString text = it->text();
+    text.remove(QRegularExpression(QStringLiteral("^[○▶✓✗]\\s+")));
+    static const QString marks[] = {QStringLiteral("○"), QStringLiteral("▶"), QStringLiteral("✓"), QStringLiteral("✗")};
+    static const QColor colours[] = {QColor(0x7b, 0x87, 0x94), QColor(0x26, 0x80, 0xc2), QColor(0x1b, 0x87, 0x3f), QColor(0xc6, 0x28, 0x28)};
+    it->setText(marks[state] + QStringLiteral("  ") + text);
+    it->setForeground(colours[state]);
+    QFont f = it->font();
+    f.setBold(state == Running);
+    it->setFont(f);
+    it->setData(Qt::UserRole, state);
+    if (state == Running)
+        steps_->scrollToItem(it);
+    progress_->setValue(int(std::count(step_states_.begin(), step_states_.end(), int(Done))));
+}
+
+bool OperatorView::checkSlot(int k)
+{
+    QLineEdit *e = serials_[std::size_t(k)];
+    QLabel *err = serial_errors_[std::size_t(k)];
+    const QString s = e->text().trimmed();
+    QString why;
+    if (!s.isEmpty() && station_) {
+        const QRegularExpression re(QRegularExpression::anchoredPattern(station_->serial_pattern));
+        if (!re.match(s).hasMatch())
+            why = tr("Refused: not a serial number of this station (pattern %1)").arg(station_->serial_pattern);
+        for (int j = 0; j < k && why.isEmpty(); ++j)
+            if (serials_[std::size_t(j)]->text().trimmed() == s)
+                why = tr("Refused: already in slot %1").arg(j + 1);
+    }
+    err->setText(why);
+    err->setVisible(!why.isEmpty());
+    e->setProperty("refused", !why.isEmpty());
+    e->style()->polish(e);
+    return why.isEmpty();
+}
+
+void OperatorView::onReturn(int k)
+{
+    if (!checkSlot(k)) {
+        serials_[std::size_t(k)]->selectAll();
+        return;
+    }
+    if (std::size_t(k + 1) < serials_.size())
+        serials_[std::size_t(k + 1)]->setFocus();
+    else
+        start_->setFocus();
+}
+
+void OperatorView::onStart()
+{
+    if (controller_.running() || !station_ || !profile_)
+        return;
+    QStringList serials;
+    bool ok = true;
+    bool gap = false;
+    for (std::size_t k = 0; k < serials_.size(); ++k) {
+        ok = checkSlot(int(k)) && ok;
+        const QString s = serials_[k]->text().trimmed();
+        if (s.isEmpty()) {
+            gap = true;
+        } else if (gap) {
+            serial_errors_[k]->setText(tr("Refused: fill the slots in order (slot %1 is empty)").arg(serials.size() + 1));
+            serial_errors_[k]->show();
+            ok = false;
+        } else {
+            serials << s;
+        }
+    }
+    if (serials.isEmpty() && !serial_errors_.empty()) {
+        serial_errors_.front()->setText(tr("Scan the serial number of each unit on the fixture first"));
+        serial_errors_.front()->show();
+        serials_.front()->setFocus();
+        ok = false;
+    }
+    if (!ok)
+        return;
+    station::RunRequest rq;
+    rq.station_path = options_.station_path;
+    rq.profile = options_.profile;
+    rq.serials = serials;
+    rq.db_path = options_.db_path;
+    rq.recordings_parent = options_.recordings_parent;
+    station::PreparedRun prepared;
+    try {
+        prepared = station::prepareRun(rq);
+    } catch (const std::exception &e) {
+        showFault(tr("CANNOT START"), QString::fromUtf8(e.what()));
+        return;
+    }
+    station::SimulationOptions sim;
+    sim.enabled = simulate_->isChecked();
+    sim.seed = options_.sim_seed;
+    sim.extra_args = options_.sim_args;
+    sim.executable = options_.sim_executable;
+    station::Provenance prov{options_.operator_name.isEmpty() ? qEnvironmentVariable("USER", QStringLiteral("operator")) : options_.operator_name,
+                             options_.software_version, options_.source_revision};
+    simulated_run_ = sim.enabled;
+    resetSteps();
+    fault_banner_->hide();
+    prompt_banner_->hide();
+    results_->hide();
+    last_frames_.assign(serials_.size(), 0);
+    run_units_ = int(serials.size());
+    for (QLabel *l : unit_status_)
+        l->clear();
+    device_clock_.start();
+    last_device_ms_ = 0;
+    table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: connecting…"));
+    state_->setText(tr("Starting…"));
+    controller_.start(std::move(prepared), sim, prov);
+    setRunning(true);
+}
+
+void OperatorView::setRunning(bool running)
+{
+    const bool ready = station_.has_value() && profile_.has_value();
+    for (QLineEdit *e : serials_)
+        e->setEnabled(!running && ready);
+    start_->setEnabled(!running && ready);
+    abort_->setEnabled(running);
+    simulate_->setEnabled(!running);
+    if (running)
+        device_timer_->start();
+    else
+        device_timer_->stop();
+}
+
+void OperatorView::onEvent(const EngineEvent &e)
+{
+    switch (e.kind) {
+    case EngineEvent::Kind::State:
+        state_->setText(tr("State: %1").arg(QString::fromStdString(toString(e.state))));
+        // Off simulation the banner goes once the answer moved the run on; a
+        // simulated answer takes milliseconds, so there it stays up (with its
+        // note) until the next window starts, for the person watching.
+        if (!simulated_run_ && e.state != RunState::Orient && e.state != RunState::Connect && e.state != RunState::Preflight)
+            prompt_banner_->hide();
+        switch (e.state) {
+        case RunState::Preflight: table_status_->setText(tr("<span style='color:#1b873f'>●</span> Rate table: connected")); break;
+        case RunState::StaticCapture: setStepState(0, Running); current_step_ = 0; break;
+        case RunState::SizeAveraging: setStepState(0, Done); break;
+        case RunState::ComputeM:
+            for (int i = 0; i <= windows_; ++i)
+                if (step_states_[std::size_t(i)] != Done)
+                    setStepState(i, Done);
+            current_step_ = windows_ + 1;
+            setStepState(current_step_, Running);
+            time_left_->setText(tr("Computing…"));
+            break;
+        case RunState::SafeStop:
+            if (current_step_ == windows_ + 1)
+                setStepState(current_step_, Done);
+            if (current_step_ >= 0 && step_states_[std::size_t(current_step_)] == Running)
+                setStepState(current_step_, Failed);
+            current_step_ = windows_ + 2;
+            setStepState(current_step_, Running);
+            table_status_->setText(tr("<span style='color:#ffb020'>●</span> Rate table: stopping"));
+            break;
+        case RunState::Done: setStepState(windows_ + 2, Done); break;
+        default: break;
+        }
+        break;
+    case EngineEvent::Kind::Progress:
+        prompt_banner_->hide();
+        for (int i = 0; i <= e.window; ++i)
+            if (step_states_[std::size_t(i)] != Done)
+                setStepState(i, Done);
+        current_step_ = e.window + 1;
+        setStepState(current_step_, Running);
+        time_left_->setText(tr("About %1 s of table time left").arg(std::lround(e.time_left_s)));
+        break;
+    case EngineEvent::Kind::Prompt:
+        prompt_text_->setText(QString::fromStdString(e.text));
+        prompt_note_->setText(simulated_run_ ? tr("Simulation: the simulated operator remounted the fixture and continued.")
+                                             : tr("Remount the fixture, then press Continue."));
+        prompt_continue_->setEnabled(!simulated_run_);
+        prompt_banner_->show();
+        emit promptShown(prompt_text_->text());
+        break;
+    case EngineEvent::Kind::Fault: showFault(tr("RUN STOPPED"), QString::fromStdString(e.text)); break;
+    case EngineEvent::Kind::UnitFailed:  // its tile says why; the stream's health shows in the devices panel
+    case EngineEvent::Kind::Info:
+    case EngineEvent::Kind::Warning: break;
+    }
+}
+
+void OperatorView::showFault(const QString &headline, const QString &text)
+{
+    fault_headline_->setText(headline);
+    fault_text_->setText(text);
+    fault_banner_->show();
+}
+
+void OperatorView::onFinished(const RunOutcome &o)
+{
+    refreshDevices();
+    setRunning(false);
+    prompt_banner_->hide();
+    if (!o.opened) {
+        showFault(tr("STATION FAULT"), o.error);
+        table_status_->setText(tr("<span style='color:#c62828'>●</span> Rate table: not connected"));
+        state_->clear();
+    } else {
+        const RunReport &r = o.report;
+        table_status_->setText(r.table_stopped ? tr("<span style='color:#1b873f'>●</span> Rate table: stopped")
+                                               : tr("<span style='color:#c62828'>●</span> Rate table: DID NOT CONFIRM THE STOP — %1").arg(QString::fromStdString(r.stop_error)));
+        if (r.status == RunStatus::Aborted) {
+            const auto has = [&](const char *c) { return std::find(r.failure_codes.begin(), r.failure_codes.end(), c) != r.failure_codes.end(); };
+            const QString headline = has("estop") ? tr("EMERGENCY STOP") : has("interlock") ? tr("INTERLOCK OPEN")
+                                     : has("operator_abort") ? tr("RUN ABORTED") : tr("STATION FAULT");
+            showFault(headline, QString::fromStdString(r.message) + (r.table_stopped ? tr("  —  the table is stopped.") : QString()));
+        } else {
+            fault_banner_->hide();
+        }
+        time_left_->clear();
+        state_->setText(tr("State: %1").arg(QString::fromStdString(toString(r.final_state))));
+    }
+    showTiles(o);
+    emit runFinished(o);
+}
+
+void OperatorView::showTiles(const RunOutcome &o)
+{
+    while (QLayoutItem *it = tiles_->takeAt(0)) {
+        delete it->widget();
+        delete it;
+    }
+    const RunReport &r = o.report;
+    const QString status = !o.opened ? tr("NOT RUN") : r.status == RunStatus::Passed ? tr("PASSED") : r.status == RunStatus::Failed ? tr("FAILED") : tr("ABORTED");
+    const auto passed = std::count_if(r.units.begin(), r.units.end(), [](const UnitAnalysis &u) { return u.pass; });
+    summary_->setText(tr("Run %1  ·  %2 of %3 units passed").arg(status).arg(passed).arg(o.serials.size()) +
+                      QStringLiteral("<br><span style='font-size:11pt; font-weight:400; color:#52606d'>%1</span>")
+                          .arg(o.opened && !r.run_id.empty() ? tr("run %1, recorded in %2").arg(QString::fromStdString(r.run_id), o.db_path).toHtmlEscaped()
+                                                             : tr("not recorded")));
+    for (qsizetype k = 0; k < o.serials.size(); ++k) {
+        const UnitAnalysis *a = nullptr;
+        for (const UnitAnalysis &u : r.units)
+            if (u.slot == int(k))
+                a = &u;
+        auto *tile = new QFrame(results_);
+        tile->setObjectName(!a ? QStringLiteral("tileNone") : a->pass ? QStringLiteral("tilePass") : QStringLiteral("tileFail"));
+        tile->setProperty("slot", int(k));
+        tile->setProperty("verdict", !a ? QStringLiteral("none") : a->pass ? QStringLiteral("pass") : QStringLiteral("fail"));
+        auto *l = new QVBoxLayout(tile);
+        l->setContentsMargins(16, 10, 16, 12);
+        l->setSpacing(2);
+        auto *serial = new QLabel(tr("Slot %1  ·  %2").arg(k + 1).arg(o.serials[k]), tile);
+        serial->setObjectName(QStringLiteral("tileSerial"));
+        auto *verdict = new QLabel(!a ? tr("NO RESULT") : a->pass ? tr("PASS") : tr("FAIL"), tile);
+        verdict->setObjectName(QStringLiteral("tileVerdict"));
+        if (!a)
+            verdict->setStyleSheet(QStringLiteral("font-size: 30pt;"));
+        QString reason;
+        if (!a)
+            reason = r.message.empty() ? o.error : QString::fromStdString(r.message);
+        else if (a->pass)
+            reason = tr("All limits met");
+        else if (!a->reasons.empty())
+            reason = QString::fromStdString(a->reasons.front()) +
+                     (a->reasons.size() > 1 ? tr(" (+%1 more)").arg(a->reasons.size() - 1) : QString());
+        auto *why = new QLabel(reason, tile);
+        why->setToolTip(a ? QString::fromStdString(a->reasonText()) : reason);
+        why->setObjectName(QStringLiteral("tileReason"));
+        why->setWordWrap(true);
+        l->addWidget(serial);
+        l->addWidget(verdict);
+        l->addWidget(why);
+        if (a && a->has_matrix) {
+            static const char *ax = "xyz";
+            QString angles = tr("Misalignment (deg)") + QLatin1Char('\n');
+            int n = 0;
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) {
+                    if (i == j)
+                        continue;
+                    angles += QStringLiteral("φ%1%2 %3").arg(QLatin1Char(ax[i])).arg(QLatin1Char(ax[j])).arg(a->decomposition.phi_deg(i, j), 8, 'f', 4);
+                    angles += (++n % 2 == 0) ? QStringLiteral("\n") : QStringLiteral("   ");
+                }
+            auto *al = new QLabel(angles.trimmed(), tile);
+            al->setObjectName(QStringLiteral("tileAngles"));
+            l->addWidget(al);
+        }
+        l->addStretch(1);
+        tiles_->addWidget(tile, 1);
+    }
+    results_->show();
+}
+
+void OperatorView::refreshDevices()
+{
+    const std::vector<devices::ReaderStatus> st = controller_.unitStatus();
+    const qint64 now_ms = device_clock_.isValid() ? device_clock_.elapsed() : 0;
+    const double dt_s = double(now_ms - last_device_ms_) * 1e-3;
+    for (std::size_t k = 0; k < unit_status_.size(); ++k) {
+        QString text;
+        if (k >= st.size()) {
+            if (controller_.running())
+                text = int(k) < run_units_ ? tr("<span style='color:#9fb3c8'>●</span> Slot %1: opening the port…").arg(k + 1)
+                                           : tr("<span style='color:#9fb3c8'>●</span> Slot %1: not in use").arg(k + 1);
+            else if (unit_status_[k]->text().isEmpty())
+                text = tr("<span style='color:#9fb3c8'>●</span> Slot %1: idle").arg(k + 1);
+            else
+                continue;  // the last run's status stays until the next start
+        } else {
+            const devices::ReaderStatus &s = st[k];
+            const std::uint64_t frames = s.counters.frames_ok;
+            const double hz = dt_s > 0.2 && k < last_frames_.size() ? double(frames - std::min(frames, last_frames_[k])) / dt_s : 0;
+            if (k < last_frames_.size())
+                last_frames_[k] = frames;
+            const bool streaming = s.open && !s.silent && !s.vanished;
+            text = streaming ? tr("<span style='color:#1b873f'>●</span> Slot %1: streaming  %2 frames/s, %3 dropped").arg(k + 1).arg(std::lround(hz)).arg(s.counters.dropped_frames)
+                             : tr("<span style='color:#c62828'>●</span> Slot %1: %2").arg(k + 1).arg(s.vanished ? tr("port vanished") : s.silent ? tr("silent") : s.error.isEmpty() ? tr("not open") : s.error.toHtmlEscaped());
+        }
+        unit_status_[k]->setText(text);
+    }
+    if (dt_s > 0.2)
+        last_device_ms_ = now_ms;
+    if (!controller_.running() && table_status_->text().isEmpty())
+        table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: idle"));
+}
+
+}  // namespace imualign::ui
