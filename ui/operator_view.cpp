@@ -526,8 +526,16 @@ void OperatorView::showFault(const QString &headline, const QString &text)
 
 void OperatorView::onFinished(const RunOutcome &o)
 {
-    refreshDevices();
     setRunning(false);
+    // The session closed the ports with the run: say so, keep the drop counts.
+    for (std::size_t k = 0; k < unit_status_.size(); ++k) {
+        QString t = unit_status_[k]->text();
+        if (int(k) >= run_units_)
+            t.clear();
+        else if (t.contains(QLatin1String("streaming")))
+            t = tr("<span style='color:#9fb3c8'>●</span> Slot %1: port closed after the run, %2").arg(k + 1).arg(t.section(QLatin1String(", "), -1));
+        unit_status_[k]->setText(t.isEmpty() ? tr("<span style='color:#9fb3c8'>●</span> Slot %1: idle").arg(k + 1) : t);
+    }
     prompt_banner_->hide();
     if (!o.opened) {
         showFault(tr("STATION FAULT"), o.error);
@@ -561,7 +569,8 @@ void OperatorView::showTiles(const RunOutcome &o)
     const RunReport &r = o.report;
     const QString status = !o.opened ? tr("NOT RUN") : r.status == RunStatus::Passed ? tr("PASSED") : r.status == RunStatus::Failed ? tr("FAILED") : tr("ABORTED");
     const auto passed = std::count_if(r.units.begin(), r.units.end(), [](const UnitAnalysis &u) { return u.pass; });
-    summary_->setText(tr("Run %1  ·  %2 of %3 units passed").arg(status).arg(passed).arg(o.serials.size()) +
+    summary_->setText((r.units.empty() ? tr("Run %1  ·  no unit was judged").arg(status)
+                                       : tr("Run %1  ·  %2 of %3 units passed").arg(status).arg(passed).arg(o.serials.size())) +
                       QStringLiteral("<br><span style='font-size:11pt; font-weight:400; color:#52606d'>%1</span>")
                           .arg(o.opened && !r.run_id.empty() ? tr("run %1, recorded in %2").arg(QString::fromStdString(r.run_id), o.db_path).toHtmlEscaped()
                                                              : tr("not recorded")));

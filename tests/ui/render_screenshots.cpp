@@ -1,5 +1,6 @@
 // Renders the operator view (offscreen QWidget::grab) before, during and
-// after a simulated run of the short profile into PNGs:
+// after a simulated run of the short profile into PNGs, and a run ended by
+// the simulated e-stop:
 //   render_operator_screenshots OUT_DIR
 // One unit is simulated out of spec (--imu-misalign) so the result shows
 // both verdicts. Used by scripts/screenshots for docs/screenshots/.
@@ -82,6 +83,24 @@ int main(int argc, char **argv)
     }
     QCoreApplication::processEvents();
     v.grab().save(out.filePath(QStringLiteral("operator-result.png")));
-    std::printf("wrote %s/operator-{ready,running,result}.png\n", qPrintable(out.path()));
+
+    // A run the simulated controller's e-stop ends (8 s into the run).
+    imualign::ui::OperatorViewOptions o2 = o;
+    o2.sim_args = {QStringLiteral("--imu-rate-hz=820"), QStringLiteral("--estop-after-s=8")};
+    imualign::ui::OperatorView v2(o2);
+    v2.resize(1280, 800);
+    v2.show();
+    for (int k = 0; k < 4; ++k)
+        v2.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k))->setText(QStringLiteral("IMU-24-%1").arg(121 + k, 4, 10, QLatin1Char('0')));
+    bool finished2 = false;
+    QObject::connect(&v2, &imualign::ui::OperatorView::runFinished, [&] { finished2 = true; });
+    v2.findChild<QPushButton *>(QStringLiteral("start"))->click();
+    if (!waitFor([&] { return finished2; }, 120000)) {
+        std::fprintf(stderr, "the e-stop run did not finish\n");
+        return 1;
+    }
+    QCoreApplication::processEvents();
+    v2.grab().save(out.filePath(QStringLiteral("operator-estop.png")));
+    std::printf("wrote %s/operator-{ready,running,result,estop}.png\n", qPrintable(out.path()));
     return 0;
 }
