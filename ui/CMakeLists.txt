@@ -3,9 +3,14 @@
 add_library(ui STATIC
   run_controller.cpp
   operator_view.cpp
+  step_list.cpp
+  result_tile.cpp
+  operator_style.cpp
   main_window.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
+  include/imualign/ui/step_list.h
+  include/imualign/ui/result_tile.h
   include/imualign/ui/main_window.h
 )
 add_library(imualign::ui ALIAS ui)

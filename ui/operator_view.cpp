@@ -1,5 +1,9 @@
 #include "imualign/ui/operator_view.h"
 
+#include "imualign/ui/operator_style.h"
+#include "imualign/ui/result_tile.h"
+#include "imualign/ui/step_list.h"
+
 #include <QCheckBox>
 #include <QFrame>
 #include <QGridLayout>
@@ -18,55 +22,6 @@
 namespace imualign::ui {
 namespace {
 
-enum StepState { Pending, Running, Done, Failed };
-
-const char *kStyle = R"(
-imualign--ui--OperatorView { background: #eef1f5; }
-QLabel { color: #1f2933; }
-QLabel#title { font-size: 26pt; font-weight: 700; color: #102a43; }
-QLabel#subtitle { font-size: 12pt; color: #52606d; }
-QFrame#panel { background: white; border: 1px solid #d9e2ec; border-radius: 10px; }
-QLabel#panelTitle { font-size: 13pt; font-weight: 700; color: #334e68; letter-spacing: 1px; }
-QLabel#slotLabel { font-size: 15pt; font-weight: 600; color: #486581; }
-QLineEdit { font-size: 18pt; padding: 6px 10px; border: 2px solid #bcccdc; border-radius: 6px; background: #f8fafc; }
-QLineEdit:focus { border-color: #2680c2; background: white; }
-QLineEdit[refused="true"] { border-color: #d64545; background: #fff5f5; }
-QLineEdit:disabled { color: #243b53; background: #f0f4f8; }
-QLabel#serialError { color: #c62828; font-size: 12pt; font-weight: 600; }
-QPushButton#start { font-size: 24pt; font-weight: 800; color: white; background: #1b873f; border: none; border-radius: 10px; min-height: 76px; }
-QPushButton#start:disabled { background: #9fb3c8; }
-QPushButton#abort { font-size: 24pt; font-weight: 800; color: white; background: #c62828; border: none; border-radius: 10px; min-height: 76px; }
-QPushButton#abort:disabled { background: #d9a3a3; }
-QFrame#promptBanner { background: #ffb020; border-radius: 10px; }
-QFrame#promptBanner QLabel { color: #1f1300; }
-QLabel#promptText { font-size: 20pt; font-weight: 700; }
-QLabel#promptNote { font-size: 12pt; }
-QFrame#promptBanner QPushButton { font-size: 16pt; font-weight: 700; min-height: 48px; min-width: 150px; border-radius: 8px; }
-QPushButton#promptContinue { background: #1f1300; color: white; }
-QPushButton#promptContinue:disabled { background: #8c6d1f; color: #f5e6c4; }
-QPushButton#promptAbort { background: white; color: #c62828; }
-QFrame#faultBanner { background: #b71c1c; border-radius: 10px; }
-QFrame#faultBanner QLabel { color: white; }
-QLabel#faultHeadline { font-size: 28pt; font-weight: 900; }
-QLabel#faultText { font-size: 14pt; }
-QListWidget { font-size: 13pt; border: none; }
-QListWidget::item { padding: 3px 4px; }
-QProgressBar { font-size: 13pt; min-height: 30px; border: 1px solid #bcccdc; border-radius: 6px; text-align: center; background: #f0f4f8; }
-QProgressBar::chunk { background: #2680c2; border-radius: 5px; }
-QLabel#timeLeft { font-size: 16pt; font-weight: 600; color: #243b53; }
-QLabel#stateLabel { font-size: 12pt; color: #52606d; }
-QLabel#device { font-size: 13pt; }
-QLabel#summary { font-size: 16pt; font-weight: 700; color: #243b53; }
-QFrame#tilePass { background: #1b873f; border-radius: 12px; }
-QFrame#tileFail { background: #c62828; border-radius: 12px; }
-QFrame#tileNone { background: #7b8794; border-radius: 12px; }
-QFrame#tilePass QLabel, QFrame#tileFail QLabel, QFrame#tileNone QLabel { color: white; }
-QLabel#tileSerial { font-size: 16pt; font-weight: 700; }
-QLabel#tileVerdict { font-size: 46pt; font-weight: 900; }
-QLabel#tileReason { font-size: 12pt; }
-QLabel#tileAngles { font-size: 12pt; font-family: "DejaVu Sans Mono", monospace; }
-)";
-
 QFrame *panel(const QString &title, QVBoxLayout *&body, QWidget *parent)
 {
     auto *f = new QFrame(parent);
@@ -80,15 +35,13 @@ QFrame *panel(const QString &title, QVBoxLayout *&body, QWidget *parent)
     return f;
 }
 
-QString axisName(const std::string &axis) { return QString::fromStdString(axis).toUpper(); }
-
 }  // namespace
 
 OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidget(parent), options_(std::move(options))
 {
     setObjectName(QStringLiteral("operatorView"));
     setAttribute(Qt::WA_StyledBackground);
-    setStyleSheet(QLatin1String(kStyle));
+    setStyleSheet(operatorViewStyleSheet());
     loadStation();
     buildUi();
     connect(&controller_, &RunController::engineEvent, this, &OperatorView::onEvent);
@@ -241,13 +194,12 @@ void OperatorView::buildUi()
 
     QVBoxLayout *steps_body = nullptr;
     QFrame *steps = panel(tr("Steps"), steps_body, this);
-    steps_ = new QListWidget(steps);
+    steps_ = new StepList(steps);
     steps_->setObjectName(QStringLiteral("steps"));
-    steps_->setSelectionMode(QAbstractItemView::NoSelection);
-    steps_->setFocusPolicy(Qt::NoFocus);
     steps_body->addWidget(steps_, 1);
     progress_ = new QProgressBar(steps);
     progress_->setObjectName(QStringLiteral("progress"));
+    connect(steps_, &StepList::doneChanged, progress_, [this](int done, int) { progress_->setValue(done); });
     steps_body->addWidget(progress_);
     auto *below = new QHBoxLayout;
     time_left_ = new QLabel(steps);
@@ -300,50 +252,12 @@ void OperatorView::buildUi()
 
 void OperatorView::resetSteps()
 {
-    steps_->clear();
-    step_states_.clear();
-    current_step_ = -1;
-    windows_ = 0;
-    if (!profile_)
-        return;
-    steps_->addItem(tr("Static capture (%1 s)").arg(profile_->static_capture_s, 0, 'f', 0));
-    for (const PlannedWindow &w : expandProfile(*profile_)) {
-        steps_->addItem((w.phase == StepPhase::Calibration ? tr("Calibrate about %1 at %2 °/s") : tr("Verify about %1 at %2 °/s"))
-                            .arg(axisName(w.axis))
-                            .arg(w.rate_dps, 0, 'f', 0));
-        ++windows_;
-    }
-    steps_->addItem(tr("Compute M and M⁻¹, verify, judge"));
-    steps_->addItem(tr("Stop the table, store the results"));
-    step_states_.assign(std::size_t(steps_->count()), Pending);
-    for (int i = 0; i < steps_->count(); ++i)
-        setStepState(i, Pending);
-    progress_->setRange(0, steps_->count());
+    steps_->reset(profile_ ? &*profile_ : nullptr);
+    progress_->setRange(0, std::max(1, steps_->count()));
     progress_->setValue(0);
     progress_->setFormat(tr("%v of %m steps"));
     time_left_->clear();
     state_->clear();
-}
-
-void OperatorView::setStepState(int step, int state)
-{
-    if (step < 0 || step >= steps_->count())
-        return;
-    step_states_[std::size_t(step)] = state;
-    QListWidgetItem *it = steps_->item(step);
-    QString text = it->text();
-    text.remove(QRegularExpression(QStringLiteral("^[○▶✓✗]\\s+")));
-    static const QString marks[] = {QStringLiteral("○"), QStringLiteral("▶"), QStringLiteral("✓"), QStringLiteral("✗")};
-    static const QColor colours[] = {QColor(0x7b, 0x87, 0x94), QColor(0x26, 0x80, 0xc2), QColor(0x1b, 0x87, 0x3f), QColor(0xc6, 0x28, 0x28)};
-    it->setText(marks[state] + QStringLiteral("  ") + text);
-    it->setForeground(colours[state]);
-    QFont f = it->font();
-    f.setBold(state == Running);
-    it->setFont(f);
-    it->setData(Qt::UserRole, state);
-    if (state == Running)
-        steps_->scrollToItem(it);
-    progress_->setValue(int(std::count(step_states_.begin(), step_states_.end(), int(Done))));
 }
 
 bool OperatorView::checkSlot(int k)
@@ -468,38 +382,17 @@ void OperatorView::onEvent(const EngineEvent &e)
         // note) until the next window starts, for the person watching.
         if (!simulated_run_ && e.state != RunState::Orient && e.state != RunState::Connect && e.state != RunState::Preflight)
             prompt_banner_->hide();
+        steps_->apply(e);
         switch (e.state) {
         case RunState::Preflight: table_status_->setText(tr("<span style='color:#1b873f'>●</span> Rate table: connected")); break;
-        case RunState::StaticCapture: setStepState(0, Running); current_step_ = 0; break;
-        case RunState::SizeAveraging: setStepState(0, Done); break;
-        case RunState::ComputeM:
-            for (int i = 0; i <= windows_; ++i)
-                if (step_states_[std::size_t(i)] != Done)
-                    setStepState(i, Done);
-            current_step_ = windows_ + 1;
-            setStepState(current_step_, Running);
-            time_left_->setText(tr("Computing…"));
-            break;
-        case RunState::SafeStop:
-            if (current_step_ == windows_ + 1)
-                setStepState(current_step_, Done);
-            if (current_step_ >= 0 && step_states_[std::size_t(current_step_)] == Running)
-                setStepState(current_step_, Failed);
-            current_step_ = windows_ + 2;
-            setStepState(current_step_, Running);
-            table_status_->setText(tr("<span style='color:#ffb020'>●</span> Rate table: stopping"));
-            break;
-        case RunState::Done: setStepState(windows_ + 2, Done); break;
+        case RunState::ComputeM: time_left_->setText(tr("Computing…")); break;
+        case RunState::SafeStop: table_status_->setText(tr("<span style='color:#ffb020'>●</span> Rate table: stopping")); break;
         default: break;
         }
         break;
     case EngineEvent::Kind::Progress:
         prompt_banner_->hide();
-        for (int i = 0; i <= e.window; ++i)
-            if (step_states_[std::size_t(i)] != Done)
-                setStepState(i, Done);
-        current_step_ = e.window + 1;
-        setStepState(current_step_, Running);
+        steps_->apply(e);
         time_left_->setText(tr("About %1 s of table time left").arg(std::lround(e.time_left_s)));
         break;
     case EngineEvent::Kind::Prompt:
@@ -553,6 +446,7 @@ void OperatorView::onFinished(const RunOutcome &o)
         } else {
             fault_banner_->hide();
         }
+        steps_->finish(r.table_stopped);  // the stop step: the table stopped, the outcome recorded
         time_left_->clear();
         state_->setText(tr("State: %1").arg(QString::fromStdString(toString(r.final_state))));
     }
@@ -579,51 +473,7 @@ void OperatorView::showTiles(const RunOutcome &o)
         for (const UnitAnalysis &u : r.units)
             if (u.slot == int(k))
                 a = &u;
-        auto *tile = new QFrame(results_);
-        tile->setObjectName(!a ? QStringLiteral("tileNone") : a->pass ? QStringLiteral("tilePass") : QStringLiteral("tileFail"));
-        tile->setProperty("slot", int(k));
-        tile->setProperty("verdict", !a ? QStringLiteral("none") : a->pass ? QStringLiteral("pass") : QStringLiteral("fail"));
-        auto *l = new QVBoxLayout(tile);
-        l->setContentsMargins(16, 10, 16, 12);
-        l->setSpacing(2);
-        auto *serial = new QLabel(tr("Slot %1  ·  %2").arg(k + 1).arg(o.serials[k]), tile);
-        serial->setObjectName(QStringLiteral("tileSerial"));
-        auto *verdict = new QLabel(!a ? tr("NO RESULT") : a->pass ? tr("PASS") : tr("FAIL"), tile);
-        verdict->setObjectName(QStringLiteral("tileVerdict"));
-        if (!a)
-            verdict->setStyleSheet(QStringLiteral("font-size: 30pt;"));
-        QString reason;
-        if (!a)
-            reason = r.message.empty() ? o.error : QString::fromStdString(r.message);
-        else if (a->pass)
-            reason = tr("All limits met");
-        else if (!a->reasons.empty())
-            reason = QString::fromStdString(a->reasons.front()) +
-                     (a->reasons.size() > 1 ? tr(" (+%1 more)").arg(a->reasons.size() - 1) : QString());
-        auto *why = new QLabel(reason, tile);
-        why->setToolTip(a ? QString::fromStdString(a->reasonText()) : reason);
-        why->setObjectName(QStringLiteral("tileReason"));
-        why->setWordWrap(true);
-        l->addWidget(serial);
-        l->addWidget(verdict);
-        l->addWidget(why);
-        if (a && a->has_matrix) {
-            static const char *ax = "xyz";
-            QString angles = tr("Misalignment (deg)") + QLatin1Char('\n');
-            int n = 0;
-            for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j) {
-                    if (i == j)
-                        continue;
-                    angles += QStringLiteral("φ%1%2 %3").arg(QLatin1Char(ax[i])).arg(QLatin1Char(ax[j])).arg(a->decomposition.phi_deg(i, j), 8, 'f', 4);
-                    angles += (++n % 2 == 0) ? QStringLiteral("\n") : QStringLiteral("   ");
-                }
-            auto *al = new QLabel(angles.trimmed(), tile);
-            al->setObjectName(QStringLiteral("tileAngles"));
-            l->addWidget(al);
-        }
-        l->addStretch(1);
-        tiles_->addWidget(tile, 1);
+        tiles_->addWidget(new ResultTile(int(k), o.serials[k], a, r.message.empty() ? o.error : QString::fromStdString(r.message), results_), 1);
     }
     results_->show();
 }

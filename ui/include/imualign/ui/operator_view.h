@@ -19,12 +19,13 @@ class QGridLayout;
 class QHBoxLayout;
 class QLabel;
 class QLineEdit;
-class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QTimer;
 
 namespace imualign::ui {
+
+class StepList;
 
 struct OperatorViewOptions {
     QString station_path;                          // empty: the built-in simulated station
@@ -62,7 +63,6 @@ private:
     void onStart();
     void onEvent(const EngineEvent &event);
     void onFinished(const RunOutcome &outcome);
-    void setStepState(int step, int state);
     void showFault(const QString &headline, const QString &text);
     void showTiles(const RunOutcome &outcome);
     void refreshDevices();
@@ -89,7 +89,7 @@ private:
     std::vector<QLabel *> serial_errors_;
     QPushButton *start_ = nullptr;
     QPushButton *abort_ = nullptr;
-    QListWidget *steps_ = nullptr;
+    StepList *steps_ = nullptr;
     QProgressBar *progress_ = nullptr;
     QLabel *time_left_ = nullptr;
     QLabel *state_ = nullptr;
@@ -100,9 +100,6 @@ private:
     QHBoxLayout *tiles_ = nullptr;
     QTimer *device_timer_ = nullptr;
 
-    std::vector<int> step_states_;
-    int windows_ = 0;
-    int current_step_ = -1;
     int run_units_ = 0;
     std::vector<std::uint64_t> last_frames_;
     QElapsedTimer device_clock_;
