@@ -4,6 +4,7 @@
 // record; an abort mid-run; serials refused inline. Waits are QTRY_* with
 // deadlines on the GUI's own event loop (which must never block).
 #include "imualign/station/sim_child.h"
+#include "imualign/ui/main_window.h"
 #include "imualign/ui/operator_view.h"
 
 #include <QCheckBox>
@@ -14,7 +15,9 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -97,7 +100,29 @@ class TstOperatorView : public QObject {
     }
 
 private slots:
-    void initTestCase() { QVERIFY(tmp_.isValid()); }
+    void initTestCase()
+    {
+        QVERIFY(tmp_.isValid());
+        QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's own
+        QCoreApplication::setOrganizationName(QStringLiteral("imualign-test"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_operator_view"));
+        QSettings().clear();
+    }
+
+    void mainWindow_geometry_persistsAcrossSessions()
+    {
+        {
+            imualign::ui::MainWindow w(options(QStringLiteral("geometry.sqlite")));
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            w.resize(1111, 777);
+            QTRY_COMPARE(w.size(), QSize(1111, 777));
+            QVERIFY(w.close());
+        }
+        imualign::ui::MainWindow again(options(QStringLiteral("geometry.sqlite")));
+        QCOMPARE(again.size(), QSize(1111, 777));
+        QSettings().clear();
+    }
 
     void serials_duplicateAndPatternMismatch_refusedInline()
     {
