@@ -1,0 +1,514 @@
+#include "imualign/ui/operator_view.h"
+
+#include "imualign/ui/operator_style.h"
+#include "imualign/ui/result_tile.h"
+#include "imualign/ui/step_list.h"
+
+#include <QCheckBox>
+#include <QFrame>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace imualign::ui {
+namespace {
+
+QFrame *panel(const QString &title, QVBoxLayout *&body, QWidget *parent)
+{
+    auto *f = new QFrame(parent);
+    f->setObjectName(QStringLiteral("panel"));
+    body = new QVBoxLayout(f);
+    body->setContentsMargins(16, 12, 16, 14);
+    body->setSpacing(8);
+    auto *t = new QLabel(title.toUpper(), f);
+    t->setObjectName(QStringLiteral("panelTitle"));
+    body->addWidget(t);
+    return f;
+}
+
+}  // namespace
+
+OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidget(parent), options_(std::move(options))
+{
+    setObjectName(QStringLiteral("operatorView"));
+    setAttribute(Qt::WA_StyledBackground);
+    setStyleSheet(operatorViewStyleSheet());
+    loadStation();
+    buildUi();
+    connect(&controller_, &RunController::engineEvent, this, &OperatorView::onEvent);
+    connect(&controller_, &RunController::finished, this, &OperatorView::onFinished);
+    device_timer_ = new QTimer(this);
+    device_timer_->setInterval(500);
+    connect(device_timer_, &QTimer::timeout, this, &OperatorView::refreshDevices);
+    setRunning(false);
+}
+
+OperatorView::~OperatorView() = default;
+
+bool OperatorView::running() const { return controller_.running(); }
+
+void OperatorView::loadStation()
+{
+    try {
+        station_ = station::loadStation(options_.station_path);
+        profile_ = station::loadProfileArg(options_.profile).first;
+    } catch (const std::exception &e) {
+        load_error_ = QString::fromUtf8(e.what());
+    }
+}
+
+void OperatorView::buildUi()
+{
+    auto *root = new QVBoxLayout(this);
+    root->setContentsMargins(20, 16, 20, 16);
+    root->setSpacing(12);
+
+    // ---- header ----
+    auto *header = new QHBoxLayout;
+    auto *titles = new QVBoxLayout;
+    auto *title = new QLabel(tr("IMU alignment test"), this);
+    title->setObjectName(QStringLiteral("title"));
+    subtitle_ = new QLabel(this);
+    subtitle_->setObjectName(QStringLiteral("subtitle"));
+    if (station_ && profile_)
+        subtitle_->setText(tr("Station %1  ·  fixture %2 (%3 slots)  ·  profile %4 %5")
+                               .arg(station_->config.station_id.isEmpty() ? QString::fromStdString(station_->config.name) : station_->config.station_id,
+                                    station_->config.fixture_id)
+                               .arg(station_->config.fixture_slots.size())
+                               .arg(QString::fromStdString(profile_->name), QString::fromStdString(profile_->version)));
+    titles->addWidget(title);
+    titles->addWidget(subtitle_);
+    header->addLayout(titles, 1);
+    simulate_ = new QCheckBox(tr("Simulate"), this);
+    simulate_->setObjectName(QStringLiteral("simulate"));
+    simulate_->setStyleSheet(QStringLiteral("QCheckBox { font-size: 15pt; font-weight: 600; spacing: 10px; } QCheckBox::indicator { width: 24px; height: 24px; }"));
+    simulate_->setToolTip(tr("Run against imualign-sim (simulated table and IMUs) instead of the station's devices"));
+    simulate_->setChecked(options_.station_path.isEmpty() || options_.station_path == station::kBuiltinStation);
+    header->addWidget(simulate_, 0, Qt::AlignTop);
+    root->addLayout(header);
+
+    // ---- banners ----
+    prompt_banner_ = new QFrame(this);
+    prompt_banner_->setObjectName(QStringLiteral("promptBanner"));
+    {
+        auto *l = new QHBoxLayout(prompt_banner_);
+        l->setContentsMargins(18, 12, 18, 12);
+        auto *texts = new QVBoxLayout;
+        prompt_text_ = new QLabel(prompt_banner_);
+        prompt_text_->setObjectName(QStringLiteral("promptText"));
+        prompt_text_->setWordWrap(true);
+        prompt_note_ = new QLabel(prompt_banner_);
+        prompt_note_->setObjectName(QStringLiteral("promptNote"));
+        texts->addWidget(prompt_text_);
+        texts->addWidget(prompt_note_);
+        l->addLayout(texts, 1);
+        prompt_continue_ = new QPushButton(tr("Continue"), prompt_banner_);
+        prompt_continue_->setObjectName(QStringLiteral("promptContinue"));
+        prompt_abort_ = new QPushButton(tr("Abort"), prompt_banner_);
+        prompt_abort_->setObjectName(QStringLiteral("promptAbort"));
+        l->addWidget(prompt_continue_);
+        l->addWidget(prompt_abort_);
+        connect(prompt_continue_, &QPushButton::clicked, this, [this] {
+            prompt_continue_->setEnabled(false);
+            prompt_note_->setText(tr("Continuing…"));
+            controller_.answerPrompt(true);
+        });
+        connect(prompt_abort_, &QPushButton::clicked, this, [this] {
+            controller_.answerPrompt(false);
+            controller_.abort(tr("aborted by the operator"));
+        });
+    }
+    prompt_banner_->hide();
+    root->addWidget(prompt_banner_);
+
+    fault_banner_ = new QFrame(this);
+    fault_banner_->setObjectName(QStringLiteral("faultBanner"));
+    {
+        auto *l = new QVBoxLayout(fault_banner_);
+        l->setContentsMargins(18, 12, 18, 12);
+        fault_headline_ = new QLabel(fault_banner_);
+        fault_headline_->setObjectName(QStringLiteral("faultHeadline"));
+        fault_text_ = new QLabel(fault_banner_);
+        fault_text_->setObjectName(QStringLiteral("faultText"));
+        fault_text_->setWordWrap(true);
+        l->addWidget(fault_headline_);
+        l->addWidget(fault_text_);
+    }
+    fault_banner_->hide();
+    root->addWidget(fault_banner_);
+
+    // ---- units | steps | devices ----
+    auto *middle = new QHBoxLayout;
+    middle->setSpacing(12);
+    QVBoxLayout *units_body = nullptr;
+    QFrame *units = panel(tr("Units on the fixture"), units_body, this);
+    auto *grid = new QGridLayout;
+    grid->setHorizontalSpacing(10);
+    grid->setVerticalSpacing(2);
+    const int n_slots = station_ ? int(station_->config.fixture_slots.size()) : 0;
+    for (int k = 0; k < n_slots; ++k) {
+        auto *label = new QLabel(tr("Slot %1").arg(k + 1), units);
+        label->setObjectName(QStringLiteral("slotLabel"));
+        auto *edit = new QLineEdit(units);
+        edit->setObjectName(QStringLiteral("serial%1").arg(k));
+        edit->setPlaceholderText(tr("scan serial number"));
+        edit->setMinimumWidth(260);
+        auto *err = new QLabel(units);
+        err->setObjectName(QStringLiteral("serialError%1").arg(k));
+        err->setWordWrap(true);
+        err->hide();
+        grid->addWidget(label, 2 * k, 0);
+        grid->addWidget(edit, 2 * k, 1);
+        grid->addWidget(err, 2 * k + 1, 1);
+        connect(edit, &QLineEdit::returnPressed, this, [this, k] { onReturn(k); });
+        connect(edit, &QLineEdit::textEdited, this, [this, k] {
+            serial_errors_[std::size_t(k)]->hide();
+            serials_[std::size_t(k)]->setProperty("refused", false);
+            serials_[std::size_t(k)]->style()->polish(serials_[std::size_t(k)]);
+        });
+        serials_.push_back(edit);
+        serial_errors_.push_back(err);
+    }
+    units_body->addLayout(grid);
+    units_body->addStretch(1);
+    auto *buttons = new QHBoxLayout;
+    start_ = new QPushButton(tr("START"), units);
+    start_->setObjectName(QStringLiteral("start"));
+    abort_ = new QPushButton(tr("ABORT"), units);
+    abort_->setObjectName(QStringLiteral("abort"));
+    buttons->addWidget(start_, 3);
+    buttons->addWidget(abort_, 2);
+    units_body->addLayout(buttons);
+    connect(start_, &QPushButton::clicked, this, &OperatorView::onStart);
+    connect(abort_, &QPushButton::clicked, this, [this] { controller_.abort(tr("aborted by the operator")); });
+    middle->addWidget(units, 4);
+
+    QVBoxLayout *steps_body = nullptr;
+    QFrame *steps = panel(tr("Steps"), steps_body, this);
+    steps_ = new StepList(steps);
+    steps_->setObjectName(QStringLiteral("steps"));
+    steps_body->addWidget(steps_, 1);
+    progress_ = new QProgressBar(steps);
+    progress_->setObjectName(QStringLiteral("progress"));
+    connect(steps_, &StepList::doneChanged, progress_, [this](int done, int) { progress_->setValue(done); });
+    steps_body->addWidget(progress_);
+    auto *below = new QHBoxLayout;
+    time_left_ = new QLabel(steps);
+    time_left_->setObjectName(QStringLiteral("timeLeft"));
+    state_ = new QLabel(steps);
+    state_->setObjectName(QStringLiteral("stateLabel"));
+    below->addWidget(time_left_, 1);
+    below->addWidget(state_);
+    steps_body->addLayout(below);
+    middle->addWidget(steps, 5);
+
+    QVBoxLayout *dev_body = nullptr;
+    QFrame *devices = panel(tr("Devices"), dev_body, this);
+    table_status_ = new QLabel(devices);
+    table_status_->setObjectName(QStringLiteral("device"));
+    table_status_->setWordWrap(true);
+    dev_body->addWidget(table_status_);
+    for (int k = 0; k < n_slots; ++k) {
+        auto *l = new QLabel(devices);
+        l->setObjectName(QStringLiteral("device"));
+        l->setWordWrap(true);
+        dev_body->addWidget(l);
+        unit_status_.push_back(l);
+    }
+    dev_body->addStretch(1);
+    middle->addWidget(devices, 3);
+    root->addLayout(middle, 1);
+
+    // ---- results ----
+    results_ = new QFrame(this);
+    auto *rl = new QVBoxLayout(results_);
+    rl->setContentsMargins(0, 0, 0, 0);
+    summary_ = new QLabel(results_);
+    summary_->setObjectName(QStringLiteral("summary"));
+    summary_->setWordWrap(true);
+    rl->addWidget(summary_);
+    tiles_ = new QHBoxLayout;
+    tiles_->setSpacing(12);
+    rl->addLayout(tiles_);
+    results_->hide();
+    root->addWidget(results_);
+
+    resetSteps();
+    refreshDevices();
+    if (!load_error_.isEmpty())
+        showFault(tr("STATION NOT READY"), load_error_);
+    if (!serials_.empty())
+        serials_.front()->setFocus();
+}
+
+void OperatorView::resetSteps()
+{
+    steps_->reset(profile_ ? &*profile_ : nullptr);
+    progress_->setRange(0, std::max(1, steps_->count()));
+    progress_->setValue(0);
+    progress_->setFormat(tr("%v of %m steps"));
+    time_left_->clear();
+    state_->clear();
+}
+
+bool OperatorView::checkSlot(int k)
+{
+    QLineEdit *e = serials_[std::size_t(k)];
+    QLabel *err = serial_errors_[std::size_t(k)];
+    const QString s = e->text().trimmed();
+    QString why;
+    if (!s.isEmpty() && station_) {
+        const QRegularExpression re(QRegularExpression::anchoredPattern(station_->serial_pattern));
+        if (!re.match(s).hasMatch())
+            why = tr("Refused: not a serial number of this station (pattern %1)").arg(station_->serial_pattern);
+        for (int j = 0; j < k && why.isEmpty(); ++j)
+            if (serials_[std::size_t(j)]->text().trimmed() == s)
+                why = tr("Refused: already in slot %1").arg(j + 1);
+    }
+    err->setText(why);
+    err->setVisible(!why.isEmpty());
+    e->setProperty("refused", !why.isEmpty());
+    e->style()->polish(e);
+    return why.isEmpty();
+}
+
+void OperatorView::onReturn(int k)
+{
+    if (!checkSlot(k)) {
+        serials_[std::size_t(k)]->selectAll();
+        return;
+    }
+    if (std::size_t(k + 1) < serials_.size())
+        serials_[std::size_t(k + 1)]->setFocus();
+    else
+        start_->setFocus();
+}
+
+void OperatorView::onStart()
+{
+    if (controller_.running() || !station_ || !profile_)
+        return;
+    QStringList serials;
+    bool ok = true;
+    bool gap = false;
+    for (std::size_t k = 0; k < serials_.size(); ++k) {
+        ok = checkSlot(int(k)) && ok;
+        const QString s = serials_[k]->text().trimmed();
+        if (s.isEmpty()) {
+            gap = true;
+        } else if (gap) {
+            serial_errors_[k]->setText(tr("Refused: fill the slots in order (slot %1 is empty)").arg(serials.size() + 1));
+            serial_errors_[k]->show();
+            ok = false;
+        } else {
+            serials << s;
+        }
+    }
+    if (serials.isEmpty() && !serial_errors_.empty()) {
+        serial_errors_.front()->setText(tr("Scan the serial number of each unit on the fixture first"));
+        serial_errors_.front()->show();
+        serials_.front()->setFocus();
+        ok = false;
+    }
+    if (!ok)
+        return;
+    station::RunRequest rq;
+    rq.station_path = options_.station_path;
+    rq.profile = options_.profile;
+    rq.serials = serials;
+    rq.db_path = options_.db_path;
+    rq.recordings_parent = options_.recordings_parent;
+    station::PreparedRun prepared;
+    try {
+        prepared = station::prepareRun(rq);
+    } catch (const std::exception &e) {
+        showFault(tr("CANNOT START"), QString::fromUtf8(e.what()));
+        return;
+    }
+    station::SimulationOptions sim;
+    sim.enabled = simulate_->isChecked();
+    sim.seed = options_.sim_seed;
+    sim.extra_args = options_.sim_args;
+    sim.executable = options_.sim_executable;
+    station::Provenance prov{options_.operator_name.isEmpty() ? qEnvironmentVariable("USER", QStringLiteral("operator")) : options_.operator_name,
+                             options_.software_version, options_.source_revision};
+    simulated_run_ = sim.enabled;
+    resetSteps();
+    fault_banner_->hide();
+    prompt_banner_->hide();
+    results_->hide();
+    last_frames_.assign(serials_.size(), 0);
+    run_units_ = int(serials.size());
+    for (QLabel *l : unit_status_)
+        l->clear();
+    device_clock_.start();
+    last_device_ms_ = 0;
+    table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: connecting…"));
+    state_->setText(tr("Starting…"));
+    controller_.start(std::move(prepared), sim, prov);
+    setRunning(true);
+}
+
+void OperatorView::setRunning(bool running)
+{
+    const bool ready = station_.has_value() && profile_.has_value();
+    for (QLineEdit *e : serials_)
+        e->setEnabled(!running && ready);
+    start_->setEnabled(!running && ready);
+    abort_->setEnabled(running);
+    simulate_->setEnabled(!running);
+    if (running)
+        device_timer_->start();
+    else
+        device_timer_->stop();
+}
+
+void OperatorView::onEvent(const EngineEvent &e)
+{
+    switch (e.kind) {
+    case EngineEvent::Kind::State:
+        state_->setText(tr("State: %1").arg(QString::fromStdString(toString(e.state))));
+        // Off simulation the banner goes once the answer moved the run on; a
+        // simulated answer takes milliseconds, so there it stays up (with its
+        // note) until the next window starts, for the person watching.
+        if (!simulated_run_ && e.state != RunState::Orient && e.state != RunState::Connect && e.state != RunState::Preflight)
+            prompt_banner_->hide();
+        steps_->apply(e);
+        switch (e.state) {
+        case RunState::Preflight: table_status_->setText(tr("<span style='color:#1b873f'>●</span> Rate table: connected")); break;
+        case RunState::ComputeM: time_left_->setText(tr("Computing…")); break;
+        case RunState::SafeStop: table_status_->setText(tr("<span style='color:#ffb020'>●</span> Rate table: stopping")); break;
+        default: break;
+        }
+        break;
+    case EngineEvent::Kind::Progress:
+        prompt_banner_->hide();
+        steps_->apply(e);
+        time_left_->setText(tr("About %1 s of table time left").arg(std::lround(e.time_left_s)));
+        break;
+    case EngineEvent::Kind::Prompt:
+        prompt_text_->setText(QString::fromStdString(e.text));
+        prompt_note_->setText(simulated_run_ ? tr("Simulation: the simulated operator remounted the fixture and continued.")
+                                             : tr("Remount the fixture, then press Continue."));
+        prompt_continue_->setEnabled(!simulated_run_);
+        prompt_banner_->show();
+        emit promptShown(prompt_text_->text());
+        break;
+    case EngineEvent::Kind::Fault: showFault(tr("RUN STOPPED"), QString::fromStdString(e.text)); break;
+    case EngineEvent::Kind::UnitFailed:  // its tile says why; the stream's health shows in the devices panel
+    case EngineEvent::Kind::Info:
+    case EngineEvent::Kind::Warning: break;
+    }
+}
+
+void OperatorView::showFault(const QString &headline, const QString &text)
+{
+    fault_headline_->setText(headline);
+    fault_text_->setText(text);
+    fault_banner_->show();
+}
+
+void OperatorView::onFinished(const RunOutcome &o)
+{
+    setRunning(false);
+    // The session closed the ports with the run: say so, keep the drop counts.
+    for (std::size_t k = 0; k < unit_status_.size(); ++k) {
+        QString t = unit_status_[k]->text();
+        if (int(k) >= run_units_)
+            t.clear();
+        else if (t.contains(QLatin1String("streaming")))
+            t = tr("<span style='color:#9fb3c8'>●</span> Slot %1: port closed after the run, %2").arg(k + 1).arg(t.section(QLatin1String(", "), -1));
+        unit_status_[k]->setText(t.isEmpty() ? tr("<span style='color:#9fb3c8'>●</span> Slot %1: idle").arg(k + 1) : t);
+    }
+    prompt_banner_->hide();
+    if (!o.opened) {
+        showFault(tr("STATION FAULT"), o.error);
+        table_status_->setText(tr("<span style='color:#c62828'>●</span> Rate table: not connected"));
+        state_->clear();
+    } else {
+        const RunReport &r = o.report;
+        table_status_->setText(r.table_stopped ? tr("<span style='color:#1b873f'>●</span> Rate table: stopped")
+                                               : tr("<span style='color:#c62828'>●</span> Rate table: DID NOT CONFIRM THE STOP — %1").arg(QString::fromStdString(r.stop_error)));
+        if (r.status == RunStatus::Aborted) {
+            const auto has = [&](const char *c) { return std::find(r.failure_codes.begin(), r.failure_codes.end(), c) != r.failure_codes.end(); };
+            const QString headline = has("estop") ? tr("EMERGENCY STOP") : has("interlock") ? tr("INTERLOCK OPEN")
+                                     : has("operator_abort") ? tr("RUN ABORTED") : tr("STATION FAULT");
+            showFault(headline, QString::fromStdString(r.message) + (r.table_stopped ? tr("  —  the table is stopped.") : QString()));
+        } else {
+            fault_banner_->hide();
+        }
+        steps_->finish(r.table_stopped);  // the stop step: the table stopped, the outcome recorded
+        time_left_->clear();
+        state_->setText(tr("State: %1").arg(QString::fromStdString(toString(r.final_state))));
+    }
+    showTiles(o);
+    emit runFinished(o);
+}
+
+void OperatorView::showTiles(const RunOutcome &o)
+{
+    while (QLayoutItem *it = tiles_->takeAt(0)) {
+        delete it->widget();
+        delete it;
+    }
+    const RunReport &r = o.report;
+    const QString status = !o.opened ? tr("NOT RUN") : r.status == RunStatus::Passed ? tr("PASSED") : r.status == RunStatus::Failed ? tr("FAILED") : tr("ABORTED");
+    const auto passed = std::count_if(r.units.begin(), r.units.end(), [](const UnitAnalysis &u) { return u.pass; });
+    summary_->setText((r.units.empty() ? tr("Run %1  ·  no unit was judged").arg(status)
+                                       : tr("Run %1  ·  %2 of %3 units passed").arg(status).arg(passed).arg(o.serials.size())) +
+                      QStringLiteral("<br><span style='font-size:11pt; font-weight:400; color:#52606d'>%1</span>")
+                          .arg(o.opened && !r.run_id.empty() ? tr("run %1, recorded in %2").arg(QString::fromStdString(r.run_id), o.db_path).toHtmlEscaped()
+                                                             : tr("not recorded")));
+    for (qsizetype k = 0; k < o.serials.size(); ++k) {
+        const UnitAnalysis *a = nullptr;
+        for (const UnitAnalysis &u : r.units)
+            if (u.slot == int(k))
+                a = &u;
+        tiles_->addWidget(new ResultTile(int(k), o.serials[k], a, r.message.empty() ? o.error : QString::fromStdString(r.message), results_), 1);
+    }
+    results_->show();
+}
+
+void OperatorView::refreshDevices()
+{
+    const std::vector<devices::ReaderStatus> st = controller_.unitStatus();
+    const qint64 now_ms = device_clock_.isValid() ? device_clock_.elapsed() : 0;
+    const double dt_s = double(now_ms - last_device_ms_) * 1e-3;
+    for (std::size_t k = 0; k < unit_status_.size(); ++k) {
+        QString text;
+        if (k >= st.size()) {
+            if (controller_.running())
+                text = int(k) < run_units_ ? tr("<span style='color:#9fb3c8'>●</span> Slot %1: opening the port…").arg(k + 1)
+                                           : tr("<span style='color:#9fb3c8'>●</span> Slot %1: not in use").arg(k + 1);
+            else if (unit_status_[k]->text().isEmpty())
+                text = tr("<span style='color:#9fb3c8'>●</span> Slot %1: idle").arg(k + 1);
+            else
+                continue;  // the last run's status stays until the next start
+        } else {
+            const devices::ReaderStatus &s = st[k];
+            const std::uint64_t frames = s.counters.frames_ok;
+            const double hz = dt_s > 0.2 && k < last_frames_.size() ? double(frames - std::min(frames, last_frames_[k])) / dt_s : 0;
+            if (k < last_frames_.size())
+                last_frames_[k] = frames;
+            const bool streaming = s.open && !s.silent && !s.vanished;
+            text = streaming ? tr("<span style='color:#1b873f'>●</span> Slot %1: streaming  %2 frames/s, %3 dropped").arg(k + 1).arg(std::lround(hz)).arg(s.counters.dropped_frames)
+                             : tr("<span style='color:#c62828'>●</span> Slot %1: %2").arg(k + 1).arg(s.vanished ? tr("port vanished") : s.silent ? tr("silent") : s.error.isEmpty() ? tr("not open") : s.error.toHtmlEscaped());
+        }
+        unit_status_[k]->setText(text);
+    }
+    if (dt_s > 0.2)
+        last_device_ms_ = now_ms;
+    if (!controller_.running() && table_status_->text().isEmpty())
+        table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: idle"));
+}
+
+}  // namespace imualign::ui
