@@ -125,6 +125,16 @@ void StoreRunSink::finish(const RunReport &report)
     }
     if (raw_data_)
         o.raw_data = raw_data_();
+    // The rate table's identity as read at Connect (model, firmware, map), for
+    // certificates: schema 1 has no column for it, so it is an event of the run
+    // (outside the chain hash). Losing it must not lose the run's outcome.
+    if (!report.table.identity.empty()) {
+        try {
+            store_.addEvent(uuid_, QStringLiteral("table-identity"), QStringLiteral("station"),
+                            QString::fromStdString(report.table.identity));
+        } catch (const StoreError &) {
+        }
+    }
     store_.finishRun(uuid_, o);
 }
 
