@@ -10,6 +10,7 @@ add_library(db STATIC
   central_config.cpp
   postgres_store.cpp
   replicator.cpp
+  sqlite_details.cpp
 )
 add_library(imualign::db ALIAS db)
 target_include_directories(db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

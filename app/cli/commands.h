@@ -16,5 +16,6 @@ int runTable(const QStringList &args);
 int runRecord(const QStringList &args);
 int runRun(const QStringList &args);
 int runAnalyze(const QStringList &args);
+int runReport(const QStringList &args);
 
 }  // namespace imualign::cli

@@ -38,6 +38,7 @@ constexpr Verb kVerbs[] = {
     {"db", "results database: history, export, stats, check; sync to the central database", imualign::cli::runDb},
     {"table", "manual rate-table control: status, enable, disable, rate, position, stop", imualign::cli::runTable},
     {"record", "static capture of every fixture slot into raw recordings", imualign::cli::runRecord},
+    {"report", "a unit's calibration certificate or a run's report as PDF", imualign::cli::runReport},
 };
 
 void printUsage(std::FILE *to)
@@ -58,6 +59,8 @@ void printError(const char *verb, const char *message)
 // offscreen platform unless the caller chose one; all others stay QtCore only.
 bool wantsGui(int argc, char *argv[])
 {
+    if (argc > 1 && std::strcmp(argv[1], "report") == 0)  // PDF pages: fonts and QPdfWriter
+        return true;
     for (int i = 1; i < argc; ++i)
         if (std::strcmp(argv[i], "--plot") == 0 || std::strncmp(argv[i], "--plot=", 7) == 0)
             return true;

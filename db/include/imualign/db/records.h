@@ -172,6 +172,29 @@ struct StatsReport {
     double retestRate() const { return serials_tested ? double(serials_retested) / double(serials_tested) : 0.0; }
 };
 
+// One run in full, as stored (reports and certificates read it).
+struct RunEvent {
+    QDateTime time_utc;
+    QString kind;     // e.g. "run-start", "prompt", "mounted", "unit_failed", "table-identity", "run-end"
+    QString actor;    // operator name, "engine" or "station"
+    QString message;
+};
+
+struct RunDetails {
+    RunHeader header;                  // uuid, provenance, started_utc; units with part number and model
+    QDateTime ended_utc;               // invalid while running
+    RunStatus status = RunStatus::Running;
+    QStringList failure_codes;
+    QString failure_message;
+    std::optional<qint64> chain_seq;   // empty while running
+    QString chain_hash;
+    std::vector<UnitResult> units;     // one per unit of the run, slot order: verdict and reason always,
+                                       // has_matrix false when it has no results row
+    std::vector<StepRecord> steps;     // by slot, then seq (seq 0: the static capture)
+    std::vector<RunEvent> events;      // in the order they were logged
+    std::vector<RawDataRef> raw_data;  // by slot
+};
+
 struct CheckReport {
     bool integrity_ok = false;
     QString integrity_message;

@@ -60,6 +60,13 @@ public:
         return r;
     }
     virtual CheckReport check() const = 0;
+    // A run with everything under it (units, steps, results, events, raw-data
+    // references); nullopt when no run has this uuid. Not pure so that a store
+    // without it still builds: the default throws StoreError.
+    virtual std::optional<RunDetails> runDetails(const QString &uuid) const
+    {
+        throw StoreError(QStringLiteral("run details of '%1': not supported by this store").arg(uuid));
+    }
 };
 
 }  // namespace imualign::db

@@ -70,6 +70,7 @@ public:
     std::vector<Distribution> distributions(const StatsFilter &filter) const override;
     std::pair<qint64, qint64> retests(const StatsFilter &filter) const override;
     CheckReport check() const override;
+    std::optional<RunDetails> runDetails(const QString &uuid) const override;  // sqlite_details.cpp
 
     // Runs marked aborted by the crash-recovery rule when this store opened.
     const QStringList &recoveredRuns() const { return recovered_; }

@@ -1,0 +1,536 @@
+#include "report_pdf.h"
+
+#include "report_layout.h"
+
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+
+#include <algorithm>
+#include <cmath>
+
+namespace imualign::cli {
+namespace {
+
+using namespace palette;
+
+const char *kAxes = "xyz";
+
+QString f6(double v) { return QString::number(v, 'f', 6); }
+QString fx(double v, int d) { return QString::number(v, 'f', d); }
+QString shortHash(const QString &h) { return h.isEmpty() ? QStringLiteral("-") : h.left(16) + QStringLiteral("..."); }
+QString orDash(const QString &s) { return s.isEmpty() ? QStringLiteral("-") : s; }
+
+QString versionText(const db::RunHeader &h)
+{
+    return QStringLiteral("imualign %1 (source %2)").arg(h.software_version, h.source_revision);
+}
+
+// Lays the document out twice (count, then draw); returns the page count or 0.
+int render(QIODevice &out, PaperSize paper, const QString &title, const PageLayout::Decorate &header,
+           const PageLayout::Decorate &footer, const std::function<void(PageLayout &)> &body)
+{
+    QPdfWriter w(&out);
+    w.setPageSize(QPageSize(paper == PaperSize::A4 ? QPageSize::A4 : QPageSize::Letter));
+    w.setPageMargins(QMarginsF(0, 0, 0, 0));
+    w.setResolution(1200);
+    w.setTitle(title);
+    w.setCreator(QStringLiteral("imualign " IMUALIGN_VERSION));
+    int pages = 0;
+    {
+        PageLayout dry(w, nullptr, 0, header, footer);
+        body(dry);
+        dry.finish();
+        pages = dry.page();
+    }
+    QPainter p;
+    if (!p.begin(&w))
+        return 0;
+    p.setRenderHint(QPainter::Antialiasing);
+    PageLayout l(w, &p, pages, header, footer);
+    body(l);
+    l.finish();
+    return p.end() ? pages : 0;
+}
+
+// The band at the top of every page.
+void pageHeader(PageLayout &l, const QString &kind, const QString &reference)
+{
+    const QFont brand = l.font(10, true);
+    const QFont small = l.font(7, false);
+    const QFont kindf = l.font(12, true);
+    l.fill(QRectF(0, 0, l.pageWidth(), 5), kBrand);
+    const double y = l.y;
+    l.text(QRectF(l.left(), y, 200, 14), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("imualign"), brand, kBrand);
+    l.text(QRectF(l.left(), y + 13, 260, 10), Qt::AlignLeft | Qt::AlignVCenter,
+           QStringLiteral("MEMS IMU gyroscope alignment test station"), small, kMuted);
+    l.text(QRectF(l.right() - 300, y, 300, 16), Qt::AlignRight | Qt::AlignVCenter, kind, kindf, kBrand);
+    l.text(QRectF(l.right() - 300, y + 14, 300, 10), Qt::AlignRight | Qt::AlignVCenter, reference, small, kMuted);
+    l.y = y + 28;
+    l.line(QPointF(l.left(), l.y), QPointF(l.right(), l.y), 0.6, kRule);
+    l.y += 10;
+}
+
+void pageFooter(PageLayout &l, int page, int pages, const QString &left_text, const QString &second_line)
+{
+    const QFont small = l.font(6.5, false);
+    const QFont mono = l.font(6, false, true);
+    const double y = l.bottom() + 10;
+    l.line(QPointF(l.left(), y), QPointF(l.right(), y), 0.4, kRule);
+    l.text(QRectF(l.left(), y + 3, l.width() - 110, 9), Qt::AlignLeft | Qt::AlignTop, left_text, small, kMuted);
+    l.text(QRectF(l.left(), y + 12, l.width() - 110, 9), Qt::AlignLeft | Qt::AlignTop, second_line, mono, kMuted);
+    l.text(QRectF(l.right() - 100, y + 3, 100, 10), Qt::AlignRight | Qt::AlignTop,
+           pages > 0 ? QStringLiteral("Page %1 of %2").arg(page).arg(pages) : QStringLiteral("Page %1").arg(page), l.font(7, true), kMuted);
+}
+
+// A coloured verdict box at (x, y).
+void badge(PageLayout &l, const QRectF &r, const QString &word, const QColor &c, const QString &caption)
+{
+    l.fill(r, c);
+    l.text(QRectF(r.left(), r.top() + 3, r.width(), r.height() * 0.62), Qt::AlignCenter, word, l.font(17, true), Qt::white);
+    l.text(QRectF(r.left(), r.top() + r.height() * 0.62, r.width(), r.height() * 0.3), Qt::AlignCenter, caption, l.font(6.5, false),
+           Qt::white);
+}
+
+QColor verdictColor(db::Verdict v) { return v == db::Verdict::Pass ? kPass : v == db::Verdict::Pending ? kWarn : kFail; }
+QColor statusColor(db::RunStatus s) { return s == db::RunStatus::Passed ? kPass : s == db::RunStatus::Running ? kWarn : kFail; }
+
+// A 3x3 matrix with its expanded uncertainty, one row per gyro.
+void matrixTable(PageLayout &l, const Eigen::Matrix3d &m, const Eigen::Matrix3d &u, const QString &row_prefix, const QString &col_prefix)
+{
+    std::vector<TableColumn> cols = {{QString(), 52, Qt::AlignLeft}};
+    for (int j = 0; j < 3; ++j) {
+        cols.push_back({QStringLiteral("%1%2").arg(col_prefix).arg(QChar(kAxes[j])), 0, Qt::AlignRight});
+        cols.push_back({QStringLiteral("U (k = 2)"), 0, Qt::AlignRight});
+    }
+    std::vector<TableRow> rows;
+    for (int i = 0; i < 3; ++i) {
+        TableRow r{{QStringLiteral("%1%2").arg(row_prefix).arg(QChar(kAxes[i])), kMuted, false}};
+        for (int j = 0; j < 3; ++j) {
+            r.push_back({f6(m(i, j)), kInk, i == j});
+            r.push_back({f6(kCoverageFactor * u(i, j)), kMuted, false});
+        }
+        rows.push_back(r);
+    }
+    l.table(cols, rows, 8.5);
+}
+
+QString passText(bool ok) { return ok ? QStringLiteral("PASS") : QStringLiteral("FAIL"); }
+
+void certificateBody(PageLayout &l, const CertificateData &c)
+{
+    const db::RunHeader &h = c.run.header;
+    const db::UnitResult &r = c.result;
+    const QFont body = l.font(8.5);
+    const QFont note = l.font(7.5);
+
+    // ---- title and summary ----
+    l.text(QRectF(l.left(), l.y, l.width(), 24), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("Certificate of Calibration"),
+           l.font(19, true), kInk);
+    l.y += 24;
+    l.text(QRectF(l.left(), l.y, l.width(), 12), Qt::AlignLeft | Qt::AlignVCenter,
+           QStringLiteral("Gyroscope response and alignment matrix of a MEMS inertial measurement unit"), l.font(9), kMuted);
+    l.y += 18;
+    const QRectF sum(l.left(), l.y, l.width(), 46);
+    l.fill(sum, kShade);
+    const double bw = 112;
+    const double cw = (sum.width() - bw - 12) / 3;
+    auto cell = [&](int k, const QString &cap, const QString &value, double size) {
+        const double x = sum.left() + 10 + k * cw;
+        l.text(QRectF(x, sum.top() + 7, cw - 8, 10), Qt::AlignLeft | Qt::AlignVCenter, cap, l.font(7), kMuted);
+        l.text(QRectF(x, sum.top() + 18, cw - 8, 22), Qt::AlignLeft | Qt::AlignVCenter, value, l.font(size, true), kInk);
+    };
+    cell(0, QStringLiteral("Serial number"), c.unit.serial, 13);
+    cell(1, QStringLiteral("Model / part number"),
+         QStringLiteral("%1 / %2").arg(orDash(c.unit.model), orDash(c.unit.part_number)), 9.5);
+    cell(2, QStringLiteral("Date of calibration"), h.started_utc.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")), 9.5);
+    badge(l, QRectF(sum.right() - bw, sum.top(), bw, sum.height()), db::toString(r.verdict).toUpper(), verdictColor(r.verdict),
+          QStringLiteral("verdict against limits %1").arg(h.limits_version));
+    l.y += sum.height() + 4;
+    if (h.sim_seed)
+        l.paragraph(QStringLiteral("SIMULATED STATION: this record comes from the simulator (seed %1); it is not a calibration of "
+                                   "physical hardware.")
+                        .arg(*h.sim_seed),
+                    l.font(7.5, true), kWarn);
+
+    // ---- 1 identification ----
+    l.heading(QStringLiteral("1  Identification and conditions"));
+    const QString ended = c.run.ended_utc.isValid() ? utcText(c.run.ended_utc) : QStringLiteral("(run not finished)");
+    l.keyValues({{QStringLiteral("Serial number"), c.unit.serial},
+                 {QStringLiteral("Part number"), c.unit.part_number.isEmpty() ? QStringLiteral("not recorded") : c.unit.part_number},
+                 {QStringLiteral("Model"), c.unit.model.isEmpty() ? QStringLiteral("not recorded") : c.unit.model},
+                 {QStringLiteral("Station"), h.station_id},
+                 {QStringLiteral("Fixture, slot"), QStringLiteral("%1, slot %2 (slots 0-%3)").arg(h.fixture_id).arg(c.unit.slot).arg(h.fixture_slots - 1)},
+                 {QStringLiteral("Rate table"), c.table_identity.isEmpty() ? QStringLiteral("not recorded for this run") : c.table_identity},
+                 {QStringLiteral("Operator"), h.operator_name},
+                 {QStringLiteral("Run"), h.uuid},
+                 {QStringLiteral("Started"), utcText(h.started_utc)},
+                 {QStringLiteral("Ended"), ended},
+                 {QStringLiteral("Run status"), db::toString(c.run.status)},
+                 {QStringLiteral("Software"), versionText(h)},
+                 {QStringLiteral("Profile"), QStringLiteral("%1, version %2").arg(h.profile_name, h.profile_version)},
+                 {QStringLiteral("Limits"), QStringLiteral("version %1").arg(h.limits_version)}},
+                2, 62);
+
+    if (!r.has_matrix) {
+        l.heading(QStringLiteral("2  Result"));
+        l.paragraph(QStringLiteral("No response matrix was determined for this unit. Reason: %1").arg(orDash(r.failure_reason)), body, kFail);
+    } else {
+        // ---- 2 M ----
+        l.heading(QStringLiteral("2  Measured response matrix M"));
+        l.paragraph(QStringLiteral("G = M w + b: the gyro outputs G (unit frame, deg/s) for a table rate w (reference frame). "
+                                   "U is the expanded uncertainty U = k u with coverage factor k = 2 (about 95 % coverage for a "
+                                   "normal distribution); the database holds the standard uncertainties u."),
+                    note, kMuted);
+        matrixTable(l, r.M, r.M_u, QStringLiteral("gyro "), QStringLiteral("w"));
+
+        // ---- 3 M^-1 ----
+        l.heading(QStringLiteral("3  Alignment matrix M^-1 (to apply: w = M^-1 (G - b))"));
+        matrixTable(l, r.M_inv, c.alignment.A_u, QStringLiteral("w"), QStringLiteral("gyro "));
+        l.paragraph(QStringLiteral("U of M^-1 propagated to first order from M's uncertainties (dA = -A dM A)."), note, kMuted);
+
+        // ---- 4 angles and scale ----
+        l.heading(QStringLiteral("4  Misalignment angles, scale errors and bias (before correction)"));
+        const MisalignmentDecomposition &d = c.decomposition;
+        std::vector<TableRow> angles, scales;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                if (i != j)
+                    angles.push_back({{QStringLiteral("phi_%1%2").arg(QChar(kAxes[i])).arg(QChar(kAxes[j]))},
+                                      {QStringLiteral("gyro %1 toward %2").arg(QChar(kAxes[i])).arg(QChar(kAxes[j])), kMuted},
+                                      {fx(r.phi_deg(i, j), 4)},
+                                      {fx(kCoverageFactor * d.phi_u_deg(i, j), 4), kMuted}});
+        for (int i = 0; i < 3; ++i)
+            scales.push_back({{QStringLiteral("gyro %1").arg(QChar(kAxes[i]))},
+                              {fx(r.scale_error_ppm[i], 1)},
+                              {fx(kCoverageFactor * d.scale_error_u_ppm[i], 1), kMuted}});
+        for (int i = 0; i < 3; ++i)
+            scales.push_back({{QStringLiteral("bias %1 (deg/s)").arg(QChar(kAxes[i])), kMuted}, {f6(r.bias_dps[i])}, {QString()}});
+        l.ensure(6 * 15 + 30);
+        const double gap = 18;
+        const double wl = l.width() * 0.56;
+        const double y0 = l.y;
+        l.table({{QStringLiteral("Angle"), 40, Qt::AlignLeft},
+                 {QString(), 0, Qt::AlignLeft},
+                 {QStringLiteral("Value (deg)"), 62, Qt::AlignRight},
+                 {QStringLiteral("U (k = 2)"), 56, Qt::AlignRight}},
+                angles, 8.5, l.left(), wl);
+        const double y_left = l.y;
+        l.y = y0;
+        l.table({{QStringLiteral("Scale error"), 0, Qt::AlignLeft},
+                 {QStringLiteral("Value (ppm)"), 62, Qt::AlignRight},
+                 {QStringLiteral("U (k = 2)"), 52, Qt::AlignRight}},
+                scales, 8.5, l.left() + wl + gap, l.width() - wl - gap);
+        l.y = std::max(l.y, y_left);
+    }
+
+    // ---- 5 verification and criteria ----
+    // Section 5 on one page: the verification and the criteria read together.
+    l.ensure(40 + 15.0 * double(c.verification.size() + 1) + 15 * 6 + 70);
+    l.heading(QStringLiteral("5  Verification with M^-1 applied, and acceptance criteria"));
+    const std::optional<Profile> &prof = c.profile.profile;
+    if (r.has_matrix) {
+        std::vector<TableRow> rows;
+        for (const VerificationRow &v : c.verification) {
+            const bool ok = !prof || (v.misalignment_deg <= prof->limits.max_residual_misalignment_deg &&
+                                      std::abs(v.scale_error_ppm) <= prof->limits.max_residual_scale_error_ppm);
+            rows.push_back({{QStringLiteral("about %1").arg(v.axis)},
+                            {fx(v.rate_dps, 1)},
+                            {fx(v.misalignment_deg, 4)},
+                            {prof ? fx(prof->limits.max_residual_misalignment_deg, 4) : QStringLiteral("n/a"), kMuted},
+                            {fx(v.scale_error_ppm, 1)},
+                            {prof ? fx(prof->limits.max_residual_scale_error_ppm, 1) : QStringLiteral("n/a"), kMuted},
+                            {prof ? passText(ok) : QStringLiteral("-"), prof ? (ok ? kPass : kFail) : kMuted, true}});
+        }
+        if (!rows.empty())
+            l.table({{QStringLiteral("Verification rotation"), 0, Qt::AlignLeft},
+                     {QStringLiteral("Rate (deg/s)"), 58, Qt::AlignRight},
+                     {QStringLiteral("Residual misalignment (deg)"), 78, Qt::AlignRight},
+                     {QStringLiteral("Limit (deg)"), 52, Qt::AlignRight},
+                     {QStringLiteral("Residual scale error (ppm)"), 78, Qt::AlignRight},
+                     {QStringLiteral("Limit (ppm)"), 52, Qt::AlignRight},
+                     {QStringLiteral("Result"), 44, Qt::AlignCenter}},
+                    rows, 8);
+        else
+            l.paragraph(QStringLiteral("No verification windows are stored for this unit."), body, kMuted);
+
+        // The criteria of the verdict, as the profile states them.
+        std::vector<TableRow> crit;
+        auto add = [&](const QString &what, double value, int dec, std::optional<double> limit, bool abs_compare, const QString &unit) {
+            const bool ok = !limit || (abs_compare ? std::abs(value) <= *limit : value <= *limit);
+            crit.push_back({{what},
+                            {fx(value, dec)},
+                            {limit ? fx(*limit, dec) : QStringLiteral("n/a"), kMuted},
+                            {unit, kMuted},
+                            {limit ? passText(ok) : QStringLiteral("-"), limit ? (ok ? kPass : kFail) : kMuted, true}});
+        };
+        auto lim = [&](double ProfileLimits::*m) { return prof ? std::optional<double>(prof->limits.*m) : std::nullopt; };
+        if (r.residual_misalignment_deg)
+            add(QStringLiteral("Residual misalignment after correction, largest (stored)"), *r.residual_misalignment_deg, 4,
+                lim(&ProfileLimits::max_residual_misalignment_deg), false, QStringLiteral("deg"));
+        if (r.residual_scale_error_ppm)
+            add(QStringLiteral("Residual scale error after correction, largest |.| (stored)"), *r.residual_scale_error_ppm, 1,
+                lim(&ProfileLimits::max_residual_scale_error_ppm), true, QStringLiteral("ppm"));
+        add(QStringLiteral("Standard uncertainty of a misalignment angle, largest"), c.decomposition.phi_u_deg.maxCoeff(), 4,
+            lim(&ProfileLimits::max_uncertainty_deg), false, QStringLiteral("deg"));
+        add(QStringLiteral("Misalignment before correction, largest |phi|"), r.phi_deg.cwiseAbs().maxCoeff(), 4,
+            lim(&ProfileLimits::max_misalignment_deg), false, QStringLiteral("deg"));
+        add(QStringLiteral("Scale error before correction, largest |.|"), r.scale_error_ppm.cwiseAbs().maxCoeff(), 1,
+            lim(&ProfileLimits::max_scale_error_ppm), false, QStringLiteral("ppm"));
+        l.table({{QStringLiteral("Criterion"), 0, Qt::AlignLeft},
+                 {QStringLiteral("Value"), 70, Qt::AlignRight},
+                 {QStringLiteral("Limit"), 70, Qt::AlignRight},
+                 {QStringLiteral("Unit"), 36, Qt::AlignLeft},
+                 {QStringLiteral("Result"), 44, Qt::AlignCenter}},
+                crit, 8);
+    }
+    l.paragraph(QStringLiteral("Limits: %1.").arg(c.profile.note), note, c.profile.profile ? kMuted : kWarn);
+    const QString verdict_line =
+        r.verdict == db::Verdict::Pass
+            ? QStringLiteral("Verdict: PASS. Every criterion of limits version %1 is met.").arg(h.limits_version)
+            : QStringLiteral("Verdict: %1. Reason: %2").arg(db::toString(r.verdict).toUpper(), orDash(r.failure_reason));
+    l.paragraph(verdict_line, l.font(9, true), verdictColor(r.verdict));
+
+    // ---- 6 Allan ----
+    l.heading(QStringLiteral("6  Noise of the static capture (overlapping Allan deviation)"));
+    if (c.allan.noise) {
+        l.allanPlot(*c.allan.noise, r.averaging_time_s, 190);
+        QString s = QStringLiteral("Recomputed from the unit's raw recording: %1 samples at %2 Hz").arg(c.allan.samples)
+                        .arg(c.allan.noise->sample_rate_hz, 0, 'f', 1);
+        if (c.allan.samples_db >= 0)
+            s += c.allan.samples_db == c.allan.samples ? QStringLiteral(" (as stored for the static step)")
+                                                       : QStringLiteral(" (the stored static step has %1: differs)").arg(c.allan.samples_db);
+        s += QStringLiteral("; %1; %2").arg(c.allan.note, c.raw.text());
+        l.paragraph(s, note, c.allan.samples_db == c.allan.samples ? kMuted : kWarn);
+    } else {
+        l.paragraph(c.allan.note, l.font(8.5, true), kWarn);
+    }
+    QString stored = QStringLiteral("Stored noise summary (worst gyro): ARW %1 deg/sqrt(h), bias instability %2 deg/h; averaging time %3 s.")
+                         .arg(r.arw_deg_per_rt_h ? fx(*r.arw_deg_per_rt_h, 4) : QStringLiteral("-"),
+                              r.bias_instability_dph ? fx(*r.bias_instability_dph, 3) : QStringLiteral("-"),
+                              r.averaging_time_s ? QString::number(*r.averaging_time_s, 'g', 6) : QStringLiteral("-"));
+    l.paragraph(stored, note, kInk);
+
+    // ---- 7 record ----
+    l.heading(QStringLiteral("7  Record and traceability"));
+    const QFont mono = l.font(7, false, true);
+    l.keyValues({{QStringLiteral("Content SHA-256"), c.content_sha256},
+                 {QStringLiteral("Run chain hash"), orDash(c.run.chain_hash)},
+                 {QStringLiteral("Profile SHA-256"), h.profile_sha256},
+                 {QStringLiteral("Station config"), h.station_config_sha256},
+                 {QStringLiteral("Raw recording"), c.raw.path.isEmpty() ? QStringLiteral("none") : c.raw.path},
+                 {QStringLiteral("Raw SHA-256"), orDash(c.raw.sha256_db)}},
+                1, 80);
+    l.paragraph(QStringLiteral("The content SHA-256 is the hash of the canonical text of this record (imualign-certificate-v1: the "
+                               "stored fields shown here, numbers to 17 significant digits); `imualign report unit %1 --run %2 --json` "
+                               "prints it and the text, so the page can be matched to the database. The run chain hash is checked by "
+                               "`imualign db check`.")
+                    .arg(c.unit.serial, h.uuid),
+                note, kMuted);
+    (void)mono;
+    l.ensure(40);
+    l.y += 16;
+    const double half = l.width() / 2 - 10;
+    l.line(QPointF(l.left(), l.y + 12), QPointF(l.left() + half, l.y + 12), 0.5, kInk);
+    l.line(QPointF(l.left() + half + 20, l.y + 12), QPointF(l.right(), l.y + 12), 0.5, kInk);
+    l.text(QRectF(l.left(), l.y + 14, half, 10), Qt::AlignLeft, QStringLiteral("Calibrated by: %1 (operator)").arg(h.operator_name), note, kMuted);
+    l.text(QRectF(l.left() + half + 20, l.y + 14, half, 10), Qt::AlignLeft, QStringLiteral("Reviewed / approved (name, date)"), note, kMuted);
+    l.y += 28;
+}
+
+}  // namespace
+
+int writeCertificatePdf(QIODevice &out, const CertificateData &c, PaperSize paper)
+{
+    const QString number = QStringLiteral("No. %1-S%2").arg(c.run.header.uuid.left(8).toUpper()).arg(c.unit.slot);
+    const QString footer_left = QStringLiteral("Certificate %1, serial %2").arg(number, c.unit.serial);
+    const QString footer_mid = QStringLiteral("content SHA-256 %1").arg(c.content_sha256);  // full: the page matches the record
+    return render(
+        out, paper, QStringLiteral("Calibration certificate %1").arg(c.unit.serial),
+        [&](PageLayout &l, int, int) { pageHeader(l, QStringLiteral("CALIBRATION CERTIFICATE"), QStringLiteral("Certificate %1").arg(number)); },
+        [&](PageLayout &l, int page, int pages) { pageFooter(l, page, pages, footer_left, footer_mid); },
+        [&](PageLayout &l) { certificateBody(l, c); });
+}
+
+namespace {
+
+void runBody(PageLayout &l, const RunReportData &d)
+{
+    const db::RunDetails &run = d.run;
+    const db::RunHeader &h = run.header;
+    const QFont note = l.font(7.5);
+
+    l.text(QRectF(l.left(), l.y, l.width() - 130, 22), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("Calibration run report"),
+           l.font(17, true), kInk);
+    l.text(QRectF(l.left(), l.y + 22, l.width() - 130, 12), Qt::AlignLeft | Qt::AlignVCenter,
+           QStringLiteral("Run %1 on station %2").arg(h.uuid, h.station_id), l.font(8.5), kMuted);
+    int passed = 0;
+    for (const db::UnitResult &u : run.units)
+        passed += u.verdict == db::Verdict::Pass ? 1 : 0;
+    badge(l, QRectF(l.right() - 120, l.y, 120, 40), db::toString(run.status).toUpper(), statusColor(run.status),
+          QStringLiteral("%1 of %2 units passed").arg(passed).arg(run.units.size()));
+    l.y += 46;
+    if (h.sim_seed)
+        l.paragraph(QStringLiteral("SIMULATED STATION (seed %1).").arg(*h.sim_seed), l.font(7.5, true), kWarn);
+
+    l.heading(QStringLiteral("Run"));
+    const qint64 duration_s = run.ended_utc.isValid() ? h.started_utc.secsTo(run.ended_utc) : -1;
+    l.keyValues({{QStringLiteral("Station"), h.station_id},
+                 {QStringLiteral("Fixture"), QStringLiteral("%1 (%2 slots)").arg(h.fixture_id).arg(h.fixture_slots)},
+                 {QStringLiteral("Operator"), h.operator_name},
+                 {QStringLiteral("Rate table"), d.table_identity.isEmpty() ? QStringLiteral("not recorded for this run") : d.table_identity},
+                 {QStringLiteral("Started"), utcText(h.started_utc)},
+                 {QStringLiteral("Ended"), run.ended_utc.isValid() ? utcText(run.ended_utc) : QStringLiteral("(not finished)")},
+                 {QStringLiteral("Duration"), duration_s >= 0 ? QStringLiteral("%1 s").arg(duration_s) : QStringLiteral("-")},
+                 {QStringLiteral("Software"), versionText(h)},
+                 {QStringLiteral("Profile"), QStringLiteral("%1, version %2 (SHA-256 %3)").arg(h.profile_name, h.profile_version, shortHash(h.profile_sha256))},
+                 {QStringLiteral("Limits"), QStringLiteral("version %1").arg(h.limits_version)},
+                 {QStringLiteral("Failure codes"), run.failure_codes.isEmpty() ? QStringLiteral("none") : run.failure_codes.join(QStringLiteral(", "))},
+                 {QStringLiteral("Message"), orDash(run.failure_message)},
+                 {QStringLiteral("Chain hash"), orDash(run.chain_hash)}},
+                2, 58);
+
+    // ---- units ----
+    l.heading(QStringLiteral("Units"));
+    std::vector<TableRow> rows;
+    for (std::size_t k = 0; k < run.units.size(); ++k) {
+        const db::UnitResult &u = run.units[k];
+        const db::RunUnit &ru = h.units[k];
+        const UnitFrames &f = d.frames[k];
+        auto opt = [](const std::optional<double> &v, int dec) { return v ? fx(*v, dec) : QStringLiteral("-"); };
+        rows.push_back({{QString::number(u.slot)},
+                        {ru.serial, kInk, true},
+                        {db::toString(u.verdict).toUpper(), verdictColor(u.verdict), true},
+                        {u.has_matrix ? fx(u.phi_deg.cwiseAbs().maxCoeff(), 4) : QStringLiteral("-")},
+                        {u.has_matrix ? fx(u.scale_error_ppm.cwiseAbs().maxCoeff(), 0) : QStringLiteral("-")},
+                        {opt(u.residual_misalignment_deg, 4)},
+                        {opt(u.residual_scale_error_ppm, 0)},
+                        {opt(u.arw_deg_per_rt_h, 3)},
+                        {u.averaging_time_s ? QString::number(*u.averaging_time_s, 'g', 4) : QStringLiteral("-")},
+                        {QStringLiteral("%1 / %2").arg(f.run_dropped ? qint64(*f.run_dropped) : f.dropped).arg(f.run_corrupt ? qint64(*f.run_corrupt) : f.corrupt)}});
+    }
+    l.table({{QStringLiteral("Slot"), 26, Qt::AlignRight},
+             {QStringLiteral("Serial"), 70, Qt::AlignLeft},
+             {QStringLiteral("Verdict"), 44, Qt::AlignLeft},
+             {QStringLiteral("max |phi| (deg)"), 48, Qt::AlignRight},
+             {QStringLiteral("max |scale err.| (ppm)"), 54, Qt::AlignRight},
+             {QStringLiteral("residual mis-alignment (deg)"), 56, Qt::AlignRight},
+             {QStringLiteral("residual scale err. (ppm)"), 54, Qt::AlignRight},
+             {QStringLiteral("ARW (deg/ sqrt(h))"), 44, Qt::AlignRight},
+             {QStringLiteral("averaging time (s)"), 46, Qt::AlignRight},
+             {QStringLiteral("dropped / corrupt"), 0, Qt::AlignRight}},
+            rows, 7.5);
+    for (std::size_t k = 0; k < run.units.size(); ++k)
+        if (!run.units[k].failure_reason.isEmpty())
+            l.paragraph(QStringLiteral("Slot %1 (%2), %3: %4")
+                            .arg(run.units[k].slot)
+                            .arg(h.units[k].serial, db::toString(run.units[k].verdict), run.units[k].failure_reason),
+                        note, verdictColor(run.units[k].verdict));
+
+    // ---- timeline ----
+    l.heading(QStringLiteral("Step timeline"));
+    if (d.profile.profile) {
+        const Profile &p = *d.profile.profile;
+        l.paragraph(QStringLiteral("Profile settle criterion: within %1 deg/s for %2 s (timeout %3 s, %4 retries); static capture %5 s; "
+                                   "gap = time from the previous window's end (remount, ramp and settle).")
+                        .arg(p.settle.tolerance_dps).arg(p.settle.time_s).arg(p.settle.timeout_s).arg(p.settle.retries)
+                        .arg(p.static_capture_s),
+                    note, kMuted);
+    } else {
+        l.paragraph(QStringLiteral("gap = time from the previous window's end (remount, ramp and settle). Profile settings: %1.").arg(d.profile.note),
+                    note, kMuted);
+    }
+    rows.clear();
+    for (const TimelineRow &t : d.timeline)
+        rows.push_back({{QString::number(t.seq)},
+                        {db::toString(t.kind)},
+                        {t.kind == db::StepKind::Static ? QStringLiteral("-") : t.axis},
+                        {fx(t.commanded_rate_dps, 1)},
+                        {fx(t.measured_rate_dps, 4)},
+                        {fx(t.start_s, 3)},
+                        {t.seq == d.timeline.front().seq ? QStringLiteral("-") : fx(t.gap_s, 3)},
+                        {fx(t.window_s, 3)},
+                        {QString::number(t.samples)},
+                        {QString::number(t.dropped), t.dropped ? kFail : kInk},
+                        {QString::number(t.corrupt), t.corrupt ? kFail : kInk},
+                        {QString::number(t.saturated), t.saturated ? kFail : kInk}});
+    l.table({{QStringLiteral("Seq"), 22, Qt::AlignRight},
+             {QStringLiteral("Kind"), 0, Qt::AlignLeft},
+             {QStringLiteral("Axis"), 26, Qt::AlignLeft},
+             {QStringLiteral("Commanded (deg/s)"), 56, Qt::AlignRight},
+             {QStringLiteral("Measured (deg/s)"), 54, Qt::AlignRight},
+             {QStringLiteral("Start (s)"), 38, Qt::AlignRight},
+             {QStringLiteral("Gap (s)"), 34, Qt::AlignRight},
+             {QStringLiteral("Window (s)"), 40, Qt::AlignRight},
+             {QStringLiteral("Samples (all units)"), 48, Qt::AlignRight},
+             {QStringLiteral("Dropped"), 42, Qt::AlignRight},
+             {QStringLiteral("Corrupt"), 40, Qt::AlignRight},
+             {QStringLiteral("Saturated"), 48, Qt::AlignRight}},
+            rows, 7.5);
+
+    // ---- frames ----
+    l.heading(QStringLiteral("Frames per unit"));
+    rows.clear();
+    for (std::size_t k = 0; k < d.frames.size(); ++k) {
+        const UnitFrames &f = d.frames[k];
+        auto o = [](const std::optional<quint64> &v) { return v ? QString::number(*v) : QStringLiteral("-"); };
+        QString fraction = QStringLiteral("-");
+        if (f.run_frames_ok && f.run_dropped && f.run_corrupt) {
+            const double all = double(*f.run_frames_ok + *f.run_dropped + *f.run_corrupt);
+            fraction = all > 0 ? QString::number(double(*f.run_dropped + *f.run_corrupt) / all, 'g', 3) : QStringLiteral("0");
+        }
+        rows.push_back({{QString::number(f.slot)}, {h.units[k].serial, kInk, true}, {QString::number(f.samples)},
+                        {QString::number(f.dropped), f.dropped ? kFail : kInk}, {QString::number(f.corrupt), f.corrupt ? kFail : kInk},
+                        {o(f.run_frames_ok)}, {o(f.run_dropped)}, {o(f.run_corrupt)}, {fraction}});
+    }
+    l.table({{QStringLiteral("Slot"), 26, Qt::AlignRight},
+             {QStringLiteral("Serial"), 0, Qt::AlignLeft},
+             {QStringLiteral("Samples in windows"), 58, Qt::AlignRight},
+             {QStringLiteral("Dropped in windows"), 54, Qt::AlignRight},
+             {QStringLiteral("Corrupt in windows"), 54, Qt::AlignRight},
+             {QStringLiteral("Frames over the run"), 58, Qt::AlignRight},
+             {QStringLiteral("Dropped over the run"), 54, Qt::AlignRight},
+             {QStringLiteral("Corrupt over the run"), 54, Qt::AlignRight},
+             {QStringLiteral("Dropped fraction"), 50, Qt::AlignRight}},
+            rows, 7.5);
+    l.paragraph(QStringLiteral("Windows: from the database steps. Over the run: from the run manifest (%1).")
+                    .arg(d.profile.note.contains(QLatin1String("run.json")) ? QStringLiteral("run.json beside the recordings")
+                                                                            : QStringLiteral("not available")),
+                note, kMuted);
+
+    // ---- events ----
+    l.heading(QStringLiteral("Faults and operator events"));
+    static const QStringList kFaultKinds = {QStringLiteral("fault"), QStringLiteral("unit_failed"), QStringLiteral("settle_retry"),
+                                            QStringLiteral("recovered")};
+    rows.clear();
+    for (const db::RunEvent &e : run.events) {
+        const bool fault = kFaultKinds.contains(e.kind) ||
+                           (e.kind == QLatin1String("run-end") && !e.message.startsWith(QLatin1String("passed")));
+        rows.push_back({{e.time_utc.toUTC().toString(QStringLiteral("HH:mm:ss.zzz"))},
+                        {e.kind, fault ? kFail : kInk, fault},
+                        {e.actor, kMuted},
+                        {e.message, fault ? kFail : kInk}});
+    }
+    l.table({{QStringLiteral("Time (UTC)"), 58, Qt::AlignLeft},
+             {QStringLiteral("Event"), 70, Qt::AlignLeft},
+             {QStringLiteral("Actor"), 48, Qt::AlignLeft},
+             {QStringLiteral("Message"), 0, Qt::AlignLeft}},
+            rows, 7.5);
+}
+
+}  // namespace
+
+int writeRunReportPdf(QIODevice &out, const RunReportData &d, PaperSize paper)
+{
+    const QString ref = QStringLiteral("Run %1").arg(d.run.header.uuid);
+    return render(
+        out, paper, QStringLiteral("Run report %1").arg(d.run.header.uuid),
+        [&](PageLayout &l, int, int) { pageHeader(l, QStringLiteral("RUN REPORT"), ref); },
+        [&](PageLayout &l, int page, int pages) {
+            pageFooter(l, page, pages, QStringLiteral("%1, station %2").arg(ref, d.run.header.station_id),
+                       QStringLiteral("run chain hash %1").arg(orDash(d.run.chain_hash)));
+        },
+        [&](PageLayout &l) { runBody(l, d); });
+}
+
+}  // namespace imualign::cli
