@@ -57,6 +57,10 @@ QFont PageLayout::font(double size_pt, bool bold, bool mono) const
     f.setStyleHint(mono ? QFont::Monospace : QFont::SansSerif);
     f.setPointSizeF(size_pt);
     f.setBold(bold);
+    // Any letter spacing makes Qt's shaper drop ligatures: "fi" stays two
+    // letters, so the PDF's text is searchable and extracts as written
+    // (0.05 device units at 1200 dpi, 0.003 pt, is invisible).
+    f.setLetterSpacing(QFont::AbsoluteSpacing, 0.05);
     return f;
 }
 
@@ -119,7 +123,7 @@ void PageLayout::heading(const QString &title)
 {
     const QFont f = font(10.5, true);
     const double h = lineHeight(f);
-    ensure(h + 40);  // never a heading alone at the bottom of a page
+    ensure(h + 64);  // never a heading alone at the bottom of a page: keep it with a table's first rows
     y += 8;
     text(QRectF(left(), y, width(), h), Qt::AlignLeft | Qt::AlignVCenter, title, f, palette::kBrand);
     y += h + 1.5;
@@ -235,7 +239,7 @@ void PageLayout::allanPlot(const StaticNoise &noise, std::optional<double> tau_m
     ensure(height_pt);
     const QFont f = font(7, false);
     const QFont fb = font(7.5, true);
-    const double axis_l = 52, axis_b = 28, pad_t = 8, pad_r = 120;
+    const double axis_l = 52, axis_b = 30, pad_t = 8, pad_r = 120;
     const QRectF box(left(), y, width(), height_pt);
     const QRectF plot(box.left() + axis_l, box.top() + pad_t, box.width() - axis_l - pad_r, box.height() - pad_t - axis_b);
     y += height_pt + 4;
@@ -284,10 +288,10 @@ void PageLayout::allanPlot(const StaticNoise &noise, std::optional<double> tau_m
         return QStringLiteral("1e%1").arg(k);
     };
     for (double e = lx0; e <= lx1; ++e)
-        text(QRectF(X(std::pow(10.0, e)) - 20, plot.bottom() + 2, 40, 10), Qt::AlignHCenter | Qt::AlignTop, decade(e), f);
+        text(QRectF(X(std::pow(10.0, e)) - 20, plot.bottom() + 5, 40, 10), Qt::AlignHCenter | Qt::AlignTop, decade(e), f);
     for (double e = ly0; e <= ly1; ++e)
         text(QRectF(plot.left() - 44, Y(std::pow(10.0, e)) - 5, 40, 10), Qt::AlignRight | Qt::AlignVCenter, decade(e), f);
-    text(QRectF(plot.left(), plot.bottom() + 13, plot.width(), 11), Qt::AlignHCenter | Qt::AlignTop,
+    text(QRectF(plot.left(), plot.bottom() + 16, plot.width(), 11), Qt::AlignHCenter | Qt::AlignTop,
          QStringLiteral("averaging time tau (s)"), f, palette::kMuted);
     if (p_) {
         p_->save();

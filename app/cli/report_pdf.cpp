@@ -117,6 +117,38 @@ void matrixTable(PageLayout &l, const Eigen::Matrix3d &m, const Eigen::Matrix3d 
 
 QString passText(bool ok) { return ok ? QStringLiteral("PASS") : QStringLiteral("FAIL"); }
 
+// How the numbers were made; the profile's own steps when it is available.
+QString methodText(const CertificateData &c)
+{
+    QString t = QStringLiteral("Method: the unit, in its fixture slot on the rate table, is first held at rest (static capture, "
+                               "for its noise), then turned at +\u03c9 and \u2212\u03c9 about each of its three axes. M and the bias b "
+                               "are fitted by least squares over these windows; each window's uncertainty combines its white "
+                               "noise with the static capture's Allan noise model. Separate \u00b1\u03c9 verification rotations, "
+                               "corrected with M\u207b\u00b9, give the residuals.");
+    if (const auto &p = c.profile.profile) {
+        QStringList cal, ver;
+        for (const ProfileStep &s : p->steps) {
+            QStringList rates;
+            for (double w : s.rates_dps)
+                rates << QString::number(w);
+            const QString item = QStringLiteral("%1 at %2 deg/s (%3)")
+                                     .arg(QString::fromStdString(s.axis), rates.join(QLatin1Char('/')),
+                                          s.order == RateOrder::PlusMinusMinusPlus ? QStringLiteral("+\u2212\u2212+")
+                                                                                   : QStringLiteral("+\u2212"));
+            (s.phase == StepPhase::Calibration ? cal : ver) << item;
+        }
+        const AveragingSpec &a = p->averaging;
+        const QString avg = a.mode == AveragingSpec::Mode::Fixed
+                                ? QStringLiteral("fixed %1 s").arg(a.time_s)
+                                : QStringLiteral("from the Allan deviation for %1 deg with k = %2").arg(a.accuracy_deg).arg(a.noise_ratio);
+        t += QStringLiteral(" This profile: static capture %1 s; calibration %2; verification %3; averaging %4%5.")
+                 .arg(p->static_capture_s)
+                 .arg(cal.join(QStringLiteral(", ")), ver.isEmpty() ? QStringLiteral("none") : ver.join(QStringLiteral(", ")), avg,
+                      a.whole_revolutions ? QStringLiteral(", rounded up to whole table revolutions") : QString());
+    }
+    return t;
+}
+
 void certificateBody(PageLayout &l, const CertificateData &c)
 {
     const db::RunHeader &h = c.run.header;
@@ -142,7 +174,10 @@ void certificateBody(PageLayout &l, const CertificateData &c)
     };
     cell(0, QStringLiteral("Serial number"), c.unit.serial, 13);
     cell(1, QStringLiteral("Model / part number"),
-         QStringLiteral("%1 / %2").arg(orDash(c.unit.model), orDash(c.unit.part_number)), 9.5);
+         c.unit.model.isEmpty() && c.unit.part_number.isEmpty()
+             ? QStringLiteral("not recorded")
+             : QStringLiteral("%1 / %2").arg(orDash(c.unit.model), orDash(c.unit.part_number)),
+         9.5);
     cell(2, QStringLiteral("Date of calibration"), h.started_utc.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")), 9.5);
     badge(l, QRectF(sum.right() - bw, sum.top(), bw, sum.height()), db::toString(r.verdict).toUpper(), verdictColor(r.verdict),
           QStringLiteral("verdict against limits %1").arg(h.limits_version));
@@ -171,6 +206,8 @@ void certificateBody(PageLayout &l, const CertificateData &c)
                  {QStringLiteral("Profile"), QStringLiteral("%1, version %2").arg(h.profile_name, h.profile_version)},
                  {QStringLiteral("Limits"), QStringLiteral("version %1").arg(h.limits_version)}},
                 2, 62);
+    l.y += 2;
+    l.paragraph(methodText(c), note, kMuted);
 
     if (!r.has_matrix) {
         l.heading(QStringLiteral("2  Result"));
@@ -178,16 +215,16 @@ void certificateBody(PageLayout &l, const CertificateData &c)
     } else {
         // ---- 2 M ----
         l.heading(QStringLiteral("2  Measured response matrix M"));
-        l.paragraph(QStringLiteral("G = M w + b: the gyro outputs G (unit frame, deg/s) for a table rate w (reference frame). "
+        l.paragraph(QStringLiteral("G = M \u03c9 + b: the gyro outputs G (unit frame, deg/s) for a table rate \u03c9 (reference frame). "
                                    "U is the expanded uncertainty U = k u with coverage factor k = 2 (about 95 % coverage for a "
                                    "normal distribution); the database holds the standard uncertainties u."),
                     note, kMuted);
-        matrixTable(l, r.M, r.M_u, QStringLiteral("gyro "), QStringLiteral("w"));
+        matrixTable(l, r.M, r.M_u, QStringLiteral("gyro "), QStringLiteral("\u03c9"));
 
         // ---- 3 M^-1 ----
-        l.heading(QStringLiteral("3  Alignment matrix M^-1 (to apply: w = M^-1 (G - b))"));
-        matrixTable(l, r.M_inv, c.alignment.A_u, QStringLiteral("w"), QStringLiteral("gyro "));
-        l.paragraph(QStringLiteral("U of M^-1 propagated to first order from M's uncertainties (dA = -A dM A)."), note, kMuted);
+        l.heading(QStringLiteral("3  Alignment matrix M\u207b\u00b9 (applied in the unit: \u03c9 = M\u207b\u00b9 (G \u2212 b))"));
+        matrixTable(l, r.M_inv, c.alignment.A_u, QStringLiteral("\u03c9"), QStringLiteral("gyro "));
+        l.paragraph(QStringLiteral("U of M\u207b\u00b9 propagated to first order from the uncertainties of M (dA = \u2212A dM A)."), note, kMuted);
 
         // ---- 4 angles and scale ----
         l.heading(QStringLiteral("4  Misalignment angles, scale errors and bias (before correction)"));
@@ -227,7 +264,7 @@ void certificateBody(PageLayout &l, const CertificateData &c)
     // ---- 5 verification and criteria ----
     // Section 5 on one page: the verification and the criteria read together.
     l.ensure(40 + 15.0 * double(c.verification.size() + 1) + 15 * 6 + 70);
-    l.heading(QStringLiteral("5  Verification with M^-1 applied, and acceptance criteria"));
+    l.heading(QStringLiteral("5  Verification with M\u207b\u00b9 applied, and acceptance criteria"));
     const std::optional<Profile> &prof = c.profile.profile;
     if (r.has_matrix) {
         std::vector<TableRow> rows;
@@ -244,7 +281,7 @@ void certificateBody(PageLayout &l, const CertificateData &c)
         }
         if (!rows.empty())
             l.table({{QStringLiteral("Verification rotation"), 0, Qt::AlignLeft},
-                     {QStringLiteral("Rate (deg/s)"), 58, Qt::AlignRight},
+                     {QStringLiteral("Rate (deg/s)"), 64, Qt::AlignRight},
                      {QStringLiteral("Residual misalignment (deg)"), 78, Qt::AlignRight},
                      {QStringLiteral("Limit (deg)"), 52, Qt::AlignRight},
                      {QStringLiteral("Residual scale error (ppm)"), 78, Qt::AlignRight},
@@ -285,11 +322,15 @@ void certificateBody(PageLayout &l, const CertificateData &c)
                 crit, 8);
     }
     l.paragraph(QStringLiteral("Limits: %1.").arg(c.profile.note), note, c.profile.profile ? kMuted : kWarn);
-    const QString verdict_line =
-        r.verdict == db::Verdict::Pass
-            ? QStringLiteral("Verdict: PASS. Every criterion of limits version %1 is met.").arg(h.limits_version)
-            : QStringLiteral("Verdict: %1. Reason: %2").arg(db::toString(r.verdict).toUpper(), orDash(r.failure_reason));
-    l.paragraph(verdict_line, l.font(9, true), verdictColor(r.verdict));
+    if (r.verdict == db::Verdict::Pass) {
+        l.paragraph(QStringLiteral("Verdict: PASS. Every criterion of limits version %1 is met.").arg(h.limits_version), l.font(9, true),
+                    kPass);
+    } else {
+        l.paragraph(QStringLiteral("Verdict: %1. Reasons:").arg(db::toString(r.verdict).toUpper()), l.font(9, true), verdictColor(r.verdict));
+        const QStringList reasons = r.failure_reason.split(QStringLiteral("; "), Qt::SkipEmptyParts);
+        for (const QString &reason : reasons.isEmpty() ? QStringList{QStringLiteral("(none recorded)")} : reasons)
+            l.paragraph(QStringLiteral("\u2022  ") + reason, l.font(8.5), verdictColor(r.verdict), 10);
+    }
 
     // ---- 6 Allan ----
     l.heading(QStringLiteral("6  Noise of the static capture (overlapping Allan deviation)"));
@@ -414,7 +455,7 @@ void runBody(PageLayout &l, const RunReportData &d)
              {QStringLiteral("Verdict"), 44, Qt::AlignLeft},
              {QStringLiteral("max |phi| (deg)"), 48, Qt::AlignRight},
              {QStringLiteral("max |scale err.| (ppm)"), 54, Qt::AlignRight},
-             {QStringLiteral("residual mis-alignment (deg)"), 56, Qt::AlignRight},
+             {QStringLiteral("residual misalign. (deg)"), 56, Qt::AlignRight},
              {QStringLiteral("residual scale err. (ppm)"), 54, Qt::AlignRight},
              {QStringLiteral("ARW (deg/ sqrt(h))"), 44, Qt::AlignRight},
              {QStringLiteral("averaging time (s)"), 46, Qt::AlignRight},

@@ -27,6 +27,6 @@ target_compile_definitions(tst_cli_run PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imual
 add_dependencies(tst_cli_run imualign imualign-sim)
 
 # Certificates and run reports of a simulated run, read back with pdftotext (poppler-utils).
-imualign_add_qtest(tst_cli_report SOURCES tst_cli_report.cpp LIBS Qt6::Sql LABELS integration TIMEOUT 600 RESOURCE_LOCK modbus_transports)
+imualign_add_qtest(tst_cli_report SOURCES tst_cli_report.cpp LIBS imualign::db Qt6::Sql LABELS integration TIMEOUT 600 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_cli_report PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_report imualign imualign-sim)

@@ -4,6 +4,8 @@
 // SQL give it; the content hash; the raw recording's SHA-256 check; errors.
 #include "cli_runner.h"
 
+#include "imualign/db/sqlite_store.h"
+
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
@@ -225,6 +227,9 @@ private slots:
             QVERIFY(text.contains(QLatin1String(s)));
         QCOMPARE(text.count(QRegularExpression(QStringLiteral("\\bPASS\\b"))), 2);
         QVERIFY(text.count(QRegularExpression(QStringLiteral("\\bFAIL\\b"))) >= 1);
+        // No ligature glyphs: "fi" in "verification" and "Profile" extracts (and searches) as written.
+        QVERIFY(!text.contains(QRegularExpression(QStringLiteral("[\\x{FB00}-\\x{FB06}]"))));
+        QVERIFY(text.contains(QStringLiteral("Profile settle criterion")));
         QVERIFY(text.contains(QStringLiteral("Step timeline")));
         QVERIFY(text.contains(QStringLiteral("verification")));
         QVERIFY(text.contains(QStringLiteral("prompt")));
@@ -266,6 +271,46 @@ private slots:
         QVERIFY(text.contains(QStringLiteral("is missing")));
         // The content hash is the database record's: the file's state does not change it.
         QCOMPARE(rep.value("content_sha256").toString(), hash_tampered);
+    }
+
+    void runningRun_reportedButNotCertified()
+    {
+        // A run that has begun and not finished (this process is its live writer).
+        const QString path = tmp_.filePath(QStringLiteral("running.sqlite"));
+        QString uuid;
+        {
+            imualign::db::SqliteOptions so;
+            so.path = path;
+            imualign::db::SqliteStore store(so);
+            imualign::db::RunHeader h;
+            h.station_id = QStringLiteral("st-9");
+            h.fixture_id = QStringLiteral("fx-1");
+            h.operator_name = QStringLiteral("nightshift");
+            h.software_version = QStringLiteral("0.1.0");
+            h.source_revision = QStringLiteral("test");
+            h.profile_name = QStringLiteral("short");
+            h.profile_version = QStringLiteral("1");
+            h.profile_sha256 = QString(64, QLatin1Char('a'));
+            h.limits_version = QStringLiteral("L1");
+            h.station_config_sha256 = QString(64, QLatin1Char('b'));
+            h.units.push_back({0, QStringLiteral("RUN-1"), {}, {}});
+            uuid = store.beginRun(h);
+        }
+        CliRun r = runCli({"report", "unit", "RUN-1", "--run", uuid, "--db", path, "--out", out(QStringLiteral("running-unit.pdf"))});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY(r.err.contains(QStringLiteral("still running")));
+        QVERIFY(!QFile::exists(out(QStringLiteral("running-unit.pdf"))));
+        r = runCli({"report", "unit", "RUN-1", "--db", path, "--out", out(QStringLiteral("running-unit.pdf"))});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY(r.err.contains(QStringLiteral("no finished run")));
+        const QString pdf = out(QStringLiteral("running-run.pdf"));
+        r = runCli({"report", "run", uuid, "--db", path, "--out", pdf}, 60000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        const QString text = pdfText(pdf);
+        QVERIFY(text.contains(QStringLiteral("RUNNING")));
+        QVERIFY(text.contains(QStringLiteral("RUN-1")));
+        QVERIFY(text.contains(QStringLiteral("nightshift")));
+        QVERIFY(text.contains(QStringLiteral("not recorded for this run")));  // no table identity yet
     }
 
     void errors_documentedExitCodesAndNothingWritten()

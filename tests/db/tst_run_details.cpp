@@ -74,10 +74,10 @@ private slots:
         QCOMPARE(d->header.profile_sha256, h.profile_sha256);
         QCOMPARE(d->header.limits_version, h.limits_version);
         QCOMPARE(d->header.station_config_sha256, h.station_config_sha256);
-        QCOMPARE(d->header.sim_seed, h.sim_seed);
+        QVERIFY(d->header.sim_seed == h.sim_seed);
         QCOMPARE(d->header.started_utc, h.started_utc);
         QCOMPARE(d->ended_utc, o.ended_utc);
-        QCOMPARE(d->status, o.status);
+        QCOMPARE(toString(d->status), toString(o.status));
         QCOMPARE(d->failure_codes, o.failure_codes);
         QVERIFY(d->chain_seq);
         QCOMPARE(d->chain_hash.size(), 64);
@@ -93,33 +93,33 @@ private slots:
         const UnitResult &u0 = d->units[0];
         const UnitResult &w0 = o.units[0];
         QVERIFY(u0.has_matrix);
-        QCOMPARE(u0.verdict, w0.verdict);
+        QCOMPARE(toString(u0.verdict), toString(w0.verdict));
         QVERIFY(u0.M == w0.M);  // exact: stored as REAL, read back bit for bit
         QVERIFY(u0.M_inv == w0.M_inv);
         QVERIFY(u0.M_u == w0.M_u);
         QVERIFY(u0.bias_dps == w0.bias_dps);
         QVERIFY(u0.phi_deg == w0.phi_deg);
         QVERIFY(u0.scale_error_ppm == w0.scale_error_ppm);
-        QCOMPARE(u0.residual_misalignment_deg, w0.residual_misalignment_deg);
-        QCOMPARE(u0.averaging_time_s, w0.averaging_time_s);
+        QVERIFY(u0.residual_misalignment_deg == w0.residual_misalignment_deg);
+        QVERIFY(u0.averaging_time_s == w0.averaging_time_s);
         QVERIFY(!d->units[1].has_matrix);
-        QCOMPARE(d->units[1].verdict, Verdict::Error);
+        QCOMPARE(toString(d->units[1].verdict), QStringLiteral("error"));
         QCOMPARE(d->units[1].failure_reason, QStringLiteral("vanished at 14 s"));
         QVERIFY(!d->units[2].has_matrix);
-        QCOMPARE(d->units[2].verdict, Verdict::Pending);
+        QCOMPARE(toString(d->units[2].verdict), QStringLiteral("pending"));
 
         QCOMPARE(int(d->steps.size()), kUnitsPerRun * kStepsPerUnit);
         const StepRecord want = stepFor(3, 1, 4);
         const StepRecord &got = d->steps[std::size_t(1 * kStepsPerUnit + 4)];
         QCOMPARE(got.slot, 1);
         QCOMPARE(got.seq, 4);
-        QCOMPARE(got.kind, want.kind);
+        QCOMPARE(toString(got.kind), toString(want.kind));
         QCOMPARE(got.unit_axis, want.unit_axis);
         QVERIFY(got.axis_unit == want.axis_unit);
         QCOMPARE(got.measured_rate_dps, want.measured_rate_dps);
         QVERIFY(got.gyro_mean_dps == want.gyro_mean_dps);
         QCOMPARE(got.dropped_frames, want.dropped_frames);
-        QCOMPARE(got.temperature_c, want.temperature_c);
+        QVERIFY(got.temperature_c == want.temperature_c);
 
         QStringList kinds;
         for (const RunEvent &e : d->events)
