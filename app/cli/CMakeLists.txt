@@ -17,7 +17,9 @@ add_executable(imualign
   cmd_report.cpp
   report_data.cpp
   report_layout.cpp
-  report_pdf.cpp
+  report_pages.cpp
+  report_certificate.cpp
+  report_run.cpp
 )
 # The built-in profiles and the simulated station come with imualign::station.
 target_compile_definitions(imualign PRIVATE

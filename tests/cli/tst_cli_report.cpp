@@ -148,6 +148,11 @@ private slots:
         QVERIFY(rep.value("raw_data").toString().contains("verified"));
         QCOMPARE(pageSize(pdf), size);
         QCOMPARE(pdfPages(pdf), rep.value("pages").toInt());
+        // Vector pages: no raster image anywhere (pdfimages lists only its two header lines).
+        QProcess images;
+        images.start(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+        QVERIFY(images.waitForFinished(60000));
+        QCOMPARE(QString::fromUtf8(images.readAllStandardOutput()).split(QLatin1Char('\n'), Qt::SkipEmptyParts).size(), 2);
 
         // The content hash is the SHA-256 of the canonical text it came with.
         const QString canonical = rep.value("canonical_text").toString();
