@@ -278,7 +278,7 @@ private slots:
         QCOMPARE(rep.value("content_sha256").toString(), hash_tampered);
     }
 
-    void runningRun_reportedButNotCertified()
+    void runningRun_reportedButNotCertified_thenAbortedCertifiedAsError()
     {
         // A run that has begun and not finished (this process is its live writer).
         const QString path = tmp_.filePath(QStringLiteral("running.sqlite"));
@@ -316,6 +316,34 @@ private slots:
         QVERIFY(text.contains(QStringLiteral("RUN-1")));
         QVERIFY(text.contains(QStringLiteral("nightshift")));
         QVERIFY(text.contains(QStringLiteral("not recorded for this run")));  // no table identity yet
+
+        // Aborted with the unit in error and no matrix: the certificate says so, and has no plot.
+        {
+            imualign::db::SqliteOptions so;
+            so.path = path;
+            imualign::db::SqliteStore store(so);
+            imualign::db::RunOutcome o;
+            o.status = imualign::db::RunStatus::Aborted;
+            o.failure_codes = QStringList{QStringLiteral("estop")};
+            o.failure_message = QStringLiteral("e-stop pressed");
+            imualign::db::UnitResult u;
+            u.slot = 0;
+            u.verdict = imualign::db::Verdict::Error;
+            u.failure_reason = QStringLiteral("e-stop pressed");
+            u.has_matrix = false;
+            o.units.push_back(u);
+            store.finishRun(uuid, o);
+        }
+        const QString cert = out(QStringLiteral("aborted-unit.pdf"));
+        r = runCli({"report", "unit", "RUN-1", "--db", path, "--out", cert, "--json"}, 60000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object().value("verdict").toString(), QStringLiteral("error"));
+        const QString ctext = pdfText(cert);
+        QVERIFY(ctext.contains(QStringLiteral("ERROR")));
+        QVERIFY(ctext.contains(QStringLiteral("No response matrix was determined")));
+        QVERIFY(ctext.contains(QStringLiteral("e-stop pressed")));
+        QVERIFY(ctext.contains(QStringLiteral("No Allan deviation plot: the database holds no raw recording")));
+        QVERIFY(!ctext.contains(QStringLiteral("PASS")));
     }
 
     void errors_documentedExitCodesAndNothingWritten()
