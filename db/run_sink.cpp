@@ -126,7 +126,7 @@ void StoreRunSink::finish(const RunReport &report)
     if (raw_data_)
         o.raw_data = raw_data_();
     // The rate table's identity as read at Connect (model, firmware, map), for
-    // certificates: schema 1 has no column for it, so it is an event of the run
+    // certificates: the schema has no column for it, so it is an event of the run
     // (outside the chain hash). Losing it must not lose the run's outcome.
     if (!report.table.identity.empty()) {
         try {

@@ -111,9 +111,14 @@ StaticAllan staticAllan(const db::RunDetails &run, int slot, const RawDataCheck 
         a.note = QStringLiteral("No Allan deviation plot: %1").arg(error);
         return a;
     }
+    // As the live run and `imualign analyze`: every sample at its measurement
+    // time (SampleClock over the whole recording, in order).
+    std::vector<ImuSample> samples = rec->samples;
+    SampleClock clock;
+    clock.correct(samples);
     std::vector<ImuSample> capture;
     if (manifest && manifest->static_end_ns > manifest->static_start_ns) {
-        for (const ImuSample &s : rec->samples)
+        for (const ImuSample &s : samples)
             if (s.host_time_ns >= manifest->static_start_ns && s.host_time_ns < manifest->static_end_ns)
                 capture.push_back(s);
         a.note = QStringLiteral("static capture from the verified raw recording, window from the run manifest");
@@ -123,9 +128,9 @@ StaticAllan staticAllan(const db::RunDetails &run, int slot, const RawDataCheck 
         for (const db::StepRecord &s : run.steps)
             if (s.slot == slot && s.kind == db::StepKind::Static)
                 window_s = s.window_s;
-        if (!rec->samples.empty() && window_s > 0) {
-            const std::int64_t t0 = rec->samples.front().host_time_ns;
-            for (const ImuSample &s : rec->samples)
+        if (!samples.empty() && window_s > 0) {
+            const std::int64_t t0 = samples.front().host_time_ns;
+            for (const ImuSample &s : samples)
                 if (double(s.host_time_ns - t0) * 1e-9 < window_s)
                     capture.push_back(s);
         }
