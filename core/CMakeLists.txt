@@ -22,6 +22,7 @@ add_library(core STATIC
   profile.cpp
   run_analysis.cpp
   run_engine.cpp
+  run_engine_steps.cpp
   virtual_rig.cpp
 )
 add_library(imualign::core ALIAS core)

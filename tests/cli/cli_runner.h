@@ -2,6 +2,8 @@
 // Runs the real `imualign` executable (path from the IMUALIGN_CLI compile
 // definition) and captures its exit code, stdout and stderr.
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -29,6 +31,24 @@ inline CliRun runCli(const QStringList &args, int timeout_ms = 30000)
     r.out = QString::fromUtf8(p.readAllStandardOutput());
     r.err = QString::fromUtf8(p.readAllStandardError());
     return r;
+}
+
+// The simulated IMUs stream at a third of their 2460 Hz in the run tests: on a
+// loaded 2-core CI machine a starved reader thread loses frames at the pty,
+// which a run rightly fails on (dropped-frame limit); throughput at the full
+// rate is bench_imu_stream's job. The estimates do not depend on the rate
+// (white noise density is per sqrt(Hz)).
+inline QString simRateArg() { return QStringLiteral("--sim-arg=--imu-rate-hz=820"); }
+
+// The last line of an `imualign run --json` event stream, when it is the
+// result event; empty otherwise.
+inline QJsonObject resultEvent(const QString &out)
+{
+    const QStringList lines = out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    if (lines.isEmpty())
+        return {};
+    const QJsonObject o = QJsonDocument::fromJson(lines.last().toUtf8()).object();
+    return o.value("event").toString() == QLatin1String("result") ? o : QJsonObject();
 }
 
 }  // namespace imualign::test

@@ -22,21 +22,12 @@
 #include <QtTest>
 
 using imualign::test::CliRun;
+using imualign::test::resultEvent;
 using imualign::test::runCli;
 
 namespace {
 
-// As in tst_cli_run: a third of the IMUs' rate, so a loaded CI machine does not drop pty frames.
-const QString kSimRate = QStringLiteral("--sim-arg=--imu-rate-hz=820");
-
-QJsonObject resultEvent(const QString &out)
-{
-    const QStringList lines = out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-    if (lines.isEmpty())
-        return {};
-    const QJsonObject o = QJsonDocument::fromJson(lines.last().toUtf8()).object();
-    return o.value("event").toString() == QLatin1String("result") ? o : QJsonObject();
-}
+const QString kSimRate = imualign::test::simRateArg();
 
 // The PDF's text (pdftotext -layout), or a null string when it cannot be run.
 QString pdfText(const QString &pdf)

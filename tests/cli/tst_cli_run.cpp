@@ -23,26 +23,12 @@
 #include <cmath>
 
 using imualign::test::CliRun;
+using imualign::test::resultEvent;
 using imualign::test::runCli;
 
 namespace {
 
-// The simulated IMUs stream at a third of their 2460 Hz here: on a loaded
-// 2-core CI machine a starved reader thread loses frames at the pty, which
-// the run rightly fails on (dropped-frame limit); throughput at the full rate
-// is bench_imu_stream's job. The estimates do not depend on the rate (white
-// noise density is per sqrt(Hz)).
-const QString kSimRate = QStringLiteral("--sim-arg=--imu-rate-hz=820");
-
-// The last line of a --json event stream: the result event.
-QJsonObject resultEvent(const QString &out)
-{
-    const QStringList lines = out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-    if (lines.isEmpty())
-        return {};
-    const QJsonObject o = QJsonDocument::fromJson(lines.last().toUtf8()).object();
-    return o.value("event").toString() == QLatin1String("result") ? o : QJsonObject();
-}
+const QString kSimRate = imualign::test::simRateArg();
 
 double at(const QJsonValue &m, int i, int j) { return m.toArray()[i].toArray()[j].toDouble(); }
 
