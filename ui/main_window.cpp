@@ -3,16 +3,21 @@
 #include <QCloseEvent>
 #include <QMessageBox>
 #include <QSettings>
+#include <QTabWidget>
 
 namespace imualign::ui {
 
 MainWindow::MainWindow(OperatorViewOptions options, QWidget *parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("imualign — IMU alignment station"));
-    view_ = new OperatorView(std::move(options), this);
-    setCentralWidget(view_);
+    tabs_ = new QTabWidget(this);
+    tabs_->setObjectName(QStringLiteral("views"));
+    tabs_->setDocumentMode(true);
+    view_ = new OperatorView(std::move(options), tabs_);
+    tabs_->addTab(view_, tr("Operator"));
+    setCentralWidget(tabs_);
     QSettings settings;
-    if (!restoreGeometry(settings.value(QStringLiteral("operator/geometry")).toByteArray()))
+    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
         resize(1280, 800);
 }
 
@@ -26,7 +31,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
             return;
         }
     }
-    QSettings().setValue(QStringLiteral("operator/geometry"), saveGeometry());
+    QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
     event->accept();
 }
 
