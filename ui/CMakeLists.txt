@@ -7,11 +7,13 @@ add_library(ui STATIC
   result_tile.cpp
   operator_style.cpp
   main_window.cpp
+  translations.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
   include/imualign/ui/step_list.h
   include/imualign/ui/result_tile.h
   include/imualign/ui/main_window.h
+  include/imualign/ui/translations.h
 )
 add_library(imualign::ui ALIAS ui)
 target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -21,6 +21,18 @@ MainWindow::MainWindow(OperatorViewOptions options, QWidget *parent) : QMainWind
         resize(1280, 800);
 }
 
+void MainWindow::showEvent(QShowEvent *event)
+{
+    // The last view, once the views are all in place (a locked one stays closed).
+    if (!restored_tab_) {
+        restored_tab_ = true;
+        const int tab = QSettings().value(QStringLiteral("window/tab"), 0).toInt();
+        if (tab > 0 && tab < tabs_->count() && tabs_->isTabEnabled(tab) && tabs_->isTabVisible(tab))
+            tabs_->setCurrentIndex(tab);
+    }
+    QMainWindow::showEvent(event);
+}
+
 void MainWindow::closeEvent(QCloseEvent *event)
 {
     if (view_->running()) {
@@ -31,7 +43,9 @@ void MainWindow::closeEvent(QCloseEvent *event)
             return;
         }
     }
-    QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/tab"), tabs_->currentIndex());
     event->accept();
 }
 

@@ -1,6 +1,7 @@
 // imualign-gui: the operator view of the station (Qt Widgets). The run is
 // the same engine and station wiring as `imualign run` (app/station).
 #include "imualign/ui/main_window.h"
+#include "imualign/ui/translations.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -23,8 +24,10 @@ int main(int argc, char **argv)
     const QCommandLineOption op({QStringLiteral("operator")}, QApplication::translate("main", "Operator name for the record (default: $USER)."), QStringLiteral("name"));
     const QCommandLineOption seed({QStringLiteral("seed")}, QApplication::translate("main", "Simulation seed."), QStringLiteral("n"), QStringLiteral("1"));
     const QCommandLineOption sim_arg({QStringLiteral("sim-arg")}, QApplication::translate("main", "Pass an option to imualign-sim (repeatable)."), QStringLiteral("option"));
-    p.addOptions({station, profile, db, recordings, op, seed, sim_arg});
+    const QCommandLineOption lang({QStringLiteral("lang")}, QApplication::translate("main", "Language of the texts, e.g. de_DE (default: the system's; English when no translation is installed)."), QStringLiteral("locale"));
+    p.addOptions({station, profile, db, recordings, op, seed, sim_arg, lang});
     p.process(app);
+    imualign::ui::installTranslations(app, p.isSet(lang) ? QLocale(p.value(lang)) : QLocale::system());
 
     imualign::ui::OperatorViewOptions o;
     o.station_path = p.value(station);

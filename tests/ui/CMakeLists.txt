@@ -15,3 +15,6 @@ target_compile_definitions(render_operator_screenshots PRIVATE IMUALIGN_SIM="$<T
   IMUALIGN_VERSION="${PROJECT_VERSION}" IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
 set_target_properties(render_operator_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(render_operator_screenshots imualign-sim)
+
+# Every text of every view goes through tr() (a pseudo-translation walks the window).
+imualign_add_qtest(tst_gui_texts SOURCES tst_gui_texts.cpp LIBS imualign::ui)

@@ -22,10 +22,12 @@ public:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     OperatorView *view_ = nullptr;
     QTabWidget *tabs_ = nullptr;
+    bool restored_tab_ = false;
 };
 
 }  // namespace imualign::ui
