@@ -169,6 +169,15 @@ Profile parseProfile(const std::string &json, const std::string &source)
     if (p.version.empty())
         fail(top.key("profile_version"), "must not be empty");
     p.description = top.text("description", false, "");
+    if (top.has("product")) {
+        Reader r(top.object("product", true), source + ".product");
+        p.product_model = r.text("model", false, "");
+        p.product_part_number = r.text("part_number", false, "");
+        for (const auto &[key, value] : {std::pair{"model", &p.product_model}, std::pair{"part_number", &p.product_part_number}})
+            if (value->size() > 64)
+                fail(r.key(key), "longer than 64 characters");
+        r.finish();
+    }
     {
         Reader r(top.object("static_capture", true), source + ".static_capture");
         p.static_capture_s = r.number("duration_s", true, 0, 1, 24 * 3600);

@@ -13,7 +13,9 @@ std::string StoreRunSink::begin(const RunSetup &setup)
 {
     header_.units.clear();
     for (const UnitSetup &u : setup.units) {
-        header_.units.push_back(RunUnit{u.slot, QString::fromStdString(u.serial), {}, {}});
+        header_.units.push_back(RunUnit{u.slot, QString::fromStdString(u.serial),
+                                        QString::fromStdString(setup.profile.product_part_number),
+                                        QString::fromStdString(setup.profile.product_model)});
         slots_.push_back(u.slot);
         unit_R_fixture_.push_back(u.fixture_R_unit.transpose());
     }

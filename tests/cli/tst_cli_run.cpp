@@ -89,7 +89,20 @@ private slots:
     void simulatedRun_matchesTruth_recordsAndReanalyzes()
     {
         const QString truth_path = tmp_.filePath(QStringLiteral("truth.json"));
-        const CliRun r = runCli({"run", "--simulate", "--seed", "42", "--profile", "short", "--units", "A1,A2,A3,A4",
+        // The short profile naming its product: every unit is recorded with it.
+        QFile src(QStringLiteral(IMUALIGN_PROFILES "/short.json"));
+        QVERIFY(src.open(QIODevice::ReadOnly));
+        QString text = QString::fromUtf8(src.readAll());
+        const QString anchor = QStringLiteral("\"static_capture\"");
+        QVERIFY(text.contains(anchor));
+        text.replace(text.indexOf(anchor), anchor.size(),
+                     QStringLiteral("\"product\": {\"model\": \"GX-3 tactical IMU\", \"part_number\": \"PN-4410-02\"},\n  ") + anchor);
+        const QString profile_path = tmp_.filePath(QStringLiteral("short-product.json"));
+        QFile pf(profile_path);
+        QVERIFY(pf.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        pf.write(text.toUtf8());
+        pf.close();
+        const CliRun r = runCli({"run", "--simulate", "--seed", "42", "--profile", profile_path, "--units", "A1,A2,A3,A4",
                                  "--db", db(), "--sim-truth", truth_path, "--json", "--operator", "tester", kSimRate},
                                 180000);
         QVERIFY2(r.exit_code == 0, qPrintable(r.err + r.out.right(2000)));
@@ -135,6 +148,12 @@ private slots:
         QCOMPARE(run[0][4].toInt(), 64);
         QCOMPARE(run[0][5].toLongLong(), 42);
         QCOMPARE(run[0][6].toString(), QStringLiteral("tester"));
+        const auto products = rows(db(), "SELECT serial, model, part_number FROM units ORDER BY serial", {});
+        QCOMPARE(products.size(), 4);
+        for (const auto &u : products) {
+            QCOMPARE(u[1].toString(), QStringLiteral("GX-3 tactical IMU"));
+            QCOMPARE(u[2].toString(), QStringLiteral("PN-4410-02"));
+        }
         const auto steps = rows(db(), "SELECT count(*) FROM steps JOIN runs ON runs.id = steps.run_id WHERE runs.uuid = ?", {uuid});
         QCOMPARE(steps[0][0].toInt(), 4 * (1 + 18));
         const auto raw = rows(db(), "SELECT path, sha256, bytes FROM raw_data JOIN runs ON runs.id = raw_data.run_id WHERE runs.uuid = ? ORDER BY slot", {uuid});

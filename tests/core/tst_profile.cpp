@@ -83,6 +83,9 @@ private slots:
         QTest::newRow("text for a number") << "\"duration_s\": 4" << "\"duration_s\": \"4\"" << "src.static_capture.duration_s: must be a number";
         QTest::newRow("axis never calibrated") << "\"phase\": \"calibration\", \"axis\": \"+y\"" << "\"phase\": \"calibration\", \"axis\": \"-x\""
                                                << "src.steps: calibration steps must turn about all three";
+        QTest::newRow("unknown product key") << "\"static_capture\"" << "\"product\": {\"model\": \"GX\", \"serial\": \"1\"}, \"static_capture\""
+                                             << "src.product.serial: unknown key";
+        QTest::newRow("product not an object") << "\"static_capture\"" << "\"product\": \"GX\", \"static_capture\"" << "src.product";
         QTest::newRow("limit out of range") << "\"max_dropped_fraction\": 0.001" << "\"max_dropped_fraction\": 2" << "src.limits.max_dropped_fraction: 2 is outside [0, 1]";
     }
     void badProfile_errorNamesTheKey()
@@ -96,6 +99,18 @@ private slots:
         } catch (const PreconditionError &e) {
             QVERIFY2(QString::fromUtf8(e.what()).contains(message), e.what());
         }
+    }
+
+    void product_isOptionalAndRead()
+    {
+        const Profile plain = parseProfile(shortText(), "src");
+        QVERIFY(plain.product_model.empty() && plain.product_part_number.empty());
+        const Profile p = parseProfile(edited(shortText(), "\"static_capture\"",
+                                              "\"product\": {\"model\": \"GX-3\", \"part_number\": \"PN-1\"}, \"static_capture\""),
+                                       "src");
+        QCOMPARE(QString::fromStdString(p.product_model), QStringLiteral("GX-3"));
+        QCOMPARE(QString::fromStdString(p.product_part_number), QStringLiteral("PN-1"));
+        QVERIFY(p.sha256 != plain.sha256);
     }
 
     void validation_namesEveryProblem()

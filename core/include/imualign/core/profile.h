@@ -64,6 +64,10 @@ struct Profile {
     std::string name;
     std::string version;          // the profile's own version ("profile_version")
     std::string description;
+    // The product the profile tests ("product" object, optional): recorded
+    // with every unit first seen in a run of this profile (certificates).
+    std::string product_model;
+    std::string product_part_number;
     std::string sha256;           // of the file's bytes, filled by the parser
     double static_capture_s = 10;
     double accel_dps2 = 200;      // motion default
