@@ -8,6 +8,17 @@ add_library(ui STATIC
   operator_style.cpp
   main_window.cpp
   translations.cpp
+  calc_field.cpp
+  calc_field.h
+  budget_form.cpp
+  requirement_form.cpp
+  plan_form.cpp
+  calculators_page.cpp
+  allan_plot.cpp
+  noise_page.cpp
+  include/imualign/ui/calculators_page.h
+  include/imualign/ui/allan_plot.h
+  include/imualign/ui/noise_page.h
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
   include/imualign/ui/step_list.h
@@ -18,3 +29,9 @@ add_library(ui STATIC
 add_library(imualign::ui ALIAS ui)
 target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ui PUBLIC imualign::station Qt6::Widgets)
+# The planner form's built-in model curves (resources/examples), compiled in.
+qt_add_resources(ui ui_example_curves
+  PREFIX /imualign
+  BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/examples/adis16485-model-adev.csv
+        ${PROJECT_SOURCE_DIR}/resources/examples/poor-gyro-model-adev.csv)

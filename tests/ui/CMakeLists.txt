@@ -18,3 +18,15 @@ add_dependencies(render_operator_screenshots imualign-sim)
 
 # Every text of every view goes through tr() (a pseudo-translation walks the window).
 imualign_add_qtest(tst_gui_texts SOURCES tst_gui_texts.cpp LIBS imualign::ui)
+
+# The engineering view's design calculators with the article's examples, and
+# the noise page (Allan plot of a seeded synthetic static capture); offscreen,
+# no devices.
+imualign_add_qtest(tst_calculators_page SOURCES tst_calculators_page.cpp LIBS imualign::ui)
+imualign_add_qtest(tst_noise_page SOURCES tst_noise_page.cpp LIBS imualign::ui)
+
+# Not a test: renders the calculator forms with their examples and the noise
+# page with a synthetic capture (scripts/screenshots writes docs/screenshots/).
+add_executable(render_calculator_screenshots render_calculator_screenshots.cpp)
+target_link_libraries(render_calculator_screenshots PRIVATE imualign::ui)
+set_target_properties(render_calculator_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
