@@ -51,7 +51,7 @@ void AllanPlot::setStaticNoise(const StaticNoise &noise)
         AllanSeries a;
         a.label = tr("gyro %1").arg(QChar("xyz"[g]));
         const NoiseTerms &t = noise.terms[std::size_t(g)];
-        a.detail = tr("ARW %1 deg/\u221ah, BI %2 deg/h")
+        a.detail = tr("ARW %1 deg/\u221ah\nBI %2 deg/h")
                        .arg(t.arw_deg_per_rt_h.value, 0, 'f', 3)
                        .arg(t.bias_instability_dph.value, 0, 'f', 2);
         a.color = gyroColor(g);

@@ -11,6 +11,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPainter>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -21,6 +22,67 @@ enum Field { kImu, kHeight, kWidth, kLength, kLedge, kHole, kScrew, kSpacingA, k
 enum Row { kPsiX, kPsiY, kRadius, kPsiZ, kSys, kImuRow, kTotal, kRowCount };
 
 QString num(double v) { return QString::number(v); }
+
+// The budget's terms as horizontal bars on one scale: which one governs the
+// system's part, and how it combines with the IMU's own (eq. 1).
+class BudgetBars : public QWidget {
+public:
+    struct Bar {
+        QString label;
+        double value_deg = 0;
+        QColor color;
+    };
+    explicit BudgetBars(QWidget *parent) : QWidget(parent)
+    {
+        setObjectName(QStringLiteral("budgetBars"));
+        setMinimumHeight(180);
+    }
+    void setBars(std::vector<Bar> bars)
+    {
+        bars_ = std::move(bars);
+        update();
+    }
+
+protected:
+    void paintEvent(QPaintEvent *) override
+    {
+        QPainter p(this);
+        p.setRenderHint(QPainter::Antialiasing);
+        QFont f = font();
+        f.setPixelSize(14);
+        p.setFont(f);
+        if (bars_.empty()) {
+            p.setPen(QColor(0x9f, 0xb3, 0xc8));
+            p.drawText(rect(), Qt::AlignCenter, QCoreApplication::translate("imualign::ui::BudgetForm", "No result"));
+            return;
+        }
+        double top = 0;
+        for (const Bar &b : bars_)
+            top = std::max(top, b.value_deg);
+        const double label_w = 70, value_w = 100;
+        const double row_h = std::min(34.0, height() / double(bars_.size()));
+        const double bar_w = std::max(10.0, width() - label_w - value_w - 10);
+        for (std::size_t i = 0; i < bars_.size(); ++i) {
+            const Bar &b = bars_[i];
+            const double y = i * row_h;
+            p.setPen(QColor(0x33, 0x4e, 0x68));
+            p.drawText(QRectF(0, y, label_w - 8, row_h), Qt::AlignRight | Qt::AlignVCenter, b.label);
+            p.setPen(Qt::NoPen);
+            p.setBrush(QColor(0xf0, 0xf4, 0xf8));
+            p.drawRoundedRect(QRectF(label_w, y + row_h * 0.2, bar_w, row_h * 0.6), 4, 4);
+            p.setBrush(b.color);
+            const double w = top > 0 ? bar_w * b.value_deg / top : 0;
+            if (w > 0.5)
+                p.drawRoundedRect(QRectF(label_w, y + row_h * 0.2, w, row_h * 0.6), 4, 4);
+            p.setPen(QColor(0x10, 0x2a, 0x43));
+            p.drawText(QRectF(label_w + bar_w + 10, y, value_w, row_h), Qt::AlignLeft | Qt::AlignVCenter,
+                       QString::number(b.value_deg, 'f', 4) + QStringLiteral(" deg"));
+        }
+    }
+
+private:
+    std::vector<Bar> bars_;
+};
 QString fixedText(double v, int decimals) { return QString::number(v, 'f', decimals); }
 
 }  // namespace
@@ -60,7 +122,7 @@ BudgetForm::BudgetForm(QWidget *parent) : QWidget(parent)
     hint->setObjectName(QStringLiteral("note"));
     hint->setWordWrap(true);
     in_body->addWidget(hint);
-    in_body->addStretch(1);
+    f.inputs->addStretch(1);
 
     QVBoxLayout *out_body = nullptr;
     f.results->addWidget(enginePanel(tr("Result"), out_body, this));
@@ -96,6 +158,11 @@ BudgetForm::BudgetForm(QWidget *parent) : QWidget(parent)
     out_body->addSpacing(8);
     out_body->addWidget(note);
     out_body->addStretch(1);
+
+    QVBoxLayout *bars_body = nullptr;
+    f.results->addWidget(enginePanel(tr("Contributions"), bars_body, this));
+    bars_ = new BudgetBars(this);
+    bars_body->addWidget(bars_);
 
     for (const auto &fld : fields_)
         connect(fld->edit, &QLineEdit::textChanged, this, [this] {
@@ -145,6 +212,7 @@ void BudgetForm::recompute()
         for (const auto &r : rows_)
             r->clear();
         headline_->setText(tr("\u03a8_T = \u2014"));
+        static_cast<BudgetBars *>(bars_)->setBars({});
         setInvalid(headline_, status_, true, why);
     };
     if (!ok) {
@@ -187,6 +255,13 @@ void BudgetForm::recompute()
     set(kImuRow, tr("data sheet"), fixedText(b.psi_imu_deg, 4) + QLatin1Char(' ') + deg);
     set(kTotal, QStringLiteral("\u221a(\u03a8_IMU\u00b2 + \u03a8_SYS\u00b2)"), fixedText(b.psi_total_deg, 4) + QLatin1Char(' ') + deg);
     headline_->setText(tr("\u03a8_T = %1 deg").arg(fixedText(b.psi_total_deg, 4)));
+    const QColor sys(0x26, 0x80, 0xc2), other(0x9f, 0xb3, 0xc8);
+    const int gov = int(b.governing_axis);
+    static_cast<BudgetBars *>(bars_)->setBars({{QStringLiteral("\u03c8x"), b.psi_x_deg, gov == 0 ? sys : other},
+                                               {QStringLiteral("\u03c8y"), b.psi_y_deg, gov == 1 ? sys : other},
+                                               {QStringLiteral("\u03c8z"), b.psi_z_deg, gov == 2 ? sys : other},
+                                               {QStringLiteral("\u03a8_IMU"), b.psi_imu_deg, QColor(0x48, 0x65, 0x81)},
+                                               {QStringLiteral("\u03a8_T"), b.psi_total_deg, QColor(0x1b, 0x87, 0x3f)}});
     has_result_ = true;
     setInvalid(headline_, status_, false,
                tr("Total misalignment after installation; the system's part is governed by the %1 axis.").arg(axis));

@@ -119,6 +119,7 @@ ResultRow::ResultRow(QGridLayout *grid, int row, const QString &label_text, cons
     value->setProperty("role", QStringLiteral("result"));
     value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    value->setMinimumHeight(26);
     grid->addWidget(l, row, 0);
     grid->addWidget(formula, row, 1);
     grid->addWidget(value, row, 2);
@@ -222,7 +223,7 @@ QLineEdit:disabled { color: #9aa5b1; background: #f0f4f8; border-color: #d9e2ec;
 QPushButton { font-size: 11pt; font-weight: 600; padding: 6px 14px; border-radius: 6px; border: 1px solid #2680c2; color: #2680c2; background: white; }
 QPushButton:hover { background: #e3f0fb; }
 QPushButton:pressed { background: #cfe3f7; }
-QComboBox { font-size: 11pt; padding: 4px 8px; border: 1px solid #bcccdc; border-radius: 6px; background: white; min-width: 160px; }
+QComboBox { font-size: 11pt; }
 QCheckBox, QRadioButton { font-size: 11pt; color: #1f2933; }
 QTabWidget::pane { border: none; }
 QTabBar::tab { font-size: 12pt; font-weight: 600; color: #486581; padding: 8px 18px; margin-right: 4px; border: 1px solid #d9e2ec;

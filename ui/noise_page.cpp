@@ -118,23 +118,28 @@ NoisePage::NoisePage(QWidget *parent) : QWidget(parent)
     auto *bottom = new QHBoxLayout;
     bottom->setSpacing(14);
     QVBoxLayout *t_body = nullptr;
-    bottom->addWidget(enginePanel(tr("Noise terms (IEEE 952 read-offs)"), t_body, this), 3);
-    terms_ = makeTable(3, {tr("ARW (deg/\u221ah)"), tr("bias instability (deg/h)"), tr("at \u03c4 (s)"), tr("RRW (deg/h/\u221ah)")},
+    bottom->addWidget(enginePanel(tr("Noise terms (IEEE 952 read-offs)"), t_body, this), 1);
+    terms_ = makeTable(3, {tr("ARW (deg/\u221ah)"), tr("BI (deg/h)"), tr("BI at \u03c4 (s)"), tr("RRW (deg/h/\u221ah)")},
                        QStringLiteral("noiseTerms"), this);
+    terms_->horizontalHeaderItem(0)->setToolTip(tr("angle random walk: the slope -1/2 line at tau = 1 s"));
+    terms_->horizontalHeaderItem(1)->setToolTip(tr("bias instability: the curve's minimum / 0.664"));
+    terms_->horizontalHeaderItem(3)->setToolTip(tr("rate random walk: the slope +1/2 line at tau = 3 s"));
     terms_->setVerticalHeaderLabels({tr("gyro x"), tr("gyro y"), tr("gyro z")});
-    terms_->setFixedHeight(30 * 3 + 32);
+    terms_->setFixedHeight(30 * 3 + 34);
     t_body->addWidget(terms_);
     auto *t_note = new QLabel(tr("\u2264: the curve does not have the term's slope there; the read-off bounds the term."), this);
     t_note->setObjectName(QStringLiteral("note"));
     t_note->setWordWrap(true);
     t_body->addWidget(t_note);
     QVBoxLayout *a_body = nullptr;
-    bottom->addWidget(enginePanel(tr("Averaging decision"), a_body, this), 2);
+    bottom->addWidget(enginePanel(tr("Averaging decision"), a_body, this), 1);
     averaging_ = makeTable(0, {tr("rate (deg/s)"), tr("time (s)"), tr("basis")}, QStringLiteral("averaging"), this);
     averaging_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     averaging_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     averaging_->verticalHeader()->hide();
-    averaging_->setFixedHeight(30 * 3 + 32);
+    averaging_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    averaging_->setWordWrap(true);
+    averaging_->setFixedHeight(150);
     a_body->addWidget(averaging_);
     averaging_note_ = new QLabel(this);
     averaging_note_->setObjectName(QStringLiteral("averagingNote"));
@@ -294,6 +299,7 @@ void NoisePage::showEntries(std::vector<Entry> entries, std::optional<AveragingD
             setCell(averaging_, int(i), 1, i < decision_->time_s.size() ? QString::number(decision_->time_s[i], 'f', 3) : QString());
             const QString basis = i < decision_->basis.size() ? QString::fromStdString(decision_->basis[i]) : QString();
             setCell(averaging_, int(i), 2, basis, basis);
+            averaging_->item(int(i), 2)->setTextAlignment(Qt::AlignLeft | Qt::AlignVCenter);
         }
     }
     refresh();

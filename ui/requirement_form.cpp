@@ -18,6 +18,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace imualign::ui {
 namespace {
 
@@ -83,6 +85,47 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
             egrid, i, tr("Allowed error of gyro %1, e%1").arg(QChar(kAxes[i])), tr("deg"), NumberDomain::Positive,
             QStringLiteral("max-error-%1-deg").arg(QChar(kAxes[i]).toLower()), QString(), this));
     egrid->setColumnStretch(0, 1);
+
+    QVBoxLayout *c_body = nullptr;
+    f.inputs->addWidget(enginePanel(tr("Check a unit"), c_body, this));
+    check_ = new QCheckBox(tr("Predict the angle error of these misalignment angles (eq. 16, 31)"), this);
+    check_->setObjectName(QStringLiteral("checkAngles"));
+    c_body->addWidget(check_);
+    auto *agrid = new QGridLayout;
+    agrid->setHorizontalSpacing(8);
+    agrid->setVerticalSpacing(4);
+    for (int j = 0; j < 3; ++j) {
+        auto *h = new QLabel(tr("toward %1").arg(QChar(kAxes[j])), this);
+        h->setObjectName(QStringLiteral("unit"));
+        h->setAlignment(Qt::AlignCenter);
+        agrid->addWidget(h, 0, j + 1);
+    }
+    for (int i = 0; i < 3; ++i) {
+        auto *l = new QLabel(tr("gyro %1").arg(QChar(kAxes[i])), this);
+        l->setObjectName(QStringLiteral("fieldLabel"));
+        agrid->addWidget(l, i + 1, 0);
+        for (int j = 0; j < 3; ++j) {
+            angles_[i][j] = new QLineEdit(QStringLiteral("0"), this);
+            angles_[i][j]->setObjectName(QStringLiteral("angle-%1%2").arg(QChar(kAxes[i]).toLower()).arg(QChar(kAxes[j]).toLower()));
+            angles_[i][j]->setToolTip(termName(i, j));
+            angles_[i][j]->setPlaceholderText(termName(i, j));
+            angles_[i][j]->setMaximumWidth(110);
+            agrid->addWidget(angles_[i][j], i + 1, j + 1);
+        }
+    }
+    auto *deg = new QLabel(tr("deg"), this);
+    deg->setObjectName(QStringLiteral("unit"));
+    agrid->addWidget(deg, 2, 4);
+    agrid->setColumnStretch(5, 1);
+    c_body->addLayout(agrid);
+    angles_error_ = new QLabel(this);
+    angles_error_->setObjectName(QStringLiteral("anglesError"));
+    angles_error_->setWordWrap(true);
+    angles_error_->hide();
+    c_body->addWidget(angles_error_);
+    auto *c_note = new QLabel(tr("Diagonal: on-axis \u03a8_i; off it: \u03c6_ij, gyro i toward axis j."), this);
+    c_note->setObjectName(QStringLiteral("note"));
+    c_body->addWidget(c_note);
     f.inputs->addStretch(1);
 
     QVBoxLayout *out = nullptr;
@@ -100,7 +143,7 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
     status_->setObjectName(QStringLiteral("status"));
     status_->setWordWrap(true);
     out->addWidget(status_);
-    auto *caption = new QLabel(tr("Largest angle of each term alone (deg): \u03a8_i on-axis, \u03c6_ij gyro i toward "
+    auto *caption = new QLabel(tr("Largest angle of each term alone, in deg: \u03a8_i on-axis, \u03c6_ij gyro i toward "
                                   "axis j; \"all at once\": every term of the gyro together, worst-case signs."),
                                this);
     caption->setObjectName(QStringLiteral("note"));
@@ -108,7 +151,7 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
     out->addWidget(caption);
     limits_ = new QTableWidget(3, 5, this);
     limits_->setObjectName(QStringLiteral("limits"));
-    limits_->setHorizontalHeaderLabels({tr("max error (deg)"), tr("about X"), tr("about Y"), tr("about Z"), tr("all at once")});
+    limits_->setHorizontalHeaderLabels({tr("max error"), tr("about X"), tr("about Y"), tr("about Z"), tr("all at once")});
     limits_->setVerticalHeaderLabels({tr("gyro X"), tr("gyro Y"), tr("gyro Z")});
     limits_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     limits_->setSelectionMode(QAbstractItemView::NoSelection);
@@ -130,6 +173,20 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
     note->setObjectName(QStringLiteral("note"));
     note->setWordWrap(true);
     out->addWidget(note);
+
+    predicted_box_ = new QWidget(this);
+    auto *pbox = new QVBoxLayout(predicted_box_);
+    pbox->setContentsMargins(0, 10, 0, 0);
+    auto *ptitle = new QLabel(tr("PREDICTED ANGLE ERROR \u03b8G \u2212 \u03b8\u03c9 (EQ. 31)"), predicted_box_);
+    ptitle->setObjectName(QStringLiteral("panelTitle"));
+    pbox->addWidget(ptitle);
+    for (int i = 0; i < 3; ++i) {
+        predicted_[i] = new QLabel(predicted_box_);
+        predicted_[i]->setObjectName(QStringLiteral("predicted%1").arg(QChar(kAxes[i]).toLower()));
+        predicted_[i]->setProperty("role", QStringLiteral("result"));
+        pbox->addWidget(predicted_[i]);
+    }
+    out->addWidget(predicted_box_);
     out->addStretch(1);
 
     auto changed = [this] {
@@ -142,6 +199,10 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
         connect(fld->edit, &QLineEdit::textChanged, this, changed);
     for (QCheckBox *c : constrained_)
         connect(c, &QCheckBox::toggled, this, changed);
+    connect(check_, &QCheckBox::toggled, this, changed);
+    for (auto &row : angles_)
+        for (QLineEdit *e : row)
+            connect(e, &QLineEdit::textChanged, this, changed);
     loadExample();
 }
 
@@ -163,11 +224,15 @@ void RequirementForm::loadExample()
 void RequirementForm::clearResult(const QString &why)
 {
     has_result_ = false;
+    limits_->clearSpans();
     for (int i = 0; i < 3; ++i)
         for (int c = 0; c < 5; ++c)
             limits_->item(i, c)->setText(QStringLiteral("\u2014"));
     headline_->setText(tr("Requirement \u2014"));
     governing_->setText(QStringLiteral("\u2014"));
+    within_.reset();
+    for (QLabel *l : predicted_)
+        l->setText(QStringLiteral("\u2014"));
     setInvalid(headline_, status_, true, why);
 }
 
@@ -214,11 +279,14 @@ void RequirementForm::recompute()
     }
     for (int i = 0; i < 3; ++i) {
         if (!used[std::size_t(i)]) {
+            limits_->setSpan(i, 0, 1, 5);
             limits_->item(i, 0)->setText(tr("(no requirement)"));
             for (int c = 1; c < 5; ++c)
                 limits_->item(i, c)->setText(QString());
             continue;
         }
+        if (limits_->columnSpan(i, 0) > 1)
+            limits_->setSpan(i, 0, 1, 1);
         limits_->item(i, 0)->setText(QString::number(max_error[i], 'f', 3));
         for (int j = 0; j < 3; ++j) {
             limits_->item(i, j + 1)->setText(limitText(a.term_limit_deg[std::size_t(i)][std::size_t(j)]));
@@ -227,6 +295,48 @@ void RequirementForm::recompute()
         limits_->item(i, 4)->setText(limitText(a.joint_limit_deg[std::size_t(i)]));
     }
     has_result_ = true;
+    within_.reset();
+    predicted_box_->setVisible(check_->isChecked());
+    for (auto &row : angles_)
+        for (QLineEdit *e : row)
+            e->setEnabled(check_->isChecked());
+    angles_error_->hide();
+    if (check_->isChecked()) {
+        // As `requirement --angles-deg`: any finite angle; the first bad cell is named.
+        Eigen::Matrix3d angles;
+        QString problem;
+        for (int i = 0; i < 3 && problem.isEmpty(); ++i)
+            for (int j = 0; j < 3 && problem.isEmpty(); ++j) {
+                const ParsedNumber pn = parseTypedNumber(angles_[i][j]->text(), NumberDomain::Any);
+                if (!pn.value)
+                    problem = tr("Angle %1 (gyro %2 %3): %4")
+                                  .arg(termName(i, j), QChar(kAxes[i]),
+                                       i == j ? tr("on-axis") : tr("toward %1").arg(QChar(kAxes[j])), pn.problem);
+                else
+                    angles(i, j) = *pn.value;
+            }
+        if (!problem.isEmpty()) {
+            angles_error_->setText(problem);
+            angles_error_->show();
+            for (QLabel *l : predicted_)
+                l->setText(QStringLiteral("\u2014"));
+        } else {
+            const Eigen::Vector3d e = predictedAngleErrorDeg(responseFromAngles(angles), maneuver);
+            bool within = true;
+            for (int i = 0; i < 3; ++i) {
+                const bool over = used[std::size_t(i)] && std::abs(e[i]) > max_error[i];
+                within = within && !over;
+                predicted_[i]->setText(tr("gyro %1 %2 deg  %3")
+                                           .arg(QChar(kAxes[i]))
+                                           .arg(QString::number(e[i], 'f', 4), 10)
+                                           .arg(!used[std::size_t(i)] ? QString()
+                                                : over ? tr("EXCEEDS the allowed %1 deg").arg(QString::number(max_error[i], 'f', 3))
+                                                       : tr("within the allowed %1 deg").arg(QString::number(max_error[i], 'f', 3))));
+                predicted_[i]->setStyleSheet(over ? QStringLiteral("color: #c62828;") : QString());
+            }
+            within_ = within;
+        }
+    }
     if (a.governing_deg) {
         QStringList names;
         for (const auto &t : a.governing_terms)

@@ -12,6 +12,8 @@
 #include "imualign/ui/noise_page.h"
 
 #include <QApplication>
+#include <QCheckBox>
+#include <QLineEdit>
 #include <QDir>
 #include <QFile>
 
@@ -38,6 +40,12 @@ int main(int argc, char **argv)
     } forms[] = {{CalculatorsPage::Form::Budget, "calculators-budget.png"},
                  {CalculatorsPage::Form::Requirement, "calculators-requirement.png"},
                  {CalculatorsPage::Form::Plan, "calculators-plan.png"}};
+    // Example 2 plus the forward check of a unit inside the requirement.
+    if (auto *check = page.requirement()->findChild<QCheckBox *>(QStringLiteral("checkAngles"))) {
+        check->setChecked(true);
+        page.requirement()->findChild<QLineEdit *>(QStringLiteral("angle-yz"))->setText(QStringLiteral("1.5"));
+        page.requirement()->findChild<QLineEdit *>(QStringLiteral("angle-zz"))->setText(QStringLiteral("1"));
+    }
     for (const auto &f : forms) {
         page.showForm(f.form);
         QCoreApplication::processEvents();

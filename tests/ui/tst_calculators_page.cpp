@@ -262,6 +262,33 @@ private slots:
         QCOMPARE(labelText(f, "governing"), QStringLiteral("governing requirement: 1.910 deg (phi_YZ)"));
     }
 
+    // The forward direction, as `requirement --angles-deg` (tst_cli_calculators):
+    // phi_YZ 2.5 deg breaks the 1 deg limit in a 30 deg heading change.
+    void requirement_checkAngles_predictsTheError()
+    {
+        CalculatorsPage page;
+        imualign::ui::RequirementForm *f = page.requirement();
+        QVERIFY(!f->withinLimits());
+        f->findChild<QCheckBox *>(QStringLiteral("checkAngles"))->click();
+        QCOMPARE(f->withinLimits(), std::optional<bool>(true));  // all angles 0
+        typeInto(f->findChild<QLineEdit *>(QStringLiteral("angle-yz")), "2.5");
+        typeInto(f->findChild<QLineEdit *>(QStringLiteral("angle-zz")), "1");
+        QCOMPARE(f->withinLimits(), std::optional<bool>(false));
+        QVERIFY2(labelText(f, "predictedy").contains("1.3086 deg") && labelText(f, "predictedy").contains("EXCEEDS"),
+                 qPrintable(labelText(f, "predictedy")));               // 30 sin(2.5 deg)
+        QVERIFY(labelText(f, "predictedz").contains("-0.0046 deg"));   // 30 (cos(1 deg) - 1)
+        QVERIFY(labelText(f, "predictedz").contains("within"));
+        typeInto(f->findChild<QLineEdit *>(QStringLiteral("angle-yz")), "1.5");
+        QCOMPARE(f->withinLimits(), std::optional<bool>(true));
+        QVERIFY(labelText(f, "predictedy").contains("0.7853 deg"));
+        typeInto(f->findChild<QLineEdit *>(QStringLiteral("angle-yz")), "abc");
+        QVERIFY(!f->withinLimits());
+        QVERIFY2(labelText(f, "anglesError").startsWith("Angle phi_YZ (gyro Y toward Z): 'abc' is not a finite number"),
+                 qPrintable(labelText(f, "anglesError")));
+        QCOMPARE(labelText(f, "predictedy"), QStringLiteral("\u2014"));
+        QVERIFY(f->hasResult());  // the requirement itself does not depend on the angles
+    }
+
     void budget_lengthDefaultsToWidth_andExampleButtonRestores()
     {
         CalculatorsPage page;

@@ -49,6 +49,7 @@ private:
     std::vector<std::unique_ptr<ResultRow>> rows_;
     QLabel *status_ = nullptr;
     QLabel *headline_ = nullptr;
+    QWidget *bars_ = nullptr;
     bool has_result_ = false;
     bool loading_ = false;
 };
@@ -61,6 +62,8 @@ public:
     explicit RequirementForm(QWidget *parent = nullptr);
     ~RequirementForm() override;
     bool hasResult() const { return has_result_; }
+    // Whether the unit's angles were checked and every constrained gyro stays within its error.
+    std::optional<bool> withinLimits() const { return within_; }
 public slots:
     void loadExample();  // Example 2
 private:
@@ -70,11 +73,19 @@ private:
     std::vector<std::unique_ptr<NumberField>> max_error_;  // per gyro
     QCheckBox *constrained_[3] = {};
     QLabel *gyros_error_ = nullptr;
+    // The forward direction (`requirement --angles-deg`): a unit's angles
+    // (Psi_i on the diagonal, phi_ij off it) and the angle error they cause.
+    QCheckBox *check_ = nullptr;
+    QLineEdit *angles_[3][3] = {};
+    QLabel *angles_error_ = nullptr;
+    QWidget *predicted_box_ = nullptr;
+    QLabel *predicted_[3] = {};
     QTableWidget *limits_ = nullptr;
     QLabel *status_ = nullptr;
     QLabel *headline_ = nullptr;
     QLabel *governing_ = nullptr;
     bool has_result_ = false;
+    std::optional<bool> within_;
     bool loading_ = false;
 };
 
