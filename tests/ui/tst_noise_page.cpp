@@ -100,6 +100,46 @@ private slots:
         QCOMPARE(cell(page, "noiseTerms", 0, 0), QStringLiteral("\u2014"));
     }
 
+    void allanPlot_degenerateData_showsTheMessage()
+    {
+        AllanPlot plot;
+        plot.resize(800, 500);
+        plot.setStaticNoise(StaticNoise{});  // no curve points at all
+        QVERIFY(!plot.hasData());
+        QVERIFY(!plot.grab().isNull());
+        imualign::ui::AllanSeries s;
+        s.label = "degenerate";
+        s.color = Qt::black;
+        imualign::DevPoint zero;
+        zero.tau_s = 1;
+        zero.dev = 0;
+        zero.n = 10;
+        imualign::DevPoint nan = zero;
+        nan.dev = std::nan("");
+        imualign::DevPoint one_term = zero;
+        one_term.dev = 0.01;
+        one_term.n = 1;  // fewer than 2 terms: not an estimate
+        s.points = {zero, nan, one_term};
+        plot.setSeries({s});
+        QVERIFY(!plot.hasData());
+        plot.setMarkers({{-1, "negative"}, {std::nan(""), "nan"}});
+        QVERIFY(plot.markers().empty());
+        // One good point: a one-decade frame around it, marker inside.
+        imualign::DevPoint good = zero;
+        good.dev = 0.01;
+        s.points = {good};
+        plot.setSeries({s});
+        plot.setMarkers({{2.0, "2 s"}});
+        QVERIFY(plot.hasData());
+        QCOMPARE(plot.log10TauMax() - plot.log10TauMin(), 1.0);
+        QVERIFY(plot.markerXs()[0] > plot.plotRect().left() && plot.markerXs()[0] < plot.plotRect().right());
+        QVERIFY(!plot.grab().isNull());
+        plot.clear();
+        QVERIFY(!plot.hasData());
+        QVERIFY(plot.markers().empty());
+        QCOMPARE(plot.emptyMessage(), QStringLiteral("No static capture yet"));
+    }
+
     void showRun_arwInTableAndMarkersAtTheDecision_data()
     {
         QTest::addColumn<quint64>("seed");
