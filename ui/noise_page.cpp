@@ -209,8 +209,11 @@ QString NoisePage::loadRecording(const QString &path, double text_rate_hz)
             clock.correct(all);
             const QString manifest_path = QFileInfo(path).dir().filePath(QStringLiteral("run.json"));
             std::optional<devices::RunManifest> manifest;
-            if (QFileInfo::exists(manifest_path))
+            if (QFileInfo::exists(manifest_path)) {
                 manifest = devices::readManifest(manifest_path, &error);
+                if (!manifest)
+                    note += tr(" (run.json beside it unreadable: %1)").arg(error);
+            }
             if (manifest && manifest->static_end_ns > manifest->static_start_ns) {
                 for (const ImuSample &s : all)
                     if (s.host_time_ns >= manifest->static_start_ns && s.host_time_ns < manifest->static_end_ns)

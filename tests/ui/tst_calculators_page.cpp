@@ -13,6 +13,7 @@
 #include <QRadioButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QLocale>
 #include <QTest>
 
 using imualign::ui::CalculatorsPage;
@@ -242,6 +243,22 @@ private slots:
         QVERIFY(hasResult(page, form));
         QCOMPARE(labelText(f, result), good_result);
         QCOMPARE(edit->property("refused").toBool(), false);
+    }
+
+    // '.' is the decimal point whatever the locale: a German desk types 0.2, and
+    // "0,2" is refused rather than read as 2 or 0.2; results print with '.'.
+    void numbers_localeIndependent()
+    {
+        QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+        CalculatorsPage page;
+        QWidget *f = page.budget();
+        QCOMPARE(labelText(f, "psi_total_deg"), QStringLiteral("1.3043 deg"));
+        typeInto(f->findChild<QLineEdit *>(QStringLiteral("ledge-height-tol-mm")), "0,2");
+        QVERIFY(!page.budget()->hasResult());
+        typeInto(f->findChild<QLineEdit *>(QStringLiteral("ledge-height-tol-mm")), "0.2");
+        QCOMPARE(labelText(f, "psi_x_deg"), QStringLiteral("0.3016 deg"));
+        QCOMPARE(labelText(page.plan(), "noise_limit"), QStringLiteral("0.017453 deg/s = 62.83 deg/h"));
+        QLocale::setDefault(QLocale::c());
     }
 
     void requirement_needsAGyro_andEditsRecomputeLive()

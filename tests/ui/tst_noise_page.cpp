@@ -8,6 +8,7 @@
 #include "imualign/core/run_analysis.h"
 #include "imualign/core/run_engine.h"
 #include "imualign/devices/recording.h"
+#include "imualign/devices/run_manifest.h"
 #include "imualign/ui/allan_plot.h"
 #include "imualign/ui/noise_page.h"
 
@@ -16,6 +17,7 @@
 #include <QLabel>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QLocale>
 #include <QTest>
 
 using imualign::StaticNoise;
@@ -287,6 +289,45 @@ private slots:
         QVERIFY(!page.findChild<QLabel *>("recordingError")->isVisibleTo(&page));
         QVERIFY(page.findChild<QLabel *>("pageSubtitle")->text().contains("whole recording"));
         QCOMPARE(cell(page, "noiseTerms", 0, 0), QString::number(direct.terms[0].arw_deg_per_rt_h.value, 'f', 4));
+
+        // In a run directory (run.json beside it): only the static capture's
+        // window, as `imualign analyze` takes it (the first 10 s here).
+        imualign::devices::RunManifest m;
+        m.run_uuid = QStringLiteral("0b7f6d1e-run");
+        QFile profile(QStringLiteral(":/imualign/profiles/short.json"));
+        QVERIFY(profile.open(QIODevice::ReadOnly));
+        m.profile_json = QString::fromUtf8(profile.readAll());
+        m.static_start_ns = 0;
+        m.static_end_ns = 10'000'000'000;
+        imualign::devices::ManifestUnit mu;
+        mu.slot = 1;
+        mu.serial = QStringLiteral("SYN-0001");
+        mu.recording = QStringLiteral("slot1.imr");
+        m.units = {mu};
+        QString error;
+        QVERIFY2(imualign::devices::writeManifest(dir.filePath("run.json"), m, &error), qPrintable(error));
+        QCOMPARE(page.loadRecording(imr), QString());
+        const QString subtitle = page.findChild<QLabel *>("pageSubtitle")->text();
+        QVERIFY2(subtitle.contains("static capture window of run 0b7f6d1e-run") && subtitle.contains("4000 samples"),
+                 qPrintable(subtitle));
+        const std::vector<imualign::ImuSample> first(samples.begin(), samples.begin() + 4000);
+        QCOMPARE(cell(page, "noiseTerms", 0, 0),
+                 QString::number(imualign::characteriseStatic(first).terms[0].arw_deg_per_rt_h.value, 'f', 4));
+    }
+
+    // '.' is the decimal point whatever the locale (a German station types 0.2, not 0,2).
+    void numbers_localeIndependent()
+    {
+        QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+        imualign::test::SyntheticNoise o;
+        o.seconds = 2;
+        QTemporaryDir dir;
+        const QString path = dir.filePath("static.csv");
+        writeText(path, textLines(imualign::test::syntheticCapture(o)));
+        NoisePage page;
+        QCOMPARE(page.loadRecording(path, 400.0), QString());
+        QVERIFY(cell(page, "noiseTerms", 0, 0).contains('.'));
+        QLocale::setDefault(QLocale::c());
     }
 };
 
