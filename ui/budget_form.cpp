@@ -209,8 +209,14 @@ void BudgetForm::recompute()
     }
     auto invalid = [&](const QString &why) {
         has_result_ = false;
-        for (const auto &r : rows_)
-            r->clear();
+        // The formulas go back to symbols: no number of the last valid input stays on screen.
+        static const char *const kSymbolic[kRowCount] = {
+            "atan(dH / (W \u2212 W1))", "atan(dH / (L \u2212 W1))", "\u221a(a\u00b2 + b\u00b2) / 2",
+            "2 atan(((D_H \u2212 D_M)/2) / (2 R_S))", "largest of the three", "data sheet", "\u221a(\u03a8_IMU\u00b2 + \u03a8_SYS\u00b2)"};
+        for (int r = 0; r < kRowCount; ++r) {
+            rows_[std::size_t(r)]->clear();
+            rows_[std::size_t(r)]->formula->setText(QString::fromUtf8(kSymbolic[r]));
+        }
         headline_->setText(tr("\u03a8_T = \u2014"));
         static_cast<BudgetBars *>(bars_)->setBars({});
         setInvalid(headline_, status_, true, why);

@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QLocale>
@@ -237,6 +238,16 @@ private slots:
         QCOMPARE(labelText(f, result), QStringLiteral("\u2014"));
         QVERIFY(labelText(f, "status").contains("No result"));
         QCOMPARE(edit->property("refused").toBool(), true);
+        // No number of the last valid input is left anywhere in the result rows.
+        for (QLabel *l : f->findChildren<QLabel *>(QStringLiteral("formula")))
+            QVERIFY2(!l->isVisibleTo(f) || !l->text().contains(QRegularExpression(QStringLiteral("\\d\\.\\d"))), qPrintable(l->text()));
+        for (QLabel *l : f->findChildren<QLabel *>())
+            if (l->property("role").toString() == QLatin1String("result"))
+                QVERIFY2(!l->text().contains(QRegularExpression(QStringLiteral("\\d\\.\\d"))), qPrintable(l->objectName() + ": " + l->text()));
+        if (auto *t = f->findChild<QTableWidget *>(QStringLiteral("limits")))
+            for (int r = 0; r < t->rowCount(); ++r)
+                for (int c = 0; c < t->columnCount(); ++c)
+                    QCOMPARE(t->item(r, c)->text(), QStringLiteral("\u2014"));
 
         typeInto(edit, good_text);
         QVERIFY(!err->isVisibleTo(f));
