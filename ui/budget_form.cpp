@@ -76,7 +76,7 @@ protected:
                 p.drawRoundedRect(QRectF(label_w, y + row_h * 0.2, w, row_h * 0.6), 4, 4);
             p.setPen(QColor(0x10, 0x2a, 0x43));
             p.drawText(QRectF(label_w + bar_w + 10, y, value_w, row_h), Qt::AlignLeft | Qt::AlignVCenter,
-                       QString::number(b.value_deg, 'f', 4) + QStringLiteral(" deg"));
+                       QCoreApplication::translate("imualign::ui::BudgetForm", "%1 deg").arg(QString::number(b.value_deg, 'f', 4)));
         }
     }
 
@@ -210,12 +210,13 @@ void BudgetForm::recompute()
     auto invalid = [&](const QString &why) {
         has_result_ = false;
         // The formulas go back to symbols: no number of the last valid input stays on screen.
-        static const char *const kSymbolic[kRowCount] = {
-            "atan(dH / (W \u2212 W1))", "atan(dH / (L \u2212 W1))", "\u221a(a\u00b2 + b\u00b2) / 2",
-            "2 atan(((D_H \u2212 D_M)/2) / (2 R_S))", "largest of the three", "data sheet", "\u221a(\u03a8_IMU\u00b2 + \u03a8_SYS\u00b2)"};
+        const QString symbolic[kRowCount] = {tr("atan(dH / (W \u2212 W1))"), tr("atan(dH / (L \u2212 W1))"),
+                                             tr("\u221a(a\u00b2 + b\u00b2) / 2"), tr("2 atan(((D_H \u2212 D_M)/2) / (2 R_S))"),
+                                             tr("largest of the three"), tr("data sheet"),
+                                             tr("\u221a(\u03a8_IMU\u00b2 + \u03a8_SYS\u00b2)")};
         for (int r = 0; r < kRowCount; ++r) {
             rows_[std::size_t(r)]->clear();
-            rows_[std::size_t(r)]->formula->setText(QString::fromUtf8(kSymbolic[r]));
+            rows_[std::size_t(r)]->formula->setText(symbolic[r]);
         }
         headline_->setText(tr("\u03a8_T = \u2014"));
         static_cast<BudgetBars *>(bars_)->setBars({});
@@ -250,24 +251,24 @@ void BudgetForm::recompute()
         rows_[std::size_t(r)]->show(value);
     };
     const QString deg = tr("deg");
-    set(kPsiX, QStringLiteral("atan(%1 / (%2 \u2212 %3))").arg(h, w, w1), fixedText(b.psi_x_deg, 4) + QLatin1Char(' ') + deg);
-    set(kPsiY, QStringLiteral("atan(%1 / (%2 \u2212 %3))%4").arg(h, l, w1, g.package_length_mm ? QString() : tr("  [L = W]")),
+    set(kPsiX, tr("atan(%1 / (%2 \u2212 %3))").arg(h, w, w1), fixedText(b.psi_x_deg, 4) + QLatin1Char(' ') + deg);
+    set(kPsiY, tr("atan(%1 / (%2 \u2212 %3))%4").arg(h, l, w1, g.package_length_mm ? QString() : tr("  [L = W]")),
         fixedText(b.psi_y_deg, 4) + QLatin1Char(' ') + deg);
-    set(kRadius, QStringLiteral("\u221a(%1\u00b2 + %2\u00b2) / 2").arg(num(g.hole_spacing_a_mm), num(g.hole_spacing_b_mm)),
+    set(kRadius, tr("\u221a(%1\u00b2 + %2\u00b2) / 2").arg(num(g.hole_spacing_a_mm), num(g.hole_spacing_b_mm)),
         fixedText(b.screw_radius_mm, 2) + QLatin1Char(' ') + tr("mm"));
-    set(kPsiZ, QStringLiteral("2 atan(((%1 \u2212 %2)/2) / (2 R_S))").arg(num(g.hole_diameter_mm), num(g.screw_diameter_mm)),
+    set(kPsiZ, tr("2 atan(((%1 \u2212 %2)/2) / (2 R_S))").arg(num(g.hole_diameter_mm), num(g.screw_diameter_mm)),
         fixedText(b.psi_z_deg, 4) + QLatin1Char(' ') + deg);
     set(kSys, tr("largest of the three (%1)").arg(axis), fixedText(b.psi_sys_deg, 4) + QLatin1Char(' ') + deg);
     set(kImuRow, tr("data sheet"), fixedText(b.psi_imu_deg, 4) + QLatin1Char(' ') + deg);
-    set(kTotal, QStringLiteral("\u221a(\u03a8_IMU\u00b2 + \u03a8_SYS\u00b2)"), fixedText(b.psi_total_deg, 4) + QLatin1Char(' ') + deg);
+    set(kTotal, tr("\u221a(\u03a8_IMU\u00b2 + \u03a8_SYS\u00b2)"), fixedText(b.psi_total_deg, 4) + QLatin1Char(' ') + deg);
     headline_->setText(tr("\u03a8_T = %1 deg").arg(fixedText(b.psi_total_deg, 4)));
     const QColor sys(0x26, 0x80, 0xc2), other(0x9f, 0xb3, 0xc8);
     const int gov = int(b.governing_axis);
-    static_cast<BudgetBars *>(bars_)->setBars({{QStringLiteral("\u03c8x"), b.psi_x_deg, gov == 0 ? sys : other},
-                                               {QStringLiteral("\u03c8y"), b.psi_y_deg, gov == 1 ? sys : other},
-                                               {QStringLiteral("\u03c8z"), b.psi_z_deg, gov == 2 ? sys : other},
-                                               {QStringLiteral("\u03a8_IMU"), b.psi_imu_deg, QColor(0x48, 0x65, 0x81)},
-                                               {QStringLiteral("\u03a8_T"), b.psi_total_deg, QColor(0x1b, 0x87, 0x3f)}});
+    static_cast<BudgetBars *>(bars_)->setBars({{tr("\u03c8x"), b.psi_x_deg, gov == 0 ? sys : other},
+                                               {tr("\u03c8y"), b.psi_y_deg, gov == 1 ? sys : other},
+                                               {tr("\u03c8z"), b.psi_z_deg, gov == 2 ? sys : other},
+                                               {tr("\u03a8_IMU"), b.psi_imu_deg, QColor(0x48, 0x65, 0x81)},
+                                               {tr("\u03a8_T"), b.psi_total_deg, QColor(0x1b, 0x87, 0x3f)}});
     has_result_ = true;
     setInvalid(headline_, status_, false,
                tr("Total misalignment after installation; the system's part is governed by the %1 axis.").arg(axis));

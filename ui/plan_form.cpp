@@ -137,12 +137,12 @@ PlanForm::PlanForm(QWidget *parent) : QWidget(parent)
     auto row = [&](int r, const QString &label, const QString &formula, const QString &key) {
         rows_.push_back(std::make_unique<ResultRow>(rgrid, r, label, formula, key, this));
     };
-    row(kLimit, tr("noise limit"), QStringLiteral("\u03c9 sin(\u03a8_T) / k"), QStringLiteral("noise_limit"));
-    row(kDensity, tr("white noise density"), QStringLiteral("N / 60"), QStringLiteral("noise_density"));
+    row(kLimit, tr("noise limit"), tr("\u03c9 sin(\u03a8_T) / k"), QStringLiteral("noise_limit"));
+    row(kDensity, tr("white noise density"), tr("N / 60"), QStringLiteral("noise_density"));
     row(kCurve, tr("Allan curve"), QString(), QStringLiteral("curve"));
     row(kTau, tr("averaging time"), QString(), QStringLiteral("averaging_time"));
     row(kWhole, tr("whole revolutions"), tr("rounded up"), QStringLiteral("whole_revolutions"));
-    row(kRateNeeded, tr("rate at which the floor meets it"), QStringLiteral("k floor / sin(\u03a8_T)"), QStringLiteral("rate_needed"));
+    row(kRateNeeded, tr("rate at which the floor meets it"), tr("k floor / sin(\u03a8_T)"), QStringLiteral("rate_needed"));
     rgrid->setColumnStretch(1, 1);
     plot_ = new AllanPlot(this);
     plot_->setObjectName(QStringLiteral("planPlot"));
@@ -286,7 +286,7 @@ void PlanForm::recompute()
     if (arw_mode) {
         const double density = units::arwDegPerRtHourToDpsPerRtHz(*v[kArw]);
         rows_[kDensity]->show(tr("%1 deg/s/\u221aHz").arg(fixedText(density, 6)));
-        rows_[kTau]->formula->setText(QStringLiteral("((N/60) / limit)\u00b2"));
+        rows_[kTau]->formula->setText(tr("((N/60) / limit)\u00b2"));
         // The white-noise model line sigma(tau) = (N/60) / sqrt(tau), around the answer.
         AllanSeries s;
         s.label = tr("white noise");

@@ -28,8 +28,8 @@ constexpr const char *kAxes = "XYZ";
 // The CLI's names of the terms (cmd_requirement.cpp), so the two read alike.
 QString termName(int i, int j)
 {
-    return i == j ? QStringLiteral("Psi_%1").arg(QChar(kAxes[i]))
-                  : QStringLiteral("phi_%1%2").arg(QChar(kAxes[i])).arg(QChar(kAxes[j]));
+    return i == j ? QCoreApplication::translate("imualign::ui::RequirementForm", "Psi_%1").arg(QChar(kAxes[i]))
+                  : QCoreApplication::translate("imualign::ui::RequirementForm", "phi_%1%2").arg(QChar(kAxes[i])).arg(QChar(kAxes[j]));
 }
 
 QString limitText(const std::optional<double> &v)
