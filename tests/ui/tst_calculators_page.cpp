@@ -2,6 +2,8 @@
 // with its article example and shows the article's numbers as the CLI prints
 // them; a bad value typed into a field shows a red line naming the field and
 // leaves no result; fixing it brings the result back.
+#include "pseudo_translation.h"
+
 #include "imualign/ui/allan_plot.h"
 #include "imualign/ui/calculators_page.h"
 
@@ -315,6 +317,33 @@ private slots:
                  qPrintable(labelText(f, "anglesError")));
         QCOMPARE(labelText(f, "predictedy"), QStringLiteral("\u2014"));
         QVERIFY(f->hasResult());  // the requirement itself does not depend on the angles
+    }
+
+    // Every text a person reads goes through tr(), in the example state and
+    // with refusals showing (the walk of tst_gui_texts, on this page).
+    void everyText_goesThroughTr()
+    {
+        imualign::test::PseudoTranslator pseudo;
+        QVERIFY(QCoreApplication::installTranslator(&pseudo));
+        CalculatorsPage page;
+        page.resize(1280, 800);
+        page.show();
+        page.requirement()->findChild<QCheckBox *>(QStringLiteral("checkAngles"))->click();
+        int checked = 0;
+        QStringList bad = imualign::test::untranslatedTexts(&page, &checked);
+        typeInto(page.budget()->findChild<QLineEdit *>(QStringLiteral("hole-diameter-mm")), "2");
+        typeInto(page.budget()->findChild<QLineEdit *>(QStringLiteral("package-width-mm")), "x");
+        typeInto(page.requirement()->findChild<QLineEdit *>(QStringLiteral("angle-xy")), "?");
+        typeInto(page.plan()->findChild<QLineEdit *>(QStringLiteral("accuracy-deg")), "90");
+        bad += imualign::test::untranslatedTexts(&page, &checked);
+        QCoreApplication::removeTranslator(&pseudo);
+        QVERIFY2(checked > 100, qPrintable(QString::number(checked)));
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+        // The walk finds a literal.
+        auto *planted = new QLabel(QStringLiteral("Literal"), page.plan());
+        int ignored = 0;
+        QCOMPARE(imualign::test::untranslatedTexts(&page, &ignored).size(), 1);
+        delete planted;
     }
 
     void budget_lengthDefaultsToWidth_andExampleButtonRestores()

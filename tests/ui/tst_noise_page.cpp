@@ -2,6 +2,7 @@
 // capture of known angle random walk, characterised by core
 // characteriseStatic and shown through showRun() with the default profile's
 // averaging decision; the no-data state; raw recordings opened from disk.
+#include "pseudo_translation.h"
 #include "synthetic_capture.h"
 
 #include "imualign/core/profile.h"
@@ -313,6 +314,40 @@ private slots:
         const std::vector<imualign::ImuSample> first(samples.begin(), samples.begin() + 4000);
         QCOMPARE(cell(page, "noiseTerms", 0, 0),
                  QString::number(imualign::characteriseStatic(first).terms[0].arw_deg_per_rt_h.value, 'f', 4));
+    }
+
+    void everyText_goesThroughTr()
+    {
+        imualign::test::PseudoTranslator pseudo;
+        QVERIFY(QCoreApplication::installTranslator(&pseudo));
+        const StaticNoise n = syntheticNoise(31);
+        const imualign::Profile profile = defaultProfile();
+        imualign::RunReport r;
+        r.run_id = "run-texts";
+        imualign::UnitRunData a;
+        a.slot = 1;
+        a.serial = "SYN-0001";
+        a.noise = n;
+        imualign::UnitRunData b = a;
+        b.slot = 2;
+        b.noise.reset();
+        r.data = {a, b};
+        r.averaging = imualign::decideAveraging(profile, imualign::expandProfile(profile), {&n, nullptr});
+        NoisePage page;
+        page.resize(1280, 800);
+        page.show();
+        int checked = 0;
+        QStringList bad = imualign::test::untranslatedTexts(&page, &checked);
+        page.showRun(r);
+        bad += imualign::test::untranslatedTexts(&page, &checked);
+        page.selectUnit(1);
+        bad += imualign::test::untranslatedTexts(&page, &checked);
+        QTemporaryDir dir;
+        QVERIFY(!page.loadRecording(dir.filePath("missing.imr")).isEmpty());
+        bad += imualign::test::untranslatedTexts(&page, &checked);
+        QCoreApplication::removeTranslator(&pseudo);
+        QVERIFY2(checked > 30, qPrintable(QString::number(checked)));
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
     }
 
     // '.' is the decimal point whatever the locale (a German station types 0.2, not 0,2).
