@@ -1,4 +1,5 @@
 add_subdirectory(station)
+add_subdirectory(report)
 add_subdirectory(cli)
 add_subdirectory(sim)
 add_subdirectory(gui)

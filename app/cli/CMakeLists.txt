@@ -15,15 +15,11 @@ add_executable(imualign
   cmd_analyze.cpp
   run_table.cpp
   cmd_report.cpp
-  report_data.cpp
-  report_layout.cpp
-  report_pages.cpp
-  report_certificate.cpp
-  report_run.cpp
 )
 # The built-in profiles and the simulated station come with imualign::station.
 target_compile_definitions(imualign PRIVATE
   IMUALIGN_VERSION="${PROJECT_VERSION}"
   IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
-# QtGui only for adev --plot (QImage/QPainter) and report (QPdfWriter); never QtWidgets.
-target_link_libraries(imualign PRIVATE imualign::core imualign::db imualign::devices imualign::station Qt6::Core Qt6::Gui)
+# QtGui only for adev --plot (QImage/QPainter) and report (imualign::report, QPdfWriter); never QtWidgets.
+target_link_libraries(imualign PRIVATE imualign::core imualign::db imualign::devices imualign::station imualign::report
+                      Qt6::Core Qt6::Gui)

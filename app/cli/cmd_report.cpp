@@ -3,23 +3,23 @@
 // recording). The file is written atomically: complete or not at all.
 #include "cli_common.h"
 #include "commands.h"
-#include "report_data.h"
-#include "report_pdf.h"
 
 #include "imualign/db/sqlite_store.h"
+#include "imualign/report/report.h"
 
 #include <QFileInfo>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <algorithm>
-#include <functional>
 #include <memory>
 
 namespace imualign::cli {
 namespace {
 
 using namespace imualign::db;
+using report::CertificateData;
+using report::PaperSize;
+using report::RunReportData;
 
 void addCommonOptions(VerbParser &p)
 {
@@ -63,21 +63,13 @@ std::unique_ptr<SqliteStore> openExisting(const VerbParser &p)
     return std::make_unique<SqliteStore>(options);
 }
 
-// Writes through QSaveFile: the target appears complete or is left as it was.
-// An output that cannot be written is bad input (exit 2), like db export --output.
-int writePdf(const QString &path, const std::function<int(QIODevice &)> &render)
+// The library writes through QSaveFile (complete or not at all). An output
+// that cannot be written is bad input (exit 2), like db export --output.
+int checked(const report::WriteResult &r)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        throw UsageError(QStringLiteral("--out: cannot write '%1': %2").arg(path, f.errorString()));
-    const int pages = render(f);
-    if (pages <= 0) {
-        f.cancelWriting();
-        throw UsageError(QStringLiteral("--out: cannot write '%1': the PDF could not be rendered").arg(path));
-    }
-    if (!f.commit())
-        throw UsageError(QStringLiteral("--out: cannot write '%1': %2").arg(path, f.errorString()));
-    return pages;
+    if (!r.ok())
+        throw UsageError(QStringLiteral("--out: ") + r.error);
+    return r.pages;
 }
 
 QString paperName(PaperSize p) { return p == PaperSize::A4 ? QStringLiteral("a4") : QStringLiteral("letter"); }
@@ -122,8 +114,8 @@ int runUnitReport(const QStringList &args)
     if (run->status == RunStatus::Running)
         throw UsageError(QStringLiteral("run %1 is still running: it has no outcome to certify").arg(uuid));
 
-    const CertificateData cert = buildCertificate(*run, unit->slot);
-    const int pages = writePdf(opt.out, [&](QIODevice &d) { return writeCertificatePdf(d, cert, opt.paper); });
+    const CertificateData cert = report::buildCertificate(*run, unit->slot);
+    const int pages = checked(report::writeCertificateFile(opt.out, cert, opt.paper));
     if (p.json()) {
         printJson(QJsonObject{{"file", opt.out},
                               {"kind", "certificate"},
@@ -162,8 +154,8 @@ int runRunReport(const QStringList &args)
     const auto run = store->runDetails(uuid);
     if (!run)
         throw UsageError(QStringLiteral("no run '%1' in %2").arg(uuid, store->path()));
-    const RunReportData data = buildRunReport(*run);
-    const int pages = writePdf(opt.out, [&](QIODevice &d) { return writeRunReportPdf(d, data, opt.paper); });
+    const RunReportData data = report::buildRunReport(*run);
+    const int pages = checked(report::writeRunReportFile(opt.out, data, opt.paper));
     if (p.json())
         printJson(QJsonObject{{"file", opt.out},
                               {"kind", "run"},

@@ -4,7 +4,7 @@
 #include <QPainter>
 #include <QPdfWriter>
 
-namespace imualign::cli::pages {
+namespace imualign::report::pages {
 
 using namespace palette;
 
@@ -86,4 +86,4 @@ void badge(PageLayout &l, const QRectF &r, const QString &word, const QColor &c,
 QColor verdictColor(db::Verdict v) { return v == db::Verdict::Pass ? kPass : v == db::Verdict::Pending ? kWarn : kFail; }
 QColor statusColor(db::RunStatus s) { return s == db::RunStatus::Passed ? kPass : s == db::RunStatus::Running ? kWarn : kFail; }
 
-}  // namespace imualign::cli::pages
+}  // namespace imualign::report::pages

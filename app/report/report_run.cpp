@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace imualign::cli {
+namespace imualign::report {
 namespace {
 
 using namespace palette;
@@ -192,4 +192,4 @@ int writeRunReportPdf(QIODevice &out, const RunReportData &d, PaperSize paper)
 }
 
 
-}  // namespace imualign::cli
+}  // namespace imualign::report

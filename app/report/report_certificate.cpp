@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace imualign::cli {
+namespace imualign::report {
 namespace {
 
 using namespace palette;
@@ -313,4 +313,4 @@ int writeCertificatePdf(QIODevice &out, const CertificateData &c, PaperSize pape
         [&](PageLayout &l) { certificateBody(l, c); });
 }
 
-}  // namespace imualign::cli
+}  // namespace imualign::report

@@ -14,9 +14,16 @@
 #include <QString>
 
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
-namespace imualign::cli {
+namespace imualign::report {
+
+// A broken precondition of the builders (e.g. a slot the run does not have).
+class ReportError : public std::runtime_error {
+public:
+    explicit ReportError(const QString &message) : std::runtime_error(message.toStdString()) {}
+};
 
 // The expanded uncertainties on a certificate are U = k u.
 inline constexpr double kCoverageFactor = 2.0;
@@ -69,8 +76,15 @@ struct CertificateData {
     QString content_sha256;
 };
 
+// The cheap parts of a certificate, for a screen (no raw recording is read):
+// the profile as run, from the run manifest beside the recordings, and the
+// verification rows of the unit in `slot` with its stored M^-1 (empty when
+// the unit has no matrix or no verification windows).
+ProfileSource profileAsRun(const db::RunDetails &run);
+std::vector<VerificationRow> verificationRows(const db::RunDetails &run, int slot);
+
 // Everything a certificate shows for the unit in `slot` of the run. Throws
-// UsageError when the run has no such unit.
+// ReportError when the run has no such unit.
 CertificateData buildCertificate(const db::RunDetails &run, int slot);
 
 // The certificate's canonical text: "imualign-certificate-v1" and then one
@@ -121,4 +135,4 @@ QString sha256Hex(const QByteArray &bytes);
 // "2026-12-13 20:49:34 UTC"
 QString utcText(const QDateTime &t);
 
-}  // namespace imualign::cli
+}  // namespace imualign::report

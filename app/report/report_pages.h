@@ -1,10 +1,10 @@
 #pragma once
-// Private to app/cli: what the certificate and the run report share: the
+// Private to app/report: what the certificate and the run report share: the
 // two-pass render onto a QPdfWriter, the page header and footer, the verdict
 // badge, colours and number formats.
 
 #include "report_layout.h"
-#include "report_pdf.h"
+#include "imualign/report/report_pdf.h"
 
 #include "imualign/db/records.h"
 
@@ -12,7 +12,7 @@
 
 #include <functional>
 
-namespace imualign::cli::pages {
+namespace imualign::report::pages {
 
 QString f6(double v);                      // 6 decimals, as the tables print matrices
 QString fx(double v, int decimals);
@@ -30,4 +30,4 @@ void pageFooter(PageLayout &l, int page, int pages, const QString &left_text, co
 // A coloured box with a big word (PASS, FAILED ...) and a caption.
 void badge(PageLayout &l, const QRectF &r, const QString &word, const QColor &c, const QString &caption);
 
-}  // namespace imualign::cli::pages
+}  // namespace imualign::report::pages

@@ -1,6 +1,4 @@
-#include "report_data.h"
-
-#include "cli_common.h"
+#include "imualign/report/report_data.h"
 
 #include "imualign/devices/recording.h"
 #include "imualign/devices/run_manifest.h"
@@ -13,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace imualign::cli {
+namespace imualign::report {
 namespace {
 
 const char *kAxes = "xyz";
@@ -208,6 +206,21 @@ std::vector<VerificationRow> verificationOf(const db::RunDetails &run, int slot,
 
 }  // namespace
 
+ProfileSource profileAsRun(const db::RunDetails &run)
+{
+    QString where;
+    const auto manifest = findManifest(run, &where);
+    return profileOf(run, manifest, where);
+}
+
+std::vector<VerificationRow> verificationRows(const db::RunDetails &run, int slot)
+{
+    const auto r = std::find_if(run.units.begin(), run.units.end(), [&](const db::UnitResult &x) { return x.slot == slot; });
+    if (r == run.units.end() || !r->has_matrix)
+        return {};
+    return verificationOf(run, slot, r->M_inv);
+}
+
 QString sha256Hex(const QByteArray &bytes)
 {
     return QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
@@ -239,7 +252,7 @@ CertificateData buildCertificate(const db::RunDetails &run, int slot)
     const auto u = std::find_if(run.header.units.begin(), run.header.units.end(), [&](const db::RunUnit &x) { return x.slot == slot; });
     const auto r = std::find_if(run.units.begin(), run.units.end(), [&](const db::UnitResult &x) { return x.slot == slot; });
     if (u == run.header.units.end() || r == run.units.end())
-        throw UsageError(QStringLiteral("run %1 has no unit in slot %2").arg(run.header.uuid).arg(slot));
+        throw ReportError(QStringLiteral("run %1 has no unit in slot %2").arg(run.header.uuid).arg(slot));
     c.unit = *u;
     c.result = *r;
     if (c.result.has_matrix) {
@@ -386,4 +399,4 @@ RunReportData buildRunReport(const db::RunDetails &run)
     return d;
 }
 
-}  // namespace imualign::cli
+}  // namespace imualign::report

@@ -23,7 +23,7 @@
 
 class QPainter;
 
-namespace imualign::cli {
+namespace imualign::report {
 
 namespace palette {
 inline const QColor kInk(0x1a, 0x1a, 0x1a);
@@ -114,4 +114,4 @@ private:
     int page_ = 1;
 };
 
-}  // namespace imualign::cli
+}  // namespace imualign::report

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-namespace imualign::cli {
+namespace imualign::report {
 
 PageLayout::PageLayout(QPdfWriter &writer, QPainter *painter, int total_pages, Decorate header, Decorate footer)
     : writer_(writer), p_(painter), total_(total_pages), header_(std::move(header)), footer_(std::move(footer))
@@ -361,4 +361,4 @@ void PageLayout::allanPlot(const StaticNoise &noise, std::optional<double> tau_m
          QStringLiteral("bars: 68.3 % confidence"), f, palette::kMuted);
 }
 
-}  // namespace imualign::cli
+}  // namespace imualign::report

@@ -3,11 +3,11 @@
 // QPainter, vector text and plots; QtGui only, offscreen). Text needs a
 // QGuiApplication (main() creates one for `report`).
 
-#include "report_data.h"
+#include "imualign/report/report_data.h"
 
 #include <QIODevice>
 
-namespace imualign::cli {
+namespace imualign::report {
 
 enum class PaperSize { A4, Letter };
 
@@ -16,4 +16,4 @@ enum class PaperSize { A4, Letter };
 int writeCertificatePdf(QIODevice &out, const CertificateData &c, PaperSize paper);
 int writeRunReportPdf(QIODevice &out, const RunReportData &r, PaperSize paper);
 
-}  // namespace imualign::cli
+}  // namespace imualign::report
