@@ -89,6 +89,11 @@ QString serialProblem(const QStringList &serials, qsizetype i, const QString &pa
     return {};
 }
 
+QString resolveDatabasePath(const QString &requested, const StationConfig &cfg)
+{
+    return !requested.isEmpty() ? requested : !cfg.database_path.isEmpty() ? cfg.database_path : db::defaultDatabasePath();
+}
+
 PreparedRun prepareRun(const RunRequest &rq)
 {
     PreparedRun r;
@@ -113,7 +118,7 @@ PreparedRun prepareRun(const RunRequest &rq)
     if (r.serials.size() > qsizetype(cfg.fixture_slots.size()))
         throw InputError(QStringLiteral("--units: %1 serials but the fixture '%2' has %3 slots")
                              .arg(r.serials.size()).arg(cfg.fixture_id).arg(cfg.fixture_slots.size()));
-    r.db_path = !rq.db_path.isEmpty() ? rq.db_path : !cfg.database_path.isEmpty() ? cfg.database_path : db::defaultDatabasePath();
+    r.db_path = resolveDatabasePath(rq.db_path, cfg);
     r.recordings_parent = !rq.recordings_parent.isEmpty() ? rq.recordings_parent
                                                           : QFileInfo(r.db_path).absoluteDir().filePath(QStringLiteral("recordings"));
     return r;

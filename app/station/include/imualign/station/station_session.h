@@ -56,6 +56,11 @@ StationCapabilities capabilitiesOf(const devices::StationConfig &config);
 // empty when it can. Same rule as prepareRun().
 QString serialProblem(const QStringList &serials, qsizetype slot, const QString &pattern);
 
+// The results database of a run on this station (and the one the GUI's
+// history shows): `requested` when not empty, else the station's
+// database.path, else db::defaultDatabasePath().
+QString resolveDatabasePath(const QString &requested, const devices::StationConfig &config);
+
 struct RunRequest {
     QString station_path;             // empty: the built-in simulated station
     QString profile = QStringLiteral("default");
