@@ -11,6 +11,7 @@ add_library(db STATIC
   postgres_store.cpp
   replicator.cpp
   sqlite_details.cpp
+  sqlite_runs.cpp
 )
 add_library(imualign::db ALIAS db)
 target_include_directories(db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

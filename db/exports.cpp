@@ -4,6 +4,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
+
 namespace imualign::db {
 namespace {
 
@@ -130,6 +132,32 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format)
     }
     }
     return {};
+}
+
+std::optional<UnitAlignment> alignmentOf(const RunDetails &run, int slot)
+{
+    const auto unit = std::find_if(run.header.units.begin(), run.header.units.end(), [&](const RunUnit &u) { return u.slot == slot; });
+    const auto result = std::find_if(run.units.begin(), run.units.end(), [&](const UnitResult &u) { return u.slot == slot; });
+    if (unit == run.header.units.end() || result == run.units.end() || !result->has_matrix)
+        return std::nullopt;
+    UnitAlignment a;
+    a.serial = unit->serial;
+    a.run_uuid = run.header.uuid;
+    a.station_id = run.header.station_id;
+    a.ended_utc = run.ended_utc;
+    a.software_version = run.header.software_version;
+    a.source_revision = run.header.source_revision;
+    a.profile_name = run.header.profile_name;
+    a.profile_version = run.header.profile_version;
+    a.limits_version = run.header.limits_version;
+    a.chain_hash = run.chain_hash;
+    a.M = result->M;
+    a.M_inv = result->M_inv;
+    a.M_u = result->M_u;
+    a.bias_dps = result->bias_dps;
+    a.phi_deg = result->phi_deg;
+    a.scale_error_ppm = result->scale_error_ppm;
+    return a;
 }
 
 }  // namespace imualign::db

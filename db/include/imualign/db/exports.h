@@ -16,4 +16,10 @@ std::optional<ExportFormat> exportFormatFromString(const QString &s);
 
 QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format);
 
+// The alignment of the unit in `slot` of a stored run, with the run's
+// provenance, as latestPassingAlignment() gives it for `db export`; nullopt
+// when the run has no such unit or the unit has no matrix. Whether the
+// verdict allows its use is the caller's decision.
+std::optional<UnitAlignment> alignmentOf(const RunDetails &run, int slot);
+
 }  // namespace imualign::db

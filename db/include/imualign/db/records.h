@@ -195,6 +195,39 @@ struct RunDetails {
     std::vector<RawDataRef> raw_data;  // by slot
 };
 
+// A page of the list of runs (the GUI's history), newest first.
+struct RunSummary {
+    QString run_uuid;
+    QString station_id;
+    QString fixture_id;
+    QString operator_name;
+    QString profile_name;
+    QString profile_version;
+    QDateTime started_utc;
+    QDateTime ended_utc;               // invalid while running
+    RunStatus status = RunStatus::Running;
+    int units = 0;                     // units in the run, and how many of them have each verdict
+    int passed = 0;
+    int failed = 0;
+    int errors = 0;
+    int pending = 0;
+    QStringList serials;               // slot order
+};
+
+struct RunFilter {
+    QString serial_contains;              // empty: any; else a unit's serial contains it (ASCII case-insensitive)
+    std::optional<Verdict> unit_verdict;  // a unit with this verdict (the same unit as serial_contains when both)
+    std::optional<RunStatus> status;      // the run's status
+    QDateTime since_utc;                  // started at or after (invalid: unbounded)
+    QDateTime until_utc;                  // started before (invalid: unbounded)
+    QString station_id;                   // empty: all
+};
+
+struct RunPage {
+    std::vector<RunSummary> runs;      // at most the limit asked for
+    qint64 total = 0;                  // runs matching the filter
+};
+
 struct CheckReport {
     bool integrity_ok = false;
     QString integrity_message;

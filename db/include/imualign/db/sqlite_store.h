@@ -71,6 +71,13 @@ public:
     std::pair<qint64, qint64> retests(const StatsFilter &filter) const override;
     CheckReport check() const override;
     std::optional<RunDetails> runDetails(const QString &uuid) const override;  // sqlite_details.cpp
+    // Runs matching `filter`, newest first (started time, then insertion),
+    // `limit` of them from `offset`, and how many match in all. A page is one
+    // indexed query plus a count, so a station's 100k runs list in
+    // milliseconds (sqlite_runs.cpp).
+    RunPage listRuns(const RunFilter &filter, int limit, int offset = 0) const;
+    // Every station that has recorded a run here (the stations table), sorted.
+    QStringList stationIds() const;
 
     // Runs marked aborted by the crash-recovery rule when this store opened.
     const QStringList &recoveredRuns() const { return recovered_; }
