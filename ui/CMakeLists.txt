@@ -7,12 +7,22 @@ add_library(ui STATIC
   result_tile.cpp
   operator_style.cpp
   main_window.cpp
+  history_view.cpp
+  history_style.cpp
+  run_list_model.cpp
+  run_details_panel.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
   include/imualign/ui/step_list.h
   include/imualign/ui/result_tile.h
   include/imualign/ui/main_window.h
+  include/imualign/ui/history_view.h
+  include/imualign/ui/history_style.h
+  include/imualign/ui/run_list_model.h
+  include/imualign/ui/run_details_panel.h
 )
 add_library(imualign::ui ALIAS ui)
 target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ui PUBLIC imualign::station Qt6::Widgets)
+# The history view's certificates and run reports (not in ui's public headers).
+target_link_libraries(ui PRIVATE imualign::report)

@@ -1,5 +1,7 @@
 #include "imualign/ui/main_window.h"
 
+#include "imualign/ui/history_view.h"
+
 #include <QCloseEvent>
 #include <QMessageBox>
 #include <QSettings>
@@ -13,8 +15,11 @@ MainWindow::MainWindow(OperatorViewOptions options, QWidget *parent) : QMainWind
     tabs_ = new QTabWidget(this);
     tabs_->setObjectName(QStringLiteral("views"));
     tabs_->setDocumentMode(true);
+    auto *history = new HistoryView(HistoryViewOptions{options.db_path, options.station_path}, tabs_);
     view_ = new OperatorView(std::move(options), tabs_);
     tabs_->addTab(view_, tr("Operator"));
+    tabs_->addTab(history, tr("History"));
+    connect(view_, &OperatorView::runFinished, history, &HistoryView::refresh);
     setCentralWidget(tabs_);
     QSettings settings;
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))

@@ -15,3 +15,15 @@ target_compile_definitions(render_operator_screenshots PRIVATE IMUALIGN_SIM="$<T
   IMUALIGN_VERSION="${PROJECT_VERSION}" IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
 set_target_properties(render_operator_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(render_operator_screenshots imualign-sim)
+
+# The history view over a real SQLite file of runs recorded by the engine in
+# simulated time (history_fixture.h): the table and its filters against SQL,
+# the stored matrices as shown, the export, the certificate PDF (pdftotext).
+imualign_add_qtest(tst_history_view SOURCES tst_history_view.cpp history_fixture.h
+  LIBS imualign::ui Qt6::Sql LABELS integration TIMEOUT 300)
+
+# Not a test: the history view over a few simulated runs, into a PNG
+# (scripts/screenshots writes docs/screenshots/history.png).
+add_executable(render_history_screenshot render_history_screenshot.cpp history_fixture.h)
+target_link_libraries(render_history_screenshot PRIVATE imualign::ui)
+set_target_properties(render_history_screenshot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -1,0 +1,154 @@
+#include "imualign/ui/run_list_model.h"
+
+#include <QColor>
+#include <QFont>
+
+namespace imualign::ui {
+
+QString verdictText(db::Verdict v)
+{
+    switch (v) {
+    case db::Verdict::Pass: return RunListModel::tr("PASS");
+    case db::Verdict::Fail: return RunListModel::tr("FAIL");
+    case db::Verdict::Error: return RunListModel::tr("ERROR");
+    case db::Verdict::Pending: return RunListModel::tr("PENDING");
+    }
+    return {};
+}
+
+QString statusText(db::RunStatus s)
+{
+    switch (s) {
+    case db::RunStatus::Running: return RunListModel::tr("running");
+    case db::RunStatus::Passed: return RunListModel::tr("passed");
+    case db::RunStatus::Failed: return RunListModel::tr("failed");
+    case db::RunStatus::Aborted: return RunListModel::tr("aborted");
+    case db::RunStatus::Error: return RunListModel::tr("error");
+    }
+    return {};
+}
+
+// Same colours as the operator view's tiles (operator_style.cpp): pass green,
+// fail red, no result grey; an error amber so it reads apart from a failed unit.
+QColor verdictColor(db::Verdict v)
+{
+    switch (v) {
+    case db::Verdict::Pass: return QColor(0x1b, 0x87, 0x3f);
+    case db::Verdict::Fail: return QColor(0xc6, 0x28, 0x28);
+    case db::Verdict::Error: return QColor(0xc9, 0x6a, 0x00);
+    case db::Verdict::Pending: return QColor(0x7b, 0x87, 0x94);
+    }
+    return {};
+}
+
+QColor statusColor(db::RunStatus s)
+{
+    switch (s) {
+    case db::RunStatus::Passed: return verdictColor(db::Verdict::Pass);
+    case db::RunStatus::Failed: return verdictColor(db::Verdict::Fail);
+    case db::RunStatus::Error: return verdictColor(db::Verdict::Error);
+    case db::RunStatus::Aborted: return QColor(0x52, 0x60, 0x6d);
+    case db::RunStatus::Running: return QColor(0x26, 0x80, 0xc2);
+    }
+    return {};
+}
+
+QString utcText(const QDateTime &t)
+{
+    return t.isValid() ? t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")) : QStringLiteral("-");
+}
+
+void RunListModel::setRuns(std::vector<db::RunSummary> runs)
+{
+    beginResetModel();
+    runs_ = std::move(runs);
+    endResetModel();
+}
+
+int RunListModel::rowOf(const QString &uuid) const
+{
+    for (std::size_t i = 0; i < runs_.size(); ++i)
+        if (runs_[i].run_uuid == uuid)
+            return int(i);
+    return -1;
+}
+
+int RunListModel::rowCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : int(runs_.size()); }
+
+int RunListModel::columnCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : ColumnCount; }
+
+QVariant RunListModel::data(const QModelIndex &index, int role) const
+{
+    if (!index.isValid() || index.row() >= int(runs_.size()))
+        return {};
+    const db::RunSummary &r = runs_[std::size_t(index.row())];
+    if (role == RunUuidRole)
+        return r.run_uuid;
+    if (role == Qt::DisplayRole) {
+        switch (index.column()) {
+        case Started: return r.started_utc.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm"));
+        case Run: return r.run_uuid.left(8);
+        case Station: return r.station_id;
+        case Fixture: return r.fixture_id;
+        case Operator: return r.operator_name;
+        case Units: return r.units;
+        case Verdicts: {
+            QStringList parts;
+            if (r.passed)
+                parts << tr("%1 pass").arg(r.passed);
+            if (r.failed)
+                parts << tr("%1 fail").arg(r.failed);
+            if (r.errors)
+                parts << tr("%1 error").arg(r.errors);
+            if (r.pending)
+                parts << tr("%1 pending").arg(r.pending);
+            return parts.join(QStringLiteral(" · "));
+        }
+        case Status: return statusText(r.status);
+        }
+    }
+    if (role == Qt::ToolTipRole) {
+        if (index.column() == Started)
+            return utcText(r.started_utc) + tr(" UTC");
+        if (index.column() == Run)
+            return r.run_uuid;
+        if (index.column() == Units)
+            return r.serials.join(QStringLiteral(", "));
+    }
+    if (role == Qt::ForegroundRole) {
+        if (index.column() == Status)
+            return statusColor(r.status);
+        if (index.column() == Verdicts)
+            return r.failed ? verdictColor(db::Verdict::Fail)
+                   : r.errors ? verdictColor(db::Verdict::Error)
+                   : r.passed && r.passed == r.units ? verdictColor(db::Verdict::Pass)
+                                                     : verdictColor(db::Verdict::Pending);
+    }
+    if (role == Qt::TextAlignmentRole && index.column() == Units)
+        return int(Qt::AlignCenter);
+    if (role == Qt::FontRole && (index.column() == Status || index.column() == Verdicts)) {
+        QFont f;
+        f.setBold(true);
+        return f;
+    }
+    return {};
+}
+
+QVariant RunListModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return {};
+    switch (section) {
+    case Started: return tr("Started (UTC)");
+    case Run: return tr("Run");
+    case Station: return tr("Station");
+    case Fixture: return tr("Fixture");
+    case Operator: return tr("Operator");
+    case Units: return tr("Units");
+    case Verdicts: return tr("Verdicts");
+    case Status: return tr("Status");
+    }
+    return {};
+}
+
+}  // namespace imualign::ui
