@@ -34,7 +34,14 @@ Where whereOf(const RunFilter &f)
     Where w;
     QStringList terms;
     if (!f.serial_contains.isEmpty() || f.unit_verdict) {
-        QString unit = QStringLiteral("EXISTS (SELECT 1 FROM run_units u WHERE u.run_id = r.id");
+        // A serial substring cannot use an index: one scan of run_units,
+        // materialized once (IN), beats a LIKE per run (EXISTS). A verdict
+        // alone is the other way round: its IN list is long and must be
+        // sorted by start time, while EXISTS walks the runs_started index
+        // (bench_db, 100k runs: ~115 ms and ~110 ms for a page with its count).
+        QString unit = f.serial_contains.isEmpty()
+                           ? QStringLiteral("EXISTS (SELECT 1 FROM run_units u WHERE u.run_id = r.id")
+                           : QStringLiteral("r.id IN (SELECT u.run_id FROM run_units u WHERE 1");
         if (!f.serial_contains.isEmpty()) {
             unit += QStringLiteral(" AND u.serial LIKE ? ESCAPE '\\'");
             w.values << likeContains(f.serial_contains);

@@ -253,6 +253,31 @@ int main(int argc, char **argv)
     const Summary y = summarize(yield_ms);
     std::printf("daily yield over a year (%zu days): median %.2f ms, max %.2f ms\n", days, y.median, y.max);
 
+    // The GUI's history: a page of 500 runs and the total, newest first, unfiltered and filtered.
+    auto listing = [&](const char *what, const RunFilter &f) {
+        std::vector<double> times;
+        qint64 total = 0;
+        for (int k = 0; k < 10; ++k) {
+            t = Clock::now();
+            total = store.listRuns(f, 500).total;
+            times.push_back(ms(Clock::now() - t));
+        }
+        const Summary s = summarize(times);
+        std::printf("history page of 500, %-34s (%lld match): median %.1f ms, max %.1f ms\n", what, total, s.median, s.max);
+    };
+    listing("all runs", RunFilter{});
+    RunFilter by_serial;
+    by_serial.serial_contains = serialOf(present / 3).left(8);  // a substring shared by a block of units
+    listing("serial substring", by_serial);
+    RunFilter failed;
+    failed.unit_verdict = Verdict::Fail;
+    listing("a failed unit", failed);
+    RunFilter station_month;
+    station_month.station_id = QStringLiteral("st-03");
+    station_month.since_utc = kYearStart.addDays(100);
+    station_month.until_utc = kYearStart.addDays(130);
+    listing("one station, 30 days", station_month);
+
     // A run as the engine writes it: begin, 7 table steps (static + 3 axes x
     // +/-) with the 4 units' windows committed together per step, finish.
     auto writeRuns = [&](SqliteStore &target, const char *tag) {
