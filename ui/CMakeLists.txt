@@ -11,6 +11,7 @@ add_library(ui STATIC
   history_style.cpp
   run_list_model.cpp
   run_details_panel.cpp
+  run_list_loader.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
   include/imualign/ui/step_list.h
@@ -20,6 +21,7 @@ add_library(ui STATIC
   include/imualign/ui/history_style.h
   include/imualign/ui/run_list_model.h
   include/imualign/ui/run_details_panel.h
+  include/imualign/ui/run_list_loader.h
 )
 add_library(imualign::ui ALIAS ui)
 target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,6 +2,7 @@
 
 #include "imualign/ui/history_style.h"
 #include "imualign/ui/run_details_panel.h"
+#include "imualign/ui/run_list_loader.h"
 #include "imualign/ui/run_list_model.h"
 
 #include "imualign/db/sqlite_store.h"
@@ -77,10 +78,20 @@ HistoryView::HistoryView(HistoryViewOptions options, QWidget *parent)
         db_problem_ = QString::fromUtf8(e.what());
     }
     buildUi();
+    loader_ = new RunListLoader;  // no parent: it lives on thread_
+    loader_->moveToThread(&thread_);
+    connect(&thread_, &QThread::finished, loader_, &QObject::deleteLater);
+    connect(loader_, &RunListLoader::loaded, this, &HistoryView::onLoaded, Qt::QueuedConnection);
+    thread_.setObjectName(QStringLiteral("history-queries"));
+    thread_.start();
     refresh();
 }
 
-HistoryView::~HistoryView() = default;
+HistoryView::~HistoryView()
+{
+    thread_.quit();  // a query in progress finishes first; its answer is dropped
+    thread_.wait();
+}
 
 void HistoryView::buildUi()
 {
@@ -299,52 +310,71 @@ db::RunFilter HistoryView::filter() const
 void HistoryView::refresh()
 {
     filter_timer_->stop();
+    ++generation_;  // an answer still on its way is stale now
+    auto empty = [this](const QString &placeholder) {
+        loading_ = false;
+        model_->setRuns({});
+        total_ = 0;
+        selected_uuid_.clear();
+        details_->clear(placeholder);
+        more_->hide();
+        updateActions();
+    };
+    if (db_path_.isEmpty()) {
+        empty(tr("No runs to show."));
+        showing_->setText(QString());
+        showMessage(tr("Cannot find the results database: %1").arg(db_problem_), true);
+        emit refreshed();
+        return;
+    }
+    if (!QFileInfo::exists(db_path_) && seen_db_) {
+        empty(tr("No runs to show."));
+        showing_->setText(QString());
+        showMessage(tr("The results database %1 is gone: it was there at the last refresh (moved, renamed or removed?)").arg(db_path_), true);
+        emit refreshed();
+        return;
+    }
+    if (!QFileInfo::exists(db_path_)) {
+        // A new station: the first run creates the file. Not an error, but the
+        // view says where it looks.
+        empty(tr("No runs yet.\nThe results database %1 does not exist: the first run creates it.").arg(db_path_));
+        showing_->setText(tr("No runs"));
+        if (message_error_)
+            showMessage({}, false);
+        emit refreshed();
+        return;
+    }
+    loading_ = true;
+    showing_->setText(tr("Loading…"));
+    const quint64 generation = generation_;
+    const QString path = db_path_;
+    const db::RunFilter f = filter();
+    const int limit = limit_;
+    RunListLoader *loader = loader_;
+    QMetaObject::invokeMethod(loader_, [loader, generation, path, f, limit] { loader->load(generation, path, f, limit); },
+                              Qt::QueuedConnection);
+}
+
+void HistoryView::onLoaded(quint64 generation, const db::RunPage &loaded, const QStringList &stations, const QString &error)
+{
+    if (generation != generation_)
+        return;  // a newer request is on its way
+    loading_ = false;
     const QString keep = selected_uuid_;
     const int keep_slot = details_->selectedSlot();
-    auto fail = [this](const QString &why) {
+    if (!error.isEmpty()) {
         model_->setRuns({});
         total_ = 0;
         selected_uuid_.clear();
         details_->clear(tr("No runs to show."));
         showing_->setText(QString());
         more_->hide();
-        showMessage(why, true);
-        updateActions();
-        emit refreshed();
-    };
-    if (db_path_.isEmpty()) {
-        fail(tr("Cannot find the results database: %1").arg(db_problem_));
-        return;
-    }
-    if (!QFileInfo::exists(db_path_) && seen_db_) {
-        fail(tr("The results database %1 is gone: it was there at the last refresh (moved, renamed or removed?)").arg(db_path_));
-        return;
-    }
-    if (!QFileInfo::exists(db_path_)) {
-        // A new station: the first run creates the file. Not an error, but the
-        // view says where it looks.
-        model_->setRuns({});
-        total_ = 0;
-        selected_uuid_.clear();
-        details_->clear(tr("No runs yet.\nThe results database %1 does not exist: the first run creates it.").arg(db_path_));
-        showing_->setText(tr("No runs"));
-        more_->hide();
-        if (message_error_)
-            showMessage({}, false);
+        showMessage(tr("Cannot read the results database: %1").arg(error), true);
         updateActions();
         emit refreshed();
         return;
     }
-    db::RunPage page;
-    QStringList stations;
-    try {
-        const auto store = openReadOnly(db_path_);
-        page = store->listRuns(filter(), limit_);
-        stations = store->stationIds();
-    } catch (const std::exception &e) {
-        fail(tr("Cannot read the results database: %1").arg(QString::fromUtf8(e.what())));
-        return;
-    }
+    db::RunPage page = loaded;
     // The station list follows the database; the choice is kept while it exists.
     const QString chosen = station_->currentData().toString();
     QStringList have;
@@ -354,8 +384,8 @@ void HistoryView::refresh()
         const QSignalBlocker block(station_);
         station_->clear();
         station_->addItem(tr("All stations"), QString());
-        for (const QString &s : stations)
-            station_->addItem(s, s);
+        for (const QString &st : stations)
+            station_->addItem(st, st);
         station_->setCurrentIndex(std::max(0, station_->findData(chosen)));
     }
     seen_db_ = true;
@@ -371,7 +401,7 @@ void HistoryView::refresh()
         showMessage({}, false);  // the database reads again
     const int row = model_->rowOf(keep);
     if (row >= 0) {
-        selected_uuid_.clear();  // reload the details: a running run may have finished
+        // The details are read again: a running run may have finished.
         const QSignalBlocker block(table_->selectionModel());
         table_->selectRow(row);
         selected_uuid_ = keep;

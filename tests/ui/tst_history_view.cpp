@@ -93,6 +93,12 @@ private:
     static inline int counter_ = 0;
 };
 
+// The table's query runs on a worker thread: wait for its answer.
+bool settled(HistoryView &v)
+{
+    return QTest::qWaitFor([&] { return !v.loading(); }, 10000);
+}
+
 QStringList uuidsShown(const HistoryView &v)
 {
     QStringList out;
@@ -120,6 +126,8 @@ class TstHistoryView : public QObject {
         auto v = std::make_unique<HistoryView>(o);
         v->resize(1280, 800);
         v->show();
+        if (!settled(*v))
+            qWarning("the history's first query did not answer within 10 s");
         return v;
     }
     QStringList runs(std::initializer_list<const char *> names) const
@@ -434,6 +442,7 @@ private slots:
         o.db_path = copy;
         HistoryView v(o);
         v.show();
+        QVERIFY(settled(v));
         QCOMPARE(v.runModel()->rowCount(), 5);
         QVERIFY(v.selectRun(uuid_["C"]));
         QVERIFY(v.selectUnit(1));
@@ -444,7 +453,8 @@ private slots:
         const QString added = test::addRun(copy, f);
         QCOMPARE(v.runModel()->rowCount(), 5);  // until refreshed
         QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("refresh")), Qt::LeftButton);
-        QCOMPARE(v.runModel()->rowCount(), 6);
+        QVERIFY(v.loading());
+        QTRY_COMPARE_WITH_TIMEOUT(v.runModel()->rowCount(), 6, 10000);
         QCOMPARE(uuidsShown(v).front(), added);
         QCOMPARE(v.selectedRun(), uuid_["C"]);
         QCOMPARE(v.selectedSlot(), 1);
@@ -459,9 +469,9 @@ private slots:
         auto *more = v->findChild<QPushButton *>(QStringLiteral("showMore"));
         QVERIFY(more->isVisible());
         QTest::mouseClick(more, Qt::LeftButton);
-        QCOMPARE(v->runModel()->rowCount(), 4);
+        QTRY_COMPARE_WITH_TIMEOUT(v->runModel()->rowCount(), 4, 10000);
         QTest::mouseClick(more, Qt::LeftButton);
-        QCOMPARE(uuidsShown(*v), runs({"E", "D", "C", "B", "A"}));
+        QTRY_COMPARE_WITH_TIMEOUT(uuidsShown(*v), runs({"E", "D", "C", "B", "A"}), 10000);
         QVERIFY(!more->isVisible());
     }
 
@@ -473,6 +483,7 @@ private slots:
         o.db_path = copy;
         HistoryView v(o);
         v.show();
+        QVERIFY(settled(v));
         QVERIFY(v.selectRun(uuid_["A"]));
         QVERIFY(QFile::remove(copy));
         const QString pdf = path(QStringLiteral("vanished.pdf"));
@@ -481,6 +492,7 @@ private slots:
         QVERIFY2(v.message().contains(copy) && v.message().contains(QStringLiteral("does not exist")), qPrintable(v.message()));
         QVERIFY(!QFile::exists(pdf));
         v.refresh();
+        QVERIFY(settled(v));
         QVERIFY(v.messageIsError());
         QVERIFY2(v.message().contains(QStringLiteral("is gone")), qPrintable(v.message()));
         QCOMPARE(v.runModel()->rowCount(), 0);
@@ -492,6 +504,7 @@ private slots:
         HistoryViewOptions o;
         o.db_path = path(QStringLiteral("new-station/results.sqlite"));
         HistoryView v(o);
+        QVERIFY(!v.loading());  // nothing to ask: no file yet
         QCOMPARE(v.runModel()->rowCount(), 0);
         QVERIFY(v.message().isEmpty());
         QVERIFY(!QFile::exists(o.db_path));
@@ -508,6 +521,7 @@ private slots:
         HistoryViewOptions o;
         o.db_path = bogus;
         HistoryView v(o);
+        QVERIFY(settled(v));
         QVERIFY(v.messageIsError());
         QVERIFY2(v.message().contains(bogus) && v.message().contains(QStringLiteral("not an SQLite database")), qPrintable(v.message()));
     }

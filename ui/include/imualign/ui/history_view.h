@@ -8,6 +8,8 @@
 //
 // Every read opens the database read-only for the moment it takes, so a
 // file removed or replaced under the view is noticed at the next refresh.
+// The list's query runs on a worker thread (RunListLoader); reading the one
+// selected run and writing files stay on the GUI thread (milliseconds).
 // Problems (no such database, an unwritable path, a run that cannot be
 // certified) show in a banner above the table, never in a dialog: the
 // methods that write take a path, and the buttons' file dialogs call them.
@@ -15,6 +17,7 @@
 #include "imualign/db/exports.h"
 #include "imualign/db/records.h"
 
+#include <QThread>
 #include <QWidget>
 
 #include <optional>
@@ -32,6 +35,7 @@ class QTimer;
 namespace imualign::ui {
 
 class RunDetailsPanel;
+class RunListLoader;
 class RunListModel;
 
 struct HistoryViewOptions {
@@ -51,6 +55,8 @@ public:
     RunDetailsPanel *details() const { return details_; }
     // Runs matching the filters in the database at the last refresh.
     qint64 totalRuns() const { return total_; }
+    // A refresh is waiting for its query (which runs on a worker thread).
+    bool loading() const { return loading_; }
 
     // The banner: empty when hidden.
     QString message() const;
@@ -70,7 +76,9 @@ public:
     bool writeRunReport(const QString &path);
 
 public slots:
-    // Re-reads the table (same filters, same page length), keeping the selection.
+    // Re-reads the table (same filters, same page length), keeping the
+    // selection. The query runs on a worker thread: refreshed() says when the
+    // table shows its answer.
     void refresh();
 
 signals:
@@ -78,6 +86,7 @@ signals:
 
 private:
     void buildUi();
+    void onLoaded(quint64 generation, const imualign::db::RunPage &page, const QStringList &stations, const QString &error);
     void scheduleRefresh();
     void onSelectionChanged();
     void showMore();
@@ -99,6 +108,10 @@ private:
     qint64 total_ = 0;
     QString selected_uuid_;
     bool message_error_ = false;
+    bool loading_ = false;
+    quint64 generation_ = 0;  // of the latest list request
+    QThread thread_;
+    RunListLoader *loader_ = nullptr;
 
     QLineEdit *serial_ = nullptr;
     QCheckBox *dates_ = nullptr;
