@@ -9,6 +9,7 @@ add_dependencies(tst_db_crash db_crash_writer)
 imualign_add_qtest(tst_db_migrations SOURCES tst_db_migrations.cpp LIBS imualign::db Qt6::Sql LABELS unit)
 imualign_add_qtest(tst_db_exports SOURCES tst_db_exports.cpp LIBS imualign::db Qt6::Sql LABELS unit)
 imualign_add_qtest(tst_run_details SOURCES tst_run_details.cpp LIBS imualign::db Qt6::Sql LABELS unit)
+imualign_add_qtest(tst_run_list SOURCES tst_run_list.cpp LIBS imualign::db Qt6::Sql LABELS unit)
 
 # Central PostgreSQL database (issue 8): a real server, started by scripts/test
 # (scripts/pg-throwaway) and handed over in IMUALIGN_TEST_PG_*; the tests fail
