@@ -107,6 +107,7 @@ void HistoryView::buildUi()
     db_label_ = new QLabel(db_path_.isEmpty() ? tr("no results database") : tr("results database %1").arg(db_path_), this);
     db_label_->setObjectName(QStringLiteral("subtitle"));
     db_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    db_label_->setWordWrap(true);  // a long path must not widen the window
     header->addWidget(title, 0, Qt::AlignBaseline);
     header->addWidget(db_label_, 1, Qt::AlignBaseline);
     refresh_ = new QPushButton(tr("Refresh"), this);
@@ -119,7 +120,7 @@ void HistoryView::buildUi()
     auto *filters = panel(this);
     auto *fl = new QHBoxLayout(filters);
     fl->setContentsMargins(14, 10, 14, 10);
-    fl->setSpacing(10);
+    fl->setSpacing(8);
     auto label = [&](const QString &text) {
         auto *l = new QLabel(text, filters);
         l->setObjectName(QStringLiteral("filterLabel"));
@@ -128,12 +129,13 @@ void HistoryView::buildUi()
     label(tr("Serial"));
     serial_ = new QLineEdit(filters);
     serial_->setObjectName(QStringLiteral("serialFilter"));
-    serial_->setPlaceholderText(tr("part of a serial number"));
+    serial_->setPlaceholderText(tr("part of a serial"));
     serial_->setClearButtonEnabled(true);
-    serial_->setMinimumWidth(180);
-    fl->addWidget(serial_);
-    fl->addSpacing(8);
-    dates_ = new QCheckBox(tr("Started between"), filters);
+    serial_->setMinimumWidth(130);
+    serial_->setMaximumWidth(260);
+    fl->addWidget(serial_, 1);
+    dates_ = new QCheckBox(tr("Started"), filters);
+    dates_->setToolTip(tr("Only runs started on these UTC dates (both days included)"));
     dates_->setObjectName(QStringLiteral("dateFilter"));
     fl->addWidget(dates_);
     const QDate today = QDateTime::currentDateTimeUtc().date();
@@ -148,9 +150,8 @@ void HistoryView::buildUi()
         d->setToolTip(tr("UTC dates, both days included"));
     }
     fl->addWidget(from_);
-    label(tr("and"));
+    label(tr("to"));
     fl->addWidget(to_);
-    fl->addSpacing(8);
     label(tr("Verdict"));
     verdict_ = new QComboBox(filters);
     verdict_->setObjectName(QStringLiteral("verdictFilter"));
@@ -162,7 +163,6 @@ void HistoryView::buildUi()
     verdict_->setToolTip(tr("Pass, Fail, Error: runs with a unit of that verdict (the unit of the serial, when one is given). "
                             "Aborted: runs that were aborted."));
     fl->addWidget(verdict_);
-    fl->addSpacing(8);
     label(tr("Station"));
     station_ = new QComboBox(filters);
     station_->setObjectName(QStringLiteral("stationFilter"));

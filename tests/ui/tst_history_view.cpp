@@ -7,6 +7,7 @@
 #include "history_fixture.h"
 
 #include "imualign/ui/history_view.h"
+#include "imualign/ui/main_window.h"
 #include "imualign/ui/run_details_panel.h"
 #include "imualign/ui/run_list_model.h"
 
@@ -21,7 +22,9 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSqlDatabase>
+#include <QSettings>
 #include <QSqlQuery>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -458,6 +461,29 @@ private slots:
         QCOMPARE(uuidsShown(v).front(), added);
         QCOMPARE(v.selectedRun(), uuid_["C"]);
         QCOMPARE(v.selectedSlot(), 1);
+    }
+
+    void mainWindow_historyTabRefreshesWhenARunFinishes()
+    {
+        const QString copy = path(QStringLiteral("window.sqlite"));
+        QVERIFY(QFile::copy(db_, copy));
+        ui::OperatorViewOptions o;
+        o.db_path = copy;
+        ui::MainWindow w(o);
+        auto *history = w.findChild<HistoryView *>();
+        QVERIFY(history);
+        QCOMPARE(w.tabs()->tabText(w.tabs()->indexOf(history)), QStringLiteral("History"));
+        QCOMPARE(history->databasePath(), copy);
+        QVERIFY(settled(*history));
+        QCOMPARE(history->runModel()->rowCount(), 5);
+        RunSpec g;
+        g.started_utc = utc(2026, 12, 12, 15);
+        g.serials = {QStringLiteral("SN-G001")};
+        g.seed = 16;
+        test::addRun(copy, g);
+        emit w.operatorView()->runFinished(ui::RunOutcome{});  // as the operator view does at the end of a run
+        QTRY_COMPARE_WITH_TIMEOUT(history->runModel()->rowCount(), 6, 10000);
+        QSettings().clear();
     }
 
     void paging_showsAPageAndTheTotal()
