@@ -8,6 +8,7 @@ add_library(ui STATIC
   operator_style.cpp
   main_window.cpp
   history_view.cpp
+  history_files.cpp
   history_style.cpp
   run_list_model.cpp
   run_details_panel.cpp
