@@ -252,7 +252,10 @@ void HistoryView::buildUi()
         to_->setEnabled(on);
         scheduleRefresh();
     });
-    connect(from_, &QDateEdit::dateChanged, this, &HistoryView::scheduleRefresh);
+    connect(from_, &QDateEdit::dateChanged, this, [this](QDate d) {
+        to_->setMinimumDate(d);  // an empty range is a typing slip, not a question
+        scheduleRefresh();
+    });
     connect(to_, &QDateEdit::dateChanged, this, &HistoryView::scheduleRefresh);
     connect(verdict_, &QComboBox::currentIndexChanged, this, &HistoryView::scheduleRefresh);
     connect(station_, &QComboBox::currentIndexChanged, this, &HistoryView::scheduleRefresh);
