@@ -19,12 +19,23 @@ add_library(ui STATIC
   include/imualign/ui/calculators_page.h
   include/imualign/ui/allan_plot.h
   include/imualign/ui/noise_page.h
+  history_view.cpp
+  history_files.cpp
+  history_style.cpp
+  run_list_model.cpp
+  run_details_panel.cpp
+  run_list_loader.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
   include/imualign/ui/step_list.h
   include/imualign/ui/result_tile.h
   include/imualign/ui/main_window.h
   include/imualign/ui/translations.h
+  include/imualign/ui/history_view.h
+  include/imualign/ui/history_style.h
+  include/imualign/ui/run_list_model.h
+  include/imualign/ui/run_details_panel.h
+  include/imualign/ui/run_list_loader.h
 )
 add_library(imualign::ui ALIAS ui)
 target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -35,3 +46,5 @@ qt_add_resources(ui ui_example_curves
   BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/examples/adis16485-model-adev.csv
         ${PROJECT_SOURCE_DIR}/resources/examples/poor-gyro-model-adev.csv)
+# The history view's certificates and run reports (not in ui's public headers).
+target_link_libraries(ui PRIVATE imualign::report)
