@@ -216,7 +216,15 @@ RunReport RunEngine::run(const RunSetup &setup)
                 p.id = "mount";
                 p.fixture_axis_up = w.axis;
                 p.text = "Mount the fixture with " + upperAxis(w.axis) + " along the table axis (pointing up), then continue";
-                notify(EngineEvent::Kind::Prompt, p.text);
+                {
+                    EngineEvent e;
+                    e.kind = EngineEvent::Kind::Prompt;
+                    e.state = state_.load();
+                    e.text = p.text;
+                    e.fixture_axis_up = p.fixture_axis_up;
+                    if (observer_)
+                        observer_->onEvent(e);
+                }
                 record([&] { sink_.event("prompt", p.text); });
                 table_.setRunActive(true);
                 if (!op_.prompt(p))

@@ -70,6 +70,7 @@ struct EngineEvent {
     int window = -1;
     int windows = 0;
     double time_left_s = 0;
+    std::string fixture_axis_up;  // Prompt of a mount: the fixture axis to point up ("+x" ... "-z"), else empty
 };
 
 struct UnitSetup {
