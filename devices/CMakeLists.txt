@@ -20,6 +20,7 @@ add_library(devices STATIC
   imu_reader.cpp
   include/imualign/devices/imu_reader.h
   run_ports.cpp
+  live_trace.cpp
   run_manifest.cpp
 )
 qt_add_resources(devices devices_maps

@@ -43,9 +43,14 @@ PortStatus TablePortAdapter::commandRate(double rate_dps, double accel_dps2)
 PortStatus TablePortAdapter::read(TableReading &out)
 {
     const Outcome<TableState> s = table_.readState(0);
-    if (!s)
+    if (!s) {
+        if (live_)
+            live_->tableFailed(monotonicNs(), s.error().message());
         return PortStatus::failure(s.error().message());
+    }
     const TableState &t = s.value();
+    if (live_)
+        live_->addTableRate(monotonicNs(), t.measured_rate_dps);
     out.measured_rate_dps = t.measured_rate_dps;
     out.position_deg = t.position_deg;
     out.enabled = t.enabled;
@@ -79,6 +84,8 @@ void ReaderSamplePort::take(int unit, std::vector<ImuSample> &out)
             recording_error_ = w->error();
         writers_[std::size_t(unit)] = nullptr;
     }
+    if (live_)
+        live_->addSamples(unit, batch);
     out.insert(out.end(), batch.begin(), batch.end());
 }
 

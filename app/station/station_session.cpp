@@ -130,6 +130,7 @@ struct StationSession::Parts {
     QString station_id;
     std::vector<db::RawDataRef> raw_refs;
     std::unique_ptr<db::StoreRunSink> store_sink;
+    std::shared_ptr<LiveTrace> live;
     std::unique_ptr<ReaderSamplePort> samples;
     std::unique_ptr<StationSink> sink;
     std::unique_ptr<TablePortAdapter> table_port;
@@ -267,10 +268,11 @@ QString StationSession::open(RunObserver *observer, OperatorPort *manual_operato
                                      {"fixture_id", cfg.fixture_id},
                                      {"started_utc", manifest.started_utc},
                                      {"software", QStringLiteral("%1 (%2)").arg(provenance_.software_version, provenance_.source_revision)}};
-    p->samples = std::make_unique<ReaderSamplePort>(reader_ptrs);
+    p->live = std::make_shared<LiveTrace>(int(serials.size()));
+    p->samples = std::make_unique<ReaderSamplePort>(reader_ptrs, p->live.get());
     p->sink = std::make_unique<StationSink>(*p->store_sink, p->raw_refs, *p->samples, QDir(run_.recordings_parent).filePath(header.uuid),
                                             manifest, recording_meta);
-    p->table_port = std::make_unique<TablePortAdapter>(*p->table);
+    p->table_port = std::make_unique<TablePortAdapter>(*p->table, p->live.get());
     p->sim_operator = std::make_unique<SimOperatorPort>(cfg.table.link);
     OperatorPort *op = sim_.enabled ? p->sim_operator.get() : manual_operator;
     if (!op)
@@ -311,6 +313,12 @@ std::vector<ReaderStatus> StationSession::unitStatus() const
         for (const auto &r : parts_->readers)
             out.push_back(r->status());
     return out;
+}
+
+std::shared_ptr<const LiveTrace> StationSession::liveTrace() const
+{
+    std::lock_guard lock(mutex_);
+    return parts_ ? parts_->live : nullptr;
 }
 
 QString StationSession::stationId() const { return parts_ ? parts_->station_id : QString(); }

@@ -6,6 +6,7 @@
 
 #include "imualign/core/run_ports.h"
 #include "imualign/devices/imu_reader.h"
+#include "imualign/devices/live_trace.h"
 #include "imualign/devices/modbus_link.h"
 #include "imualign/devices/rate_table.h"
 #include "imualign/devices/recording.h"
@@ -20,9 +21,10 @@
 namespace imualign::devices {
 
 // Axis 0 of a RateTable. Errors carry the DeviceError's message (what and where).
+// Every poll's measured rate (or failure) also goes to the live trace, if any.
 class TablePortAdapter final : public TablePort {
 public:
-    explicit TablePortAdapter(RateTable &table) : table_(table) {}
+    explicit TablePortAdapter(RateTable &table, LiveTrace *live = nullptr) : table_(table), live_(live) {}
     PortStatus connect(TableInfo &info) override;
     PortStatus enable() override;
     PortStatus commandRate(double rate_dps, double accel_dps2) override;
@@ -32,13 +34,15 @@ public:
 
 private:
     RateTable &table_;
+    LiveTrace *live_;
 };
 
 // The fixture's readers; every batch taken is appended to the unit's raw
 // recording when one is attached (the recording holds exactly what the run saw).
 class ReaderSamplePort final : public SamplePort {
 public:
-    explicit ReaderSamplePort(std::vector<ImuReader *> readers) : readers_(std::move(readers)), writers_(readers_.size()) {}
+    explicit ReaderSamplePort(std::vector<ImuReader *> readers, LiveTrace *live = nullptr)
+        : readers_(std::move(readers)), writers_(readers_.size()), live_(live) {}
     int units() const override { return int(readers_.size()); }
     void take(int unit, std::vector<ImuSample> &out) override;
     UnitHealth health(int unit) const override;
@@ -51,6 +55,7 @@ public:
 private:
     std::vector<ImuReader *> readers_;
     std::vector<RecordingWriter *> writers_;
+    LiveTrace *live_;
     mutable std::mutex mutex_;
     QString recording_error_;
 };

@@ -14,6 +14,7 @@
 #include "imualign/core/profile.h"
 #include "imualign/core/run_engine.h"
 #include "imualign/devices/imu_reader.h"
+#include "imualign/devices/live_trace.h"
 #include "imualign/devices/station_config.h"
 
 #include <QByteArray>
@@ -110,6 +111,10 @@ public:
     void requestAbort(const std::string &why);
     // Each open reader's status, in slot order (empty before open()).
     std::vector<devices::ReaderStatus> unitStatus() const;
+    // The run's live trace (gyro rates per unit, the table's rate), fed by the
+    // engine's sample and table taps; null before open(). Outlives the
+    // session in the hands of whoever keeps it (a display after the run).
+    std::shared_ptr<const devices::LiveTrace> liveTrace() const;
 
     const PreparedRun &prepared() const { return run_; }
     const SimulationOptions &simulation() const { return sim_; }
