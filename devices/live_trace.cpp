@@ -44,7 +44,7 @@ void LiveTrace::Ring::collect(std::int64_t first, std::int64_t last, std::int64_
     out.channels = channels;
     out.buckets.clear();
     const std::int64_t n = std::int64_t(cells.size());
-    first = std::max(first, last - n + 1);
+    first = std::max({first, last - n + 1, std::int64_t(0)});
     for (std::int64_t i = first; i <= last; ++i) {
         const LiveBucket &b = cells[std::size_t(i % n)];
         if (b.index != i)

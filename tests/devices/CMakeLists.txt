@@ -1,4 +1,5 @@
 imualign_add_qtest(tst_recording SOURCES tst_recording.cpp LIBS imualign::devices LABELS unit)
+imualign_add_qtest(tst_live_trace SOURCES tst_live_trace.cpp LIBS imualign::devices LABELS unit TIMEOUT 30)
 imualign_add_qtest(tst_imu_reader SOURCES tst_imu_reader.cpp LIBS imualign::devices util LABELS integration RESOURCE_LOCK modbus_transports)
 set(res_def IMUALIGN_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 imualign_add_qtest(tst_register_map SOURCES tst_register_map.cpp LIBS imualign::devices LABELS unit TIMEOUT 30)
