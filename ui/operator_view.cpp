@@ -1,6 +1,9 @@
 #include "imualign/ui/operator_view.h"
 
+#include "imualign/db/sqlite_store.h"
+#include "imualign/ui/live_plot.h"
 #include "imualign/ui/operator_style.h"
+#include "imualign/ui/outbox_monitor.h"
 #include "imualign/ui/result_tile.h"
 #include "imualign/ui/step_list.h"
 
@@ -11,6 +14,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QPixmap>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -35,6 +39,14 @@ QFrame *panel(const QString &title, QVBoxLayout *&body, QWidget *parent)
     return f;
 }
 
+// The mount picture for a fixture axis ("+x" ... "-z"); empty when there is none.
+QString orientationPicture(const std::string &axis)
+{
+    if (axis.size() != 2 || (axis[0] != '+' && axis[0] != '-') || axis[1] < 'x' || axis[1] > 'z')
+        return {};
+    return QStringLiteral(":/imualign/orientation/%1-%2.png").arg(axis[0] == '+' ? QLatin1String("plus") : QLatin1String("minus")).arg(QLatin1Char(axis[1]));
+}
+
 }  // namespace
 
 OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidget(parent), options_(std::move(options))
@@ -50,6 +62,15 @@ OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidg
     device_timer_->setInterval(500);
     connect(device_timer_, &QTimer::timeout, this, &OperatorView::refreshDevices);
     setRunning(false);
+    // The replication backlog of the station's database, read on its own thread.
+    outbox_ = new OutboxMonitor(this);
+    connect(outbox_, &OutboxMonitor::reading, this, &OperatorView::showBacklog);
+    if (station_) {
+        const QString db = !options_.db_path.isEmpty()               ? options_.db_path
+                           : !station_->config.database_path.isEmpty() ? station_->config.database_path
+                                                                       : db::defaultDatabasePath();
+        outbox_->watch(db, options_.backlog_poll_ms);
+    }
 }
 
 OperatorView::~OperatorView() = default;
@@ -101,7 +122,12 @@ void OperatorView::buildUi()
     prompt_banner_->setObjectName(QStringLiteral("promptBanner"));
     {
         auto *l = new QHBoxLayout(prompt_banner_);
-        l->setContentsMargins(18, 12, 18, 12);
+        l->setContentsMargins(12, 10, 18, 10);
+        l->setSpacing(16);
+        prompt_picture_ = new QLabel(prompt_banner_);
+        prompt_picture_->setObjectName(QStringLiteral("promptPicture"));
+        prompt_picture_->hide();
+        l->addWidget(prompt_picture_);
         auto *texts = new QVBoxLayout;
         prompt_text_ = new QLabel(prompt_banner_);
         prompt_text_->setObjectName(QStringLiteral("promptText"));
@@ -225,8 +251,25 @@ void OperatorView::buildUi()
         unit_status_.push_back(l);
     }
     dev_body->addStretch(1);
+    backlog_status_ = new QLabel(devices);
+    backlog_status_->setObjectName(QStringLiteral("backlog"));
+    backlog_status_->setWordWrap(true);
+    backlog_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Central database: checking…"));
+    dev_body->addWidget(backlog_status_);
     middle->addWidget(devices, 3);
-    root->addLayout(middle, 1);
+    root->addLayout(middle, 5);
+
+    // ---- live plots (during a run) ----
+    live_frame_ = new QFrame(this);
+    live_frame_->setObjectName(QStringLiteral("panel"));
+    {
+        auto *l = new QVBoxLayout(live_frame_);
+        l->setContentsMargins(16, 10, 16, 12);
+        live_ = new LivePlotPanel(live_frame_);
+        l->addWidget(live_);
+    }
+    live_frame_->hide();
+    root->addWidget(live_frame_, 6);
 
     // ---- results ----
     results_ = new QFrame(this);
@@ -350,6 +393,10 @@ void OperatorView::onStart()
     run_units_ = int(serials.size());
     for (QLabel *l : unit_status_)
         l->clear();
+    live_->setTrace(nullptr, serials);
+    live_attached_ = false;
+    table_failing_ = false;
+    live_frame_->show();
     device_clock_.start();
     last_device_ms_ = 0;
     table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: connecting…"));
@@ -397,6 +444,16 @@ void OperatorView::onEvent(const EngineEvent &e)
         break;
     case EngineEvent::Kind::Prompt:
         prompt_text_->setText(QString::fromStdString(e.text));
+        if (const QString picture = orientationPicture(e.fixture_axis_up); !picture.isEmpty()) {
+            QPixmap pm(picture);
+            pm.setDevicePixelRatio(pm.height() / 150.0);  // drawn at 2x and more: 150 px high on the banner
+            prompt_picture_->setPixmap(pm);
+            prompt_picture_->setProperty("picture", picture);
+            prompt_picture_->show();
+        } else {
+            prompt_picture_->setProperty("picture", QString());
+            prompt_picture_->hide();
+        }
         prompt_note_->setText(simulated_run_ ? tr("Simulation: the simulated operator remounted the fixture and continued.")
                                              : tr("Remount the fixture, then press Continue."));
         prompt_continue_->setEnabled(!simulated_run_);
@@ -475,11 +532,35 @@ void OperatorView::showTiles(const RunOutcome &o)
                 a = &u;
         tiles_->addWidget(new ResultTile(int(k), o.serials[k], a, r.message.empty() ? o.error : QString::fromStdString(r.message), results_), 1);
     }
+    live_frame_->hide();  // the tiles take its place; the next start shows it again
     results_->show();
 }
 
 void OperatorView::refreshDevices()
 {
+    if (!live_attached_ && controller_.running()) {
+        if (std::shared_ptr<const devices::LiveTrace> trace = controller_.liveTrace()) {
+            QStringList serials;
+            for (int k = 0; k < run_units_; ++k)
+                serials << serials_[std::size_t(k)]->text().trimmed();
+            live_->setTrace(std::move(trace), serials);
+            live_attached_ = true;
+        }
+    }
+    // A table that stopped answering shows here at once (the engine's retries
+    // and its fault come later); the window never waits on it.
+    if (const std::shared_ptr<const devices::LiveTrace> trace = controller_.running() ? controller_.liveTrace() : nullptr) {
+        const devices::LiveTableLink link = trace->tableLink();
+        const bool failing = link.last_failed_ns > link.last_ok_ns;
+        if (failing && !table_failing_)
+            table_text_before_failure_ = table_status_->text();
+        if (failing)
+            table_status_->setText(tr("<span style='color:#c62828'>●</span> Rate table: NOT ANSWERING — %1")
+                                       .arg(QString::fromStdString(link.last_error).toHtmlEscaped()));
+        else if (table_failing_)
+            table_status_->setText(table_text_before_failure_);
+        table_failing_ = failing;
+    }
     const std::vector<devices::ReaderStatus> st = controller_.unitStatus();
     const qint64 now_ms = device_clock_.isValid() ? device_clock_.elapsed() : 0;
     const double dt_s = double(now_ms - last_device_ms_) * 1e-3;
@@ -509,6 +590,29 @@ void OperatorView::refreshDevices()
         last_device_ms_ = now_ms;
     if (!controller_.running() && table_status_->text().isEmpty())
         table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: idle"));
+}
+
+void OperatorView::showBacklog(const BacklogReading &r)
+{
+    QString text;
+    bool warning = false;
+    if (!r.available) {
+        text = tr("<span style='color:#9fb3c8'>●</span> Central database: %1").arg(r.problem.toHtmlEscaped());
+    } else if (r.backlog.pending == 0) {
+        text = tr("<span style='color:#9fb3c8'>●</span> Central database: all runs sent");
+    } else {
+        const double age_s = r.backlog.oldestAgeS(r.read_utc);
+        warning = age_s > options_.backlog_warn_age_s;
+        const QString colour = warning ? QStringLiteral("#c77700") : QStringLiteral("#2680c2");
+        text = tr("<span style='color:%1'>●</span> Central database: <b>%2</b>").arg(colour, describeBacklog(r.backlog, r.read_utc).toHtmlEscaped());
+        if (!r.backlog.last_error.isEmpty())
+            text += QStringLiteral("<br><span style='font-size:11pt; color:#52606d'>%1</span>")
+                        .arg(tr("last error: %1").arg(r.backlog.last_error.left(160)).toHtmlEscaped());
+    }
+    backlog_status_->setProperty("pending", qlonglong(r.available ? r.backlog.pending : -1));
+    backlog_status_->setProperty("warning", warning);
+    if (backlog_status_->text() != text)
+        backlog_status_->setText(text);
 }
 
 }  // namespace imualign::ui

@@ -111,6 +111,11 @@ public:
         std::lock_guard lock(mutex_);
         return session_ ? session_->unitStatus() : std::vector<devices::ReaderStatus>{};
     }
+    std::shared_ptr<const devices::LiveTrace> liveTrace() const
+    {
+        std::lock_guard lock(mutex_);
+        return session_ ? session_->liveTrace() : nullptr;
+    }
 
 signals:
     void engineEvent(const imualign::EngineEvent &event);
@@ -169,6 +174,8 @@ void RunController::abort(const QString &why)
 void RunController::answerPrompt(bool go_on) { worker_->answer(go_on); }
 
 std::vector<devices::ReaderStatus> RunController::unitStatus() const { return worker_->unitStatus(); }
+
+std::shared_ptr<const devices::LiveTrace> RunController::liveTrace() const { return worker_->liveTrace(); }
 
 }  // namespace imualign::ui
 

@@ -2,8 +2,16 @@
 // scanner does (text + Enter), Start clicked, the run on the worker thread
 // against imualign-sim over real transports, the PASS tiles and the database
 // record; an abort mid-run; serials refused inline. Waits are QTRY_* with
-// deadlines on the GUI's own event loop (which must never block).
+// deadlines on the GUI's own event loop (which must never block). Also: the
+// live plots get every unit's and the table's data and repaint at most 25
+// times a second; each mount prompt shows the picture of its axis; the
+// devices panel shows the station's replication backlog (a real outbox).
+#include "db_test_support.h"
+
+#include "imualign/db/outbox.h"
+#include "imualign/db/sqlite_store.h"
 #include "imualign/station/sim_child.h"
+#include "imualign/ui/live_plot.h"
 #include "imualign/ui/main_window.h"
 #include "imualign/ui/operator_view.h"
 
@@ -15,6 +23,8 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSqlError>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -68,6 +78,16 @@ void scan(OperatorView &v, int slot, const QString &serial)
     e->setFocus();
     QTest::keyClicks(e, serial);
     QTest::keyClick(e, Qt::Key_Return);
+}
+
+// The mount picture the test expects for a prompt's text ("... with +X along ..."):
+// read from the words here, independently of the view, which maps the event's axis.
+QString expectedPicture(const QString &prompt)
+{
+    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("with ([+-])([XYZ]) along")).match(prompt);
+    if (!m.hasMatch())
+        return {};
+    return QStringLiteral(":/imualign/orientation/%1-%2.png").arg(m.captured(1) == QLatin1String("+") ? "plus" : "minus", m.captured(2).toLower());
 }
 
 int stepsInState(OperatorView &v, int state)
@@ -169,22 +189,69 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&v));
         QSignalSpy finished(&v, &OperatorView::runFinished);
         QSignalSpy prompts(&v, &OperatorView::promptShown);
+        // Each prompt, at the moment it is shown: the banner's picture is its axis's.
+        QStringList picture_problems;
+        int pictures_checked = 0;
+        auto *picture = v.findChild<QLabel *>(QStringLiteral("promptPicture"));
+        QVERIFY(picture);
+        connect(&v, &OperatorView::promptShown, this, [&](const QString &text) {
+            const QString want = expectedPicture(text);
+            const QString shown = picture->property("picture").toString();
+            if (want.isEmpty() || shown != want || !picture->isVisible() || picture->pixmap().isNull() ||
+                picture->pixmap().toImage() != QPixmap(want).toImage())
+                picture_problems << QStringLiteral("'%1': shown '%2', want '%3'").arg(text, shown, want);
+            ++pictures_checked;
+        });
         const QStringList serials{"A1", "A2", "A3", "A4"};
         for (int k = 0; k < serials.size(); ++k)
             scan(v, k, serials[k]);
         QTRY_VERIFY(v.findChild<QPushButton *>(QStringLiteral("start"))->hasFocus());  // after the last slot
+        auto *live = v.findChild<imualign::ui::LivePlotPanel *>(QStringLiteral("livePlots"));
+        QVERIFY(live);
+        QElapsedTimer run_clock;
+        run_clock.start();
         QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
         QVERIFY(v.running());
         QVERIFY(!v.findChild<QLineEdit *>(QStringLiteral("serial0"))->isEnabled());
+        QVERIFY(live->isVisible());
+
+        // Live plots during the run: every unit's rates and the table's (it
+        // is polled while settling and averaging) reach the snapshot.
+        const auto fed = [&] {
+            const imualign::devices::LiveSnapshot &snap = live->lastSnapshot();
+            if (snap.units.size() != 4 || snap.table.buckets.empty())
+                return false;
+            for (const auto &u : snap.units)
+                if (u.buckets.empty())
+                    return false;
+            return true;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(fed() || finished.count() > 0, 120000);
+        QVERIFY2(fed(), "the live plots got no data for some unit or the table during the run");
+        QCOMPARE(live->plots().size(), std::size_t(4));
+        QTRY_VERIFY_WITH_TIMEOUT(live->plots()[3]->paintCount() > 0, 10000);  // shown and painted
 
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 240000);
+        const double run_s = double(run_clock.elapsed()) / 1000.0;
+        // At most 25 refreshes a second (a 40 ms timer), however fast samples come.
+        QVERIFY2(live->redrawCount() > 0 && live->redrawCount() <= 25 * run_s + 1,
+                 qPrintable(QStringLiteral("%1 redraws in %2 s").arg(live->redrawCount()).arg(run_s)));
+        for (imualign::ui::LivePlot *p : live->plots())
+            QVERIFY2(p->paintCount() <= 25 * run_s + 5, qPrintable(QStringLiteral("plot %1: %2 paints in %3 s").arg(p->slot()).arg(p->paintCount()).arg(run_s)));
+        QVERIFY(live->lastSnapshot().samples_total > 4 * 820 * 10);  // the trace saw the streams
         const RunOutcome o = finished.takeFirst().at(0).value<RunOutcome>();
         QVERIFY2(o.opened, qPrintable(o.error));
-        QVERIFY2(o.report.status == imualign::RunStatus::Passed, o.report.message.c_str());
+        QString why = QString::fromStdString(o.report.message);
+        for (const imualign::UnitAnalysis &u : o.report.units)
+            if (!u.pass)
+                why += QStringLiteral("; slot %1: %2").arg(u.slot).arg(QString::fromStdString(u.reasonText()));
+        QVERIFY2(o.report.status == imualign::RunStatus::Passed, qPrintable(why));
         QVERIFY(o.report.table_stopped);
         // A mount prompt per fixture axis, shown although the simulated operator answered them.
         QVERIFY(prompts.count() >= 3);
         QVERIFY2(prompts.first().at(0).toString().startsWith(QStringLiteral("Mount the fixture")), qPrintable(prompts.first().at(0).toString()));
+        QCOMPARE(pictures_checked, prompts.count());
+        QVERIFY2(picture_problems.isEmpty(), qPrintable(picture_problems.join(QStringLiteral("; "))));
 
         QList<QFrame *> tiles;
         for (QFrame *f : v.findChildren<QFrame *>())
@@ -232,6 +299,63 @@ private slots:
         QVERIFY(v.findChild<QFrame *>(QStringLiteral("faultBanner"))->isVisible());
         QCOMPARE(v.findChild<QLabel *>(QStringLiteral("faultHeadline"))->text(), QStringLiteral("RUN ABORTED"));
         QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("abort.sqlite")), QString::fromStdString(o.report.run_id)), QStringLiteral("aborted"));
+    }
+
+    // The devices panel shows the station's replication backlog, read from the
+    // real outbox of the station's SQLite (runs made through the store, as
+    // the db tests make them): count and age of the oldest, a warning colour
+    // past the threshold; once the runs are marked sent, all sent.
+    void backlog_unsentRuns_shownThenClearedWhenSent()
+    {
+        namespace dbt = imualign::db::test;
+        const QString db = tmp_.filePath(QStringLiteral("backlog.sqlite"));
+        {
+            imualign::db::SqliteOptions so;
+            so.path = db;
+            imualign::db::SqliteStore store(so);
+            for (int i = 0; i < 3; ++i) {
+                const QString uuid = store.beginRun(dbt::headerFor(i));
+                for (int slot = 0; slot < dbt::kUnitsPerRun; ++slot)
+                    for (int seq = 0; seq < dbt::kStepsPerUnit; ++seq)
+                        store.addStep(uuid, dbt::stepFor(i, slot, seq));
+                store.finishRun(uuid, dbt::outcomeFor(i));
+            }
+        }
+        {
+            // Queued 2 h 14 min (and 20 s) ago: the trigger stamped them now.
+            QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("backdate"));
+            d.setDatabaseName(db);
+            QVERIFY(d.open());
+            QSqlQuery q(d);
+            q.prepare(QStringLiteral("UPDATE outbox SET queued_utc = ?"));
+            q.addBindValue(QDateTime::currentDateTimeUtc().addSecs(-(2 * 3600 + 14 * 60 + 20)).toString(Qt::ISODateWithMs));
+            QVERIFY2(q.exec(), qPrintable(q.lastError().text()));
+            d.close();
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("backdate"));
+
+        OperatorViewOptions o = options(QStringLiteral("backlog.sqlite"));
+        o.backlog_poll_ms = 200;
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        auto *label = v.findChild<QLabel *>(QStringLiteral("backlog"));
+        QVERIFY(label);
+        QTRY_VERIFY_WITH_TIMEOUT(label->property("pending").toLongLong() == 3, 10000);
+        QVERIFY2(label->text().contains(QStringLiteral("3 runs waiting, oldest 2 h 14 min")), qPrintable(label->text()));
+        QVERIFY(label->property("warning").toBool());  // older than an hour
+        QVERIFY(label->isVisible());
+
+        {
+            imualign::db::Outbox writer(db);
+            while (const auto run = writer.nextPending())
+                writer.markSent(run->local_run_id, 0);
+            QCOMPARE(writer.backlog().pending, 0);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(label->property("pending").toLongLong() == 0, 5000);
+        QVERIFY2(label->text().contains(QStringLiteral("all runs sent")), qPrintable(label->text()));
+        QVERIFY(!label->property("warning").toBool());
     }
 
     // Off simulation the operator answers: the engine waits on the banner's

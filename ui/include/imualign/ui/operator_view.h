@@ -25,7 +25,10 @@ class QTimer;
 
 namespace imualign::ui {
 
+class LivePlotPanel;
+class OutboxMonitor;
 class StepList;
+struct BacklogReading;
 
 struct OperatorViewOptions {
     QString station_path;                          // empty: the built-in simulated station
@@ -38,6 +41,8 @@ struct OperatorViewOptions {
     QString sim_executable;                        // empty: beside this executable
     QString software_version;
     QString source_revision;
+    int backlog_poll_ms = 3000;                    // the outbox backlog's polling period
+    double backlog_warn_age_s = 3600;              // the backlog shows as a warning past this age
 };
 
 class OperatorView : public QWidget {
@@ -66,6 +71,7 @@ private:
     void showFault(const QString &headline, const QString &text);
     void showTiles(const RunOutcome &outcome);
     void refreshDevices();
+    void showBacklog(const BacklogReading &reading);
     void setRunning(bool running);
 
     OperatorViewOptions options_;
@@ -80,6 +86,7 @@ private:
     QFrame *prompt_banner_ = nullptr;
     QLabel *prompt_text_ = nullptr;
     QLabel *prompt_note_ = nullptr;
+    QLabel *prompt_picture_ = nullptr;
     QPushButton *prompt_continue_ = nullptr;
     QPushButton *prompt_abort_ = nullptr;
     QFrame *fault_banner_ = nullptr;
@@ -95,6 +102,13 @@ private:
     QLabel *state_ = nullptr;
     QLabel *table_status_ = nullptr;
     std::vector<QLabel *> unit_status_;
+    QLabel *backlog_status_ = nullptr;
+    OutboxMonitor *outbox_ = nullptr;
+    LivePlotPanel *live_ = nullptr;
+    QFrame *live_frame_ = nullptr;
+    bool live_attached_ = false;
+    bool table_failing_ = false;
+    QString table_text_before_failure_;
     QFrame *results_ = nullptr;
     QLabel *summary_ = nullptr;
     QHBoxLayout *tiles_ = nullptr;

@@ -47,6 +47,9 @@ public:
     void answerPrompt(bool go_on);
     // The readers' status in slot order; empty when no station is open.
     std::vector<devices::ReaderStatus> unitStatus() const;
+    // The open session's live trace (null when none is open); keep it to show
+    // the last run's data after the run.
+    std::shared_ptr<const devices::LiveTrace> liveTrace() const;
 
 signals:
     void engineEvent(const imualign::EngineEvent &event);

@@ -1,0 +1,283 @@
+#include "imualign/ui/live_plot.h"
+
+#include "imualign/devices/imu_reader.h"
+
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace imualign::ui {
+namespace {
+
+const QColor kAxisColor[3] = {QColor(0xd6, 0x45, 0x45), QColor(0x1b, 0x87, 0x3f), QColor(0x26, 0x80, 0xc2)};
+const QColor kTableColor(0x24, 0x3b, 0x53);
+const QColor kGridColor(0xe4, 0xe9, 0xf0);
+const QColor kTextColor(0x52, 0x60, 0x6d);
+
+// The smallest of 1, 2, 5 x 10^k that is >= v.
+double niceCeil(double v)
+{
+    if (!(v > 0))
+        return 1;
+    const double p = std::pow(10.0, std::floor(std::log10(v)));
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (m * p >= v * (1 - 1e-9))
+            return m * p;
+    return 10 * p;
+}
+
+QString fmtRate(double v)
+{
+    return std::abs(v) >= 10 || v == std::round(v) ? QString::number(v, 'f', 0) : QString::number(v, 'g', 2);
+}
+
+}  // namespace
+
+LivePlot::LivePlot(int slot, QWidget *parent) : QWidget(parent), slot_(slot)
+{
+    setObjectName(QStringLiteral("livePlot%1").arg(slot));
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setCursor(Qt::PointingHandCursor);
+    setToolTip(tr("Click: this unit alone / all units"));
+}
+
+void LivePlot::setTitle(const QString &title)
+{
+    title_ = title;
+    update();
+}
+
+void LivePlot::setData(const devices::LiveSeries *unit, const devices::LiveSeries *table, double bucket_s, std::int64_t end_ns,
+                       double span_s)
+{
+    if (unit)
+        unit_ = *unit;
+    else
+        unit_.buckets.clear();
+    if (table)
+        table_ = *table;
+    else
+        table_.buckets.clear();
+    bucket_s_ = bucket_s;
+    end_ns_ = end_ns;
+    span_s_ = span_s;
+    update();
+}
+
+void LivePlot::mousePressEvent(QMouseEvent *event)
+{
+    if (event->button() == Qt::LeftButton)
+        emit clicked(slot_);
+    QWidget::mousePressEvent(event);
+}
+
+void LivePlot::paintEvent(QPaintEvent *)
+{
+    ++paints_;
+    QPainter p(this);
+    p.fillRect(rect(), Qt::white);
+    QFont f = font();
+    const bool small = height() < 170 || width() < 260;
+    f.setPixelSize(small ? 12 : 14);
+    p.setFont(f);
+    const QFontMetrics fm(f);
+
+    // Title (slot and serial), top left.
+    QFont tf = f;
+    tf.setBold(true);
+    tf.setPixelSize(small ? 13 : 17);
+    p.setFont(tf);
+    p.setPen(QColor(0x10, 0x2a, 0x43));
+    const int title_h = QFontMetrics(tf).height();
+    p.drawText(QRect(4, 0, width() - 8, title_h), Qt::AlignLeft | Qt::AlignVCenter, title_);
+    p.setFont(f);
+
+    const int left = fm.horizontalAdvance(QStringLiteral("-500")) + 8;
+    const int bottom = fm.height() + 4;
+    const QRectF area(left, title_h + 4, std::max(10, width() - left - 8), std::max(10, height() - title_h - 4 - bottom));
+
+    // Symmetric scale over what is shown (table included), at least +-1 deg/s.
+    double peak = 0;
+    for (const devices::LiveBucket &b : unit_.buckets)
+        for (int c = 0; c < 3; ++c)
+            peak = std::max({peak, std::abs(double(b.min[c])), std::abs(double(b.max[c]))});
+    for (const devices::LiveBucket &b : table_.buckets)
+        peak = std::max({peak, std::abs(double(b.min[0])), std::abs(double(b.max[0]))});
+    const double scale = niceCeil(std::max(1.0, peak * 1.05));
+    const auto yOf = [&](double v) { return area.center().y() - v / scale * area.height() / 2; };
+    const double end_s = double(end_ns_) * 1e-9;
+    const auto xOf = [&](double t_s) { return area.right() - (end_s - t_s) / span_s_ * area.width(); };
+
+    // Grid: 0, +-scale/2, +-scale; time every 10 s (5 s for short spans).
+    p.setPen(QPen(kGridColor, 1));
+    const int divisions = area.height() > 120 ? 4 : 2;
+    for (int i = 0; i <= divisions; ++i) {
+        const double v = scale - 2 * scale * i / divisions;
+        const double y = yOf(v);
+        p.setPen(QPen(i == divisions / 2 ? QColor(0xbc, 0xcc, 0xdc) : kGridColor, 1));
+        p.drawLine(QPointF(area.left(), y), QPointF(area.right(), y));
+        p.setPen(kTextColor);
+        p.drawText(QRectF(0, y - fm.height() / 2.0, left - 4, fm.height()), Qt::AlignRight | Qt::AlignVCenter, fmtRate(v));
+    }
+    const double step_s = span_s_ > 20 ? 10 : 5;
+    for (double ago = 0; ago <= span_s_ + 1e-9; ago += step_s) {
+        const double x = area.right() - ago / span_s_ * area.width();
+        p.setPen(QPen(kGridColor, 1));
+        p.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+        p.setPen(kTextColor);
+        const QString label = ago == 0 ? tr("now") : tr("−%1 s").arg(ago, 0, 'f', 0);
+        const int w = fm.horizontalAdvance(label);
+        p.drawText(QPointF(std::max(area.left(), std::min(x - w / 2.0, area.right() - w)), area.bottom() + fm.ascent() + 2), label);
+    }
+    p.setPen(QPen(QColor(0xbc, 0xcc, 0xdc), 1));
+    p.drawRect(area);
+
+    p.setClipRect(area);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    // Min and max of each bucket as a zigzag: the band the samples covered.
+    QPolygonF line;
+    const auto band = [&](const devices::LiveSeries &s, int c) {
+        line.clear();
+        line.reserve(qsizetype(2 * s.buckets.size()));
+        for (const devices::LiveBucket &b : s.buckets) {
+            const double x = xOf((double(b.index) + 0.5) * bucket_s_);
+            line << QPointF(x, yOf(b.min[c])) << QPointF(x, yOf(b.max[c]));
+        }
+        return line;
+    };
+    if (!table_.buckets.empty()) {
+        QPen pen(kTableColor, 2.5, Qt::DashLine);
+        pen.setDashPattern({3, 2});
+        p.setPen(pen);
+        p.drawPolyline(band(table_, 0));
+    }
+    for (int c = 0; c < 3; ++c) {
+        if (unit_.buckets.empty())
+            break;
+        p.setPen(QPen(kAxisColor[c], 1.6));
+        p.drawPolyline(band(unit_, c));
+    }
+    p.setClipping(false);
+    if (unit_.buckets.empty()) {
+        p.setPen(kTextColor);
+        p.drawText(area, Qt::AlignCenter, tr("no data yet"));
+    }
+}
+
+LivePlotPanel::LivePlotPanel(QWidget *parent) : QWidget(parent)
+{
+    setObjectName(QStringLiteral("livePlots"));
+    auto *root = new QVBoxLayout(this);
+    root->setContentsMargins(0, 0, 0, 0);
+    root->setSpacing(6);
+    auto *head = new QHBoxLayout;
+    auto *title = new QLabel(tr("Live rates").toUpper() + QStringLiteral("  <span style='font-weight:400; letter-spacing:0px'>%1</span>").arg(tr("°/s, last 30 s")), this);
+    title->setObjectName(QStringLiteral("panelTitle"));
+    head->addWidget(title);
+    head->addSpacing(16);
+    legend_ = new QLabel(this);
+    legend_->setObjectName(QStringLiteral("liveLegend"));
+    legend_->setText(QStringLiteral("<span style='color:%1'>━━</span> %2 &nbsp; <span style='color:%3'>━━</span> %4 &nbsp; "
+                                    "<span style='color:%5'>━━</span> %6 &nbsp; <span style='color:%7'>┅┅</span> %8")
+                         .arg(kAxisColor[0].name(), tr("gyro x"), kAxisColor[1].name(), tr("gyro y"), kAxisColor[2].name(), tr("gyro z"),
+                              kTableColor.name(), tr("table")));
+    head->addWidget(legend_);
+    head->addStretch(1);
+    table_rate_ = new QLabel(this);
+    table_rate_->setObjectName(QStringLiteral("liveTableRate"));
+    head->addWidget(table_rate_);
+    root->addLayout(head);
+    grid_ = new QGridLayout;
+    grid_->setSpacing(8);
+    root->addLayout(grid_, 1);
+    timer_ = new QTimer(this);
+    timer_->setInterval(40);  // at most 25 refreshes a second
+    connect(timer_, &QTimer::timeout, this, &LivePlotPanel::tick);
+    timer_->start();
+}
+
+void LivePlotPanel::setLive(bool live)
+{
+    live_ = live;
+    if (live)
+        timer_->start();
+    else
+        timer_->stop();
+}
+
+void LivePlotPanel::setRefreshIntervalMs(int ms) { timer_->setInterval(std::max(40, ms)); }
+
+void LivePlotPanel::setSpanS(double span_s) { span_s_ = std::clamp(span_s, 5.0, 60.0); }
+
+void LivePlotPanel::setTrace(std::shared_ptr<const devices::LiveTrace> trace, const QStringList &serials)
+{
+    trace_ = std::move(trace);
+    shown_version_ = 0;
+    snapshot_ = devices::LiveSnapshot();
+    rebuild(serials);
+    table_rate_->setText(trace_ ? tr("Table —") : QString());
+}
+
+void LivePlotPanel::rebuild(const QStringList &serials)
+{
+    for (LivePlot *p : plots_)
+        delete p;
+    plots_.clear();
+    selected_ = -1;
+    const int n = int(serials.size());
+    const int cols = n <= 4 ? std::max(1, n) : n <= 8 ? 4 : 8;
+    for (int k = 0; k < n; ++k) {
+        auto *plot = new LivePlot(k, this);
+        plot->setTitle(tr("Slot %1 · %2").arg(k + 1).arg(serials[k]));
+        connect(plot, &LivePlot::clicked, this, &LivePlotPanel::select);
+        grid_->addWidget(plot, k / cols, k % cols);
+        plots_.push_back(plot);
+    }
+}
+
+void LivePlotPanel::select(int slot)
+{
+    selected_ = selected_ == slot ? -1 : slot;
+    for (LivePlot *p : plots_)
+        p->setVisible(selected_ < 0 || p->slot() == selected_);
+}
+
+void LivePlotPanel::tick()
+{
+    if (live_ && isVisible())
+        refreshNow();
+}
+
+bool LivePlotPanel::refreshNow()
+{
+    if (!trace_ || trace_->version() == shown_version_)
+        return false;
+    int widest = 0;
+    for (LivePlot *p : plots_)
+        if (p->isVisible())
+            widest = std::max(widest, p->width());
+    snapshot_ = trace_->snapshot(devices::monotonicNs(), span_s_, std::clamp(widest, 60, 1200));
+    shown_version_ = snapshot_.version;
+    const devices::LiveSeries *table = snapshot_.table.buckets.empty() ? nullptr : &snapshot_.table;
+    for (LivePlot *p : plots_) {
+        const std::size_t k = std::size_t(p->slot());
+        if (p->isVisible())
+            p->setData(k < snapshot_.units.size() ? &snapshot_.units[k] : nullptr, table, snapshot_.bucket_s, snapshot_.end_ns, span_s_);
+    }
+    if (table) {
+        const devices::LiveBucket &b = snapshot_.table.buckets.back();
+        table_rate_->setText(tr("Table %1 °/s").arg(0.5 * (b.min[0] + b.max[0]), 0, 'f', 1));
+    }
+    ++redraws_;
+    return true;
+}
+
+}  // namespace imualign::ui
