@@ -18,7 +18,7 @@ namespace imualign::ui {
 namespace {
 
 const QColor kAxisColor[3] = {QColor(0xd6, 0x45, 0x45), QColor(0x1b, 0x87, 0x3f), QColor(0x26, 0x80, 0xc2)};
-const QColor kTableColor(0x24, 0x3b, 0x53);
+const QColor kTableColor(0x9f, 0xb3, 0xc8);  // a wide grey band under the gyro lines
 const QColor kGridColor(0xe4, 0xe9, 0xf0);
 const QColor kTextColor(0x52, 0x60, 0x6d);
 
@@ -154,15 +154,13 @@ void LivePlot::paintEvent(QPaintEvent *)
         return line;
     };
     if (!table_.buckets.empty()) {
-        QPen pen(kTableColor, 2.5, Qt::DashLine);
-        pen.setDashPattern({3, 2});
-        p.setPen(pen);
+        p.setPen(QPen(kTableColor, small ? 5 : 7, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         p.drawPolyline(band(table_, 0));
     }
     for (int c = 0; c < 3; ++c) {
         if (unit_.buckets.empty())
             break;
-        p.setPen(QPen(kAxisColor[c], 1.6));
+        p.setPen(QPen(kAxisColor[c], small ? 1.6 : 2.2));
         p.drawPolyline(band(unit_, c));
     }
     p.setClipping(false);
@@ -185,14 +183,16 @@ LivePlotPanel::LivePlotPanel(QWidget *parent) : QWidget(parent)
     head->addSpacing(16);
     legend_ = new QLabel(this);
     legend_->setObjectName(QStringLiteral("liveLegend"));
+    legend_->setStyleSheet(QStringLiteral("font-size: 13pt; color: #334e68;"));
     legend_->setText(QStringLiteral("<span style='color:%1'>━━</span> %2 &nbsp; <span style='color:%3'>━━</span> %4 &nbsp; "
-                                    "<span style='color:%5'>━━</span> %6 &nbsp; <span style='color:%7'>┅┅</span> %8")
+                                    "<span style='color:%5'>━━</span> %6 &nbsp; <span style='color:%7; font-weight:900'>██</span> %8")
                          .arg(kAxisColor[0].name(), tr("gyro x"), kAxisColor[1].name(), tr("gyro y"), kAxisColor[2].name(), tr("gyro z"),
                               kTableColor.name(), tr("table")));
     head->addWidget(legend_);
     head->addStretch(1);
     table_rate_ = new QLabel(this);
     table_rate_->setObjectName(QStringLiteral("liveTableRate"));
+    table_rate_->setStyleSheet(QStringLiteral("font-size: 15pt; font-weight: 700; color: #243b53;"));
     head->addWidget(table_rate_);
     root->addLayout(head);
     grid_ = new QGridLayout;

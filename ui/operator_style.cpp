@@ -40,6 +40,7 @@ QProgressBar::chunk { background: #2680c2; border-radius: 5px; }
 QLabel#timeLeft { font-size: 16pt; font-weight: 600; color: #243b53; }
 QLabel#stateLabel { font-size: 12pt; color: #52606d; }
 QLabel#device { font-size: 13pt; }
+QLabel#backlog { font-size: 12pt; color: #52606d; }
 QLabel#summary { font-size: 16pt; font-weight: 700; color: #243b53; }
 QFrame#tilePass { background: #1b873f; border-radius: 12px; }
 QFrame#tileFail { background: #c62828; border-radius: 12px; }

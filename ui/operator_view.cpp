@@ -256,8 +256,8 @@ void OperatorView::buildUi()
     backlog_status_->setWordWrap(true);
     backlog_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Central database: checking…"));
     dev_body->addWidget(backlog_status_);
-    middle->addWidget(devices, 3);
-    root->addLayout(middle, 5);
+    middle->addWidget(devices, 4);
+    root->addLayout(middle, 0);  // its natural height while the live plots show; all the room otherwise
 
     // ---- live plots (during a run) ----
     live_frame_ = new QFrame(this);
@@ -269,7 +269,7 @@ void OperatorView::buildUi()
         l->addWidget(live_);
     }
     live_frame_->hide();
-    root->addWidget(live_frame_, 6);
+    root->addWidget(live_frame_, 1);
 
     // ---- results ----
     results_ = new QFrame(this);
@@ -396,6 +396,7 @@ void OperatorView::onStart()
     live_->setTrace(nullptr, serials);
     live_attached_ = false;
     table_failing_ = false;
+    streams_seen_ = false;
     live_frame_->show();
     device_clock_.start();
     last_device_ms_ = 0;
@@ -446,7 +447,7 @@ void OperatorView::onEvent(const EngineEvent &e)
         prompt_text_->setText(QString::fromStdString(e.text));
         if (const QString picture = orientationPicture(e.fixture_axis_up); !picture.isEmpty()) {
             QPixmap pm(picture);
-            pm.setDevicePixelRatio(pm.height() / 150.0);  // drawn at 2x and more: 150 px high on the banner
+            pm.setDevicePixelRatio(pm.height() / 128.0);  // drawn large: 128 px high on the banner
             prompt_picture_->setPixmap(pm);
             prompt_picture_->setProperty("picture", picture);
             prompt_picture_->show();
@@ -562,11 +563,14 @@ void OperatorView::refreshDevices()
         table_failing_ = failing;
     }
     const std::vector<devices::ReaderStatus> st = controller_.unitStatus();
+    streams_seen_ = streams_seen_ || !st.empty();
     const qint64 now_ms = device_clock_.isValid() ? device_clock_.elapsed() : 0;
     const double dt_s = double(now_ms - last_device_ms_) * 1e-3;
     for (std::size_t k = 0; k < unit_status_.size(); ++k) {
         QString text;
         if (k >= st.size()) {
+            if (controller_.running() && streams_seen_)
+                continue;  // the session is closing: keep the last status for onFinished()
             if (controller_.running())
                 text = int(k) < run_units_ ? tr("<span style='color:#9fb3c8'>●</span> Slot %1: opening the port…").arg(k + 1)
                                            : tr("<span style='color:#9fb3c8'>●</span> Slot %1: not in use").arg(k + 1);

@@ -54,7 +54,7 @@ int main(int argc, char **argv)
     o.software_version = QStringLiteral(IMUALIGN_VERSION);
     o.source_revision = QStringLiteral(IMUALIGN_SOURCE_REVISION);
     imualign::ui::OperatorView v(o);
-    v.resize(1280, 800);
+    v.resize(1440, 900);
     v.show();
     const QStringList serials{"IMU-24-0117", "IMU-24-0118", "IMU-24-0119", "IMU-24-0120"};
     for (int k = 0; k < 4; ++k)
@@ -88,7 +88,7 @@ int main(int argc, char **argv)
     imualign::ui::OperatorViewOptions o2 = o;
     o2.sim_args = {QStringLiteral("--imu-rate-hz=820"), QStringLiteral("--estop-after-s=8")};
     imualign::ui::OperatorView v2(o2);
-    v2.resize(1280, 800);
+    v2.resize(1440, 900);
     v2.show();
     for (int k = 0; k < 4; ++k)
         v2.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k))->setText(QStringLiteral("IMU-24-%1").arg(121 + k, 4, 10, QLatin1Char('0')));

@@ -108,6 +108,7 @@ private:
     QFrame *live_frame_ = nullptr;
     bool live_attached_ = false;
     bool table_failing_ = false;
+    bool streams_seen_ = false;                    // this run's readers have reported
     QString table_text_before_failure_;
     QFrame *results_ = nullptr;
     QLabel *summary_ = nullptr;
