@@ -79,18 +79,75 @@ void LivePlot::mousePressEvent(QMouseEvent *event)
     QWidget::mousePressEvent(event);
 }
 
+// The frame (background, title, grid, tick labels) depends only on the
+// size and the scale: drawn once into a pixmap, reused by every repaint,
+// which then draws only the data (text is the dear part of a paint).
 void LivePlot::paintEvent(QPaintEvent *)
 {
     ++paints_;
+    // Symmetric scale over what is shown (table included), at least +-1 deg/s.
+    double peak = 0;
+    for (const devices::LiveBucket &b : unit_.buckets)
+        for (int c = 0; c < 3; ++c)
+            peak = std::max({peak, std::abs(double(b.min[c])), std::abs(double(b.max[c]))});
+    for (const devices::LiveBucket &b : table_.buckets)
+        peak = std::max({peak, std::abs(double(b.min[0])), std::abs(double(b.max[0]))});
+    const double scale = niceCeil(std::max(1.0, peak * 1.05));
+    const bool small = height() < 170 || width() < 260;
+
+    if (frame_.isNull() || frame_size_ != size() || frame_scale_ != scale || frame_span_s_ != span_s_ || frame_title_ != title_)
+        drawFrame(scale, small);
     QPainter p(this);
+    p.drawPixmap(0, 0, frame_);
+
+    const QRectF area = area_;
+    const auto yOf = [&](double v) { return area.center().y() - v / scale * area.height() / 2; };
+    const double end_s = double(end_ns_) * 1e-9;
+    const auto xOf = [&](double t_s) { return area.right() - (end_s - t_s) / span_s_ * area.width(); };
+    p.setClipRect(area.adjusted(1, 1, -1, -1));
+    // Min and max of each bucket as a zigzag: the band the samples covered.
+    // Aliased lines: at one bucket per pixel column antialiasing buys little
+    // and costs most of the paint.
+    QPolygonF line;
+    const auto band = [&](const devices::LiveSeries &s, int c) -> const QPolygonF & {
+        line.resize(qsizetype(2 * s.buckets.size()));
+        qsizetype i = 0;
+        for (const devices::LiveBucket &b : s.buckets) {
+            const double x = xOf((double(b.index) + 0.5) * bucket_s_);
+            line[i++] = QPointF(x, yOf(b.min[c]));
+            line[i++] = QPointF(x, yOf(b.max[c]));
+        }
+        return line;
+    };
+    if (!table_.buckets.empty()) {
+        p.setPen(QPen(kTableColor, small ? 5 : 7, Qt::SolidLine, Qt::FlatCap, Qt::BevelJoin));
+        p.drawPolyline(band(table_, 0));
+    }
+    for (int c = 0; c < 3 && !unit_.buckets.empty(); ++c) {
+        p.setPen(QPen(kAxisColor[c], small ? 1 : 2));
+        p.drawPolyline(band(unit_, c));
+    }
+    p.setClipping(false);
+    if (unit_.buckets.empty()) {
+        p.setPen(kTextColor);
+        p.drawText(area, Qt::AlignCenter, tr("no data yet"));
+    }
+}
+
+void LivePlot::drawFrame(double scale, bool small)
+{
+    const qreal dpr = devicePixelRatioF();
+    frame_ = QPixmap(size() * dpr);
+    frame_.setDevicePixelRatio(dpr);
+    frame_size_ = size();
+    frame_scale_ = scale;
+    frame_span_s_ = span_s_;
+    frame_title_ = title_;
+    QPainter p(&frame_);
     p.fillRect(rect(), Qt::white);
     QFont f = font();
-    const bool small = height() < 170 || width() < 260;
     f.setPixelSize(small ? 12 : 14);
-    p.setFont(f);
     const QFontMetrics fm(f);
-
-    // Title (slot and serial), top left.
     QFont tf = f;
     tf.setBold(true);
     tf.setPixelSize(small ? 13 : 17);
@@ -102,22 +159,11 @@ void LivePlot::paintEvent(QPaintEvent *)
 
     const int left = fm.horizontalAdvance(QStringLiteral("-500")) + 8;
     const int bottom = fm.height() + 4;
-    const QRectF area(left, title_h + 4, std::max(10, width() - left - 8), std::max(10, height() - title_h - 4 - bottom));
-
-    // Symmetric scale over what is shown (table included), at least +-1 deg/s.
-    double peak = 0;
-    for (const devices::LiveBucket &b : unit_.buckets)
-        for (int c = 0; c < 3; ++c)
-            peak = std::max({peak, std::abs(double(b.min[c])), std::abs(double(b.max[c]))});
-    for (const devices::LiveBucket &b : table_.buckets)
-        peak = std::max({peak, std::abs(double(b.min[0])), std::abs(double(b.max[0]))});
-    const double scale = niceCeil(std::max(1.0, peak * 1.05));
+    area_ = QRectF(left, title_h + 4, std::max(10, width() - left - 8), std::max(10, height() - title_h - 4 - bottom));
+    const QRectF area = area_;
     const auto yOf = [&](double v) { return area.center().y() - v / scale * area.height() / 2; };
-    const double end_s = double(end_ns_) * 1e-9;
-    const auto xOf = [&](double t_s) { return area.right() - (end_s - t_s) / span_s_ * area.width(); };
 
     // Grid: 0, +-scale/2, +-scale; time every 10 s (5 s for short spans).
-    p.setPen(QPen(kGridColor, 1));
     const int divisions = area.height() > 120 ? 4 : 2;
     for (int i = 0; i <= divisions; ++i) {
         const double v = scale - 2 * scale * i / divisions;
@@ -139,35 +185,6 @@ void LivePlot::paintEvent(QPaintEvent *)
     }
     p.setPen(QPen(QColor(0xbc, 0xcc, 0xdc), 1));
     p.drawRect(area);
-
-    p.setClipRect(area);
-    p.setRenderHint(QPainter::Antialiasing, true);
-    // Min and max of each bucket as a zigzag: the band the samples covered.
-    QPolygonF line;
-    const auto band = [&](const devices::LiveSeries &s, int c) {
-        line.clear();
-        line.reserve(qsizetype(2 * s.buckets.size()));
-        for (const devices::LiveBucket &b : s.buckets) {
-            const double x = xOf((double(b.index) + 0.5) * bucket_s_);
-            line << QPointF(x, yOf(b.min[c])) << QPointF(x, yOf(b.max[c]));
-        }
-        return line;
-    };
-    if (!table_.buckets.empty()) {
-        p.setPen(QPen(kTableColor, small ? 5 : 7, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-        p.drawPolyline(band(table_, 0));
-    }
-    for (int c = 0; c < 3; ++c) {
-        if (unit_.buckets.empty())
-            break;
-        p.setPen(QPen(kAxisColor[c], small ? 1.6 : 2.2));
-        p.drawPolyline(band(unit_, c));
-    }
-    p.setClipping(false);
-    if (unit_.buckets.empty()) {
-        p.setPen(kTextColor);
-        p.drawText(area, Qt::AlignCenter, tr("no data yet"));
-    }
 }
 
 LivePlotPanel::LivePlotPanel(QWidget *parent) : QWidget(parent)

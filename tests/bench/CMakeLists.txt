@@ -32,3 +32,11 @@ target_link_libraries(bench_central PRIVATE imualign::db)
 target_compile_definitions(bench_central PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
   PG_THROWAWAY="${PROJECT_SOURCE_DIR}/scripts/pg-throwaway")
 add_dependencies(bench_central imualign)
+
+# bench_gui_run: the operator view's event-loop gaps and the live plots' CPU on
+# the GUI thread through simulated runs of 16 units (issue 9); offscreen.
+add_executable(bench_gui_run bench_gui_run.cpp)
+target_link_libraries(bench_gui_run PRIVATE imualign::ui)
+target_compile_definitions(bench_gui_run PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
+  IMUALIGN_MAPS="${PROJECT_SOURCE_DIR}/resources/maps")
+add_dependencies(bench_gui_run imualign-sim)

@@ -8,6 +8,7 @@
 
 #include "imualign/devices/live_trace.h"
 
+#include <QPixmap>
 #include <QStringList>
 #include <QWidget>
 
@@ -49,6 +50,14 @@ private:
     std::int64_t end_ns_ = 0;
     double span_s_ = 30;
     int paints_ = 0;
+    // The cached frame and what it was drawn for.
+    void drawFrame(double scale, bool small);
+    QPixmap frame_;
+    QSize frame_size_;
+    double frame_scale_ = 0;
+    double frame_span_s_ = 0;
+    QString frame_title_;
+    QRectF area_;
 };
 
 class LivePlotPanel : public QWidget {
