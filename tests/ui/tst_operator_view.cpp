@@ -301,6 +301,46 @@ private slots:
         QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("abort.sqlite")), QString::fromStdString(o.report.run_id)), QStringLiteral("aborted"));
     }
 
+    // A unit whose stream stops (the simulator's --imu-stop) shows as silent in
+    // the devices panel while the run goes on, and the window keeps its pace:
+    // a 5 ms timer on the GUI thread never waits anywhere near a second.
+    void stalledReader_showsSilent_windowKeepsResponding()
+    {
+        OperatorViewOptions o = options(QStringLiteral("stall.sqlite"));
+        o.sim_args = {kSimRate, QStringLiteral("--imu-stop=1:6")};
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        scan(v, 0, QStringLiteral("D1"));
+        scan(v, 1, QStringLiteral("D2"));
+        QElapsedTimer since;
+        qint64 longest_ms = 0;
+        QTimer probe;
+        probe.setInterval(5);
+        connect(&probe, &QTimer::timeout, this, [&] {
+            longest_ms = std::max(longest_ms, since.restart());
+        });
+        since.start();
+        probe.start();
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        const auto slotText = [&](int k) {
+            for (QLabel *l : v.findChildren<QLabel *>(QStringLiteral("device")))
+                if (l->text().contains(QStringLiteral("Slot %1:").arg(k + 1)))
+                    return l->text();
+            return QString();
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(slotText(1).contains(QStringLiteral("silent")) || finished.count() > 0, 90000);
+        QVERIFY2(slotText(1).contains(QStringLiteral("silent")), qPrintable(slotText(1)));
+        QVERIFY2(slotText(0).contains(QStringLiteral("streaming")), qPrintable(slotText(0)));  // the other unit goes on
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("abort")), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        probe.stop();
+        QVERIFY2(longest_ms < 1000, qPrintable(QStringLiteral("the GUI thread stalled %1 ms").arg(longest_ms)));
+        QVERIFY(slotText(1).contains(QStringLiteral("silent")));  // still said after the run
+    }
+
     // The devices panel shows the station's replication backlog, read from the
     // real outbox of the station's SQLite (runs made through the store, as
     // the db tests make them): count and age of the oldest, a warning colour
