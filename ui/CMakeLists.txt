@@ -9,6 +9,7 @@ add_library(ui STATIC
   main_window.cpp
   live_plot.cpp
   outbox_monitor.cpp
+  translations.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
   include/imualign/ui/step_list.h
@@ -16,6 +17,7 @@ add_library(ui STATIC
   include/imualign/ui/main_window.h
   include/imualign/ui/live_plot.h
   include/imualign/ui/outbox_monitor.h
+  include/imualign/ui/translations.h
 )
 # The prompt banner's mount pictures (drawn by tests/ui/render_orientation_pictures).
 qt_add_resources(ui ui_orientation

@@ -23,3 +23,6 @@ add_dependencies(render_operator_screenshots imualign-sim)
 add_executable(render_orientation_pictures render_orientation_pictures.cpp)
 target_link_libraries(render_orientation_pictures PRIVATE Qt6::Gui)
 set_target_properties(render_orientation_pictures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# Every text of every view goes through tr() (a pseudo-translation walks the window).
+imualign_add_qtest(tst_gui_texts SOURCES tst_gui_texts.cpp LIBS imualign::ui)
