@@ -194,17 +194,16 @@ LivePlotPanel::LivePlotPanel(QWidget *parent) : QWidget(parent)
     root->setContentsMargins(0, 0, 0, 0);
     root->setSpacing(6);
     auto *head = new QHBoxLayout;
-    auto *title = new QLabel(tr("Live rates").toUpper() + QStringLiteral("  <span style='font-weight:400; letter-spacing:0px'>%1</span>").arg(tr("°/s, last 30 s")), this);
+    auto *title = new QLabel(tr("LIVE RATES  <span style='font-weight:400; letter-spacing:0px'>°/s, last 30 s</span>"), this);
     title->setObjectName(QStringLiteral("panelTitle"));
     head->addWidget(title);
     head->addSpacing(16);
     legend_ = new QLabel(this);
     legend_->setObjectName(QStringLiteral("liveLegend"));
     legend_->setStyleSheet(QStringLiteral("font-size: 13pt; color: #334e68;"));
-    legend_->setText(QStringLiteral("<span style='color:%1'>━━</span> %2 &nbsp; <span style='color:%3'>━━</span> %4 &nbsp; "
-                                    "<span style='color:%5'>━━</span> %6 &nbsp; <span style='color:%7; font-weight:900'>██</span> %8")
-                         .arg(kAxisColor[0].name(), tr("gyro x"), kAxisColor[1].name(), tr("gyro y"), kAxisColor[2].name(), tr("gyro z"),
-                              kTableColor.name(), tr("table")));
+    legend_->setText(tr("<span style='color:%1'>━━</span> gyro x &nbsp; <span style='color:%2'>━━</span> gyro y &nbsp; "
+                        "<span style='color:%3'>━━</span> gyro z &nbsp; <span style='color:%4; font-weight:900'>██</span> table")
+                         .arg(kAxisColor[0].name(), kAxisColor[1].name(), kAxisColor[2].name(), kTableColor.name()));
     head->addWidget(legend_);
     head->addStretch(1);
     table_rate_ = new QLabel(this);

@@ -610,8 +610,7 @@ void OperatorView::showBacklog(const BacklogReading &r)
         const QString colour = warning ? QStringLiteral("#c77700") : QStringLiteral("#2680c2");
         text = tr("<span style='color:%1'>●</span> Central database: <b>%2</b>").arg(colour, describeBacklog(r.backlog, r.read_utc).toHtmlEscaped());
         if (!r.backlog.last_error.isEmpty())
-            text += QStringLiteral("<br><span style='font-size:11pt; color:#52606d'>%1</span>")
-                        .arg(tr("last error: %1").arg(r.backlog.last_error.left(160)).toHtmlEscaped());
+            text += tr("<br><span style='font-size:11pt; color:#52606d'>last error: %1</span>").arg(r.backlog.last_error.left(160).toHtmlEscaped());
     }
     backlog_status_->setProperty("pending", qlonglong(r.available ? r.backlog.pending : -1));
     backlog_status_->setProperty("warning", warning);
