@@ -230,6 +230,12 @@ private slots:
         QVERIFY2(fed(), "the live plots got no data for some unit or the table during the run");
         QCOMPARE(live->plots().size(), std::size_t(4));
         QTRY_VERIFY_WITH_TIMEOUT(live->plots()[3]->paintCount() > 0, 10000);  // shown and painted
+        // A click shows that unit alone, another the grid again.
+        QTest::mouseClick(live->plots()[1], Qt::LeftButton);
+        QVERIFY(live->plots()[0]->isHidden() && !live->plots()[1]->isHidden() && live->plots()[3]->isHidden());
+        QTest::mouseClick(live->plots()[1], Qt::LeftButton);
+        for (imualign::ui::LivePlot *p : live->plots())
+            QVERIFY(!p->isHidden());
 
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 240000);
         const double run_s = double(run_clock.elapsed()) / 1000.0;
