@@ -461,7 +461,10 @@ void OperatorView::onEvent(const EngineEvent &e)
         prompt_banner_->show();
         emit promptShown(prompt_text_->text());
         break;
-    case EngineEvent::Kind::Fault: showFault(tr("RUN STOPPED"), QString::fromStdString(e.text)); break;
+    case EngineEvent::Kind::Fault:
+        showFault(tr("RUN STOPPED"), QString::fromStdString(e.text));
+        refreshDevices();  // a table that stopped answering shows now, not at the next tick
+        break;
     case EngineEvent::Kind::UnitFailed:  // its tile says why; the stream's health shows in the devices panel
     case EngineEvent::Kind::Info:
     case EngineEvent::Kind::Warning: break;
@@ -494,8 +497,13 @@ void OperatorView::onFinished(const RunOutcome &o)
         state_->clear();
     } else {
         const RunReport &r = o.report;
+        // The run's last table poll failed: the table is lost, say so (the live trace outlives the session).
+        const std::shared_ptr<const devices::LiveTrace> trace = live_->trace();
+        const devices::LiveTableLink link = trace ? trace->tableLink() : devices::LiveTableLink{};
+        const bool lost = link.last_failed_ns > link.last_ok_ns;
         table_status_->setText(r.table_stopped ? tr("<span style='color:#1b873f'>●</span> Rate table: stopped")
-                                               : tr("<span style='color:#c62828'>●</span> Rate table: DID NOT CONFIRM THE STOP — %1").arg(QString::fromStdString(r.stop_error)));
+                               : lost ? tr("<span style='color:#c62828'>●</span> Rate table: NOT ANSWERING — the stop was not confirmed: %1").arg(QString::fromStdString(r.stop_error).toHtmlEscaped())
+                                      : tr("<span style='color:#c62828'>●</span> Rate table: DID NOT CONFIRM THE STOP — %1").arg(QString::fromStdString(r.stop_error)));
         if (r.status == RunStatus::Aborted) {
             const auto has = [&](const char *c) { return std::find(r.failure_codes.begin(), r.failure_codes.end(), c) != r.failure_codes.end(); };
             const QString headline = has("estop") ? tr("EMERGENCY STOP") : has("interlock") ? tr("INTERLOCK OPEN")

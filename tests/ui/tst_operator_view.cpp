@@ -10,6 +10,8 @@
 
 #include "imualign/db/outbox.h"
 #include "imualign/db/sqlite_store.h"
+#include "imualign/devices/modbus_link.h"
+#include "imualign/devices/sim_registers.h"
 #include "imualign/station/sim_child.h"
 #include "imualign/ui/live_plot.h"
 #include "imualign/ui/main_window.h"
@@ -117,6 +119,25 @@ class TstOperatorView : public QObject {
         o.software_version = QStringLiteral("test");
         o.source_revision = QStringLiteral("test");
         return o;
+    }
+
+    // A station file for one unit on an imualign-sim started by the test (real devices, no simulated operator).
+    QString writeStation(const imualign::station::SimChild &sim, const QString &name) const
+    {
+        QJsonObject tcp{{"host", "127.0.0.1"}, {"port", sim.modbusPort()}, {"unit_id", 1}};
+        QJsonObject table{{"transport", "tcp"}, {"tcp", tcp}, {"register_map", QStringLiteral(IMUALIGN_MAPS "/imualign-sim.json")},
+                          {"response_timeout_ms", 200}, {"byte_timeout_ms", 50}, {"retries", 2}, {"retry_backoff_ms", 20},
+                          {"heartbeat_period_ms", 100}, {"disable_on_stop", true}};
+        QJsonObject station{{"version", 1}, {"name", "bench station"}, {"id", "bench-01"}, {"table", table},
+                            {"limits", QJsonObject{{"max_rate_dps", 300}, {"max_accel_dps2", 200}, {"imu_range_dps", 450}}},
+                            {"fixture", QJsonObject{{"id", "fx-1"}, {"slots", QJsonArray{QJsonObject{{"port", sim.imuPorts()[0]}, {"decoder", "binary"}}}}}}};
+        const QString station_path = tmp_.filePath(name);
+        QFile f(station_path);
+        if (!f.open(QIODevice::WriteOnly))
+            return {};
+        f.write(QJsonDocument(station).toJson());
+        f.close();
+        return station_path;
     }
 
 private slots:
@@ -347,6 +368,64 @@ private slots:
         QVERIFY(slotText(1).contains(QStringLiteral("silent")));  // still said after the run
     }
 
+    // The table stops answering mid-run (the simulator drops every request,
+    // register 901): the devices panel says the table is not answering, the
+    // fault banner goes up, the window never waits on the table.
+    void tableNotAnswering_shownInStatus_windowKeepsResponding()
+    {
+        imualign::station::SimChild sim;
+        imualign::station::SimChildOptions so;
+        so.units = 1;
+        so.extra_args = {kSimRate};
+        so.executable = QStringLiteral(IMUALIGN_SIM);
+        const QString err = sim.start(so);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        OperatorViewOptions o = options(QStringLiteral("lost-table.sqlite"));
+        o.station_path = writeStation(sim, QStringLiteral("lost-table.json"));
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        QSignalSpy prompts(&v, &OperatorView::promptShown);
+        scan(v, 0, QStringLiteral("E1"));
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(prompts.count() == 1 || finished.count() > 0, 60000);  // the engine waits on the operator
+        QCOMPARE(finished.count(), 0);
+
+        // From now on the controller answers nothing (our own write may go unanswered too).
+        imualign::devices::ModbusSettings link;
+        link.host = "127.0.0.1";
+        link.port = sim.modbusPort();
+        link.retries = 0;
+        imualign::devices::ModbusLink modbus(link);
+        QVERIFY(modbus.open());
+        (void)modbus.write(imualign::devices::RegisterKind::Holding, imualign::devices::sim::kFaultDropReplies, {65535}, "drop all");
+
+        QElapsedTimer since;
+        qint64 longest_ms = 0;
+        QTimer probe;
+        probe.setInterval(5);
+        connect(&probe, &QTimer::timeout, this, [&] { longest_ms = std::max(longest_ms, since.restart()); });
+        since.start();
+        probe.start();
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("promptContinue")), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        probe.stop();
+        const RunOutcome out = finished.takeFirst().at(0).value<RunOutcome>();
+        QVERIFY2(out.opened, qPrintable(out.error));
+        QVERIFY(out.report.status == imualign::RunStatus::Aborted);
+        QVERIFY(!out.report.table_stopped);  // nobody answered the stop either
+        QLabel *table = nullptr;
+        for (QLabel *l : v.findChildren<QLabel *>(QStringLiteral("device")))
+            if (l->text().contains(QStringLiteral("Rate table")))
+                table = l;
+        QVERIFY(table);
+        QVERIFY2(table->text().contains(QStringLiteral("NOT ANSWERING")), qPrintable(table->text()));
+        QVERIFY(v.findChild<QFrame *>(QStringLiteral("faultBanner"))->isVisible());
+        QVERIFY2(longest_ms < 1000, qPrintable(QStringLiteral("the GUI thread stalled %1 ms").arg(longest_ms)));
+    }
+
     // The devices panel shows the station's replication backlog, read from the
     // real outbox of the station's SQLite (runs made through the store, as
     // the db tests make them): count and age of the oldest, a warning colour
@@ -417,18 +496,7 @@ private slots:
         so.executable = QStringLiteral(IMUALIGN_SIM);
         const QString err = sim.start(so);
         QVERIFY2(err.isEmpty(), qPrintable(err));
-        QJsonObject tcp{{"host", "127.0.0.1"}, {"port", sim.modbusPort()}, {"unit_id", 1}};
-        QJsonObject table{{"transport", "tcp"}, {"tcp", tcp}, {"register_map", QStringLiteral(IMUALIGN_MAPS "/imualign-sim.json")},
-                          {"response_timeout_ms", 200}, {"byte_timeout_ms", 50}, {"retries", 2}, {"retry_backoff_ms", 20},
-                          {"heartbeat_period_ms", 100}, {"disable_on_stop", true}};
-        QJsonObject station{{"version", 1}, {"name", "bench station"}, {"id", "bench-01"}, {"table", table},
-                            {"limits", QJsonObject{{"max_rate_dps", 300}, {"max_accel_dps2", 200}, {"imu_range_dps", 450}}},
-                            {"fixture", QJsonObject{{"id", "fx-1"}, {"slots", QJsonArray{QJsonObject{{"port", sim.imuPorts()[0]}, {"decoder", "binary"}}}}}}};
-        const QString station_path = tmp_.filePath(QStringLiteral("bench.json"));
-        QFile f(station_path);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(QJsonDocument(station).toJson());
-        f.close();
+        const QString station_path = writeStation(sim, QStringLiteral("bench.json"));
 
         OperatorViewOptions o = options(QStringLiteral("real.sqlite"));
         o.station_path = station_path;

@@ -70,6 +70,7 @@ public:
     // Stops pulling (the bench's "plots off"); the panel stays as it is.
     void setLive(bool live);
     void setRefreshIntervalMs(int ms);
+    std::shared_ptr<const devices::LiveTrace> trace() const { return trace_; }
     void setSpanS(double span_s);
 
     // For tests and the bench.
