@@ -2,8 +2,18 @@
 // scanner does (text + Enter), Start clicked, the run on the worker thread
 // against imualign-sim over real transports, the PASS tiles and the database
 // record; an abort mid-run; serials refused inline. Waits are QTRY_* with
-// deadlines on the GUI's own event loop (which must never block).
+// deadlines on the GUI's own event loop (which must never block). Also: the
+// live plots get every unit's and the table's data and repaint at most 25
+// times a second; each mount prompt shows the picture of its axis; the
+// devices panel shows the station's replication backlog (a real outbox).
+#include "db_test_support.h"
+
+#include "imualign/db/outbox.h"
+#include "imualign/db/sqlite_store.h"
+#include "imualign/devices/modbus_link.h"
+#include "imualign/devices/sim_registers.h"
 #include "imualign/station/sim_child.h"
+#include "imualign/ui/live_plot.h"
 #include "imualign/ui/main_window.h"
 #include "imualign/ui/operator_view.h"
 
@@ -15,6 +25,8 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSqlError>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -70,6 +82,16 @@ void scan(OperatorView &v, int slot, const QString &serial)
     QTest::keyClick(e, Qt::Key_Return);
 }
 
+// The mount picture the test expects for a prompt's text ("... with +X along ..."):
+// read from the words here, independently of the view, which maps the event's axis.
+QString expectedPicture(const QString &prompt)
+{
+    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("with ([+-])([XYZ]) along")).match(prompt);
+    if (!m.hasMatch())
+        return {};
+    return QStringLiteral(":/imualign/orientation/%1-%2.png").arg(m.captured(1) == QLatin1String("+") ? "plus" : "minus", m.captured(2).toLower());
+}
+
 int stepsInState(OperatorView &v, int state)
 {
     auto *steps = v.findChild<QListWidget *>(QStringLiteral("steps"));
@@ -97,6 +119,25 @@ class TstOperatorView : public QObject {
         o.software_version = QStringLiteral("test");
         o.source_revision = QStringLiteral("test");
         return o;
+    }
+
+    // A station file for one unit on an imualign-sim started by the test (real devices, no simulated operator).
+    QString writeStation(const imualign::station::SimChild &sim, const QString &name) const
+    {
+        QJsonObject tcp{{"host", "127.0.0.1"}, {"port", sim.modbusPort()}, {"unit_id", 1}};
+        QJsonObject table{{"transport", "tcp"}, {"tcp", tcp}, {"register_map", QStringLiteral(IMUALIGN_MAPS "/imualign-sim.json")},
+                          {"response_timeout_ms", 200}, {"byte_timeout_ms", 50}, {"retries", 2}, {"retry_backoff_ms", 20},
+                          {"heartbeat_period_ms", 100}, {"disable_on_stop", true}};
+        QJsonObject station{{"version", 1}, {"name", "bench station"}, {"id", "bench-01"}, {"table", table},
+                            {"limits", QJsonObject{{"max_rate_dps", 300}, {"max_accel_dps2", 200}, {"imu_range_dps", 450}}},
+                            {"fixture", QJsonObject{{"id", "fx-1"}, {"slots", QJsonArray{QJsonObject{{"port", sim.imuPorts()[0]}, {"decoder", "binary"}}}}}}};
+        const QString station_path = tmp_.filePath(name);
+        QFile f(station_path);
+        if (!f.open(QIODevice::WriteOnly))
+            return {};
+        f.write(QJsonDocument(station).toJson());
+        f.close();
+        return station_path;
     }
 
 private slots:
@@ -169,22 +210,75 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&v));
         QSignalSpy finished(&v, &OperatorView::runFinished);
         QSignalSpy prompts(&v, &OperatorView::promptShown);
+        // Each prompt, at the moment it is shown: the banner's picture is its axis's.
+        QStringList picture_problems;
+        int pictures_checked = 0;
+        auto *picture = v.findChild<QLabel *>(QStringLiteral("promptPicture"));
+        QVERIFY(picture);
+        connect(&v, &OperatorView::promptShown, this, [&](const QString &text) {
+            const QString want = expectedPicture(text);
+            const QString shown = picture->property("picture").toString();
+            if (want.isEmpty() || shown != want || !picture->isVisible() || picture->pixmap().isNull() ||
+                picture->pixmap().toImage() != QPixmap(want).toImage())
+                picture_problems << QStringLiteral("'%1': shown '%2', want '%3'").arg(text, shown, want);
+            ++pictures_checked;
+        });
         const QStringList serials{"A1", "A2", "A3", "A4"};
         for (int k = 0; k < serials.size(); ++k)
             scan(v, k, serials[k]);
         QTRY_VERIFY(v.findChild<QPushButton *>(QStringLiteral("start"))->hasFocus());  // after the last slot
+        auto *live = v.findChild<imualign::ui::LivePlotPanel *>(QStringLiteral("livePlots"));
+        QVERIFY(live);
+        QElapsedTimer run_clock;
+        run_clock.start();
         QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
         QVERIFY(v.running());
         QVERIFY(!v.findChild<QLineEdit *>(QStringLiteral("serial0"))->isEnabled());
+        QVERIFY(live->isVisible());
+
+        // Live plots during the run: every unit's rates and the table's (it
+        // is polled while settling and averaging) reach the snapshot.
+        const auto fed = [&] {
+            const imualign::devices::LiveSnapshot &snap = live->lastSnapshot();
+            if (snap.units.size() != 4 || snap.table.buckets.empty())
+                return false;
+            for (const auto &u : snap.units)
+                if (u.buckets.empty())
+                    return false;
+            return true;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(fed() || finished.count() > 0, 120000);
+        QVERIFY2(fed(), "the live plots got no data for some unit or the table during the run");
+        QCOMPARE(live->plots().size(), std::size_t(4));
+        QTRY_VERIFY_WITH_TIMEOUT(live->plots()[3]->paintCount() > 0, 10000);  // shown and painted
+        // A click shows that unit alone, another the grid again.
+        QTest::mouseClick(live->plots()[1], Qt::LeftButton);
+        QVERIFY(live->plots()[0]->isHidden() && !live->plots()[1]->isHidden() && live->plots()[3]->isHidden());
+        QTest::mouseClick(live->plots()[1], Qt::LeftButton);
+        for (imualign::ui::LivePlot *p : live->plots())
+            QVERIFY(!p->isHidden());
 
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 240000);
+        const double run_s = double(run_clock.elapsed()) / 1000.0;
+        // At most 25 refreshes a second (a 40 ms timer), however fast samples come.
+        QVERIFY2(live->redrawCount() > 0 && live->redrawCount() <= 25 * run_s + 1,
+                 qPrintable(QStringLiteral("%1 redraws in %2 s").arg(live->redrawCount()).arg(run_s)));
+        for (imualign::ui::LivePlot *p : live->plots())
+            QVERIFY2(p->paintCount() <= 25 * run_s + 5, qPrintable(QStringLiteral("plot %1: %2 paints in %3 s").arg(p->slot()).arg(p->paintCount()).arg(run_s)));
+        QVERIFY(live->lastSnapshot().samples_total > 4 * 820 * 10);  // the trace saw the streams
         const RunOutcome o = finished.takeFirst().at(0).value<RunOutcome>();
         QVERIFY2(o.opened, qPrintable(o.error));
-        QVERIFY2(o.report.status == imualign::RunStatus::Passed, o.report.message.c_str());
+        QString why = QString::fromStdString(o.report.message);
+        for (const imualign::UnitAnalysis &u : o.report.units)
+            if (!u.pass)
+                why += QStringLiteral("; slot %1: %2").arg(u.slot).arg(QString::fromStdString(u.reasonText()));
+        QVERIFY2(o.report.status == imualign::RunStatus::Passed, qPrintable(why));
         QVERIFY(o.report.table_stopped);
         // A mount prompt per fixture axis, shown although the simulated operator answered them.
         QVERIFY(prompts.count() >= 3);
         QVERIFY2(prompts.first().at(0).toString().startsWith(QStringLiteral("Mount the fixture")), qPrintable(prompts.first().at(0).toString()));
+        QCOMPARE(pictures_checked, prompts.count());
+        QVERIFY2(picture_problems.isEmpty(), qPrintable(picture_problems.join(QStringLiteral("; "))));
 
         QList<QFrame *> tiles;
         for (QFrame *f : v.findChildren<QFrame *>())
@@ -234,6 +328,161 @@ private slots:
         QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("abort.sqlite")), QString::fromStdString(o.report.run_id)), QStringLiteral("aborted"));
     }
 
+    // A unit whose stream stops (the simulator's --imu-stop) shows as silent in
+    // the devices panel while the run goes on, and the window keeps its pace:
+    // a 5 ms timer on the GUI thread never waits anywhere near a second.
+    void stalledReader_showsSilent_windowKeepsResponding()
+    {
+        OperatorViewOptions o = options(QStringLiteral("stall.sqlite"));
+        o.sim_args = {kSimRate, QStringLiteral("--imu-stop=1:6")};
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        scan(v, 0, QStringLiteral("D1"));
+        scan(v, 1, QStringLiteral("D2"));
+        QElapsedTimer since;
+        qint64 longest_ms = 0;
+        QTimer probe;
+        probe.setInterval(5);
+        connect(&probe, &QTimer::timeout, this, [&] {
+            longest_ms = std::max(longest_ms, since.restart());
+        });
+        since.start();
+        probe.start();
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        const auto slotText = [&](int k) {
+            for (QLabel *l : v.findChildren<QLabel *>(QStringLiteral("device")))
+                if (l->text().contains(QStringLiteral("Slot %1:").arg(k + 1)))
+                    return l->text();
+            return QString();
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(slotText(1).contains(QStringLiteral("silent")) || finished.count() > 0, 90000);
+        QVERIFY2(slotText(1).contains(QStringLiteral("silent")), qPrintable(slotText(1)));
+        QVERIFY2(slotText(0).contains(QStringLiteral("streaming")), qPrintable(slotText(0)));  // the other unit goes on
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("abort")), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        probe.stop();
+        QVERIFY2(longest_ms < 1000, qPrintable(QStringLiteral("the GUI thread stalled %1 ms").arg(longest_ms)));
+        QVERIFY(slotText(1).contains(QStringLiteral("silent")));  // still said after the run
+    }
+
+    // The table stops answering mid-run (the simulator drops every request,
+    // register 901): the devices panel says the table is not answering, the
+    // fault banner goes up, the window never waits on the table.
+    void tableNotAnswering_shownInStatus_windowKeepsResponding()
+    {
+        imualign::station::SimChild sim;
+        imualign::station::SimChildOptions so;
+        so.units = 1;
+        so.extra_args = {kSimRate};
+        so.executable = QStringLiteral(IMUALIGN_SIM);
+        const QString err = sim.start(so);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        OperatorViewOptions o = options(QStringLiteral("lost-table.sqlite"));
+        o.station_path = writeStation(sim, QStringLiteral("lost-table.json"));
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        QSignalSpy prompts(&v, &OperatorView::promptShown);
+        scan(v, 0, QStringLiteral("E1"));
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(prompts.count() == 1 || finished.count() > 0, 60000);  // the engine waits on the operator
+        QCOMPARE(finished.count(), 0);
+
+        // From now on the controller answers nothing (our own write may go unanswered too).
+        imualign::devices::ModbusSettings link;
+        link.host = "127.0.0.1";
+        link.port = sim.modbusPort();
+        link.retries = 0;
+        imualign::devices::ModbusLink modbus(link);
+        QVERIFY(modbus.open());
+        (void)modbus.write(imualign::devices::RegisterKind::Holding, imualign::devices::sim::kFaultDropReplies, {65535}, "drop all");
+
+        QElapsedTimer since;
+        qint64 longest_ms = 0;
+        QTimer probe;
+        probe.setInterval(5);
+        connect(&probe, &QTimer::timeout, this, [&] { longest_ms = std::max(longest_ms, since.restart()); });
+        since.start();
+        probe.start();
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("promptContinue")), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        probe.stop();
+        const RunOutcome out = finished.takeFirst().at(0).value<RunOutcome>();
+        QVERIFY2(out.opened, qPrintable(out.error));
+        QVERIFY(out.report.status == imualign::RunStatus::Aborted);
+        QVERIFY(!out.report.table_stopped);  // nobody answered the stop either
+        QLabel *table = nullptr;
+        for (QLabel *l : v.findChildren<QLabel *>(QStringLiteral("device")))
+            if (l->text().contains(QStringLiteral("Rate table")))
+                table = l;
+        QVERIFY(table);
+        QVERIFY2(table->text().contains(QStringLiteral("NOT ANSWERING")), qPrintable(table->text()));
+        QVERIFY(v.findChild<QFrame *>(QStringLiteral("faultBanner"))->isVisible());
+        QVERIFY2(longest_ms < 1000, qPrintable(QStringLiteral("the GUI thread stalled %1 ms").arg(longest_ms)));
+    }
+
+    // The devices panel shows the station's replication backlog, read from the
+    // real outbox of the station's SQLite (runs made through the store, as
+    // the db tests make them): count and age of the oldest, a warning colour
+    // past the threshold; once the runs are marked sent, all sent.
+    void backlog_unsentRuns_shownThenClearedWhenSent()
+    {
+        namespace dbt = imualign::db::test;
+        const QString db = tmp_.filePath(QStringLiteral("backlog.sqlite"));
+        {
+            imualign::db::SqliteOptions so;
+            so.path = db;
+            imualign::db::SqliteStore store(so);
+            for (int i = 0; i < 3; ++i) {
+                const QString uuid = store.beginRun(dbt::headerFor(i));
+                for (int slot = 0; slot < dbt::kUnitsPerRun; ++slot)
+                    for (int seq = 0; seq < dbt::kStepsPerUnit; ++seq)
+                        store.addStep(uuid, dbt::stepFor(i, slot, seq));
+                store.finishRun(uuid, dbt::outcomeFor(i));
+            }
+        }
+        {
+            // Queued 2 h 14 min (and 20 s) ago: the trigger stamped them now.
+            QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("backdate"));
+            d.setDatabaseName(db);
+            QVERIFY(d.open());
+            QSqlQuery q(d);
+            q.prepare(QStringLiteral("UPDATE outbox SET queued_utc = ?"));
+            q.addBindValue(QDateTime::currentDateTimeUtc().addSecs(-(2 * 3600 + 14 * 60 + 20)).toString(Qt::ISODateWithMs));
+            QVERIFY2(q.exec(), qPrintable(q.lastError().text()));
+            d.close();
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("backdate"));
+
+        OperatorViewOptions o = options(QStringLiteral("backlog.sqlite"));
+        o.backlog_poll_ms = 200;
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        auto *label = v.findChild<QLabel *>(QStringLiteral("backlog"));
+        QVERIFY(label);
+        QTRY_VERIFY_WITH_TIMEOUT(label->property("pending").toLongLong() == 3, 10000);
+        QVERIFY2(label->text().contains(QStringLiteral("3 runs waiting, oldest 2 h 14 min")), qPrintable(label->text()));
+        QVERIFY(label->property("warning").toBool());  // older than an hour
+        QVERIFY(label->isVisible());
+
+        {
+            imualign::db::Outbox writer(db);
+            while (const auto run = writer.nextPending())
+                writer.markSent(run->local_run_id, 0);
+            QCOMPARE(writer.backlog().pending, 0);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(label->property("pending").toLongLong() == 0, 5000);
+        QVERIFY2(label->text().contains(QStringLiteral("all runs sent")), qPrintable(label->text()));
+        QVERIFY(!label->property("warning").toBool());
+    }
+
     // Off simulation the operator answers: the engine waits on the banner's
     // Continue. The station file points at an imualign-sim started here (no
     // simulated operator: the fixture is never remounted, so the run is only
@@ -247,18 +496,7 @@ private slots:
         so.executable = QStringLiteral(IMUALIGN_SIM);
         const QString err = sim.start(so);
         QVERIFY2(err.isEmpty(), qPrintable(err));
-        QJsonObject tcp{{"host", "127.0.0.1"}, {"port", sim.modbusPort()}, {"unit_id", 1}};
-        QJsonObject table{{"transport", "tcp"}, {"tcp", tcp}, {"register_map", QStringLiteral(IMUALIGN_MAPS "/imualign-sim.json")},
-                          {"response_timeout_ms", 200}, {"byte_timeout_ms", 50}, {"retries", 2}, {"retry_backoff_ms", 20},
-                          {"heartbeat_period_ms", 100}, {"disable_on_stop", true}};
-        QJsonObject station{{"version", 1}, {"name", "bench station"}, {"id", "bench-01"}, {"table", table},
-                            {"limits", QJsonObject{{"max_rate_dps", 300}, {"max_accel_dps2", 200}, {"imu_range_dps", 450}}},
-                            {"fixture", QJsonObject{{"id", "fx-1"}, {"slots", QJsonArray{QJsonObject{{"port", sim.imuPorts()[0]}, {"decoder", "binary"}}}}}}};
-        const QString station_path = tmp_.filePath(QStringLiteral("bench.json"));
-        QFile f(station_path);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(QJsonDocument(station).toJson());
-        f.close();
+        const QString station_path = writeStation(sim, QStringLiteral("bench.json"));
 
         OperatorViewOptions o = options(QStringLiteral("real.sqlite"));
         o.station_path = station_path;
