@@ -41,6 +41,14 @@ public:
             throw ConfigError("'" + key(QLatin1String(k)) + "' must be an object");
         return v.toObject();
     }
+    // A required string that must not be blank either (a port, a host).
+    std::string nonEmpty(const char *k) const
+    {
+        const std::string t = text(k, "", true);
+        if (QString::fromStdString(t).trimmed().isEmpty())
+            throw ConfigError("'" + key(QLatin1String(k)) + "' must not be empty");
+        return t;
+    }
     std::string text(const char *k, const std::string &fallback, bool required = false) const
     {
         const QJsonValue v = o_.value(QLatin1String(k));
@@ -64,7 +72,7 @@ public:
         const double d = v.toDouble(std::nan(""));
         if (!v.isDouble() || d < lo || d > hi || (integer && d != std::floor(d)))
             throw ConfigError("'" + key(QLatin1String(k)) + "' must be " + (integer ? "an integer" : "a number") + " in [" +
-                              QString::number(lo).toStdString() + ", " + QString::number(hi).toStdString() + "]");
+                              QString::number(lo, 'g', 12).toStdString() + ", " + QString::number(hi, 'g', 12).toStdString() + "]");
         return d;
     }
     bool flag(const char *k, bool fallback) const
@@ -119,13 +127,13 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
         int tcp_unit = 1, rtu_slave = 1;
         if (t.has("tcp") || transport == "tcp") {
             const Reader tcp(t.object("tcp", true), "table.tcp", {"host", "port", "unit_id"});
-            l.host = tcp.text("host", "", true);
+            l.host = tcp.nonEmpty("host");
             l.port = int(tcp.number("port", 502, 1, 65535, true, true));
             tcp_unit = int(tcp.number("unit_id", 1, 0, 255, false, true));
         }
         if (t.has("rtu") || transport == "rtu") {
             const Reader rtu(t.object("rtu", true), "table.rtu", {"path", "baud", "parity", "data_bits", "stop_bits", "slave_id"});
-            l.path = rtu.text("path", "", true);
+            l.path = rtu.nonEmpty("path");
             l.baud = int(rtu.number("baud", 115200, 50, 4000000, false, true));
             const std::string parity = rtu.text("parity", "N");
             if (parity != "N" && parity != "E" && parity != "O")
@@ -143,7 +151,7 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
         c.table.heartbeat_period_ms = int(t.number("heartbeat_period_ms", 100, 1, 60000, false, true));
         c.table.disable_on_stop = t.flag("disable_on_stop", true);
 
-        const QString map = QString::fromStdString(t.text("register_map", "", true));
+        const QString map = QString::fromStdString(t.nonEmpty("register_map"));
         if (map == QLatin1String("builtin")) {
             c.register_map_path = map;
             c.table.map = defaultRegisterMap();
@@ -162,7 +170,7 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
         if (top.has("fixture")) {
             const QJsonObject fo = top.object("fixture", true);
             const Reader fx(fo, "fixture", {"id", "slots", "comment"});
-            c.fixture_id = QString::fromStdString(fx.text("id", "", true));
+            c.fixture_id = QString::fromStdString(fx.nonEmpty("id"));
             const QJsonValue sv = fo.value(QLatin1String("slots"));
             if (!sv.isArray() || sv.toArray().isEmpty() || sv.toArray().size() > 16)
                 throw ConfigError("'fixture.slots' must be a list of 1 to 16 slots");
@@ -173,7 +181,7 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
                     throw ConfigError("'" + where + "' must be an object");
                 const Reader sr(arr[k].toObject(), where, {"port", "decoder", "baud", "fixture_R_unit", "comment"});
                 FixtureSlot slot;
-                slot.port = QString::fromStdString(sr.text("port", "", true));
+                slot.port = QString::fromStdString(sr.nonEmpty("port"));
                 slot.decoder = QString::fromStdString(sr.text("decoder", "binary"));
                 if (slot.decoder != QLatin1String("binary") && slot.decoder != QLatin1String("text"))
                     throw ConfigError("'" + where + ".decoder' must be \"binary\" or \"text\"");

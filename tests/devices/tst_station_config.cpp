@@ -104,6 +104,8 @@ private slots:
         QTest::addColumn<QJsonObject>("slot");
         QTest::addColumn<QString>("message");
         QTest::newRow("no port") << QJsonObject{{"decoder", "binary"}} << "missing key 'fixture.slots[1].port'";
+        QTest::newRow("empty port") << QJsonObject{{"port", "  "}} << "'fixture.slots[1].port' must not be empty";
+        QTest::newRow("baud 0") << QJsonObject{{"port", "/dev/x"}, {"baud", 0}} << "'fixture.slots[1].baud' must be an integer in [50, 20000000]";
         QTest::newRow("bad decoder") << QJsonObject{{"port", "/dev/x"}, {"decoder", "vendor"}} << "'fixture.slots[1].decoder' must be";
         QTest::newRow("unknown key") << QJsonObject{{"port", "/dev/x"}, {"serial", "SN1"}} << "unknown key 'fixture.slots[1].serial'";
         QTest::newRow("not a rotation") << QJsonObject{{"port", "/dev/x"}, {"fixture_R_unit", QJsonArray{QJsonArray{2, 0, 0}, QJsonArray{0, 1, 0}, QJsonArray{0, 0, 1}}}}
