@@ -11,6 +11,8 @@ add_library(db STATIC
   postgres_store.cpp
   replicator.cpp
   sqlite_details.cpp
+  passwords.cpp
+  station_audit.cpp
 )
 add_library(imualign::db ALIAS db)
 target_include_directories(db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -22,4 +24,5 @@ qt_add_resources(db db_migrations
   BASE ${PROJECT_SOURCE_DIR}/resources/db
   FILES ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0001_initial.sql
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0002_outbox.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0003_users.sql
         ${PROJECT_SOURCE_DIR}/resources/db/postgres/0001_initial.sql)

@@ -45,5 +45,38 @@ QString canonicalRunText(const QSqlDatabase &db, qint64 run_id, const RunOverrid
 QString chainHash(const QString &previous_hash, const QString &canonical_text);
 inline const QString kChainGenesis = QString(64, QLatin1Char('0'));
 
+// RAII transaction: rolls back unless committed.
+class Transaction {
+public:
+    // BEGIN IMMEDIATE: take the write lock first (waiting up to the busy
+    // timeout). A deferred BEGIN that reads and then writes fails at once
+    // (SQLITE_BUSY_SNAPSHOT) when another connection - the outbox's
+    // replicator - committed in between.
+    Transaction(QSqlDatabase &db, const QString &what) : db_(db), what_(what)
+    {
+        QSqlQuery begin(db_);
+        if (!begin.exec(QStringLiteral("BEGIN IMMEDIATE")))
+            throw StoreError(QStringLiteral("%1: cannot begin a transaction in %2: %3")
+                                 .arg(what_, db_.databaseName(), begin.lastError().text()));
+    }
+    ~Transaction()
+    {
+        if (!done_)
+            db_.rollback();
+    }
+    void commit()
+    {
+        if (!db_.commit())
+            throw StoreError(
+                QStringLiteral("%1: commit failed in %2: %3").arg(what_, db_.databaseName(), db_.lastError().text()));
+        done_ = true;
+    }
+
+private:
+    QSqlDatabase &db_;
+    QString what_;
+    bool done_ = false;
+};
+
 }  // namespace detail
 }  // namespace imualign::db

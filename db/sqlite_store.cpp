@@ -30,6 +30,7 @@ namespace imualign::db {
 
 using detail::isoUtc;
 using detail::run;
+using detail::Transaction;
 
 namespace {
 
@@ -123,39 +124,6 @@ void checkFinite(const QString &field, double v)
 }
 
 QVariant optionalValue(const std::optional<double> &v) { return v ? QVariant(*v) : QVariant(QMetaType(QMetaType::Double)); }
-
-// RAII transaction: rolls back unless committed.
-class Transaction {
-public:
-    // BEGIN IMMEDIATE: take the write lock first (waiting up to the busy
-    // timeout). A deferred BEGIN that reads and then writes fails at once
-    // (SQLITE_BUSY_SNAPSHOT) when another connection - the outbox's
-    // replicator - committed in between.
-    Transaction(QSqlDatabase &db, const QString &what) : db_(db), what_(what)
-    {
-        QSqlQuery begin(db_);
-        if (!begin.exec(QStringLiteral("BEGIN IMMEDIATE")))
-            throw StoreError(QStringLiteral("%1: cannot begin a transaction in %2: %3")
-                                 .arg(what_, db_.databaseName(), begin.lastError().text()));
-    }
-    ~Transaction()
-    {
-        if (!done_)
-            db_.rollback();
-    }
-    void commit()
-    {
-        if (!db_.commit())
-            throw StoreError(
-                QStringLiteral("%1: commit failed in %2: %3").arg(what_, db_.databaseName(), db_.lastError().text()));
-        done_ = true;
-    }
-
-private:
-    QSqlDatabase &db_;
-    QString what_;
-    bool done_ = false;
-};
 
 qint64 runIdOf(const QSqlDatabase &db, const QString &uuid, const QString &what, QString *status = nullptr)
 {

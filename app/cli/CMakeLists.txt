@@ -7,6 +7,7 @@ add_executable(imualign
   cmd_plan.cpp
   cmd_db.cpp
   cmd_db_sync.cpp
+  cmd_db_user.cpp
   cmd_adev.cpp
   adev_plot.cpp
   cmd_table.cpp

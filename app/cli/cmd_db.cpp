@@ -1,7 +1,8 @@
 // imualign db: the results store from the command line (history, export,
-// statistics, integrity and hash-chain check).
+// statistics, integrity and hash-chain check; the station's users in cmd_db_user.cpp).
 #include "cli_common.h"
 #include "cmd_db_central.h"
+#include "cmd_db_user.h"
 #include "commands.h"
 
 #include "imualign/db/exports.h"
@@ -278,16 +279,16 @@ int runCheck(const QStringList &args)
 int runDb(const QStringList &args)
 {
     static const QStringList kSub = {QStringLiteral("history"), QStringLiteral("export"), QStringLiteral("stats"),
-                                     QStringLiteral("check"), QStringLiteral("sync")};
+                                     QStringLiteral("check"), QStringLiteral("sync"), QStringLiteral("user")};
     const QString sub = args.value(1);
     if (sub.isEmpty())
-        throw UsageError(QStringLiteral("missing db command (history, export, stats, check, sync)"));
+        throw UsageError(QStringLiteral("missing db command (history, export, stats, check, sync, user)"));
     if (sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
-        printText(QStringLiteral("Usage: imualign db <history|export|stats|check|sync> [options]   (imualign db <command> --help)\n"));
+        printText(QStringLiteral("Usage: imualign db <history|export|stats|check|sync|user> [options]   (imualign db <command> --help)\n"));
         return kExitOk;
     }
     if (!kSub.contains(sub))
-        throw UsageError(QStringLiteral("unknown db command '%1' (history, export, stats, check, sync)").arg(sub));
+        throw UsageError(QStringLiteral("unknown db command '%1' (history, export, stats, check, sync, user)").arg(sub));
     const QStringList rest = args.mid(1);  // rest[0] is the sub-verb
     if (sub == QLatin1String("history"))
         return runHistory(rest);
@@ -297,6 +298,8 @@ int runDb(const QStringList &args)
         return runStats(rest);
     if (sub == QLatin1String("sync"))
         return runDbSync(rest);
+    if (sub == QLatin1String("user"))
+        return runDbUser(rest);
     return runCheck(rest);
 }
 

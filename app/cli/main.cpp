@@ -35,7 +35,7 @@ constexpr Verb kVerbs[] = {
      imualign::cli::runRequirement},
     {"plan", "averaging time for an alignment accuracy goal (Example 3)", imualign::cli::runPlan},
     {"adev", "Allan deviation of a recording, confidence bounds and noise terms", imualign::cli::runAdev},
-    {"db", "results database: history, export, stats, check; sync to the central database", imualign::cli::runDb},
+    {"db", "results database: history, export, stats, check; sync to the central database; station users", imualign::cli::runDb},
     {"table", "manual rate-table control: status, enable, disable, rate, position, stop", imualign::cli::runTable},
     {"record", "static capture of every fixture slot into raw recordings", imualign::cli::runRecord},
     {"report", "a unit's calibration certificate or a run's report as PDF", imualign::cli::runReport},

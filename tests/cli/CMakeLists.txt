@@ -30,3 +30,8 @@ add_dependencies(tst_cli_run imualign imualign-sim)
 imualign_add_qtest(tst_cli_report SOURCES tst_cli_report.cpp LIBS imualign::db Qt6::Sql LABELS integration TIMEOUT 600 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_cli_report PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_report imualign imualign-sim)
+
+# The station's users (issue 9): add, passwd, list; passwords on stdin.
+imualign_add_qtest(tst_cli_db_user SOURCES tst_cli_db_user.cpp LIBS imualign::db Qt6::Sql LABELS integration)
+target_compile_definitions(tst_cli_db_user PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
+add_dependencies(tst_cli_db_user imualign)

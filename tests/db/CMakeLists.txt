@@ -33,3 +33,6 @@ imualign_add_qtest(tst_central_line SOURCES tst_central_line.cpp LIBS imualign::
 target_compile_definitions(tst_central_line PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
   IMUALIGN_STATIONS="${PROJECT_SOURCE_DIR}/resources/stations")
 add_dependencies(tst_central_line imualign imualign-sim)
+
+# The station's users (password hashes) and audit log (issue 9).
+imualign_add_qtest(tst_station_audit SOURCES tst_station_audit.cpp LIBS imualign::db Qt6::Sql LABELS unit)
