@@ -66,6 +66,47 @@ void OperatorView::loadStation()
     }
 }
 
+void OperatorView::updateSubtitle()
+{
+    if (station_ && profile_)
+        subtitle_->setText(tr("Station %1  ·  fixture %2 (%3 slots)  ·  profile %4 %5")
+                               .arg(station_->config.station_id.isEmpty() ? QString::fromStdString(station_->config.name) : station_->config.station_id,
+                                    station_->config.fixture_id)
+                               .arg(station_->config.fixture_slots.size())
+                               .arg(QString::fromStdString(profile_->name), QString::fromStdString(profile_->version)));
+}
+
+QString OperatorView::setProfile(const QString &profile)
+{
+    if (controller_.running())
+        return tr("a run is in progress: the profile changes after it");
+    try {
+        profile_ = station::loadProfileArg(profile).first;
+    } catch (const std::exception &e) {
+        return QString::fromUtf8(e.what());
+    }
+    options_.profile = profile;
+    updateSubtitle();
+    resetSteps();
+    setRunning(false);
+    return {};
+}
+
+QString OperatorView::setStationPath(const QString &path)
+{
+    if (controller_.running())
+        return tr("a run is in progress: the station changes after it");
+    try {
+        station_ = station::loadStation(path);
+    } catch (const std::exception &e) {
+        return QString::fromUtf8(e.what());
+    }
+    options_.station_path = path;
+    updateSubtitle();
+    setRunning(false);
+    return {};
+}
+
 void OperatorView::buildUi()
 {
     auto *root = new QVBoxLayout(this);
@@ -79,12 +120,7 @@ void OperatorView::buildUi()
     title->setObjectName(QStringLiteral("title"));
     subtitle_ = new QLabel(this);
     subtitle_->setObjectName(QStringLiteral("subtitle"));
-    if (station_ && profile_)
-        subtitle_->setText(tr("Station %1  ·  fixture %2 (%3 slots)  ·  profile %4 %5")
-                               .arg(station_->config.station_id.isEmpty() ? QString::fromStdString(station_->config.name) : station_->config.station_id,
-                                    station_->config.fixture_id)
-                               .arg(station_->config.fixture_slots.size())
-                               .arg(QString::fromStdString(profile_->name), QString::fromStdString(profile_->version)));
+    updateSubtitle();
     titles->addWidget(title);
     titles->addWidget(subtitle_);
     header->addLayout(titles, 1);

@@ -1,5 +1,6 @@
-// imualign-gui: the operator view of the station (Qt Widgets). The run is
-// the same engine and station wiring as `imualign run` (app/station).
+// imualign-gui: the station's window (Qt Widgets): the operator view, and the
+// engineering view behind the engineer sign-in. The run is the same engine and
+// station wiring as `imualign run` (app/station).
 #include "imualign/ui/main_window.h"
 
 #include <QApplication>
@@ -16,8 +17,8 @@ int main(int argc, char **argv)
     p.setApplicationDescription(QApplication::translate("main", "The operator view of the IMU alignment station."));
     p.addHelpOption();
     p.addVersionOption();
-    const QCommandLineOption station({QStringLiteral("station")}, QApplication::translate("main", "Station configuration (default: the built-in simulated station)."), QStringLiteral("file"));
-    const QCommandLineOption profile({QStringLiteral("profile")}, QApplication::translate("main", "Profile file, or a built-in profile: default, short."), QStringLiteral("file|name"), QStringLiteral("default"));
+    const QCommandLineOption station({QStringLiteral("station")}, QApplication::translate("main", "Station configuration (default: the file an engineer last saved, else the built-in simulated station)."), QStringLiteral("file"));
+    const QCommandLineOption profile({QStringLiteral("profile")}, QApplication::translate("main", "Profile file, or a built-in profile: default, short (default: the one an engineer last chose, else default)."), QStringLiteral("file|name"));
     const QCommandLineOption db({QStringLiteral("db")}, QApplication::translate("main", "Results database (default: the station's, else the user's data directory)."), QStringLiteral("file"));
     const QCommandLineOption recordings({QStringLiteral("recordings")}, QApplication::translate("main", "Parent directory of the raw recordings."), QStringLiteral("dir"));
     const QCommandLineOption op({QStringLiteral("operator")}, QApplication::translate("main", "Operator name for the record (default: $USER)."), QStringLiteral("name"));
@@ -28,7 +29,8 @@ int main(int argc, char **argv)
 
     imualign::ui::OperatorViewOptions o;
     o.station_path = p.value(station);
-    o.profile = p.value(profile);
+    if (p.isSet(profile))
+        o.profile = p.value(profile);
     o.db_path = p.value(db);
     o.recordings_parent = p.value(recordings);
     o.operator_name = p.value(op);
@@ -36,6 +38,7 @@ int main(int argc, char **argv)
     o.sim_args = p.values(sim_arg);
     o.software_version = QStringLiteral(IMUALIGN_VERSION);
     o.source_revision = QStringLiteral(IMUALIGN_SOURCE_REVISION);
+    imualign::ui::applyRememberedChoices(o, p.isSet(station), p.isSet(profile));
     imualign::ui::MainWindow w(o);
     w.show();
     return app.exec();

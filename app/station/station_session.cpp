@@ -69,6 +69,11 @@ std::pair<Profile, QString> loadProfileArg(const QString &arg)
     return {parseProfile(bytes.toStdString(), arg.toStdString()), QString::fromUtf8(bytes)};
 }
 
+QString databasePathFor(const QString &db_arg, const StationConfig &cfg)
+{
+    return !db_arg.isEmpty() ? db_arg : !cfg.database_path.isEmpty() ? cfg.database_path : db::defaultDatabasePath();
+}
+
 StationCapabilities capabilitiesOf(const StationConfig &cfg)
 {
     StationCapabilities caps;
@@ -113,7 +118,7 @@ PreparedRun prepareRun(const RunRequest &rq)
     if (r.serials.size() > qsizetype(cfg.fixture_slots.size()))
         throw InputError(QStringLiteral("--units: %1 serials but the fixture '%2' has %3 slots")
                              .arg(r.serials.size()).arg(cfg.fixture_id).arg(cfg.fixture_slots.size()));
-    r.db_path = !rq.db_path.isEmpty() ? rq.db_path : !cfg.database_path.isEmpty() ? cfg.database_path : db::defaultDatabasePath();
+    r.db_path = databasePathFor(rq.db_path, cfg);
     r.recordings_parent = !rq.recordings_parent.isEmpty() ? rq.recordings_parent
                                                           : QFileInfo(r.db_path).absoluteDir().filePath(QStringLiteral("recordings"));
     return r;

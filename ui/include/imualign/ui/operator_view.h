@@ -48,6 +48,16 @@ public:
 
     bool running() const;
 
+    // The profile (a file or a built-in name) and the station file (empty:
+    // the built-in one) of the next run, as the engineering view sets them.
+    // Refused while a run is in progress or when the file does not load:
+    // returns why, empty when taken. The fixture's slot fields stay as built
+    // (a station with another slot count takes effect at the next start).
+    QString setProfile(const QString &profile);
+    QString setStationPath(const QString &path);
+    QString profile() const { return options_.profile; }
+    QString stationPath() const { return options_.station_path; }
+
 signals:
     void runFinished(const imualign::ui::RunOutcome &outcome);
     // An operator prompt went up (also in simulation, where it is answered for the operator).
@@ -56,6 +66,7 @@ signals:
 private:
     void buildUi();
     void loadStation();
+    void updateSubtitle();
     void resetSteps();
     // Checks slot k's serial; shows the reason inline. true when usable (or empty).
     bool checkSlot(int k);

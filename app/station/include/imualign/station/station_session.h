@@ -49,6 +49,10 @@ StationFile loadStation(const QString &path);
 // profile and its text. Throws InputError (or the profile parser's error).
 std::pair<Profile, QString> loadProfileArg(const QString &arg);
 
+// The results database a run on this station writes: `db_arg` when given,
+// else the station's database.path, else db::defaultDatabasePath().
+QString databasePathFor(const QString &db_arg, const devices::StationConfig &config);
+
 // What the engine may ask of the station (table limits, axes).
 StationCapabilities capabilitiesOf(const devices::StationConfig &config);
 
