@@ -10,6 +10,7 @@
 #include "central_test_support.h"
 
 #include "imualign/db/outbox.h"
+#include "imualign/db/station_audit.h"
 
 #include <QDeadlineTimer>
 #include <QFile>
@@ -374,6 +375,35 @@ private slots:
         QCOMPARE(r.code, 2);
         r = runCli({"db", "stats", "--db", db, "--json"});
         QVERIFY2(r.code == 0 && r.out.contains("\"pending_runs\": 0") && r.out.contains("\"sent_runs\": 6"), qPrintable(r.out.right(500)));
+    }
+
+    // Schema 3: the station's users and their password hashes stay on the
+    // station; the audit events (station-level) reach the central database.
+    void stationUsers_stayOnTheStation_auditEventsReplicate()
+    {
+        REQUIRE_PG();
+        const CentralConfig c = serverConfig(freshDatabaseName("users"));
+        const QString db = dir_.filePath("users.sqlite");
+        auto writer = startStation(db, "line1-st6", 0, 2, true);
+        QVERIFY(finishedOk(*writer, 60000));
+        {
+            StationAudit audit(db);
+            audit.addUser(QStringLiteral("alice"), kRoleEngineer, QStringLiteral("station-only secret"), QStringLiteral("root"));
+            QVERIFY(audit.signIn(QStringLiteral("alice"), QStringLiteral("station-only secret")).ok);
+            audit.log(audit::kStationSettings, QStringLiteral("alice"), QStringLiteral("station file x.json: table.tcp.port: 1502 -> 1503"));
+        }
+        const Cli r = runCli({"db", "sync", "--db", db, "--once"}, centralEnv(c));
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        PgRaw raw(c);
+        QVERIFY2(raw.ok(), qPrintable(raw.error()));
+        QCOMPARE(raw.scalar("SELECT COUNT(*) FROM runs").toInt(), 2);
+        QCOMPARE(raw.scalar("SELECT COUNT(*) FROM information_schema.tables WHERE table_name = 'users'").toInt(), 0);
+        QCOMPARE(raw.scalar("SELECT COUNT(*) FROM events WHERE run_id IS NULL AND kind = 'user-add' AND actor = 'root'").toInt(), 1);
+        QCOMPARE(raw.scalar("SELECT COUNT(*) FROM events WHERE kind = 'sign-in' AND actor = 'alice'").toInt(), 1);
+        QCOMPARE(raw.scalar("SELECT message FROM events WHERE kind = 'station-settings'").toString(),
+                 QStringLiteral("station file x.json: table.tcp.port: 1502 -> 1503"));
+        QCOMPARE(raw.scalar("SELECT COUNT(*) FROM events WHERE message LIKE '%station-only secret%'").toInt(), 0);
+        QVERIFY(drained({db}));
     }
 };
 
