@@ -396,6 +396,7 @@ private slots:
             RawConnection raw(path);
             for (const char *sql : {"DROP TRIGGER runs_enqueue_finished", "DROP TRIGGER outbox_no_delete",
                                     "DROP TRIGGER outbox_sent_final", "DROP TABLE outbox", "DROP TABLE replication",
+                                    "DROP TABLE users",  // schema 3
                                     "PRAGMA user_version = 1"}) {
                 QString error;
                 QVERIFY2(raw.exec(sql, &error), qPrintable(error));
