@@ -27,6 +27,13 @@ EngineerSession::Attempt EngineerSession::signIn(const QString &name, const QStr
     }
     try {
         db::StationAudit audit(db_path_);
+        if (audit.users().empty()) {
+            // Nobody to check against: say how to provision, count nothing.
+            a.result = Attempt::Failed;
+            a.message = tr("No engineer is set up on this station. Add one with: imualign db user add NAME --role engineer --db %1")
+                            .arg(db_path_);
+            return a;
+        }
         const db::StationAudit::SignInResult r = audit.signIn(name, password);
         emit auditChanged();
         if (r.ok && r.role == db::kRoleEngineer) {

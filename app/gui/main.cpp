@@ -14,7 +14,7 @@ int main(int argc, char **argv)
     QApplication::setApplicationVersion(QStringLiteral(IMUALIGN_VERSION " (source " IMUALIGN_SOURCE_REVISION ")"));
 
     QCommandLineParser p;
-    p.setApplicationDescription(QApplication::translate("main", "The operator view of the IMU alignment station."));
+    p.setApplicationDescription(QApplication::translate("main", "The IMU alignment station's window: the operator view, and the engineering view after an engineer signs in."));
     p.addHelpOption();
     p.addVersionOption();
     const QCommandLineOption station({QStringLiteral("station")}, QApplication::translate("main", "Station configuration (default: the file an engineer last saved, else the built-in simulated station)."), QStringLiteral("file"));

@@ -370,6 +370,17 @@ private slots:
         QVERIFY(window_->signInButton()->text().contains(QStringLiteral("sign-in")));
     }
 
+    // A station without users says how to provision one (and logs nothing).
+    void noUsers_signInExplainsProvisioning()
+    {
+        const QString empty = dir_.filePath(QStringLiteral("no-users.sqlite"));
+        EngineerSession session(empty);
+        const EngineerSession::Attempt a = session.signIn(QStringLiteral("alice"), kPassword);
+        QCOMPARE(a.result, EngineerSession::Attempt::Failed);
+        QVERIFY2(a.message.contains(QStringLiteral("imualign db user add NAME --role engineer --db ") + empty), qPrintable(a.message));
+        QVERIFY(!session.signedIn());
+    }
+
     // Five refusals in a row lock sign-in (without checking) for a while.
     void fiveRefusals_lockSignIn()
     {
