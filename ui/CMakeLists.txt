@@ -15,6 +15,7 @@ add_library(ui STATIC
   station_page.cpp
   station_json.cpp
   audit_page.cpp
+  translations.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
   include/imualign/ui/step_list.h
@@ -27,6 +28,7 @@ add_library(ui STATIC
   include/imualign/ui/profile_page.h
   include/imualign/ui/station_page.h
   include/imualign/ui/audit_page.h
+  include/imualign/ui/translations.h
 )
 add_library(imualign::ui ALIAS ui)
 target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -97,6 +97,18 @@ void MainWindow::updateRole()
     sign_in_->setText(engineer ? tr("%1 (engineer)  ·  Sign out").arg(session_->engineer()) : tr("Engineer sign-in"));
 }
 
+void MainWindow::showEvent(QShowEvent *event)
+{
+    // The last view, once the views are all in place (a locked one stays closed).
+    if (!restored_tab_) {
+        restored_tab_ = true;
+        const int tab = QSettings().value(QStringLiteral("window/tab"), 0).toInt();
+        if (tab > 0 && tab < tabs_->count() && tabs_->isTabEnabled(tab) && tabs_->isTabVisible(tab))
+            tabs_->setCurrentIndex(tab);
+    }
+    QMainWindow::showEvent(event);
+}
+
 void MainWindow::closeEvent(QCloseEvent *event)
 {
     if (view_->running()) {
@@ -107,8 +119,10 @@ void MainWindow::closeEvent(QCloseEvent *event)
             return;
         }
     }
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/tab"), tabs_->currentIndex());
     session_->signOut();
-    QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
     event->accept();
 }
 

@@ -236,7 +236,8 @@ void ProfilePage::refresh()
                                     QString::fromStdString(profile_->sha256).left(12)));
     else
         subtitle_->setText(describeSource(shown_));
-    description_->setText(profile_ ? QString::fromStdString(profile_->description) : QString());
+    // The profile's own words, quoted as such (the quotation marks are the locale's).
+    description_->setText(profile_ ? tr("“%1”").arg(QString::fromStdString(profile_->description)) : QString());
     description_->setVisible(profile_ && !profile_->description.empty());
 
     const bool ok = problems_.isEmpty();
@@ -340,7 +341,7 @@ void ProfilePage::fillDetails(const Profile &p)
     addRow(averaging_, tr("Motion default"), tr("%1 °/s², ±%2 °/s for %3 s").arg(num(p.accel_dps2, 0), num(p.settle.tolerance_dps), num(p.settle.time_s)));
 
     const ProfileLimits &l = p.limits;
-    addRow(limits_, tr("Limits version"), QString::fromStdString(l.version));
+    addRow(limits_, tr("Limits version"), tr("“%1”").arg(QString::fromStdString(l.version)));
     addRow(limits_, tr("Residual misalignment"), tr("≤ %1°").arg(num(l.max_residual_misalignment_deg, 4)));
     addRow(limits_, tr("Residual scale error"), tr("≤ %1 ppm").arg(num(l.max_residual_scale_error_ppm, 0)));
     addRow(limits_, tr("Angle uncertainty (1σ)"), tr("≤ %1°").arg(num(l.max_uncertainty_deg, 4)));

@@ -16,6 +16,9 @@ target_compile_definitions(render_operator_screenshots PRIVATE IMUALIGN_SIM="$<T
 set_target_properties(render_operator_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(render_operator_screenshots imualign-sim)
 
+# Every text of every view goes through tr() (a pseudo-translation walks the window).
+imualign_add_qtest(tst_gui_texts SOURCES tst_gui_texts.cpp LIBS imualign::ui)
+
 # The engineering view and the engineer role (offscreen): sign-in against a
 # user the real CLI provisioned, the profile viewer, device settings, audit.
 imualign_add_qtest(tst_engineering_view SOURCES tst_engineering_view.cpp

@@ -36,6 +36,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     void updateRole();
@@ -45,6 +46,7 @@ private:
     EngineerSession *session_ = nullptr;
     EngineeringView *engineering_ = nullptr;
     QPushButton *sign_in_ = nullptr;
+    bool restored_tab_ = false;
 };
 
 }  // namespace imualign::ui
