@@ -9,6 +9,14 @@ add_library(ui STATIC
   main_window.cpp
   live_plot.cpp
   outbox_monitor.cpp
+  engineer_session.cpp
+  sign_in_dialog.cpp
+  engineering_view.cpp
+  engineering_style.cpp
+  profile_page.cpp
+  station_page.cpp
+  station_json.cpp
+  audit_page.cpp
   translations.cpp
   calc_field.cpp
   calc_field.h
@@ -34,6 +42,13 @@ add_library(ui STATIC
   include/imualign/ui/main_window.h
   include/imualign/ui/live_plot.h
   include/imualign/ui/outbox_monitor.h
+  include/imualign/ui/engineer_session.h
+  include/imualign/ui/sign_in_dialog.h
+  include/imualign/ui/engineering_view.h
+  include/imualign/ui/engineering_style.h
+  include/imualign/ui/profile_page.h
+  include/imualign/ui/station_page.h
+  include/imualign/ui/audit_page.h
   include/imualign/ui/translations.h
   include/imualign/ui/history_view.h
   include/imualign/ui/history_style.h
@@ -62,3 +77,5 @@ qt_add_resources(ui ui_example_curves
         ${PROJECT_SOURCE_DIR}/resources/examples/poor-gyro-model-adev.csv)
 # The history view's certificates and run reports (not in ui's public headers).
 target_link_libraries(ui PRIVATE imualign::report)
+# The device-settings page lists the system's serial ports.
+target_link_libraries(ui PRIVATE Qt6::SerialPort)
