@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QStyle>
 #include <QVBoxLayout>
 
@@ -150,6 +151,50 @@ QFrame *enginePanel(const QString &title, QVBoxLayout *&body, QWidget *parent)
     return f;
 }
 
+ResponsiveRow::ResponsiveRow(QWidget *first, QWidget *second, int first_stretch, int second_stretch, QWidget *parent)
+    : QWidget(parent), first_(first), second_(second)
+{
+    box_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+    box_->setContentsMargins(0, 0, 0, 0);
+    box_->setSpacing(14);
+    // The row decides its own minimum (below); the layout must not enforce the sum.
+    box_->setSizeConstraint(QLayout::SetNoConstraint);
+    box_->addWidget(first_, first_stretch);
+    box_->addWidget(second_, second_stretch);
+}
+
+bool ResponsiveRow::stacked() const { return box_->direction() == QBoxLayout::TopToBottom; }
+
+QSize ResponsiveRow::minimumSizeHint() const
+{
+    const QSize a = first_->minimumSizeHint(), b = second_->minimumSizeHint();
+    const int w = std::max(a.width(), b.width());
+    return stacked() ? QSize(w, a.height() + box_->spacing() + b.height()) : QSize(w, std::max(a.height(), b.height()));
+}
+
+QSize ResponsiveRow::sizeHint() const
+{
+    const QSize a = first_->sizeHint(), b = second_->sizeHint();
+    return stacked() ? QSize(std::max(a.width(), b.width()), a.height() + box_->spacing() + b.height())
+                     : QSize(a.width() + box_->spacing() + b.width(), std::max(a.height(), b.height()));
+}
+
+void ResponsiveRow::arrange(int width)
+{
+    const int side_by_side = first_->minimumSizeHint().width() + box_->spacing() + second_->minimumSizeHint().width();
+    const auto want = width >= side_by_side ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom;
+    if (want != box_->direction()) {
+        box_->setDirection(want);
+        updateGeometry();  // the scroll area above asks the new minimum height
+    }
+}
+
+void ResponsiveRow::resizeEvent(QResizeEvent *event)
+{
+    arrange(event->size().width());
+    QWidget::resizeEvent(event);
+}
+
 FormLayout makeFormLayout(QWidget *form, const QString &title, const QString &subtitle, const QString &example_text,
                           const QString &example_key)
 {
@@ -174,11 +219,13 @@ FormLayout makeFormLayout(QWidget *form, const QString &title, const QString &su
     root->addLayout(header);
     auto *body = new QHBoxLayout;
     body->setSpacing(14);
-    f.inputs = new QVBoxLayout;
-    f.results = new QVBoxLayout;
-    body->addLayout(f.inputs, 5);
-    body->addLayout(f.results, 6);
-    root->addLayout(body, 1);
+    auto *inputs = new QWidget(form);
+    auto *results = new QWidget(form);
+    f.inputs = new QVBoxLayout(inputs);
+    f.results = new QVBoxLayout(results);
+    for (QVBoxLayout *column : {f.inputs, f.results})
+        column->setContentsMargins(0, 0, 0, 0);
+    root->addWidget(new ResponsiveRow(inputs, results, 5, 6, form), 1);
     return f;
 }
 

@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 #include <QString>
+#include <QWidget>
 
 #include <optional>
 
@@ -15,7 +16,8 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QVBoxLayout;
-class QWidget;
+class QBoxLayout;
+class QResizeEvent;
 
 namespace imualign::ui {
 
@@ -72,6 +74,26 @@ QFrame *enginePanel(const QString &title, QVBoxLayout *&body, QWidget *parent);
 
 // A form's frame: a title row (title, subtitle, the example button at the
 // right), then an inputs column and a results column.
+// Two columns side by side when there is room for both, else one above the
+// other (the window may be 1280 px wide with the engineering side list): its
+// minimum width is the wider column's, never their sum.
+class ResponsiveRow : public QWidget {
+public:
+    ResponsiveRow(QWidget *first, QWidget *second, int first_stretch, int second_stretch, QWidget *parent);
+    QSize minimumSizeHint() const override;
+    QSize sizeHint() const override;
+    bool stacked() const;
+
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
+private:
+    void arrange(int width);
+    QWidget *first_;
+    QWidget *second_;
+    QBoxLayout *box_;
+};
+
 struct FormLayout {
     QVBoxLayout *inputs = nullptr;
     QVBoxLayout *results = nullptr;

@@ -2,6 +2,7 @@
 
 #include "calc_field.h"
 
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -20,9 +21,17 @@ CalculatorsPage::CalculatorsPage(QWidget *parent) : QWidget(parent)
     budget_ = new BudgetForm(tabs_);
     requirement_ = new RequirementForm(tabs_);
     plan_ = new PlanForm(tabs_);
-    tabs_->addTab(budget_, tr("Misalignment budget"));
-    tabs_->addTab(requirement_, tr("Maneuver requirement"));
-    tabs_->addTab(plan_, tr("Averaging time"));
+    // Each form scrolls when the window is small (its columns stack first).
+    const auto scrolled = [this](QWidget *form) {
+        auto *area = new QScrollArea(tabs_);
+        area->setFrameShape(QFrame::NoFrame);
+        area->setWidgetResizable(true);
+        area->setWidget(form);
+        return area;
+    };
+    tabs_->addTab(scrolled(budget_), tr("Misalignment budget"));
+    tabs_->addTab(scrolled(requirement_), tr("Maneuver requirement"));
+    tabs_->addTab(scrolled(plan_), tr("Averaging time"));
     root->addWidget(tabs_);
 }
 

@@ -61,14 +61,14 @@ MainWindow::MainWindow(OperatorViewOptions options, QWidget *parent) : QMainWind
     // The noise of the last run's static captures, and the article's design calculators.
     auto *noise = new NoisePage(engineering_);
     noise->setObjectName(QStringLiteral("noisePage"));
-    engineering_->addPage(noise, tr("Noise (Allan deviation)"));
+    engineering_->addPage(noise, tr("Static noise"));
     connect(view_, &OperatorView::runFinished, noise, [noise](const RunOutcome &outcome) {
         if (outcome.opened)
             noise->showRun(outcome.report);
     });
     auto *calculators = new CalculatorsPage(engineering_);
     calculators->setObjectName(QStringLiteral("calculatorsPage"));
-    engineering_->addPage(calculators, tr("Design calculators"));
+    engineering_->addPage(calculators, tr("Calculators"));
     tabs_->addTab(engineering_, tr("Engineering"));
     sign_in_ = new QPushButton(tabs_);
     sign_in_->setObjectName(QStringLiteral("signIn"));

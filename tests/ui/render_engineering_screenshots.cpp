@@ -11,6 +11,7 @@
 #include "imualign/ui/audit_page.h"
 #include "imualign/ui/engineer_session.h"
 #include "imualign/ui/engineering_view.h"
+#include "imualign/ui/calculators_page.h"
 #include "imualign/ui/main_window.h"
 #include "imualign/ui/profile_page.h"
 #include "imualign/ui/station_page.h"
@@ -124,6 +125,16 @@ int main(int argc, char **argv)
 
     view->showPage(view->auditPage());
     ok &= grab(w, out, "engineering-audit.png");
+
+    // A calculator inside the window at 1280x800: the form's columns stack and scroll.
+    if (auto *calculators = view->findChild<imualign::ui::CalculatorsPage *>()) {
+        view->showPage(calculators);
+        calculators->showForm(imualign::ui::CalculatorsPage::Form::Plan);
+        ok &= grab(w, out, "engineering-calculators.png");
+    } else {
+        std::fprintf(stderr, "render_engineering_screenshots: no calculators page in the engineering view\n");
+        ok = false;
+    }
     session->signOut();
     return ok ? 0 : 1;
 }

@@ -2,7 +2,7 @@
 // without touching code: a pseudo-translator wraps each translated text in
 // ⟦ ⟧; the main window and every one of its views is then walked, and each
 // visible text (labels, buttons, group boxes, tabs, placeholders, headers,
-// list items) that contains a letter must carry the marks. Data shown as
+// list items) that contains a word must carry the marks. Data shown as
 // data (serial numbers typed, numbers) is not text and has no letters, or is
 // excluded by the widget it sits in (line edits' contents).
 #include "imualign/ui/main_window.h"
@@ -36,10 +36,12 @@ public:
     }
 };
 
-bool hasLetter(const QString &s)
+// A word: two letters in a row. A lone letter is a symbol (the axes x, y, z
+// over a matrix, a unit's "s"), the same in every language.
+bool hasWord(const QString &s)
 {
-    for (const QChar c : s)
-        if (c.isLetter())
+    for (qsizetype i = 1; i < s.size(); ++i)
+        if (s[i].isLetter() && s[i - 1].isLetter())
             return true;
     return false;
 }
@@ -102,7 +104,7 @@ QStringList untranslatedTexts(QWidget *root, int *checked)
     const auto widgets = root->findChildren<QWidget *>();
     for (QWidget *child : widgets) {
         for (const QString &text : textsOf(child)) {
-            if (!hasLetter(text))
+            if (!hasWord(text))
                 continue;
             ++*checked;
             if (!translated(text))
@@ -139,6 +141,7 @@ private slots:
         QVERIFY(!translated(QStringLiteral("Slot 3")));
         QVERIFY(!translated(kOpen + QStringLiteral("PASS") + kClose + QStringLiteral(" units")));
         QVERIFY(translated(QStringLiteral("12.5 / 3")));
+        QVERIFY(!hasWord(QStringLiteral("x")) && !hasWord(QStringLiteral("1.5 s")) && hasWord(QStringLiteral("Slot 3")));
         QCoreApplication::removeTranslator(&pseudo_);
     }
 
