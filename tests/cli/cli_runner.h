@@ -8,6 +8,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
+
 namespace imualign::test {
 
 struct CliRun {
@@ -16,11 +18,17 @@ struct CliRun {
     QString err;
 };
 
-inline CliRun runCli(const QStringList &args, int timeout_ms = 30000)
+// The CLI; with `input`, that on its stdin, then closed (without, stdin stays
+// an open pipe, as before).
+inline CliRun runCli(const QStringList &args, int timeout_ms = 30000, const std::optional<QByteArray> &input = std::nullopt)
 {
     QProcess p;
     p.start(QStringLiteral(IMUALIGN_CLI), args);
     CliRun r;
+    if (input && p.waitForStarted()) {
+        p.write(*input);
+        p.closeWriteChannel();
+    }
     if (!p.waitForFinished(timeout_ms)) {
         p.kill();
         p.waitForFinished();

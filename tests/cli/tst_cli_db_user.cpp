@@ -5,6 +5,8 @@
 #include "imualign/db/passwords.h"
 #include "imualign/db/station_audit.h"
 
+#include "cli_runner.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -16,33 +18,10 @@ using namespace imualign::db;
 
 namespace {
 
-struct Run {
-    int exit_code = -1;
-    QString out;
-    QString err;
-};
+using Run = imualign::test::CliRun;
 
 // The CLI with `input` on its stdin (then closed).
-Run cli(const QStringList &args, const QByteArray &input = {})
-{
-    QProcess p;
-    p.start(QStringLiteral(IMUALIGN_CLI), args);
-    Run r;
-    if (!p.waitForStarted())
-        return r;
-    p.write(input);
-    p.closeWriteChannel();
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-        r.err = QStringLiteral("timed out");
-        return r;
-    }
-    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+Run cli(const QStringList &args, const QByteArray &input = {}) { return imualign::test::runCli(args, 60000, input); }
 
 bool oneLine(const QString &err) { return err.trimmed().count(QLatin1Char('\n')) == 0 && !err.trimmed().isEmpty(); }
 

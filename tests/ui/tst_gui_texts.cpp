@@ -8,118 +8,23 @@
 #include "imualign/ui/main_window.h"
 #include "imualign/ui/translations.h"
 
-#include <QAbstractButton>
-#include <QAbstractItemView>
-#include <QComboBox>
-#include <QGroupBox>
-#include <QHeaderView>
+#include "pseudo_translation.h"
+
 #include <QLabel>
-#include <QLineEdit>
-#include <QListWidget>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTemporaryDir>
-#include <QTranslator>
 #include <QtTest>
 
-namespace {
-
-const QString kOpen = QStringLiteral("⟦");
-const QString kClose = QStringLiteral("⟧");
-
-class PseudoTranslator : public QTranslator {
-public:
-    bool isEmpty() const override { return false; }
-    QString translate(const char *, const char *source, const char *, int) const override
-    {
-        return kOpen + QString::fromUtf8(source) + kClose;
-    }
-};
-
-// A word: two letters in a row. A lone letter is a symbol (the axes x, y, z
-// over a matrix, a unit's "s"), the same in every language.
-bool hasWord(const QString &s)
-{
-    for (qsizetype i = 1; i < s.size(); ++i)
-        if (s[i].isLetter() && s[i - 1].isLetter())
-            return true;
-    return false;
-}
-
-// A text passes when it has no letters or every run of letters lies inside ⟦ ⟧.
-bool translated(const QString &s)
-{
-    int depth = 0;
-    for (const QChar c : s) {
-        if (c == kOpen[0])
-            ++depth;
-        else if (c == kClose[0])
-            depth = std::max(0, depth - 1);
-        else if (c.isLetter() && depth == 0)
-            return false;
-    }
-    return true;
-}
-
-QString where(const QObject *o)
-{
-    QStringList path;
-    for (; o; o = o->parent())
-        path.prepend(QStringLiteral("%1(%2)").arg(QString::fromLatin1(o->metaObject()->className()), o->objectName()));
-    return path.join(QLatin1Char('/'));
-}
-
-// Texts of one widget that a person reads.
-QStringList textsOf(QWidget *w)
-{
-    QStringList t;
-    if (auto *l = qobject_cast<QLabel *>(w))
-        t << l->text();
-    if (auto *b = qobject_cast<QAbstractButton *>(w))
-        t << b->text();
-    if (auto *g = qobject_cast<QGroupBox *>(w))
-        t << g->title();
-    if (auto *e = qobject_cast<QLineEdit *>(w))
-        t << e->placeholderText();
-    if (auto *tabs = qobject_cast<QTabWidget *>(w))
-        for (int i = 0; i < tabs->count(); ++i)
-            t << tabs->tabText(i);
-    if (auto *view = qobject_cast<QAbstractItemView *>(w); view && view->model()) {
-        const auto *m = view->model();
-        for (int c = 0; c < m->columnCount(); ++c)
-            t << m->headerData(c, Qt::Horizontal).toString();
-    }
-    if (auto *list = qobject_cast<QListWidget *>(w))
-        for (int i = 0; i < list->count(); ++i)
-            t << list->item(i)->text();
-    if (!w->toolTip().isEmpty())
-        t << w->toolTip();
-    return t;
-}
-
-// Every text under `root` with letters outside the marks; *checked counts the texts seen.
-QStringList untranslatedTexts(QWidget *root, int *checked)
-{
-    QStringList untranslated;
-    const auto widgets = root->findChildren<QWidget *>();
-    for (QWidget *child : widgets) {
-        for (const QString &text : textsOf(child)) {
-            if (!hasWord(text))
-                continue;
-            ++*checked;
-            if (!translated(text))
-                untranslated << QStringLiteral("%1: \"%2\"").arg(where(child), text);
-        }
-    }
-    return untranslated;
-}
-
-}  // namespace
+using imualign::test::hasWord;
+using imualign::test::kCloseMark;
+using imualign::test::kOpenMark;
+using imualign::test::untranslatedTexts;
 
 class TstGuiTexts : public QObject {
     Q_OBJECT
     QTemporaryDir tmp_;
-    PseudoTranslator pseudo_;
+    imualign::test::PseudoTranslator pseudo_;
 
 private slots:
     void initTestCase()
@@ -136,11 +41,11 @@ private slots:
         // The check itself: a tr() text is marked, a literal is not, and the
         // walk finds an unmarked label.
         QVERIFY(QCoreApplication::installTranslator(&pseudo_));
-        QCOMPARE(QCoreApplication::translate("ctx", "Start"), kOpen + QStringLiteral("Start") + kClose);
-        QVERIFY(translated(QCoreApplication::translate("ctx", "Slot %1").arg(3)));
-        QVERIFY(!translated(QStringLiteral("Slot 3")));
-        QVERIFY(!translated(kOpen + QStringLiteral("PASS") + kClose + QStringLiteral(" units")));
-        QVERIFY(translated(QStringLiteral("12.5 / 3")));
+        QCOMPARE(QCoreApplication::translate("ctx", "Start"), kOpenMark + QStringLiteral("Start") + kCloseMark);
+        QVERIFY(imualign::test::markedOrNoLetters(QCoreApplication::translate("ctx", "Slot %1").arg(3)));
+        QVERIFY(!imualign::test::markedOrNoLetters(QStringLiteral("Slot 3")));
+        QVERIFY(!imualign::test::markedOrNoLetters(kOpenMark + QStringLiteral("PASS") + kCloseMark + QStringLiteral(" units")));
+        QVERIFY(imualign::test::markedOrNoLetters(QStringLiteral("12.5 / 3")));
         QVERIFY(!hasWord(QStringLiteral("x")) && !hasWord(QStringLiteral("1.5 s")) && hasWord(QStringLiteral("Slot 3")));
         QCoreApplication::removeTranslator(&pseudo_);
     }
