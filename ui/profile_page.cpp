@@ -236,6 +236,11 @@ void ProfilePage::refresh()
                                     QString::fromStdString(profile_->sha256).left(12)));
     else
         subtitle_->setText(describeSource(shown_));
+    if (profile_ && (!profile_->product_model.empty() || !profile_->product_part_number.empty())) {
+        const auto orDash = [](const std::string &s) { return s.empty() ? QStringLiteral("—") : QString::fromStdString(s); };
+        subtitle_->setText(subtitle_->text() + tr("  ·  product %1, part number %2")
+                                                   .arg(orDash(profile_->product_model), orDash(profile_->product_part_number)));
+    }
     // The profile's own words, quoted as such (the quotation marks are the locale's).
     description_->setText(profile_ ? tr("“%1”").arg(QString::fromStdString(profile_->description)) : QString());
     description_->setVisible(profile_ && !profile_->description.empty());

@@ -239,6 +239,30 @@ private slots:
         QVERIFY(!plan->findItems(QStringLiteral("+400"), Qt::MatchExactly).isEmpty());
     }
 
+    void profileProduct_shownInTheHeader()
+    {
+        ProfilePage *page = window_->engineeringView()->profilePage();
+        QFile in(QStringLiteral(":/imualign/profiles/short.json"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QJsonObject p = QJsonDocument::fromJson(in.readAll()).object();
+        p["product"] = QJsonObject{{"model", "GX-3 tactical IMU"}, {"part_number", "PN-4410-02"}};
+        const QString path = dir_.filePath(QStringLiteral("with-product.json"));
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QJsonDocument(p).toJson());
+        out.close();
+        const auto headerTexts = [page] {
+            QStringList t;
+            for (auto *l : page->findChildren<QLabel *>())
+                t << l->text();
+            return t.join('\n');
+        };
+        page->showProfile(path);
+        QVERIFY2(headerTexts().contains(QStringLiteral("product GX-3 tactical IMU, part number PN-4410-02")), qPrintable(headerTexts()));
+        page->showProfile(QStringLiteral("short"));
+        QVERIFY(!headerTexts().contains(QStringLiteral("part number")));
+    }
+
     void validProfile_usedForRunsAuditedAndRemembered()
     {
         ProfilePage *page = window_->engineeringView()->profilePage();
