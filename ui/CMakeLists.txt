@@ -3,6 +3,7 @@
 add_library(ui STATIC
   run_controller.cpp
   operator_view.cpp
+  device_panel.cpp
   step_list.cpp
   result_tile.cpp
   operator_style.cpp
@@ -37,6 +38,7 @@ add_library(ui STATIC
   run_list_loader.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
+  include/imualign/ui/device_panel.h
   include/imualign/ui/step_list.h
   include/imualign/ui/result_tile.h
   include/imualign/ui/main_window.h

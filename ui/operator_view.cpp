@@ -1,5 +1,7 @@
 #include "imualign/ui/operator_view.h"
 
+#include "imualign/ui/device_panel.h"
+
 #include "imualign/db/sqlite_store.h"
 #include "imualign/ui/live_plot.h"
 #include "imualign/ui/operator_style.h"
@@ -26,19 +28,6 @@
 namespace imualign::ui {
 namespace {
 
-QFrame *panel(const QString &title, QVBoxLayout *&body, QWidget *parent)
-{
-    auto *f = new QFrame(parent);
-    f->setObjectName(QStringLiteral("panel"));
-    body = new QVBoxLayout(f);
-    body->setContentsMargins(16, 12, 16, 14);
-    body->setSpacing(8);
-    auto *t = new QLabel(title.toUpper(), f);
-    t->setObjectName(QStringLiteral("panelTitle"));
-    body->addWidget(t);
-    return f;
-}
-
 // The mount picture for a fixture axis ("+x" ... "-z"); empty when there is none.
 QString orientationPicture(const std::string &axis)
 {
@@ -64,7 +53,7 @@ OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidg
     setRunning(false);
     // The replication backlog of the station's database, read on its own thread.
     outbox_ = new OutboxMonitor(this);
-    connect(outbox_, &OutboxMonitor::reading, this, &OperatorView::showBacklog);
+    connect(outbox_, &OutboxMonitor::reading, devices_, &DevicePanel::showBacklog);
     if (station_) {
         const QString db = !options_.db_path.isEmpty()               ? options_.db_path
                            : !station_->config.database_path.isEmpty() ? station_->config.database_path
@@ -212,7 +201,7 @@ void OperatorView::buildUi()
     auto *middle = new QHBoxLayout;
     middle->setSpacing(12);
     QVBoxLayout *units_body = nullptr;
-    QFrame *units = panel(tr("Units on the fixture"), units_body, this);
+    QFrame *units = operatorPanel(tr("Units on the fixture"), units_body, this);
     auto *grid = new QGridLayout;
     grid->setHorizontalSpacing(10);
     grid->setVerticalSpacing(2);
@@ -255,7 +244,7 @@ void OperatorView::buildUi()
     middle->addWidget(units, 4);
 
     QVBoxLayout *steps_body = nullptr;
-    QFrame *steps = panel(tr("Steps"), steps_body, this);
+    QFrame *steps = operatorPanel(tr("Steps"), steps_body, this);
     steps_ = new StepList(steps);
     steps_->setObjectName(QStringLiteral("steps"));
     steps_body->addWidget(steps_, 1);
@@ -273,26 +262,8 @@ void OperatorView::buildUi()
     steps_body->addLayout(below);
     middle->addWidget(steps, 5);
 
-    QVBoxLayout *dev_body = nullptr;
-    QFrame *devices = panel(tr("Devices"), dev_body, this);
-    table_status_ = new QLabel(devices);
-    table_status_->setObjectName(QStringLiteral("device"));
-    table_status_->setWordWrap(true);
-    dev_body->addWidget(table_status_);
-    for (int k = 0; k < n_slots; ++k) {
-        auto *l = new QLabel(devices);
-        l->setObjectName(QStringLiteral("device"));
-        l->setWordWrap(true);
-        dev_body->addWidget(l);
-        unit_status_.push_back(l);
-    }
-    dev_body->addStretch(1);
-    backlog_status_ = new QLabel(devices);
-    backlog_status_->setObjectName(QStringLiteral("backlog"));
-    backlog_status_->setWordWrap(true);
-    backlog_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Central database: checking…"));
-    dev_body->addWidget(backlog_status_);
-    middle->addWidget(devices, 4);
+    devices_ = new DevicePanel(n_slots, options_.backlog_warn_age_s, this);
+    middle->addWidget(devices_, 4);
     root->addLayout(middle, 0);  // its natural height while the live plots show; all the room otherwise
 
     // ---- live plots (during a run) ----
@@ -425,18 +396,11 @@ void OperatorView::onStart()
     fault_banner_->hide();
     prompt_banner_->hide();
     results_->hide();
-    last_frames_.assign(serials_.size(), 0);
     run_units_ = int(serials.size());
-    for (QLabel *l : unit_status_)
-        l->clear();
     live_->setTrace(nullptr, serials);
     live_attached_ = false;
-    table_failing_ = false;
-    streams_seen_ = false;
     live_frame_->show();
-    device_clock_.start();
-    last_device_ms_ = 0;
-    table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: connecting…"));
+    devices_->startRun(run_units_);
     state_->setText(tr("Starting…"));
     controller_.start(std::move(prepared), sim, prov);
     setRunning(true);
@@ -468,9 +432,9 @@ void OperatorView::onEvent(const EngineEvent &e)
             prompt_banner_->hide();
         steps_->apply(e);
         switch (e.state) {
-        case RunState::Preflight: table_status_->setText(tr("<span style='color:#1b873f'>●</span> Rate table: connected")); break;
+        case RunState::Preflight: devices_->setTableText(tr("<span style='color:#1b873f'>●</span> Rate table: connected")); break;
         case RunState::ComputeM: time_left_->setText(tr("Computing…")); break;
-        case RunState::SafeStop: table_status_->setText(tr("<span style='color:#ffb020'>●</span> Rate table: stopping")); break;
+        case RunState::SafeStop: devices_->setTableText(tr("<span style='color:#ffb020'>●</span> Rate table: stopping")); break;
         default: break;
         }
         break;
@@ -517,19 +481,10 @@ void OperatorView::showFault(const QString &headline, const QString &text)
 void OperatorView::onFinished(const RunOutcome &o)
 {
     setRunning(false);
-    // The session closed the ports with the run: say so, keep the drop counts.
-    for (std::size_t k = 0; k < unit_status_.size(); ++k) {
-        QString t = unit_status_[k]->text();
-        if (int(k) >= run_units_)
-            t.clear();
-        else if (t.contains(QLatin1String("streaming")))
-            t = tr("<span style='color:#9fb3c8'>●</span> Slot %1: port closed after the run, %2").arg(k + 1).arg(t.section(QLatin1String(", "), -1));
-        unit_status_[k]->setText(t.isEmpty() ? tr("<span style='color:#9fb3c8'>●</span> Slot %1: idle").arg(k + 1) : t);
-    }
     prompt_banner_->hide();
     if (!o.opened) {
         showFault(tr("STATION FAULT"), o.error);
-        table_status_->setText(tr("<span style='color:#c62828'>●</span> Rate table: not connected"));
+        devices_->finishRun(false, false, false, {});
         state_->clear();
     } else {
         const RunReport &r = o.report;
@@ -537,9 +492,7 @@ void OperatorView::onFinished(const RunOutcome &o)
         const std::shared_ptr<const devices::LiveTrace> trace = live_->trace();
         const devices::LiveTableLink link = trace ? trace->tableLink() : devices::LiveTableLink{};
         const bool lost = link.last_failed_ns > link.last_ok_ns;
-        table_status_->setText(r.table_stopped ? tr("<span style='color:#1b873f'>●</span> Rate table: stopped")
-                               : lost ? tr("<span style='color:#c62828'>●</span> Rate table: NOT ANSWERING — the stop was not confirmed: %1").arg(QString::fromStdString(r.stop_error).toHtmlEscaped())
-                                      : tr("<span style='color:#c62828'>●</span> Rate table: DID NOT CONFIRM THE STOP — %1").arg(QString::fromStdString(r.stop_error)));
+        devices_->finishRun(true, r.table_stopped, lost, QString::fromStdString(r.stop_error));
         if (r.status == RunStatus::Aborted) {
             const auto has = [&](const char *c) { return std::find(r.failure_codes.begin(), r.failure_codes.end(), c) != r.failure_codes.end(); };
             const QString headline = has("estop") ? tr("EMERGENCY STOP") : has("interlock") ? tr("INTERLOCK OPEN")
@@ -583,83 +536,15 @@ void OperatorView::showTiles(const RunOutcome &o)
 
 void OperatorView::refreshDevices()
 {
-    if (!live_attached_ && controller_.running()) {
-        if (std::shared_ptr<const devices::LiveTrace> trace = controller_.liveTrace()) {
-            QStringList serials;
-            for (int k = 0; k < run_units_; ++k)
-                serials << serials_[std::size_t(k)]->text().trimmed();
-            live_->setTrace(std::move(trace), serials);
-            live_attached_ = true;
-        }
+    std::shared_ptr<const devices::LiveTrace> trace = controller_.running() ? controller_.liveTrace() : nullptr;
+    if (!live_attached_ && trace) {
+        QStringList serials;
+        for (int k = 0; k < run_units_; ++k)
+            serials << serials_[std::size_t(k)]->text().trimmed();
+        live_->setTrace(trace, serials);
+        live_attached_ = true;
     }
-    // A table that stopped answering shows here at once (the engine's retries
-    // and its fault come later); the window never waits on it.
-    if (const std::shared_ptr<const devices::LiveTrace> trace = controller_.running() ? controller_.liveTrace() : nullptr) {
-        const devices::LiveTableLink link = trace->tableLink();
-        const bool failing = link.last_failed_ns > link.last_ok_ns;
-        if (failing && !table_failing_)
-            table_text_before_failure_ = table_status_->text();
-        if (failing)
-            table_status_->setText(tr("<span style='color:#c62828'>●</span> Rate table: NOT ANSWERING — %1")
-                                       .arg(QString::fromStdString(link.last_error).toHtmlEscaped()));
-        else if (table_failing_)
-            table_status_->setText(table_text_before_failure_);
-        table_failing_ = failing;
-    }
-    const std::vector<devices::ReaderStatus> st = controller_.unitStatus();
-    streams_seen_ = streams_seen_ || !st.empty();
-    const qint64 now_ms = device_clock_.isValid() ? device_clock_.elapsed() : 0;
-    const double dt_s = double(now_ms - last_device_ms_) * 1e-3;
-    for (std::size_t k = 0; k < unit_status_.size(); ++k) {
-        QString text;
-        if (k >= st.size()) {
-            if (controller_.running() && streams_seen_)
-                continue;  // the session is closing: keep the last status for onFinished()
-            if (controller_.running())
-                text = int(k) < run_units_ ? tr("<span style='color:#9fb3c8'>●</span> Slot %1: opening the port…").arg(k + 1)
-                                           : tr("<span style='color:#9fb3c8'>●</span> Slot %1: not in use").arg(k + 1);
-            else if (unit_status_[k]->text().isEmpty())
-                text = tr("<span style='color:#9fb3c8'>●</span> Slot %1: idle").arg(k + 1);
-            else
-                continue;  // the last run's status stays until the next start
-        } else {
-            const devices::ReaderStatus &s = st[k];
-            const std::uint64_t frames = s.counters.frames_ok;
-            const double hz = dt_s > 0.2 && k < last_frames_.size() ? double(frames - std::min(frames, last_frames_[k])) / dt_s : 0;
-            if (k < last_frames_.size())
-                last_frames_[k] = frames;
-            const bool streaming = s.open && !s.silent && !s.vanished;
-            text = streaming ? tr("<span style='color:#1b873f'>●</span> Slot %1: streaming  %2 frames/s, %3 dropped").arg(k + 1).arg(std::lround(hz)).arg(s.counters.dropped_frames)
-                             : tr("<span style='color:#c62828'>●</span> Slot %1: %2").arg(k + 1).arg(s.vanished ? tr("port vanished") : s.silent ? tr("silent") : s.error.isEmpty() ? tr("not open") : s.error.toHtmlEscaped());
-        }
-        unit_status_[k]->setText(text);
-    }
-    if (dt_s > 0.2)
-        last_device_ms_ = now_ms;
-    if (!controller_.running() && table_status_->text().isEmpty())
-        table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: idle"));
-}
-
-void OperatorView::showBacklog(const BacklogReading &r)
-{
-    QString text;
-    bool warning = false;
-    if (!r.available) {
-        text = tr("<span style='color:#9fb3c8'>●</span> Central database: %1").arg(r.problem.toHtmlEscaped());
-    } else if (r.backlog.pending == 0) {
-        text = tr("<span style='color:#9fb3c8'>●</span> Central database: all runs sent");
-    } else {
-        const double age_s = r.backlog.oldestAgeS(r.read_utc);
-        warning = age_s > options_.backlog_warn_age_s;
-        const QString colour = warning ? QStringLiteral("#c77700") : QStringLiteral("#2680c2");
-        text = tr("<span style='color:%1'>●</span> Central database: <b>%2</b>").arg(colour, describeBacklog(r.backlog, r.read_utc).toHtmlEscaped());
-        if (!r.backlog.last_error.isEmpty())
-            text += tr("<br><span style='font-size:11pt; color:#52606d'>last error: %1</span>").arg(r.backlog.last_error.left(160).toHtmlEscaped());
-    }
-    backlog_status_->setProperty("pending", qlonglong(r.available ? r.backlog.pending : -1));
-    backlog_status_->setProperty("warning", warning);
-    if (backlog_status_->text() != text)
-        backlog_status_->setText(text);
+    devices_->refresh(controller_.running(), controller_.unitStatus(), trace.get());
 }
 
 }  // namespace imualign::ui

@@ -7,7 +7,6 @@
 #include "imualign/station/station_session.h"
 #include "imualign/ui/run_controller.h"
 
-#include <QElapsedTimer>
 #include <QWidget>
 
 #include <optional>
@@ -26,9 +25,9 @@ class QTimer;
 namespace imualign::ui {
 
 class LivePlotPanel;
+class DevicePanel;
 class OutboxMonitor;
 class StepList;
-struct BacklogReading;
 
 struct OperatorViewOptions {
     QString station_path;                          // empty: the built-in simulated station
@@ -82,7 +81,6 @@ private:
     void showFault(const QString &headline, const QString &text);
     void showTiles(const RunOutcome &outcome);
     void refreshDevices();
-    void showBacklog(const BacklogReading &reading);
     void setRunning(bool running);
 
     OperatorViewOptions options_;
@@ -111,25 +109,17 @@ private:
     QProgressBar *progress_ = nullptr;
     QLabel *time_left_ = nullptr;
     QLabel *state_ = nullptr;
-    QLabel *table_status_ = nullptr;
-    std::vector<QLabel *> unit_status_;
-    QLabel *backlog_status_ = nullptr;
+    DevicePanel *devices_ = nullptr;
     OutboxMonitor *outbox_ = nullptr;
     LivePlotPanel *live_ = nullptr;
     QFrame *live_frame_ = nullptr;
     bool live_attached_ = false;
-    bool table_failing_ = false;
-    bool streams_seen_ = false;                    // this run's readers have reported
-    QString table_text_before_failure_;
     QFrame *results_ = nullptr;
     QLabel *summary_ = nullptr;
     QHBoxLayout *tiles_ = nullptr;
     QTimer *device_timer_ = nullptr;
 
     int run_units_ = 0;
-    std::vector<std::uint64_t> last_frames_;
-    QElapsedTimer device_clock_;
-    qint64 last_device_ms_ = 0;
 };
 
 }  // namespace imualign::ui
