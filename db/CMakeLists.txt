@@ -7,6 +7,8 @@ add_library(db STATIC
   run_sink.cpp
   store_queries.cpp
   outbox.cpp
+  side_connection.cpp
+  side_connection.h
   central_config.cpp
   postgres_store.cpp
   replicator.cpp

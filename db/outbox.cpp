@@ -2,9 +2,9 @@
 
 #include "imualign/db/sqlite_store.h"
 
+#include "side_connection.h"
 #include "sqlite_impl.h"
 
-#include <QAtomicInteger>
 #include <QFileInfo>
 #include <QSqlDatabase>
 #include <QSqlQuery>
@@ -17,7 +17,6 @@ using detail::isoUtc;
 using detail::run;
 
 namespace {
-QAtomicInteger<quint64> g_outbox_counter;
 
 // Every row of `sql` as records.
 std::vector<QSqlRecord> rows(const QSqlDatabase &db, const QString &what, const QString &sql, const QVariantList &binds)
@@ -54,8 +53,7 @@ private:
 }  // namespace
 
 struct Outbox::Impl {
-    QString connection;
-    QSqlDatabase db;
+    std::unique_ptr<SideConnection> side;
     QString origin;
 };
 
@@ -63,51 +61,14 @@ Outbox::Outbox(const QString &sqlite_path, bool read_only) : impl_(std::make_uni
 {
     if (!QFileInfo::exists(sqlite_path))
         throw StoreError(QStringLiteral("database '%1' does not exist").arg(sqlite_path));
-    impl_->connection = QStringLiteral("imualign-outbox-%1").arg(g_outbox_counter.fetchAndAddRelaxed(1));
-    auto open = [&] {
-        impl_->db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), impl_->connection);
-        impl_->db.setDatabaseName(sqlite_path);
-        impl_->db.setConnectOptions(read_only ? QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000;QSQLITE_OPEN_READONLY")
-                                              : QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000"));
-        if (!impl_->db.open())
-            throw StoreError(QStringLiteral("cannot open database '%1': %2").arg(sqlite_path, impl_->db.lastError().text()));
-    };
-    auto version = [&] {
-        QSqlQuery q = run(impl_->db, QStringLiteral("read schema version"), QStringLiteral("PRAGMA user_version"));
-        return q.next() ? q.value(0).toInt() : 0;
-    };
-    open();
-    int v = version();
-    if (v < kSchemaVersion && !read_only) {
-        // The station store migrates (and recovers crashed runs) at its open.
-        impl_->db.close();
-        impl_->db = QSqlDatabase();
-        QSqlDatabase::removeDatabase(impl_->connection);
-        { SqliteStore migrate({sqlite_path}); }
-        open();
-        v = version();
-    }
-    if (v != kSchemaVersion)
-        throw StoreError(QStringLiteral("database '%1' has schema version %2, this build reads %3%4")
-                             .arg(sqlite_path).arg(v).arg(kSchemaVersion)
-                             .arg(v < kSchemaVersion ? QStringLiteral(" (open it once for writing to migrate)")
-                                                     : QStringLiteral(" (use a newer imualign)")));
-    if (!read_only) {
-        run(impl_->db, QStringLiteral("open outbox"), QStringLiteral("PRAGMA synchronous = FULL"));
-        run(impl_->db, QStringLiteral("open outbox"), QStringLiteral("PRAGMA foreign_keys = ON"));
-    }
-    QSqlQuery o = run(impl_->db, QStringLiteral("read origin"), QStringLiteral("SELECT value FROM replication WHERE key = 'origin'"));
+    impl_->side = std::make_unique<SideConnection>(sqlite_path, read_only, QStringLiteral("imualign-outbox"), QStringLiteral("outbox"));
+    QSqlQuery o = run(impl_->side->db(), QStringLiteral("read origin"), QStringLiteral("SELECT value FROM replication WHERE key = 'origin'"));
     if (!o.next())
         throw StoreError(QStringLiteral("database '%1' has no replication origin").arg(sqlite_path));
     impl_->origin = o.value(0).toString();
 }
 
-Outbox::~Outbox()
-{
-    impl_->db.close();
-    impl_->db = QSqlDatabase();
-    QSqlDatabase::removeDatabase(impl_->connection);
-}
+Outbox::~Outbox() = default;
 
 QString Outbox::origin() const { return impl_->origin; }
 
@@ -115,8 +76,8 @@ OutboxBacklog Outbox::backlog() const
 {
     const QString what = QStringLiteral("outbox backlog");
     OutboxBacklog b;
-    ReadSnapshot snap(impl_->db);
-    QSqlQuery q = run(impl_->db, what,
+    ReadSnapshot snap(impl_->side->db());
+    QSqlQuery q = run(impl_->side->db(), what,
                       QStringLiteral("SELECT COUNT(*) FILTER (WHERE sent_utc IS NULL), COUNT(*) FILTER (WHERE sent_utc IS NOT NULL), "
                                      "MIN(queued_utc) FILTER (WHERE sent_utc IS NULL), "
                                      "COALESCE(SUM(attempts) FILTER (WHERE sent_utc IS NULL), 0) FROM outbox"));
@@ -128,7 +89,7 @@ OutboxBacklog Outbox::backlog() const
         b.failed_attempts = q.value(3).toLongLong();
     }
     q.finish();
-    QSqlQuery f = run(impl_->db, what,
+    QSqlQuery f = run(impl_->side->db(), what,
                       QStringLiteral("SELECT last_attempt_utc, last_error FROM outbox WHERE sent_utc IS NULL AND "
                                      "last_attempt_utc IS NOT NULL ORDER BY last_attempt_utc DESC LIMIT 1"));
     if (f.next()) {
@@ -136,7 +97,7 @@ OutboxBacklog Outbox::backlog() const
         b.last_error = f.value(1).toString();
     }
     f.finish();
-    QSqlQuery e = run(impl_->db, what,
+    QSqlQuery e = run(impl_->side->db(), what,
                       QStringLiteral("SELECT COUNT(*) FROM events WHERE id > (SELECT CAST(value AS INTEGER) FROM replication "
                                      "WHERE key = 'events_sent_through')"));
     if (e.next())
@@ -147,7 +108,7 @@ OutboxBacklog Outbox::backlog() const
 std::optional<RunPayload> Outbox::nextPending() const
 {
     const QString what = QStringLiteral("read the next run to send");
-    QSqlDatabase &db = impl_->db;
+    QSqlDatabase &db = impl_->side->db();
     ReadSnapshot snap(db);
     QSqlQuery q = run(db, what,
                       QStringLiteral("SELECT o.run_id FROM outbox o JOIN runs r ON r.id = o.run_id WHERE o.sent_utc IS NULL "
@@ -175,14 +136,14 @@ std::optional<RunPayload> Outbox::nextPending() const
 
 void Outbox::markSent(qint64 local_run_id, qint64 events_through)
 {
-    run(impl_->db, QStringLiteral("mark run sent"),
+    run(impl_->side->db(), QStringLiteral("mark run sent"),
         QStringLiteral("UPDATE outbox SET sent_utc = ?, events_sent_through = ? WHERE run_id = ? AND sent_utc IS NULL"),
         {isoUtc(QDateTime::currentDateTimeUtc()), events_through, local_run_id});
 }
 
 void Outbox::markFailed(qint64 local_run_id, const QString &error)
 {
-    run(impl_->db, QStringLiteral("record a failed send"),
+    run(impl_->side->db(), QStringLiteral("record a failed send"),
         QStringLiteral("UPDATE outbox SET attempts = attempts + 1, last_attempt_utc = ?, last_error = ? "
                        "WHERE run_id = ? AND sent_utc IS NULL"),
         {isoUtc(QDateTime::currentDateTimeUtc()), error.left(4000), local_run_id});
@@ -190,7 +151,7 @@ void Outbox::markFailed(qint64 local_run_id, const QString &error)
 
 Outbox::PendingEvents Outbox::pendingEvents(int limit) const
 {
-    QSqlQuery q = run(impl_->db, QStringLiteral("read events to send"),
+    QSqlQuery q = run(impl_->side->db(), QStringLiteral("read events to send"),
                       QStringLiteral("SELECT e.*, r.uuid AS imualign_run_uuid, "
                                      "(e.run_id IS NULL OR o.sent_utc IS NOT NULL) AS imualign_sendable, "
                                      "(e.run_id IS NOT NULL AND o.events_sent_through >= e.id) AS imualign_sent_with_run "
@@ -218,7 +179,7 @@ Outbox::PendingEvents Outbox::pendingEvents(int limit) const
 
 void Outbox::markEventsSentThrough(qint64 event_id)
 {
-    run(impl_->db, QStringLiteral("mark events sent"),
+    run(impl_->side->db(), QStringLiteral("mark events sent"),
         QStringLiteral("UPDATE replication SET value = CAST(? AS TEXT) WHERE key = 'events_sent_through' AND "
                        "CAST(value AS INTEGER) < ?"),
         {event_id, event_id});

@@ -2,9 +2,9 @@
 
 #include "imualign/db/sqlite_store.h"
 
+#include "side_connection.h"
 #include "sqlite_impl.h"
 
-#include <QAtomicInteger>
 #include <QFileInfo>
 #include <QRegularExpression>
 
@@ -20,7 +20,6 @@ QStringList kinds() { return {kSignIn, kSignInRefused, kSignOut, kUserAdd, kUser
 }  // namespace audit
 
 namespace {
-QAtomicInteger<quint64> g_audit_counter;
 constexpr int kMaxMessageChars = 65536;
 
 void insertEvent(const QSqlDatabase &db, const QString &kind, const QString &actor, const QString &message)
@@ -57,8 +56,7 @@ void checkPassword(const QString &password)
 }  // namespace
 
 struct StationAudit::Impl {
-    QString connection;
-    QSqlDatabase db;
+    std::unique_ptr<SideConnection> side;
 };
 
 StationAudit::StationAudit(const QString &sqlite_path, Open mode) : impl_(std::make_unique<Impl>()), path_(sqlite_path)
@@ -68,55 +66,13 @@ StationAudit::StationAudit(const QString &sqlite_path, Open mode) : impl_(std::m
         throw StoreError(QStringLiteral("no database path given"));
     if (read_only && !QFileInfo::exists(sqlite_path))
         throw StoreError(QStringLiteral("database '%1' does not exist").arg(sqlite_path));
-    impl_->connection = QStringLiteral("imualign-audit-%1").arg(g_audit_counter.fetchAndAddRelaxed(1));
-    auto open = [&] {
-        impl_->db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), impl_->connection);
-        impl_->db.setDatabaseName(sqlite_path);
-        impl_->db.setConnectOptions(read_only ? QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000;QSQLITE_OPEN_READONLY")
-                                              : QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000"));
-        if (!impl_->db.open())
-            throw StoreError(QStringLiteral("cannot open database '%1': %2").arg(sqlite_path, impl_->db.lastError().text()));
-    };
-    auto close = [&] {
-        impl_->db.close();
-        impl_->db = QSqlDatabase();
-        QSqlDatabase::removeDatabase(impl_->connection);
-    };
-    auto version = [&] {
-        QSqlQuery q = run(impl_->db, QStringLiteral("read schema version"), QStringLiteral("PRAGMA user_version"));
-        return q.next() ? q.value(0).toInt() : 0;
-    };
     if (!read_only && (!QFileInfo::exists(sqlite_path) || QFileInfo(sqlite_path).size() == 0)) {
         SqliteStore create({sqlite_path});  // creates the file at the current schema
     }
-    open();
-    int v = version();
-    if (v < kSchemaVersion && !read_only) {
-        // The station store checks, migrates and recovers crashed runs at its open.
-        close();
-        { SqliteStore migrate({sqlite_path}); }
-        open();
-        v = version();
-    }
-    if (v != kSchemaVersion) {
-        close();
-        throw StoreError(QStringLiteral("database '%1' has schema version %2, this build reads %3%4")
-                             .arg(sqlite_path).arg(v).arg(kSchemaVersion)
-                             .arg(v < kSchemaVersion ? QStringLiteral(" (open it once for writing to migrate)")
-                                                     : QStringLiteral(" (use a newer imualign)")));
-    }
-    if (!read_only) {
-        run(impl_->db, QStringLiteral("open audit log"), QStringLiteral("PRAGMA synchronous = FULL"));
-        run(impl_->db, QStringLiteral("open audit log"), QStringLiteral("PRAGMA foreign_keys = ON"));
-    }
+    impl_->side = std::make_unique<SideConnection>(sqlite_path, read_only, QStringLiteral("imualign-audit"), QStringLiteral("audit log"));
 }
 
-StationAudit::~StationAudit()
-{
-    impl_->db.close();
-    impl_->db = QSqlDatabase();
-    QSqlDatabase::removeDatabase(impl_->connection);
-}
+StationAudit::~StationAudit() = default;
 
 void StationAudit::addUser(const QString &name, const QString &role, const QString &password, const QString &actor)
 {
@@ -128,15 +84,15 @@ void StationAudit::addUser(const QString &name, const QString &role, const QStri
     checkPassword(password);
     const PasswordHash h = hashPassword(password);
     const QString what = QStringLiteral("add user %1").arg(name);
-    Transaction t(impl_->db, what);
+    Transaction t(impl_->side->db(), what);
     if (user(name))
         throw UserInputError(QStringLiteral("user '%1' exists already in %2 (imualign db user passwd changes the password)")
                                  .arg(name, path_));
     const QString now = isoUtc(QDateTime::currentDateTimeUtc());
-    run(impl_->db, what,
+    run(impl_->side->db(), what,
         QStringLiteral("INSERT INTO users (%1) VALUES (?, ?, ?, ?, ?, ?, ?, ?)").arg(kUserColumns),
         {name, role, kPasswordAlgorithm, h.iterations, h.salt, h.hash, now, now});
-    insertEvent(impl_->db, audit::kUserAdd, actor, QStringLiteral("user '%1' added with role %2").arg(name, role));
+    insertEvent(impl_->side->db(), audit::kUserAdd, actor, QStringLiteral("user '%1' added with role %2").arg(name, role));
     t.commit();
 }
 
@@ -145,20 +101,20 @@ void StationAudit::setPassword(const QString &name, const QString &password, con
     checkPassword(password);
     const PasswordHash h = hashPassword(password);
     const QString what = QStringLiteral("change the password of %1").arg(name);
-    Transaction t(impl_->db, what);
+    Transaction t(impl_->side->db(), what);
     const auto u = user(name);
     if (!u)
         throw UserInputError(QStringLiteral("no user '%1' in %2 (imualign db user add creates one)").arg(name.left(80), path_));
-    run(impl_->db, what,
+    run(impl_->side->db(), what,
         QStringLiteral("UPDATE users SET algorithm = ?, iterations = ?, salt = ?, hash = ?, password_changed_utc = ? WHERE name = ?"),
         {kPasswordAlgorithm, h.iterations, h.salt, h.hash, isoUtc(QDateTime::currentDateTimeUtc()), u->name});
-    insertEvent(impl_->db, audit::kUserPassword, actor, QStringLiteral("password of user '%1' changed").arg(u->name));
+    insertEvent(impl_->side->db(), audit::kUserPassword, actor, QStringLiteral("password of user '%1' changed").arg(u->name));
     t.commit();
 }
 
 std::optional<UserRecord> StationAudit::user(const QString &name) const
 {
-    QSqlQuery q = run(impl_->db, QStringLiteral("read user"),
+    QSqlQuery q = run(impl_->side->db(), QStringLiteral("read user"),
                       QStringLiteral("SELECT %1 FROM users WHERE name = ? COLLATE NOCASE").arg(kUserColumns), {name});
     if (!q.next())
         return std::nullopt;
@@ -167,7 +123,7 @@ std::optional<UserRecord> StationAudit::user(const QString &name) const
 
 std::vector<UserRecord> StationAudit::users() const
 {
-    QSqlQuery q = run(impl_->db, QStringLiteral("list users"),
+    QSqlQuery q = run(impl_->side->db(), QStringLiteral("list users"),
                       QStringLiteral("SELECT %1 FROM users ORDER BY name COLLATE NOCASE").arg(kUserColumns));
     std::vector<UserRecord> out;
     while (q.next())
@@ -199,15 +155,15 @@ StationAudit::SignInResult StationAudit::signIn(const QString &name, const QStri
 
 void StationAudit::log(const QString &kind, const QString &actor, const QString &message)
 {
-    Transaction t(impl_->db, QStringLiteral("log %1").arg(kind));
-    insertEvent(impl_->db, kind, actor, message);
+    Transaction t(impl_->side->db(), QStringLiteral("log %1").arg(kind));
+    insertEvent(impl_->side->db(), kind, actor, message);
     t.commit();
 }
 
 void StationAudit::recordChange(const QString &kind, const QString &actor, const QString &message, const std::function<void()> &apply)
 {
-    Transaction t(impl_->db, QStringLiteral("log %1").arg(kind));
-    insertEvent(impl_->db, kind, actor, message);
+    Transaction t(impl_->side->db(), QStringLiteral("log %1").arg(kind));
+    insertEvent(impl_->side->db(), kind, actor, message);
     apply();  // throwing: the transaction rolls back on the way out
     t.commit();
 }
@@ -222,7 +178,7 @@ std::vector<AuditEntry> StationAudit::recent(int limit) const
         binds << k;
     }
     binds << limit;
-    QSqlQuery q = run(impl_->db, QStringLiteral("read audit log"),
+    QSqlQuery q = run(impl_->side->db(), QStringLiteral("read audit log"),
                       QStringLiteral("SELECT id, time_utc, kind, actor, message FROM events WHERE run_id IS NULL AND kind IN (%1) "
                                      "ORDER BY id DESC LIMIT ?").arg(marks),
                       binds);
