@@ -99,10 +99,7 @@ BudgetForm::BudgetForm(QWidget *parent) : QWidget(parent)
 
     QVBoxLayout *in_body = nullptr;
     f.inputs->addWidget(enginePanel(tr("Mounting"), in_body, this));
-    auto *grid = new QGridLayout;
-    grid->setHorizontalSpacing(10);
-    grid->setVerticalSpacing(2);
-    in_body->addLayout(grid);
+    auto *grid = addFieldGrid(in_body);
     auto add = [&](int row, const QString &name, const QString &unit, NumberDomain d, const QString &key) {
         fields_.push_back(std::make_unique<NumberField>(grid, row, name, unit, d, key, QString(), this));
     };

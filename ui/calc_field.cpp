@@ -195,6 +195,15 @@ void ResponsiveRow::resizeEvent(QResizeEvent *event)
     QWidget::resizeEvent(event);
 }
 
+QGridLayout *addFieldGrid(QVBoxLayout *body)
+{
+    auto *grid = new QGridLayout;
+    grid->setHorizontalSpacing(10);
+    grid->setVerticalSpacing(2);
+    body->addLayout(grid);
+    return grid;
+}
+
 FormLayout makeFormLayout(QWidget *form, const QString &title, const QString &subtitle, const QString &example_text,
                           const QString &example_key)
 {

@@ -99,6 +99,9 @@ struct FormLayout {
     QVBoxLayout *results = nullptr;
     QPushButton *example = nullptr;
 };
+// A grid of NumberFields (label, edit, unit, error rows) appended to a panel's body.
+QGridLayout *addFieldGrid(QVBoxLayout *body);
+
 FormLayout makeFormLayout(QWidget *form, const QString &title, const QString &subtitle, const QString &example_text,
                           const QString &example_key);
 

@@ -63,10 +63,7 @@ PlanForm::PlanForm(QWidget *parent) : QWidget(parent)
 
     QVBoxLayout *g_body = nullptr;
     f.inputs->addWidget(enginePanel(tr("Goal"), g_body, this));
-    auto *grid = new QGridLayout;
-    grid->setHorizontalSpacing(10);
-    grid->setVerticalSpacing(2);
-    g_body->addLayout(grid);
+    auto *grid = addFieldGrid(g_body);
     fields_.push_back(std::make_unique<NumberField>(grid, 0, tr("Table rate \u03c9_TR"), tr("deg/s"), NumberDomain::Positive,
                                                     QStringLiteral("rate-dps"), QString(), this));
     fields_.push_back(std::make_unique<NumberField>(grid, 1, tr("Alignment accuracy goal \u03a8_T"), tr("deg"),
@@ -85,11 +82,8 @@ PlanForm::PlanForm(QWidget *parent) : QWidget(parent)
     group->addButton(use_arw_);
     group->addButton(use_curve_);
     n_body->addWidget(use_arw_);
-    auto *agrid = new QGridLayout;
-    agrid->setHorizontalSpacing(10);
-    agrid->setVerticalSpacing(2);
+    auto *agrid = addFieldGrid(n_body);
     agrid->setContentsMargins(24, 0, 0, 0);
-    n_body->addLayout(agrid);
     fields_.push_back(std::make_unique<NumberField>(agrid, 0, tr("Angle random walk N"), tr("deg/\u221ah"),
                                                     NumberDomain::Positive, QStringLiteral("arw-deg-per-rt-h"), QString(), this));
     agrid->setColumnStretch(0, 1);

@@ -51,10 +51,7 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
 
     QVBoxLayout *m_body = nullptr;
     f.inputs->addWidget(enginePanel(tr("Maneuver"), m_body, this));
-    auto *mgrid = new QGridLayout;
-    mgrid->setHorizontalSpacing(10);
-    mgrid->setVerticalSpacing(2);
-    m_body->addLayout(mgrid);
+    auto *mgrid = addFieldGrid(m_body);
     for (int j = 0; j < 3; ++j)
         maneuver_.push_back(std::make_unique<NumberField>(
             mgrid, j, tr("Rotation about global %1, \u03b8%1\u03c9").arg(QChar(kAxes[j])), tr("deg"), NumberDomain::Any,
@@ -76,10 +73,7 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
     gyros_error_->setObjectName(QStringLiteral("gyrosError"));
     gyros_error_->hide();
     e_body->addWidget(gyros_error_);
-    auto *egrid = new QGridLayout;
-    egrid->setHorizontalSpacing(10);
-    egrid->setVerticalSpacing(2);
-    e_body->addLayout(egrid);
+    auto *egrid = addFieldGrid(e_body);
     for (int i = 0; i < 3; ++i)
         max_error_.push_back(std::make_unique<NumberField>(
             egrid, i, tr("Allowed error of gyro %1, e%1").arg(QChar(kAxes[i])), tr("deg"), NumberDomain::Positive,
