@@ -11,6 +11,8 @@
 #include "imualign/ui/calculators_page.h"
 #include "imualign/ui/noise_page.h"
 
+#include "render_support.h"
+
 #include <QApplication>
 #include <QCheckBox>
 #include <QLineEdit>
@@ -21,14 +23,12 @@
 
 int main(int argc, char **argv)
 {
-    qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? QByteArray("offscreen") : qgetenv("QT_QPA_PLATFORM"));
+    imualign::test::renderOffscreenByDefault();
     QApplication app(argc, argv);
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: render_calculator_screenshots OUT_DIR\n");
+    const std::optional<QDir> out_dir = imualign::test::renderOutputDir(argc, argv, "render_calculator_screenshots");
+    if (!out_dir)
         return 2;
-    }
-    const QDir out(QString::fromLocal8Bit(argv[1]));
-    QDir().mkpath(out.path());
+    const QDir &out = *out_dir;
 
     using imualign::ui::CalculatorsPage;
     CalculatorsPage page;

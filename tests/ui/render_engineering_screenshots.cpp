@@ -16,6 +16,8 @@
 #include "imualign/ui/profile_page.h"
 #include "imualign/ui/station_page.h"
 
+#include "render_support.h"
+
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
@@ -50,18 +52,16 @@ bool grab(QWidget &w, const QDir &out, const char *name)
 
 int main(int argc, char **argv)
 {
-    qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? QByteArray("offscreen") : qgetenv("QT_QPA_PLATFORM"));
+    imualign::test::renderOffscreenByDefault();
     QApplication app(argc, argv);
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: render_engineering_screenshots OUT_DIR\n");
+    const std::optional<QDir> out_dir = imualign::test::renderOutputDir(argc, argv, "render_engineering_screenshots");
+    if (!out_dir)
         return 2;
-    }
     QStandardPaths::setTestModeEnabled(true);  // the QSettings written here are not the user's
     QCoreApplication::setOrganizationName(QStringLiteral("imualign-render"));
     QCoreApplication::setApplicationName(QStringLiteral("render_engineering_screenshots"));
     QSettings().clear();
-    const QDir out(QString::fromLocal8Bit(argv[1]));
-    QDir().mkpath(out.path());
+    const QDir &out = *out_dir;
     QTemporaryDir tmp;
     const QString db = tmp.filePath(QStringLiteral("results.sqlite"));
     imualign::db::StationAudit(db).addUser(QStringLiteral("m.keller"), imualign::db::kRoleEngineer, QStringLiteral("render-only-pass"),

@@ -8,6 +8,8 @@
 
 #include "imualign/ui/history_view.h"
 
+#include "render_support.h"
+
 #include <QApplication>
 #include <QDeadlineTimer>
 #include <QTemporaryDir>
@@ -18,31 +20,16 @@
 
 using imualign::test::RunSpec;
 
-namespace {
-
-bool waitFor(const std::function<bool()> &done, int ms)
-{
-    QDeadlineTimer deadline(ms);
-    while (!done()) {
-        if (deadline.hasExpired())
-            return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    }
-    return true;
-}
-
-}  // namespace
+using imualign::test::waitFor;
 
 int main(int argc, char **argv)
 {
-    qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? QByteArray("offscreen") : qgetenv("QT_QPA_PLATFORM"));
+    imualign::test::renderOffscreenByDefault();
     QApplication app(argc, argv);
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: render_history_screenshot OUT_DIR\n");
+    const std::optional<QDir> out_dir = imualign::test::renderOutputDir(argc, argv, "render_history_screenshot");
+    if (!out_dir)
         return 2;
-    }
-    const QDir out(QString::fromLocal8Bit(argv[1]));
-    QDir().mkpath(out.path());
+    const QDir &out = *out_dir;
     QTemporaryDir tmp;
     const QString db = tmp.filePath(QStringLiteral("results.sqlite"));
 

@@ -6,6 +6,8 @@
 // both verdicts. Used by scripts/screenshots for docs/screenshots/.
 #include "imualign/ui/operator_view.h"
 
+#include "render_support.h"
+
 #include <QApplication>
 #include <QDeadlineTimer>
 #include <QDir>
@@ -18,31 +20,16 @@
 #include <cstdio>
 #include <functional>
 
-namespace {
-
-bool waitFor(const std::function<bool()> &done, int ms)
-{
-    QDeadlineTimer deadline(ms);
-    while (!done()) {
-        if (deadline.hasExpired())
-            return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    }
-    return true;
-}
-
-}  // namespace
+using imualign::test::waitFor;
 
 int main(int argc, char **argv)
 {
-    qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? QByteArray("offscreen") : qgetenv("QT_QPA_PLATFORM"));
+    imualign::test::renderOffscreenByDefault();
     QApplication app(argc, argv);
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: render_operator_screenshots OUT_DIR\n");
+    const std::optional<QDir> out_dir = imualign::test::renderOutputDir(argc, argv, "render_operator_screenshots");
+    if (!out_dir)
         return 2;
-    }
-    const QDir out(QString::fromLocal8Bit(argv[1]));
-    QDir().mkpath(out.path());
+    const QDir &out = *out_dir;
     QTemporaryDir tmp;
     imualign::ui::OperatorViewOptions o;
     o.profile = QStringLiteral("short");
