@@ -27,13 +27,14 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Sql SerialPort Test)
 
-set(CMAKE_AUTOMOC ON)
-
 enable_testing()
 
+# In dependency order: each folder uses only those above it
+# (docs/architecture.md). app holds the application libraries (station,
+# report) and the non-GUI executables; ui holds the widgets and imualign-gui.
 add_subdirectory(core)
-add_subdirectory(db)
 add_subdirectory(devices)
+add_subdirectory(db)
 add_subdirectory(app)
 add_subdirectory(ui)
 add_subdirectory(tests)

@@ -17,16 +17,16 @@ add_library(core STATIC
   allan_taus.cpp
   allan_noise.cpp
   allan_io.cpp
-  table_model.cpp
-  sim_physics.cpp
   profile.cpp
   run_analysis.cpp
   run_engine.cpp
   run_engine_steps.cpp
-  virtual_rig.cpp
 )
 add_library(imualign::core ALIAS core)
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads Qt6::Core)
 target_compile_features(core PUBLIC cxx_std_20)
+
+# The simulated station's physics and the virtual rig: not in production code.
+add_subdirectory(sim)

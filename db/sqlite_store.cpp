@@ -551,4 +551,12 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
     t.commit();
 }
 
+std::unique_ptr<ResultsStore> openStationStore(const QString &path, bool read_only)
+{
+    SqliteOptions o;
+    o.path = path;
+    o.read_only = read_only;
+    return std::make_unique<SqliteStore>(o);
+}
+
 }  // namespace imualign::db

@@ -1,7 +1,6 @@
 # devices: adapters behind the station's ports. The libmodbus rate-table
-# driver with its register-map loader, the station configuration, and the
-# simulated controller's server (devices/sim), the serial IMU readers and
-# the raw recorder. QtCore and QtSerialPort: no widgets.
+# driver with its register-map loader, the station configuration, the serial
+# IMU readers and the raw recorder (the simulator's devices are devices/sim). QtCore and QtSerialPort: no widgets.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)
 
@@ -13,13 +12,10 @@ add_library(devices STATIC
   modbus_rate_table.cpp
   include/imualign/devices/modbus_rate_table.h
   station_config.cpp
-  sim/sim_controller.cpp
-  sim/sim_controller_registers.cpp
-  sim/sim_imus.cpp
   recording.cpp
   imu_reader.cpp
   include/imualign/devices/imu_reader.h
-  run_ports.cpp
+  port_adapters.cpp
   live_trace.cpp
   run_manifest.cpp
 )
@@ -31,3 +27,6 @@ add_library(imualign::devices ALIAS devices)
 target_include_directories(devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(devices PUBLIC imualign::core Qt6::Core PRIVATE Qt6::SerialPort PkgConfig::MODBUS util)
 target_compile_features(devices PUBLIC cxx_std_20)
+
+# The simulator's devices: not in production code.
+add_subdirectory(sim)

@@ -79,7 +79,7 @@ public slots:
             emit failed(e);
             return;
         }
-        // Line settings may be refused on a pty (PLATFORM_NOTES); the port stays usable.
+        // Line settings may be refused on a pty (a kernel pty refuses parity, 7 data bits, RTS and DTR); the port stays usable.
         port_->setBaudRate(settings_.baud);
         port_->setDataBits(QSerialPort::Data8);
         port_->setParity(QSerialPort::NoParity);

@@ -70,7 +70,10 @@ qt_add_resources(ui ui_orientation
         ${PROJECT_SOURCE_DIR}/resources/orientation/minus-z.png)
 add_library(imualign::ui ALIAS ui)
 target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ui PUBLIC imualign::station Qt6::Widgets)
+# Every library whose headers ui includes is linked here, not reached by accident
+# through another: station (the run session), core (profiles, analysis), db
+# (records, the outbox, the audit log), devices (live traces, reader health).
+target_link_libraries(ui PUBLIC imualign::station imualign::core imualign::db imualign::devices Qt6::Widgets)
 # The planner form's built-in model curves (resources/examples), compiled in.
 qt_add_resources(ui ui_example_curves
   PREFIX /imualign
@@ -81,3 +84,12 @@ qt_add_resources(ui ui_example_curves
 target_link_libraries(ui PRIVATE imualign::report)
 # The device-settings page lists the system's serial ports.
 target_link_libraries(ui PRIVATE Qt6::SerialPort)
+
+# imualign-gui: the operator's window (Qt Widgets); a thin main over ui.
+add_executable(imualign-gui gui_main.cpp)
+target_compile_definitions(imualign-gui PRIVATE
+  IMUALIGN_VERSION="${PROJECT_VERSION}"
+  IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
+target_link_libraries(imualign-gui PRIVATE imualign::ui Qt6::Widgets)
+# The GUI's simulated stations start imualign-sim from the same bin/ folder.
+add_dependencies(imualign-gui imualign-sim)

@@ -15,6 +15,7 @@ namespace imualign::ui {
 namespace {
 
 constexpr double kLeft = 78, kRight = 230, kTop = 40, kBottom = 56;
+const QColor kInk(0x24, 0x3b, 0x53), kMuted(0x62, 0x7d, 0x98), kRule(0xc5, 0xcf, 0xdb), kLight(0xec, 0xef, 0xf3);
 
 bool usable(const DevPoint &p) { return p.dev > 0 && std::isfinite(p.dev) && p.tau_s > 0 && p.n >= 2; }
 
@@ -177,12 +178,11 @@ void AllanPlot::paintEvent(QPaintEvent *)
     p.setBrush(Qt::white);
     p.drawRoundedRect(box, 10, 10);
 
-    const QColor ink(0x24, 0x3b, 0x53), muted(0x62, 0x7d, 0x98), rule(0xc5, 0xcf, 0xdb), light(0xec, 0xef, 0xf3);
     QFont base = font();
     base.setPixelSize(13);
     p.setFont(base);
-    const Axes a = axes();
-    if (!a.valid) {
+    const Frame f{axes(), plotRect()};
+    if (!f.a.valid) {
         QFont big = base;
         big.setPixelSize(20);
         big.setBold(true);
@@ -191,65 +191,78 @@ void AllanPlot::paintEvent(QPaintEvent *)
         p.drawText(box, Qt::AlignCenter | Qt::TextWordWrap, empty_message_);
         return;
     }
-    const QRectF plot = plotRect();
-    auto X = [&](double tau) { return plot.left() + (std::log10(tau) - a.lx0) / (a.lx1 - a.lx0) * plot.width(); };
-    auto Y = [&](double d) { return plot.bottom() - (std::log10(d) - a.ly0) / (a.ly1 - a.ly0) * plot.height(); };
-
     if (!title_.isEmpty()) {
         QFont tf = base;
         tf.setPixelSize(15);
         tf.setBold(true);
         p.setFont(tf);
-        p.setPen(ink);
-        p.drawText(QRectF(plot.left(), 8, plot.width(), 24), Qt::AlignLeft | Qt::AlignVCenter, title_);
+        p.setPen(kInk);
+        p.drawText(QRectF(f.plot.left(), 8, f.plot.width(), 24), Qt::AlignLeft | Qt::AlignVCenter, title_);
         p.setFont(base);
     }
+    paintGrid(p, f);
+    p.save();
+    p.setClipRect(f.plot.adjusted(-1, -1, 1, 1));
+    paintModels(p, f);
+    paintSeries(p, f);
+    paintMarkers(p, f);
+    p.restore();
+    paintLegend(p, f.plot, base);
+}
 
+double AllanPlot::Frame::x(double tau) const { return plot.left() + (std::log10(tau) - a.lx0) / (a.lx1 - a.lx0) * plot.width(); }
+double AllanPlot::Frame::y(double d) const { return plot.bottom() - (std::log10(d) - a.ly0) / (a.ly1 - a.ly0) * plot.height(); }
+
+// Decades solid, 2..9 light; the frame, the decade labels and the axis titles.
+void AllanPlot::paintGrid(QPainter &p, const Frame &f) const
+{
     // Grid: decades solid, 2..9 light.
-    for (double e = a.lx0; e <= a.lx1 + 1e-9; ++e)
+    for (double e = f.a.lx0; e <= f.a.lx1 + 1e-9; ++e)
         for (int k = 1; k < 10; ++k) {
             const double v = std::pow(10.0, e) * k;
-            if (std::log10(v) > a.lx1 + 1e-9)
+            if (std::log10(v) > f.a.lx1 + 1e-9)
                 break;
-            p.setPen(QPen(k == 1 ? rule : light, 1));
-            p.drawLine(QPointF(X(v), plot.top()), QPointF(X(v), plot.bottom()));
+            p.setPen(QPen(k == 1 ? kRule : kLight, 1));
+            p.drawLine(QPointF(f.x(v), f.plot.top()), QPointF(f.x(v), f.plot.bottom()));
         }
-    for (double e = a.ly0; e <= a.ly1 + 1e-9; ++e)
+    for (double e = f.a.ly0; e <= f.a.ly1 + 1e-9; ++e)
         for (int k = 1; k < 10; ++k) {
             const double v = std::pow(10.0, e) * k;
-            if (std::log10(v) > a.ly1 + 1e-9)
+            if (std::log10(v) > f.a.ly1 + 1e-9)
                 break;
-            p.setPen(QPen(k == 1 ? rule : light, 1));
-            p.drawLine(QPointF(plot.left(), Y(v)), QPointF(plot.right(), Y(v)));
+            p.setPen(QPen(k == 1 ? kRule : kLight, 1));
+            p.drawLine(QPointF(f.plot.left(), f.y(v)), QPointF(f.plot.right(), f.y(v)));
         }
-    p.setPen(QPen(ink, 1));
+    p.setPen(QPen(kInk, 1));
     p.setBrush(Qt::NoBrush);
-    p.drawRect(plot);
-    p.setPen(ink);
-    for (double e = a.lx0; e <= a.lx1 + 1e-9; ++e)
-        p.drawText(QRectF(X(std::pow(10.0, e)) - 40, plot.bottom() + 4, 80, 18), Qt::AlignHCenter | Qt::AlignTop, decadeLabel(e));
-    for (double e = a.ly0; e <= a.ly1 + 1e-9; ++e)
-        p.drawText(QRectF(4, Y(std::pow(10.0, e)) - 9, kLeft - 10, 18), Qt::AlignRight | Qt::AlignVCenter, decadeLabel(e));
-    p.setPen(muted);
-    p.drawText(QRectF(plot.left(), plot.bottom() + 24, plot.width(), 20), Qt::AlignHCenter | Qt::AlignTop,
+    p.drawRect(f.plot);
+    p.setPen(kInk);
+    for (double e = f.a.lx0; e <= f.a.lx1 + 1e-9; ++e)
+        p.drawText(QRectF(f.x(std::pow(10.0, e)) - 40, f.plot.bottom() + 4, 80, 18), Qt::AlignHCenter | Qt::AlignTop, decadeLabel(e));
+    for (double e = f.a.ly0; e <= f.a.ly1 + 1e-9; ++e)
+        p.drawText(QRectF(4, f.y(std::pow(10.0, e)) - 9, kLeft - 10, 18), Qt::AlignRight | Qt::AlignVCenter, decadeLabel(e));
+    p.setPen(kMuted);
+    p.drawText(QRectF(f.plot.left(), f.plot.bottom() + 24, f.plot.width(), 20), Qt::AlignHCenter | Qt::AlignTop,
                tr("averaging time \u03c4 (s)"));
     p.save();
-    p.translate(16, plot.center().y());
+    p.translate(16, f.plot.center().y());
     p.rotate(-90);
-    p.drawText(QRectF(-plot.height() / 2, -10, plot.height(), 20), Qt::AlignCenter, tr("Allan deviation (deg/s)"));
+    p.drawText(QRectF(-f.plot.height() / 2, -10, f.plot.height(), 20), Qt::AlignCenter, tr("Allan deviation (deg/s)"));
     p.restore();
+}
 
-    p.save();
-    p.setClipRect(plot.adjusted(-1, -1, 1, 1));
+// The fitted noise terms (dashed) and their sum (dotted), under the measured curves.
+void AllanPlot::paintModels(QPainter &p, const Frame &f) const
+{
     const double c2 = 2 * std::log(2.0) / std::numbers::pi;
     auto modelPath = [&](const std::function<double(double)> &fn) {
         QPainterPath path;
         for (int i = 0; i <= 240; ++i) {
-            const double tau = std::pow(10.0, a.lx0 + (a.lx1 - a.lx0) * i / 240.0);
+            const double tau = std::pow(10.0, f.a.lx0 + (f.a.lx1 - f.a.lx0) * i / 240.0);
             const double d = fn(tau);
             if (!(d > 0) || !std::isfinite(d))
                 continue;
-            const QPointF q(X(tau), Y(d));
+            const QPointF q(f.x(tau), f.y(d));
             if (path.elementCount() == 0)
                 path.moveTo(q);
             else
@@ -278,11 +291,16 @@ void AllanPlot::paintEvent(QPaintEvent *)
                              fit.r_dps_per_s * fit.r_dps_per_s * t * t / 2);
         }));
     }
+}
+
+// The noise limits, then each series' curve with its confidence bars and dots.
+void AllanPlot::paintSeries(QPainter &p, const Frame &f) const
+{
     for (const AllanLevel &l : levels_) {
         p.setPen(QPen(QColor(0xc6, 0x28, 0x28), 1.6, Qt::DashDotLine));
-        p.drawLine(QPointF(plot.left(), Y(l.dev_dps)), QPointF(plot.right(), Y(l.dev_dps)));
+        p.drawLine(QPointF(f.plot.left(), f.y(l.dev_dps)), QPointF(f.plot.right(), f.y(l.dev_dps)));
         p.setPen(QColor(0xc6, 0x28, 0x28));
-        p.drawText(QRectF(plot.left() + 8, Y(l.dev_dps) - 20, plot.width() - 16, 18), Qt::AlignLeft | Qt::AlignBottom, l.label);
+        p.drawText(QRectF(f.plot.left() + 8, f.y(l.dev_dps) - 20, f.plot.width() - 16, 18), Qt::AlignLeft | Qt::AlignBottom, l.label);
     }
     for (const AllanSeries &s : series_) {
         QPainterPath path;
@@ -290,14 +308,14 @@ void AllanPlot::paintEvent(QPaintEvent *)
         for (const DevPoint &pt : s.points) {
             if (!usable(pt))
                 continue;
-            const QPointF q(X(pt.tau_s), Y(pt.dev));
+            const QPointF q(f.x(pt.tau_s), f.y(pt.dev));
             path.elementCount() == 0 ? path.moveTo(q) : path.lineTo(q);
             dots.push_back(q);
             if (!s.line_only && pt.ci_lo > 0 && pt.ci_hi > pt.ci_lo) {
                 QColor bc = s.color;
                 bc.setAlpha(170);
                 p.setPen(QPen(bc, 1.2));
-                const double x = q.x(), y0 = Y(pt.ci_lo), y1 = Y(pt.ci_hi);
+                const double x = q.x(), y0 = f.y(pt.ci_lo), y1 = f.y(pt.ci_hi);
                 p.drawLine(QPointF(x, y0), QPointF(x, y1));
                 p.drawLine(QPointF(x - 3.5, y0), QPointF(x + 3.5, y0));
                 p.drawLine(QPointF(x - 3.5, y1), QPointF(x + 3.5, y1));
@@ -313,22 +331,26 @@ void AllanPlot::paintEvent(QPaintEvent *)
                 p.drawEllipse(q, 3.2, 3.2);
         }
     }
-    // Markers: a dashed vertical line each, its label in a box near the top,
-    // stepped down when two would overlap.
+}
+
+// A dashed vertical line per marker, its label in a box near the top,
+// stepped down when two would overlap.
+void AllanPlot::paintMarkers(QPainter &p, const Frame &f) const
+{
     const std::vector<double> xs = markerXs();
     double last_right = -1e9;
     int level = 0;
     for (std::size_t i = 0; i < markers_.size(); ++i) {
         const double x = xs[i];
         p.setPen(QPen(markerColor(), 2, Qt::DashLine));
-        p.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+        p.drawLine(QPointF(x, f.plot.top()), QPointF(x, f.plot.bottom()));
         const QString text = markers_[i].label;
         const double w = p.fontMetrics().horizontalAdvance(text) + 12;
         level = (x + 4 < last_right) ? level + 1 : 0;
         double bx = x + 4;
-        if (bx + w > plot.right())
+        if (bx + w > f.plot.right())
             bx = x - 4 - w;
-        const QRectF lb(bx, plot.top() + 6 + level * 24, w, 20);
+        const QRectF lb(bx, f.plot.top() + 6 + level * 24, w, 20);
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(255, 255, 255, 230));
         p.drawRoundedRect(lb, 4, 4);
@@ -336,9 +358,11 @@ void AllanPlot::paintEvent(QPaintEvent *)
         p.drawText(lb, Qt::AlignCenter, text);
         last_right = std::max(last_right, lb.right());
     }
-    p.restore();
+}
 
-    // Legend, right of the plot.
+// The legend, right of the plot.
+void AllanPlot::paintLegend(QPainter &p, const QRectF &plot, const QFont &base) const
+{
     const double lx = plot.right() + 16;
     double ly = plot.top();
     QFont bold = base;
@@ -355,12 +379,12 @@ void AllanPlot::paintEvent(QPaintEvent *)
             p.setBrush(Qt::NoBrush);
         }
         p.setFont(bold);
-        p.setPen(ink);
+        p.setPen(kInk);
         p.drawText(QRectF(lx + 26, ly, kRight - 44, 18), Qt::AlignLeft | Qt::AlignVCenter, s.label);
         ly += 19;
         if (!s.detail.isEmpty()) {
             p.setFont(small);
-            p.setPen(muted);
+            p.setPen(kMuted);
             const QRectF dr(lx + 26, ly, kRight - 44, 34);
             p.drawText(dr, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s.detail);
             ly += p.fontMetrics().boundingRect(dr.toRect(), Qt::AlignLeft | Qt::TextWordWrap, s.detail).height();
@@ -371,7 +395,7 @@ void AllanPlot::paintEvent(QPaintEvent *)
     auto legendLine = [&](const QPen &pen, const QString &text) {
         p.setPen(pen);
         p.drawLine(QPointF(lx, ly + 8), QPointF(lx + 18, ly + 8));
-        p.setPen(muted);
+        p.setPen(kMuted);
         const QRectF r(lx + 26, ly, kRight - 44, 34);
         p.drawText(r, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, text);
         ly += std::max(18, p.fontMetrics().boundingRect(r.toRect(), Qt::AlignLeft | Qt::TextWordWrap, text).height()) + 6;
@@ -382,15 +406,15 @@ void AllanPlot::paintEvent(QPaintEvent *)
         any_bars = any_bars || !s.line_only;
     }
     if (any_fit) {
-        legendLine(QPen(muted, 1.3, Qt::DashLine), tr("fitted terms: ARW, bias instability, RRW"));
-        legendLine(QPen(muted, 1.6, Qt::DotLine), tr("fitted model (sum)"));
+        legendLine(QPen(kMuted, 1.3, Qt::DashLine), tr("fitted terms: ARW, bias instability, RRW"));
+        legendLine(QPen(kMuted, 1.6, Qt::DotLine), tr("fitted model (sum)"));
     }
     if (!markers_.empty())
         legendLine(QPen(markerColor(), 2, Qt::DashLine), tr("averaging time"));
     if (!levels_.empty())
         legendLine(QPen(QColor(0xc6, 0x28, 0x28), 1.6, Qt::DashDotLine), tr("noise limit"));
     if (any_bars) {
-        p.setPen(muted);
+        p.setPen(kMuted);
         p.drawText(QRectF(lx, ly, kRight - 28, 34), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
                    tr("bars: 68.3 % confidence interval"));
     }

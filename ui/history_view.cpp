@@ -5,7 +5,7 @@
 #include "imualign/ui/run_list_loader.h"
 #include "imualign/ui/run_list_model.h"
 
-#include "imualign/db/sqlite_store.h"
+#include "imualign/db/results_store.h"
 #include "imualign/station/station_session.h"
 
 #include <QCheckBox>
@@ -34,12 +34,9 @@ namespace {
 
 // Reads open the file read-only for as long as they take: no lock held
 // between refreshes, and a missing file is a message rather than a new database.
-std::unique_ptr<db::SqliteStore> openReadOnly(const QString &path)
+std::unique_ptr<db::ResultsStore> openReadOnly(const QString &path)
 {
-    db::SqliteOptions o;
-    o.path = path;
-    o.read_only = true;
-    return std::make_unique<db::SqliteStore>(o);
+    return db::openStationStore(path, /*read_only=*/true);
 }
 
 QFrame *panel(QWidget *parent)
@@ -85,8 +82,28 @@ void HistoryView::buildUi()
     auto *root = new QVBoxLayout(this);
     root->setContentsMargins(20, 14, 20, 16);
     root->setSpacing(10);
+    root->addLayout(buildHeader());
+    root->addWidget(buildFilters());
+    root->addWidget(buildBanner());
 
-    // ---- header: the title, where the runs come from, refresh ----
+    // ---- the runs | the selected run ----
+    auto *split = new QSplitter(Qt::Horizontal, this);
+    split->setObjectName(QStringLiteral("historySplit"));
+    split->setChildrenCollapsible(false);
+    QWidget *left = buildRunList(split);
+    QWidget *right = buildRunPanel(split);
+    split->addWidget(left);
+    split->addWidget(right);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
+    split->setSizes({672, 568});
+    root->addWidget(split, 1);
+
+    connectUi();
+}
+
+QLayout *HistoryView::buildHeader()
+{
     auto *header = new QHBoxLayout;
     header->setSpacing(14);
     auto *title = new QLabel(tr("Run history"), this);
@@ -101,9 +118,12 @@ void HistoryView::buildUi()
     refresh_->setObjectName(QStringLiteral("refresh"));
     refresh_->setShortcut(QKeySequence::Refresh);
     header->addWidget(refresh_);
-    root->addLayout(header);
+    return header;
 
-    // ---- filters ----
+}
+
+QWidget *HistoryView::buildFilters()
+{
     auto *filters = panel(this);
     auto *fl = new QHBoxLayout(filters);
     fl->setContentsMargins(14, 10, 14, 10);
@@ -157,9 +177,12 @@ void HistoryView::buildUi()
     station_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     fl->addWidget(station_);
     fl->addStretch(1);
-    root->addWidget(filters);
+    return filters;
 
-    // ---- banner ----
+}
+
+QWidget *HistoryView::buildBanner()
+{
     banner_ = new QFrame(this);
     banner_->setObjectName(QStringLiteral("banner"));
     auto *bl = new QHBoxLayout(banner_);
@@ -174,13 +197,13 @@ void HistoryView::buildUi()
     connect(dismiss, &QPushButton::clicked, this, [this] { showMessage({}, false); });
     bl->addWidget(dismiss, 0, Qt::AlignTop);
     banner_->hide();
-    root->addWidget(banner_);
+    return banner_;
 
-    // ---- the runs | the selected run ----
-    auto *split = new QSplitter(Qt::Horizontal, this);
-    split->setObjectName(QStringLiteral("historySplit"));
-    split->setChildrenCollapsible(false);
-    auto *left = panel(split);
+}
+
+QWidget *HistoryView::buildRunList(QWidget *parent)
+{
+    auto *left = panel(parent);
     auto *ll = new QVBoxLayout(left);
     ll->setContentsMargins(0, 0, 0, 8);
     ll->setSpacing(6);
@@ -211,8 +234,12 @@ void HistoryView::buildUi()
     foot->addWidget(showing_, 1);
     foot->addWidget(more_);
     ll->addLayout(foot);
+    return left;
+}
 
-    auto *right = panel(split);
+QWidget *HistoryView::buildRunPanel(QWidget *parent)
+{
+    auto *right = panel(parent);
     auto *rl = new QVBoxLayout(right);
     rl->setContentsMargins(12, 12, 12, 12);
     rl->setSpacing(8);
@@ -234,13 +261,11 @@ void HistoryView::buildUi()
     actions->addWidget(certificate_);
     actions->addWidget(run_report_);
     rl->addLayout(actions);
-    split->addWidget(left);
-    split->addWidget(right);
-    split->setStretchFactor(0, 1);
-    split->setStretchFactor(1, 1);
-    split->setSizes({672, 568});
-    root->addWidget(split, 1);
+    return right;
+}
 
+void HistoryView::connectUi()
+{
     filter_timer_ = new QTimer(this);
     filter_timer_->setSingleShot(true);
     filter_timer_->setInterval(250);  // typing a serial: one query when the typing pauses

@@ -226,7 +226,7 @@ QString NoisePage::loadRecording(const QString &path, double text_rate_hz)
         } else {
             if (!(text_rate_hz > 0) || !std::isfinite(text_rate_hz))
                 return fail(tr("%1: the sample rate must be > 0 Hz").arg(path));
-            // Text lines gx,gy,gz[,ax,ay,az[,temp]] (README "IMU stream, text lines"),
+            // Text lines gx,gy,gz[,ax,ay,az[,temp]] (docs/formats.md, "IMU stream, text lines"),
             // parsed as `imualign adev` does: errors name path:line.
             SampleColumns c = readSampleColumns(path.toStdString(), {1, 2, 3});
             samples.resize(std::size_t(c.rows));

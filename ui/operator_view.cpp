@@ -19,7 +19,6 @@
 #include <QPixmap>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -122,8 +121,30 @@ void OperatorView::buildUi()
     auto *root = new QVBoxLayout(this);
     root->setContentsMargins(20, 16, 20, 16);
     root->setSpacing(12);
+    root->addLayout(buildHeader());
+    buildBanners(root);
 
-    // ---- header ----
+    // ---- units | steps | devices ----
+    auto *middle = new QHBoxLayout;
+    middle->setSpacing(12);
+    const int n_slots = station_ ? int(station_->config.fixture_slots.size()) : 0;
+    middle->addWidget(buildUnitsPanel(n_slots), 4);
+    middle->addWidget(buildStepsPanel(), 5);
+    devices_ = new DevicePanel(n_slots, options_.backlog_warn_age_s, this);
+    middle->addWidget(devices_, 4);
+    root->addLayout(middle, 0);  // its natural height while the live plots show; all the room otherwise
+    buildLiveAndResults(root);
+
+    resetSteps();
+    refreshDevices();
+    if (!load_error_.isEmpty())
+        showFault(tr("STATION NOT READY"), load_error_);
+    if (!serials_.empty())
+        serials_.front()->setFocus();
+}
+
+QLayout *OperatorView::buildHeader()
+{
     auto *header = new QHBoxLayout;
     auto *titles = new QVBoxLayout;
     auto *title = new QLabel(tr("IMU alignment test"), this);
@@ -140,9 +161,11 @@ void OperatorView::buildUi()
     simulate_->setToolTip(tr("Run against imualign-sim (simulated table and IMUs) instead of the station's devices"));
     simulate_->setChecked(options_.station_path.isEmpty() || options_.station_path == station::kBuiltinStation);
     header->addWidget(simulate_, 0, Qt::AlignTop);
-    root->addLayout(header);
+    return header;
+}
 
-    // ---- banners ----
+void OperatorView::buildBanners(QVBoxLayout *root)
+{
     prompt_banner_ = new QFrame(this);
     prompt_banner_->setObjectName(QStringLiteral("promptBanner"));
     {
@@ -196,16 +219,15 @@ void OperatorView::buildUi()
     }
     fault_banner_->hide();
     root->addWidget(fault_banner_);
+}
 
-    // ---- units | steps | devices ----
-    auto *middle = new QHBoxLayout;
-    middle->setSpacing(12);
+QFrame *OperatorView::buildUnitsPanel(int n_slots)
+{
     QVBoxLayout *units_body = nullptr;
     QFrame *units = operatorPanel(tr("Units on the fixture"), units_body, this);
     auto *grid = new QGridLayout;
     grid->setHorizontalSpacing(10);
     grid->setVerticalSpacing(2);
-    const int n_slots = station_ ? int(station_->config.fixture_slots.size()) : 0;
     for (int k = 0; k < n_slots; ++k) {
         auto *label = new QLabel(tr("Slot %1").arg(k + 1), units);
         label->setObjectName(QStringLiteral("slotLabel"));
@@ -241,8 +263,11 @@ void OperatorView::buildUi()
     units_body->addLayout(buttons);
     connect(start_, &QPushButton::clicked, this, &OperatorView::onStart);
     connect(abort_, &QPushButton::clicked, this, [this] { controller_.abort(tr("aborted by the operator")); });
-    middle->addWidget(units, 4);
+    return units;
+}
 
+QFrame *OperatorView::buildStepsPanel()
+{
     QVBoxLayout *steps_body = nullptr;
     QFrame *steps = operatorPanel(tr("Steps"), steps_body, this);
     steps_ = new StepList(steps);
@@ -260,12 +285,11 @@ void OperatorView::buildUi()
     below->addWidget(time_left_, 1);
     below->addWidget(state_);
     steps_body->addLayout(below);
-    middle->addWidget(steps, 5);
+    return steps;
+}
 
-    devices_ = new DevicePanel(n_slots, options_.backlog_warn_age_s, this);
-    middle->addWidget(devices_, 4);
-    root->addLayout(middle, 0);  // its natural height while the live plots show; all the room otherwise
-
+void OperatorView::buildLiveAndResults(QVBoxLayout *root)
+{
     // ---- live plots (during a run) ----
     live_frame_ = new QFrame(this);
     live_frame_->setObjectName(QStringLiteral("panel"));
@@ -291,13 +315,6 @@ void OperatorView::buildUi()
     rl->addLayout(tiles_);
     results_->hide();
     root->addWidget(results_);
-
-    resetSteps();
-    refreshDevices();
-    if (!load_error_.isEmpty())
-        showFault(tr("STATION NOT READY"), load_error_);
-    if (!serials_.empty())
-        serials_.front()->setFocus();
 }
 
 void OperatorView::resetSteps()
@@ -317,12 +334,14 @@ bool OperatorView::checkSlot(int k)
     const QString s = e->text().trimmed();
     QString why;
     if (!s.isEmpty() && station_) {
-        const QRegularExpression re(QRegularExpression::anchoredPattern(station_->serial_pattern));
-        if (!re.match(s).hasMatch())
+        QStringList upto;  // the slots before this one, as the run will see them
+        for (int j = 0; j <= k; ++j)
+            upto << serials_[std::size_t(j)]->text().trimmed();
+        const station::SerialIssue issue = station::checkSerial(upto, k, station_->serial_pattern);
+        if (issue.kind == station::SerialIssue::Kind::Pattern)
             why = tr("Refused: not a serial number of this station (pattern %1)").arg(station_->serial_pattern);
-        for (int j = 0; j < k && why.isEmpty(); ++j)
-            if (serials_[std::size_t(j)]->text().trimmed() == s)
-                why = tr("Refused: already in slot %1").arg(j + 1);
+        else if (issue.kind == station::SerialIssue::Kind::Duplicate)
+            why = tr("Refused: already in slot %1").arg(issue.earlier_slot + 1);
     }
     err->setText(why);
     err->setVisible(!why.isEmpty());

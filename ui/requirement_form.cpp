@@ -49,17 +49,31 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
                                   tr("Load Example 2"), QStringLiteral("loadExample2"));
     connect(f.example, &QPushButton::clicked, this, &RequirementForm::loadExample);
 
+    buildManeuver(f.inputs);
+    buildAllowedErrors(f.inputs);
+    buildUnitCheck(f.inputs);
+    f.inputs->addStretch(1);
+    buildResult(f.results);
+    connectInputs();
+    loadExample();
+}
+
+void RequirementForm::buildManeuver(QVBoxLayout *inputs)
+{
     QVBoxLayout *m_body = nullptr;
-    f.inputs->addWidget(enginePanel(tr("Maneuver"), m_body, this));
+    inputs->addWidget(enginePanel(tr("Maneuver"), m_body, this));
     auto *mgrid = addFieldGrid(m_body);
     for (int j = 0; j < 3; ++j)
         maneuver_.push_back(std::make_unique<NumberField>(
             mgrid, j, tr("Rotation about global %1, \u03b8%1\u03c9").arg(QChar(kAxes[j])), tr("deg"), NumberDomain::Any,
             QStringLiteral("maneuver-%1-deg").arg(QChar(kAxes[j]).toLower()), QString(), this));
     mgrid->setColumnStretch(0, 1);
+}
 
+void RequirementForm::buildAllowedErrors(QVBoxLayout *inputs)
+{
     QVBoxLayout *e_body = nullptr;
-    f.inputs->addWidget(enginePanel(tr("Allowed angle error"), e_body, this));
+    inputs->addWidget(enginePanel(tr("Allowed angle error"), e_body, this));
     auto *checks = new QHBoxLayout;
     checks->addWidget(new QLabel(tr("Gyros with a requirement:"), this));
     for (int i = 0; i < 3; ++i) {
@@ -79,9 +93,12 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
             egrid, i, tr("Allowed error of gyro %1, e%1").arg(QChar(kAxes[i])), tr("deg"), NumberDomain::Positive,
             QStringLiteral("max-error-%1-deg").arg(QChar(kAxes[i]).toLower()), QString(), this));
     egrid->setColumnStretch(0, 1);
+}
 
+void RequirementForm::buildUnitCheck(QVBoxLayout *inputs)
+{
     QVBoxLayout *c_body = nullptr;
-    f.inputs->addWidget(enginePanel(tr("Check a unit"), c_body, this));
+    inputs->addWidget(enginePanel(tr("Check a unit"), c_body, this));
     check_ = new QCheckBox(tr("Predict the angle error of these misalignment angles (eq. 16, 31)"), this);
     check_->setObjectName(QStringLiteral("checkAngles"));
     c_body->addWidget(check_);
@@ -120,10 +137,12 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
     auto *c_note = new QLabel(tr("Diagonal: on-axis \u03a8_i; off it: \u03c6_ij, gyro i toward axis j."), this);
     c_note->setObjectName(QStringLiteral("note"));
     c_body->addWidget(c_note);
-    f.inputs->addStretch(1);
+}
 
+void RequirementForm::buildResult(QVBoxLayout *results)
+{
     QVBoxLayout *out = nullptr;
-    f.results->addWidget(enginePanel(tr("Result"), out, this), 1);
+    results->addWidget(enginePanel(tr("Result"), out, this), 1);
     headline_ = new QLabel(this);
     headline_->setObjectName(QStringLiteral("headline"));
     headline_->setProperty("role", QStringLiteral("headline"));
@@ -182,7 +201,10 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
     }
     out->addWidget(predicted_box_);
     out->addStretch(1);
+}
 
+void RequirementForm::connectInputs()
+{
     auto changed = [this] {
         if (!loading_)
             recompute();
@@ -197,7 +219,6 @@ RequirementForm::RequirementForm(QWidget *parent) : QWidget(parent)
     for (auto &row : angles_)
         for (QLineEdit *e : row)
             connect(e, &QLineEdit::textChanged, this, changed);
-    loadExample();
 }
 
 RequirementForm::~RequirementForm() = default;

@@ -1,6 +1,6 @@
 #include "imualign/ui/run_list_loader.h"
 
-#include "imualign/db/sqlite_store.h"
+#include "imualign/db/results_store.h"
 
 namespace imualign::ui {
 
@@ -10,12 +10,9 @@ void RunListLoader::load(quint64 generation, const QString &db_path, const db::R
     QStringList stations;
     QString error;
     try {
-        db::SqliteOptions o;
-        o.path = db_path;
-        o.read_only = true;
-        const db::SqliteStore store(o);
-        page = store.listRuns(filter, limit);
-        stations = store.stationIds();
+        const auto store = db::openStationStore(db_path, /*read_only=*/true);
+        page = store->listRuns(filter, limit);
+        stations = store->stationIds();
     } catch (const std::exception &e) {
         error = QString::fromUtf8(e.what());
     }

@@ -15,7 +15,7 @@
 
 namespace imualign::cli {
 
-// Exit codes (README, "Exit codes").
+// Exit codes (docs/cli.md, "Exit codes").
 enum ExitCode : int {
     kExitOk = 0,
     kExitNotMet = 1,   // the answer is "no": e.g. no averaging time meets the limit

@@ -27,6 +27,17 @@
 namespace imualign::cli {
 namespace {
 
+// The option a run input was given with, for the station's InputError.
+QString runInputOption(station::RunInput input)
+{
+    switch (input) {
+    case station::RunInput::Station: return QStringLiteral("--station");
+    case station::RunInput::Profile: return QStringLiteral("--profile");
+    case station::RunInput::Units: break;
+    }
+    return QStringLiteral("--units");
+}
+
 
 int g_pipe[2] = {-1, -1};
 void onSignal(int sig)
@@ -159,7 +170,7 @@ int runRun(const QStringList &args)
     try {
         prepared = station::prepareRun(request);
     } catch (const station::InputError &e) {
-        throw UsageError(QString::fromUtf8(e.what()));
+        throw UsageError(QStringLiteral("%1: %2").arg(runInputOption(e.input()), QString::fromUtf8(e.what())));
     }
     station::SimulationOptions sim;
     sim.enabled = simulate;

@@ -4,7 +4,7 @@
 #include "imualign/db/sqlite_store.h"
 #include "imualign/devices/modbus_rate_table.h"
 #include "imualign/devices/run_manifest.h"
-#include "imualign/devices/run_ports.h"
+#include "imualign/devices/port_adapters.h"
 #include "imualign/station/sim_child.h"
 #include "imualign/station/station_sink.h"
 
@@ -28,11 +28,11 @@ using namespace imualign::devices;
 
 namespace {
 
-QByteArray readAllOf(const QString &path, const char *option)
+QByteArray readAllOf(const QString &path, RunInput input)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        throw InputError(QStringLiteral("--%1: cannot read '%2': %3").arg(QLatin1String(option), path, f.errorString()));
+        throw InputError(input, QStringLiteral("cannot read '%1': %2").arg(path, f.errorString()));
     return f.readAll();
 }
 
@@ -48,11 +48,11 @@ StationFile loadStation(const QString &path_arg)
     StationFile f;
     f.path = path_arg.isEmpty() ? kBuiltinStation : path_arg;
     if (!QFileInfo::exists(f.path))
-        throw InputError(QStringLiteral("--station: cannot read '%1'").arg(f.path));
-    f.bytes = readAllOf(f.path, "station");
+        throw InputError(RunInput::Station, QStringLiteral("cannot read '%1'").arg(f.path));
+    f.bytes = readAllOf(f.path, RunInput::Station);
     Outcome<StationConfig> cfg_or = loadStationConfig(f.path);
     if (!cfg_or)
-        throw InputError(QString::fromStdString(cfg_or.error().message()));
+        throw InputError(RunInput::Station, QString::fromStdString(cfg_or.error().message()));
     f.config = cfg_or.value();
     f.serial_pattern = f.config.serial_pattern.isEmpty() ? db::SqliteOptions().serial_pattern : f.config.serial_pattern;
     return f;
@@ -64,8 +64,8 @@ std::pair<Profile, QString> loadProfileArg(const QString &arg)
     if (!QFileInfo::exists(path) && !arg.contains(QLatin1Char('/')))
         path = QStringLiteral(":/imualign/profiles/%1.json").arg(arg);
     if (!QFileInfo::exists(path))
-        throw InputError(QStringLiteral("--profile: '%1' is neither a file nor a built-in profile (default, short)").arg(arg));
-    const QByteArray bytes = readAllOf(path, "profile");
+        throw InputError(RunInput::Profile, QStringLiteral("'%1' is neither a file nor a built-in profile (default, short)").arg(arg));
+    const QByteArray bytes = readAllOf(path, RunInput::Profile);
     return {parseProfile(bytes.toStdString(), arg.toStdString()), QString::fromUtf8(bytes)};
 }
 
@@ -79,13 +79,26 @@ StationCapabilities capabilitiesOf(const StationConfig &cfg)
     return caps;
 }
 
-QString serialProblem(const QStringList &serials, qsizetype i, const QString &pattern)
+SerialIssue checkSerial(const QStringList &serials, qsizetype i, const QString &pattern)
 {
     const QRegularExpression re(QRegularExpression::anchoredPattern(pattern));
     if (!re.match(serials[i]).hasMatch())
-        return QStringLiteral("--units: serial '%1' (slot %2) does not match the station's pattern %3").arg(serials[i]).arg(i).arg(pattern);
-    if (serials.indexOf(serials[i]) != i)
-        return QStringLiteral("--units: serial '%1' is given twice").arg(serials[i]);
+        return {SerialIssue::Kind::Pattern, -1};
+    if (const qsizetype first = serials.indexOf(serials[i]); first != i)
+        return {SerialIssue::Kind::Duplicate, first};
+    return {};
+}
+
+QString serialProblem(const QStringList &serials, qsizetype i, const QString &pattern)
+{
+    switch (checkSerial(serials, i, pattern).kind) {
+    case SerialIssue::Kind::Pattern:
+        return QStringLiteral("serial '%1' (slot %2) does not match the station's pattern %3").arg(serials[i]).arg(i).arg(pattern);
+    case SerialIssue::Kind::Duplicate:
+        return QStringLiteral("serial '%1' is given twice").arg(serials[i]);
+    case SerialIssue::Kind::None:
+        break;
+    }
     return {};
 }
 
@@ -103,7 +116,7 @@ PreparedRun prepareRun(const RunRequest &rq)
     r.profile_source = rq.profile;
     r.caps = capabilitiesOf(cfg);
     if (const auto problems = validateProfile(r.profile, r.caps); !problems.empty())
-        throw InputError(QStringLiteral("--profile: '%1' cannot run on station '%2': %3")
+        throw InputError(RunInput::Profile, QStringLiteral("'%1' cannot run on station '%2': %3")
                              .arg(QString::fromStdString(r.profile.name), QString::fromStdString(cfg.name),
                                   QString::fromStdString(problems.front())) +
                          (problems.size() > 1 ? QStringLiteral(" (and %1 more)").arg(problems.size() - 1) : QString()));
@@ -112,11 +125,11 @@ PreparedRun prepareRun(const RunRequest &rq)
         s = s.trimmed();
     for (qsizetype i = 0; i < r.serials.size(); ++i)
         if (const QString why = serialProblem(r.serials, i, r.station.serial_pattern); !why.isEmpty())
-            throw InputError(why);
+            throw InputError(RunInput::Units, why);
     if (cfg.fixture_slots.empty())
-        throw InputError(QStringLiteral("--station: '%1' has no fixture section: no ports to read").arg(r.station.path));
+        throw InputError(RunInput::Station, QStringLiteral("'%1' has no fixture section: no ports to read").arg(r.station.path));
     if (r.serials.size() > qsizetype(cfg.fixture_slots.size()))
-        throw InputError(QStringLiteral("--units: %1 serials but the fixture '%2' has %3 slots")
+        throw InputError(RunInput::Units, QStringLiteral("%1 serials but the fixture '%2' has %3 slots")
                              .arg(r.serials.size()).arg(cfg.fixture_id).arg(cfg.fixture_slots.size()));
     r.db_path = resolveDatabasePath(rq.db_path, cfg);
     r.recordings_parent = !rq.recordings_parent.isEmpty() ? rq.recordings_parent

@@ -14,7 +14,7 @@ add_executable(bench_allan bench_allan.cpp)
 target_link_libraries(bench_allan PRIVATE imualign::core)
 
 add_executable(bench_table bench_table.cpp)
-target_link_libraries(bench_table PRIVATE imualign::devices Qt6::Core)
+target_link_libraries(bench_table PRIVATE imualign::devices_sim imualign::devices Qt6::Core)
 
 add_executable(bench_imu_stream bench_imu_stream.cpp)
 target_link_libraries(bench_imu_stream PRIVATE imualign::devices Qt6::Core)

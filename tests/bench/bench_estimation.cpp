@@ -8,7 +8,7 @@
 //    window is averaged sample by sample. The observed RMS error of the nine
 //    M elements is compared with the prediction sigma(tau) / (sqrt(2) w),
 //    sigma(tau) = (N/60) / sqrt(tau) being the Allan deviation of white noise
-//    (DOMAIN_NOTES). Goal: ratio <= 1.05.
+//    (docs/math.md). Goal: ratio <= 1.05.
 // 2. The same with a linear bias drift: + - against + - - + ordering.
 #include "imualign/core/response_fit.h"
 

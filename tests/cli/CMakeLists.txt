@@ -12,7 +12,7 @@ imualign_add_qtest(tst_cli_adev SOURCES tst_cli_adev.cpp LIBS Qt6::Core LABELS i
 target_compile_definitions(tst_cli_adev PRIVATE IMUALIGN_BINARY="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_adev imualign)
 
-imualign_add_qtest(tst_cli_table SOURCES tst_cli_table.cpp LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+imualign_add_qtest(tst_cli_table SOURCES tst_cli_table.cpp LIBS imualign::devices_sim imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_cli_table PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_table imualign)
 

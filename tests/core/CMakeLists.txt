@@ -8,9 +8,9 @@ foreach(t allan_confidence allan_taus allan_io allan_noise)
   imualign_add_qtest(tst_${t} SOURCES tst_${t}.cpp LIBS imualign::core)
 endforeach()
 
-imualign_add_qtest(tst_table_model SOURCES tst_table_model.cpp LIBS imualign::core LABELS unit TIMEOUT 30)
+imualign_add_qtest(tst_table_model SOURCES tst_table_model.cpp LIBS imualign::core_sim imualign::core LABELS unit TIMEOUT 30)
 
-imualign_add_qtest(tst_run_engine SOURCES tst_run_engine.cpp LIBS imualign::core LABELS unit TIMEOUT 300)
+imualign_add_qtest(tst_run_engine SOURCES tst_run_engine.cpp LIBS imualign::core_sim imualign::core LABELS unit TIMEOUT 300)
 target_compile_definitions(tst_run_engine PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 imualign_add_qtest(tst_profile SOURCES tst_profile.cpp LIBS imualign::core Qt6::Core LABELS unit)
 target_compile_definitions(tst_profile PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")

@@ -36,7 +36,7 @@ private slots:
         QVERIFY2(std::abs(got - article) <= tolerance, qPrintable(QString::number(got, 'g', 10)));
     }
 
-    // DOMAIN_NOTES: 0.005/sqrt(0.1) = 0.016 deg/s = 57 deg/h at the article's 0.1 s.
+    // The ADIS16485's noise density: 0.005/sqrt(0.1) = 0.016 deg/s = 57 deg/h at the article's 0.1 s.
     void example3_articleAveragingTimeHasMargin()
     {
         const double sigma_at_0p1 = 0.005 / std::sqrt(0.1);

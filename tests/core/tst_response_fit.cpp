@@ -140,7 +140,7 @@ private slots:
         QVERIFY2(frac > 0.94 && frac < 0.96, qPrintable(QStringLiteral("fraction within 95 %% interval %1").arg(frac)));
     }
 
-    // Pair uncertainty is sigma / (sqrt(2) w) for window sigma (DOMAIN_NOTES).
+    // Pair uncertainty is sigma / (sqrt(2) w) for window sigma (two independent window means).
     void pairUncertainty_isSigmaOverRoot2W()
     {
         const Eigen::Matrix3d M = Eigen::Matrix3d::Identity();

@@ -6,14 +6,14 @@ imualign_add_qtest(tst_register_map SOURCES tst_register_map.cpp LIBS imualign::
 target_compile_definitions(tst_register_map PRIVATE ${res_def})
 imualign_add_qtest(tst_register_codec SOURCES tst_register_codec.cpp LIBS imualign::devices LABELS unit TIMEOUT 60)
 imualign_add_qtest(tst_modbus_rate_table SOURCES tst_modbus_rate_table.cpp table_test_support.h
-                   LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+                   LIBS imualign::devices_sim imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
 imualign_add_qtest(tst_sim_peer SOURCES tst_sim_peer.cpp table_test_support.h
-                   LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+                   LIBS imualign::devices_sim imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_sim_peer PRIVATE ${res_def} IMUALIGN_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 imualign_add_qtest(tst_station_config SOURCES tst_station_config.cpp LIBS imualign::devices LABELS unit TIMEOUT 30)
 target_compile_definitions(tst_station_config PRIVATE ${res_def})
 imualign_add_qtest(tst_sim_app SOURCES tst_sim_app.cpp table_test_support.h
-                   LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+                   LIBS imualign::devices_sim imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_sim_app PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>")
 add_dependencies(tst_sim_app imualign-sim)
-imualign_add_qtest(tst_sim_imus SOURCES tst_sim_imus.cpp LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+imualign_add_qtest(tst_sim_imus SOURCES tst_sim_imus.cpp LIBS imualign::devices_sim imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)

@@ -43,12 +43,12 @@ set_target_properties(render_calculator_screenshots PROPERTIES RUNTIME_OUTPUT_DI
 # simulated time (history_fixture.h): the table and its filters against SQL,
 # the stored matrices as shown, the export, the certificate PDF (pdftotext).
 imualign_add_qtest(tst_history_view SOURCES tst_history_view.cpp history_fixture.h
-  LIBS imualign::ui Qt6::Sql LABELS integration TIMEOUT 300)
+  LIBS imualign::ui imualign::core_sim Qt6::Sql LABELS integration TIMEOUT 300)
 
 # Not a test: the history view over a few simulated runs, into a PNG
 # (scripts/screenshots writes docs/screenshots/history.png).
 add_executable(render_history_screenshot render_history_screenshot.cpp history_fixture.h)
-target_link_libraries(render_history_screenshot PRIVATE imualign::ui)
+target_link_libraries(render_history_screenshot PRIVATE imualign::ui imualign::core_sim)
 set_target_properties(render_history_screenshot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 # The engineering view and the engineer role (offscreen): sign-in against a

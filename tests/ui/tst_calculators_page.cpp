@@ -123,7 +123,7 @@ private slots:
     }
 
     // The values the article itself states, at the precision it states them
-    // (Example 1 with eq. 4 corrected: README "Article corrections").
+    // (Example 1 with eq. 4 corrected: docs/math.md, "Article corrections").
     void examples_matchTheArticle()
     {
         CalculatorsPage page;

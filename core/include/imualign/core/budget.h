@@ -23,7 +23,7 @@ double screwRadiusMm(double hole_spacing_a_mm, double hole_spacing_b_mm);
 // z-axis skew from screw/hole clearance (eq. 4 in its physically correct form):
 // 2 * atan(c / (2 R_S)) with the radial clearance c = (D_H - D_M) / 2.
 // The article typesets the numerator as D_H - D_M/2, which its own worked
-// example contradicts (see README, "Article corrections").
+// example contradicts (see docs/math.md, "Article corrections").
 // Preconditions: hole_diameter_mm > screw_diameter_mm > 0, radius_mm > 0.
 double screwClearanceSkewDeg(double hole_diameter_mm, double screw_diameter_mm, double radius_mm);
 

@@ -4,7 +4,7 @@
 // serial readers, the simulated IMUs, the recorder and the fuzz target all
 // share this code.
 //
-// Binary frame, version 1, 40 bytes, little-endian (README, "IMU stream"):
+// Binary frame, version 1, 40 bytes, little-endian (docs/formats.md, "IMU stream"):
 //   off size field
 //    0   2   sync 0xA5 0x5A
 //    2   1   frame type 0x01 (gyro + accel sample)

@@ -1,6 +1,6 @@
 #pragma once
 // Estimating the gyro response matrix M from rate-table steps
-// (article eq. 14-31; DOMAIN_NOTES "data reduction used in practice").
+// (article eq. 14-31, and the least-squares reduction rate-transfer tests use in practice; docs/math.md).
 //
 // Model: G = M * w + b (+ d * t), where w is the applied rate in the reference
 // (table/global) frame, G the gyro output in the unit's frame, b the bias and

@@ -1,8 +1,8 @@
 #pragma once
 // The run engine's ports: the small interfaces it drives the station through
-// (ARCHITECTURE: "written against a rate table, an IMU sample source and a
-// clock"). devices/ adapts the Modbus table and the serial readers to them;
-// core/virtual_rig.h implements all of them in simulated time for tests.
+// (docs/architecture.md: the engine is written against a rate table, an IMU
+// sample source and a clock). devices/ adapts the Modbus table and the serial readers to them;
+// core/sim/virtual_rig.h implements all of them in simulated time for tests.
 //
 // Every call may block for a bounded time and reports failure as a value.
 // Threads: the engine calls its ports from the one thread it runs on.

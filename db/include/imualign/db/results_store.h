@@ -15,6 +15,7 @@
 
 #include <QString>
 
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <tuple>
@@ -67,6 +68,23 @@ public:
     {
         throw StoreError(QStringLiteral("run details of '%1': not supported by this store").arg(uuid));
     }
+    // Runs matching `filter`, newest first, `limit` of them from `offset`, and
+    // how many match in all; and every station that has recorded a run here.
+    // The default throws StoreError, as runDetails does.
+    virtual RunPage listRuns(const RunFilter &filter, int limit, int offset = 0) const
+    {
+        (void)filter, (void)limit, (void)offset;
+        throw StoreError(QStringLiteral("run list: not supported by this store"));
+    }
+    virtual QStringList stationIds() const
+    {
+        throw StoreError(QStringLiteral("station list: not supported by this store"));
+    }
 };
+
+// The station's own results database at `path` (SQLite), for readers such as
+// the GUI that need only the ResultsStore interface. Read-only opens never
+// create the file or take a lock between calls. Throws StoreError.
+std::unique_ptr<ResultsStore> openStationStore(const QString &path, bool read_only);
 
 }  // namespace imualign::db

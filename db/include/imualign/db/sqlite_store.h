@@ -75,9 +75,9 @@ public:
     // `limit` of them from `offset`, and how many match in all. A page is one
     // indexed query plus a count, so a station's 100k runs list in
     // milliseconds (sqlite_runs.cpp).
-    RunPage listRuns(const RunFilter &filter, int limit, int offset = 0) const;
+    RunPage listRuns(const RunFilter &filter, int limit, int offset = 0) const override;
     // Every station that has recorded a run here (the stations table), sorted.
-    QStringList stationIds() const;
+    QStringList stationIds() const override;
 
     // Runs marked aborted by the crash-recovery rule when this store opened.
     const QStringList &recoveredRuns() const { return recovered_; }

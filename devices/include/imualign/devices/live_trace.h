@@ -3,7 +3,7 @@
 // the gyro rates (x, y, z), and the rate table's measured rate, each as the
 // min and max over fixed time buckets (20 ms by default) on the host's
 // monotonic clock, kept for a bounded span (60 s). No widgets, no signals:
-// the engine's thread writes through the sample and table taps (run_ports),
+// the engine's thread writes through the sample and table taps (port_adapters),
 // a display pulls snapshots on its own timer. Memory is fixed at
 // construction; a writer holds the lock for one batch only.
 //

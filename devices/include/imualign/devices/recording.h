@@ -3,7 +3,7 @@
 // counters, in an append-only file of checksummed blocks that stays readable
 // up to the last complete block after a crash or a power cut.
 //
-// Format, version 1 (all integers little-endian; README, "Raw recording"):
+// Format, version 1 (all integers little-endian; docs/formats.md, "Raw recording"):
 //   file header: "IMUREC\0\1" (8 bytes), u32 n, n bytes of UTF-8 JSON
 //                metadata, u32 CRC-32 of the JSON
 //   block:       u32 magic "IMRB", u32 sample count N, u64 index of the first

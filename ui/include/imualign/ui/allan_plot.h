@@ -14,11 +14,15 @@
 #include "imualign/core/allan_types.h"
 
 #include <QColor>
+#include <QFont>
+#include <QRectF>
 #include <QString>
 #include <QWidget>
 
 #include <optional>
 #include <vector>
+
+class QPainter;
 
 namespace imualign {
 struct StaticNoise;
@@ -90,6 +94,18 @@ private:
         bool valid = false;
     };
     Axes axes() const;
+    // The axes and the plot's rectangle: where a tau and a deviation land.
+    struct Frame {
+        Axes a;
+        QRectF plot;
+        double x(double tau_s) const;
+        double y(double dev) const;
+    };
+    void paintGrid(QPainter &p, const Frame &f) const;
+    void paintModels(QPainter &p, const Frame &f) const;
+    void paintSeries(QPainter &p, const Frame &f) const;
+    void paintMarkers(QPainter &p, const Frame &f) const;
+    void paintLegend(QPainter &p, const QRectF &plot, const QFont &base) const;
     QRectF plotRectFor(const QSizeF &size) const;
 
     std::vector<AllanSeries> series_;

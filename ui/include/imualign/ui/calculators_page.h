@@ -26,6 +26,7 @@ class QLineEdit;
 class QRadioButton;
 class QTabWidget;
 class QTableWidget;
+class QVBoxLayout;
 
 namespace imualign::ui {
 
@@ -34,7 +35,7 @@ class NumberField;
 struct ResultRow;
 
 // Misalignment budget of an IMU on ledges with screws through holes
-// (Example 1, eq. 1-4; eq. 4 with the radial clearance, README "Article corrections").
+// (Example 1, eq. 1-4; eq. 4 with the radial clearance, docs/math.md, "Article corrections").
 class BudgetForm : public QWidget {
     Q_OBJECT
 public:
@@ -67,6 +68,11 @@ public:
 public slots:
     void loadExample();  // Example 2
 private:
+    void buildManeuver(QVBoxLayout *inputs);
+    void buildAllowedErrors(QVBoxLayout *inputs);
+    void buildUnitCheck(QVBoxLayout *inputs);
+    void buildResult(QVBoxLayout *results);
+    void connectInputs();
     void recompute();
     void clearResult(const QString &why);
     std::vector<std::unique_ptr<NumberField>> maneuver_;   // X, Y, Z

@@ -27,6 +27,7 @@ class QComboBox;
 class QDateEdit;
 class QFrame;
 class QLabel;
+class QLayout;
 class QLineEdit;
 class QPushButton;
 class QTableView;
@@ -86,6 +87,12 @@ signals:
 
 private:
     void buildUi();
+    QLayout *buildHeader();
+    QWidget *buildFilters();
+    QWidget *buildBanner();
+    QWidget *buildRunList(QWidget *parent);
+    QWidget *buildRunPanel(QWidget *parent);
+    void connectUi();
     void onLoaded(quint64 generation, const imualign::db::RunPage &page, const QStringList &stations, const QString &error);
     void scheduleRefresh();
     void onSelectionChanged();

@@ -16,11 +16,13 @@ class QCheckBox;
 class QFrame;
 class QGridLayout;
 class QHBoxLayout;
+class QLayout;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QTimer;
+class QVBoxLayout;
 
 namespace imualign::ui {
 
@@ -69,6 +71,11 @@ signals:
 
 private:
     void buildUi();
+    QLayout *buildHeader();
+    void buildBanners(QVBoxLayout *root);
+    QFrame *buildUnitsPanel(int n_slots);
+    QFrame *buildStepsPanel();
+    void buildLiveAndResults(QVBoxLayout *root);
     void loadStation();
     void updateSubtitle();
     void resetSteps();

@@ -2,7 +2,7 @@
 // The history view's query worker: lists a page of runs on its own thread so
 // that a filter over a station's 100k runs (a serial substring scans every
 // unit: ~0.1 s) never stalls the window. Each request opens the database
-// read-only, runs SqliteStore::listRuns and stationIds, and closes it, all on
+// read-only, runs ResultsStore::listRuns and stationIds, and closes it, all on
 // the worker thread (QtSql connections belong to the thread that made them).
 // Requests are queued calls; answers are signals carrying the request's
 // generation, so the view drops an answer that a newer request overtook.

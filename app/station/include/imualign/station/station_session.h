@@ -28,11 +28,20 @@
 
 namespace imualign::station {
 
-// Bad input (station file, profile, serials): the message names the option
-// (--station, --profile, --units) and the value, as `imualign run` prints it.
+// Which input of a run a problem is in. The station library words problems
+// without naming how the input was given: the CLI prefixes its option
+// (--station, --profile, --units), the GUI its own field.
+enum class RunInput { Station, Profile, Units };
+
+// Bad input (station file, profile, serials): the message names the value
+// and what is wrong with it; input() says which input it is.
 class InputError : public std::runtime_error {
 public:
-    explicit InputError(const QString &message) : std::runtime_error(message.toStdString()) {}
+    InputError(RunInput input, const QString &message) : std::runtime_error(message.toStdString()), input_(input) {}
+    RunInput input() const { return input_; }
+
+private:
+    RunInput input_;
 };
 
 inline const QString kBuiltinStation = QStringLiteral(":/imualign/stations/sim.json");
@@ -53,8 +62,18 @@ std::pair<Profile, QString> loadProfileArg(const QString &arg);
 // What the engine may ask of the station (table limits, axes).
 StationCapabilities capabilitiesOf(const devices::StationConfig &config);
 
-// Why a serial cannot go into `slot` (pattern, or equal to an earlier one),
-// empty when it can. Same rule as prepareRun().
+// The one rule for a serial in a slot (0-based), shared by prepareRun() and
+// the GUI's serial fields: it must match the station's pattern and must not
+// equal the serial of an earlier slot. The caller words the result.
+struct SerialIssue {
+    enum class Kind { None, Pattern, Duplicate };
+    Kind kind = Kind::None;
+    qsizetype earlier_slot = -1;      // Duplicate: the first slot (0-based) that holds it
+    explicit operator bool() const { return kind != Kind::None; }
+};
+SerialIssue checkSerial(const QStringList &serials, qsizetype slot, const QString &pattern);
+// checkSerial worded for a message (1-based slot numbers are the caller's
+// choice: this one names the slot as the serial list's index), empty when fine.
 QString serialProblem(const QStringList &serials, qsizetype slot, const QString &pattern);
 
 // The results database of a run on this station (and the one the GUI's

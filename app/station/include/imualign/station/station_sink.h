@@ -7,7 +7,7 @@
 #include "imualign/db/run_sink.h"
 #include "imualign/devices/recording.h"
 #include "imualign/devices/run_manifest.h"
-#include "imualign/devices/run_ports.h"
+#include "imualign/devices/port_adapters.h"
 
 #include <QJsonObject>
 #include <QString>

@@ -1,4 +1,4 @@
-#include "imualign/devices/run_ports.h"
+#include "imualign/devices/port_adapters.h"
 
 #include "imualign/devices/sim_registers.h"
 
