@@ -3,6 +3,7 @@
 # no widgets.
 add_library(core STATIC
   errors.cpp
+  failure_code.cpp
   budget.cpp
   maneuver.cpp
   response_fit.cpp
@@ -21,6 +22,7 @@ add_library(core STATIC
   sim_physics.cpp
   profile.cpp
   run_analysis.cpp
+  unit_analysis.cpp
   run_engine.cpp
   run_engine_steps.cpp
   virtual_rig.cpp

@@ -145,6 +145,112 @@ std::string toString(RateOrder order)
     return order == RateOrder::PlusMinus ? "+-" : "+--+";
 }
 
+namespace {
+
+// name, profile_version, description and the optional product object.
+void readIdentity(Reader &top, const std::string &source, Profile &p)
+{
+    p.name = top.text("name", true, "");
+    if (p.name.empty())
+        fail(top.key("name"), "must not be empty");
+    p.version = top.text("profile_version", true, "");
+    if (p.version.empty())
+        fail(top.key("profile_version"), "must not be empty");
+    p.description = top.text("description", false, "");
+    if (top.has("product")) {
+        Reader r(top.object("product", true), source + ".product");
+        p.product_model = r.text("model", false, "");
+        p.product_part_number = r.text("part_number", false, "");
+        for (const auto &[key, value] : {std::pair{"model", &p.product_model}, std::pair{"part_number", &p.product_part_number}})
+            if (value->size() > 64)
+                fail(r.key(key), "longer than 64 characters");
+        r.finish();
+    }
+}
+
+AveragingSpec readAveraging(const QJsonObject &o, const std::string &where, AveragingSpec a)
+{
+    Reader r(o, where);
+    const std::string mode = r.text("mode", true, "");
+    if (mode == "fixed") {
+        a.mode = AveragingSpec::Mode::Fixed;
+        a.time_s = r.number("time_s", true, 0, 1e-3, 3600);
+    } else if (mode == "auto") {
+        a.mode = AveragingSpec::Mode::Auto;
+        a.accuracy_deg = r.number("accuracy_deg", true, 0, 1e-6, 10);
+        a.noise_ratio = r.number("noise_ratio", true, 0, 1, 1000);
+        a.min_s = r.number("min_s", true, 0, 1e-3, 3600);
+        a.max_s = r.number("max_s", true, 0, 1e-3, 3600);
+        if (a.max_s < a.min_s)
+            fail(r.key("max_s"), formatNumber(a.max_s) + " is less than min_s " + formatNumber(a.min_s));
+    } else {
+        fail(r.key("mode"), "'" + mode + "' is not \"fixed\" or \"auto\"");
+    }
+    a.whole_revolutions = r.boolean("whole_revolutions", a.whole_revolutions);
+    r.finish();
+    return a;
+}
+
+ProfileStep readStep(const QJsonValue &v, const std::string &where, const SettleCriteria &settle)
+{
+    if (!v.isObject())
+        fail(where, "must be an object");
+    Reader r(v.toObject(), where);
+    ProfileStep s;
+    const std::string phase = r.text("phase", true, "");
+    if (phase == "calibration")
+        s.phase = StepPhase::Calibration;
+    else if (phase == "verification")
+        s.phase = StepPhase::Verification;
+    else
+        fail(r.key("phase"), "'" + phase + "' is not \"calibration\" or \"verification\"");
+    s.axis = r.text("axis", true, "");
+    if (!fixtureAxisVector(s.axis))
+        fail(r.key("axis"), "'" + s.axis + "' is not +x, -x, +y, -y, +z or -z");
+    const QJsonArray rates = r.array("rates_dps", true);
+    if (rates.isEmpty())
+        fail(r.key("rates_dps"), "must list at least one rate");
+    for (qsizetype k = 0; k < rates.size(); ++k) {
+        const std::string rk = r.key("rates_dps") + "[" + std::to_string(k) + "]";
+        if (!rates[k].isDouble() || !(rates[k].toDouble() > 0) || !std::isfinite(rates[k].toDouble()))
+            fail(rk, "must be a rate magnitude > 0 (both signs are run)");
+        s.rates_dps.push_back(rates[k].toDouble());
+    }
+    const std::string order = r.text("order", false, s.phase == StepPhase::Calibration ? "+--+" : "+-");
+    if (order == "+-")
+        s.order = RateOrder::PlusMinus;
+    else if (order == "+--+")
+        s.order = RateOrder::PlusMinusMinusPlus;
+    else
+        fail(r.key("order"), "'" + order + "' is not \"+-\" or \"+--+\"");
+    if (r.has("accel_dps2"))
+        s.accel_dps2 = r.number("accel_dps2", true, 0, 1e-3, 1e6);
+    if (r.has("settle"))
+        s.settle = readSettle(r.object("settle", true), r.key("settle"), settle);
+    if (r.has("averaging_s"))
+        s.averaging_s = r.number("averaging_s", true, 0, 1e-3, 3600);
+    r.finish();
+    return s;
+}
+
+ProfileLimits readLimits(const QJsonObject &o, const std::string &where, ProfileLimits l)
+{
+    Reader r(o, where);
+    l.version = r.text("version", true, "");
+    if (l.version.empty())
+        fail(r.key("version"), "must not be empty");
+    l.max_residual_misalignment_deg = r.number("max_residual_misalignment_deg", true, 0, 0, 90);
+    l.max_residual_scale_error_ppm = r.number("max_residual_scale_error_ppm", true, 0, 0, 1e6);
+    l.max_uncertainty_deg = r.number("max_uncertainty_deg", true, 0, 0, 90);
+    l.max_dropped_fraction = r.number("max_dropped_fraction", true, 0, 0, 1);
+    l.max_misalignment_deg = r.number("max_misalignment_deg", false, l.max_misalignment_deg, 0, 90);
+    l.max_scale_error_ppm = r.number("max_scale_error_ppm", false, l.max_scale_error_ppm, 0, 1e6);
+    r.finish();
+    return l;
+}
+
+}  // namespace
+
 Profile parseProfile(const std::string &json, const std::string &source)
 {
     QJsonParseError err{};
@@ -162,22 +268,7 @@ Profile parseProfile(const std::string &json, const std::string &source)
         fail(top.key("version"), std::to_string(version) + " is not a version this software reads (1)");
 
     Profile p;
-    p.name = top.text("name", true, "");
-    if (p.name.empty())
-        fail(top.key("name"), "must not be empty");
-    p.version = top.text("profile_version", true, "");
-    if (p.version.empty())
-        fail(top.key("profile_version"), "must not be empty");
-    p.description = top.text("description", false, "");
-    if (top.has("product")) {
-        Reader r(top.object("product", true), source + ".product");
-        p.product_model = r.text("model", false, "");
-        p.product_part_number = r.text("part_number", false, "");
-        for (const auto &[key, value] : {std::pair{"model", &p.product_model}, std::pair{"part_number", &p.product_part_number}})
-            if (value->size() > 64)
-                fail(r.key(key), "longer than 64 characters");
-        r.finish();
-    }
+    readIdentity(top, source, p);
     {
         Reader r(top.object("static_capture", true), source + ".static_capture");
         p.static_capture_s = r.number("duration_s", true, 0, 1, 24 * 3600);
@@ -190,85 +281,13 @@ Profile parseProfile(const std::string &json, const std::string &source)
             p.settle = readSettle(r.object("settle", true), source + ".motion.settle", p.settle);
         r.finish();
     }
-    {
-        Reader r(top.object("averaging", true), source + ".averaging");
-        AveragingSpec &a = p.averaging;
-        const std::string mode = r.text("mode", true, "");
-        if (mode == "fixed") {
-            a.mode = AveragingSpec::Mode::Fixed;
-            a.time_s = r.number("time_s", true, 0, 1e-3, 3600);
-        } else if (mode == "auto") {
-            a.mode = AveragingSpec::Mode::Auto;
-            a.accuracy_deg = r.number("accuracy_deg", true, 0, 1e-6, 10);
-            a.noise_ratio = r.number("noise_ratio", true, 0, 1, 1000);
-            a.min_s = r.number("min_s", true, 0, 1e-3, 3600);
-            a.max_s = r.number("max_s", true, 0, 1e-3, 3600);
-            if (a.max_s < a.min_s)
-                fail(r.key("max_s"), formatNumber(a.max_s) + " is less than min_s " + formatNumber(a.min_s));
-        } else {
-            fail(r.key("mode"), "'" + mode + "' is not \"fixed\" or \"auto\"");
-        }
-        a.whole_revolutions = r.boolean("whole_revolutions", a.whole_revolutions);
-        r.finish();
-    }
+    p.averaging = readAveraging(top.object("averaging", true), source + ".averaging", p.averaging);
     const QJsonArray steps = top.array("steps", true);
     if (steps.isEmpty())
         fail(top.key("steps"), "must list at least one step");
-    for (qsizetype i = 0; i < steps.size(); ++i) {
-        const std::string where = source + ".steps[" + std::to_string(i) + "]";
-        if (!steps[i].isObject())
-            fail(where, "must be an object");
-        Reader r(steps[i].toObject(), where);
-        ProfileStep s;
-        const std::string phase = r.text("phase", true, "");
-        if (phase == "calibration")
-            s.phase = StepPhase::Calibration;
-        else if (phase == "verification")
-            s.phase = StepPhase::Verification;
-        else
-            fail(r.key("phase"), "'" + phase + "' is not \"calibration\" or \"verification\"");
-        s.axis = r.text("axis", true, "");
-        if (!fixtureAxisVector(s.axis))
-            fail(r.key("axis"), "'" + s.axis + "' is not +x, -x, +y, -y, +z or -z");
-        const QJsonArray rates = r.array("rates_dps", true);
-        if (rates.isEmpty())
-            fail(r.key("rates_dps"), "must list at least one rate");
-        for (qsizetype k = 0; k < rates.size(); ++k) {
-            const std::string rk = r.key("rates_dps") + "[" + std::to_string(k) + "]";
-            if (!rates[k].isDouble() || !(rates[k].toDouble() > 0) || !std::isfinite(rates[k].toDouble()))
-                fail(rk, "must be a rate magnitude > 0 (both signs are run)");
-            s.rates_dps.push_back(rates[k].toDouble());
-        }
-        const std::string order = r.text("order", false, s.phase == StepPhase::Calibration ? "+--+" : "+-");
-        if (order == "+-")
-            s.order = RateOrder::PlusMinus;
-        else if (order == "+--+")
-            s.order = RateOrder::PlusMinusMinusPlus;
-        else
-            fail(r.key("order"), "'" + order + "' is not \"+-\" or \"+--+\"");
-        if (r.has("accel_dps2"))
-            s.accel_dps2 = r.number("accel_dps2", true, 0, 1e-3, 1e6);
-        if (r.has("settle"))
-            s.settle = readSettle(r.object("settle", true), r.key("settle"), p.settle);
-        if (r.has("averaging_s"))
-            s.averaging_s = r.number("averaging_s", true, 0, 1e-3, 3600);
-        r.finish();
-        p.steps.push_back(s);
-    }
-    {
-        Reader r(top.object("limits", true), source + ".limits");
-        ProfileLimits &l = p.limits;
-        l.version = r.text("version", true, "");
-        if (l.version.empty())
-            fail(r.key("version"), "must not be empty");
-        l.max_residual_misalignment_deg = r.number("max_residual_misalignment_deg", true, 0, 0, 90);
-        l.max_residual_scale_error_ppm = r.number("max_residual_scale_error_ppm", true, 0, 0, 1e6);
-        l.max_uncertainty_deg = r.number("max_uncertainty_deg", true, 0, 0, 90);
-        l.max_dropped_fraction = r.number("max_dropped_fraction", true, 0, 0, 1);
-        l.max_misalignment_deg = r.number("max_misalignment_deg", false, l.max_misalignment_deg, 0, 90);
-        l.max_scale_error_ppm = r.number("max_scale_error_ppm", false, l.max_scale_error_ppm, 0, 1e6);
-        r.finish();
-    }
+    for (qsizetype i = 0; i < steps.size(); ++i)
+        p.steps.push_back(readStep(steps[i], source + ".steps[" + std::to_string(i) + "]", p.settle));
+    p.limits = readLimits(top.object("limits", true), source + ".limits", p.limits);
     top.finish();
 
     // Every unit axis must be calibrated, or M cannot be determined.

@@ -110,6 +110,49 @@ StaticNoise characteriseStatic(std::span<const ImuSample> samples)
 
 // ---- averaging time --------------------------------------------------------
 
+namespace {
+
+// The longest time any gyro of any unit needs at `rate` (Auto mode), with the
+// gyro that governs it; a unit whose noise floor is above the limit gets its
+// unit_failure (once) instead.
+double autoAveragingNeedS(const AveragingSpec &a, double rate, const std::vector<const StaticNoise *> &units,
+                          AveragingDecision &d, std::string &governing)
+{
+    double need = 0;
+    for (std::size_t u = 0; u < units.size(); ++u) {
+        if (!units[u])
+            continue;
+        for (int g = 0; g < 3; ++g) {
+            const DevCurve &c = units[u]->curves[std::size_t(g)];
+            const std::vector<AdevPoint> pts = toAdevPoints(c);
+            if (pts.empty())
+                continue;
+            const AveragingPlan plan = planFromAdevCurve(pts, rate, a.accuracy_deg, a.noise_ratio);
+            double tg = 0;
+            if (plan.averaging_time_s) {
+                tg = *plan.averaging_time_s;
+            } else if (plan.floor_tau_s == pts.back().tau_s) {
+                // Still falling at the capture's longest tau: extend it at the white-noise slope.
+                tg = pts.back().tau_s * std::pow(pts.back().adev_dps / plan.noise_limit_dps, 2);
+            } else {
+                if (d.unit_failure[u].empty())
+                    d.unit_failure[u] = "gyro " + std::string(kGyro[g]) + " noise floor " +
+                                        formatNumber(plan.floor_dps) + " deg/s at " + formatFixed(plan.floor_tau_s, 2) +
+                                        " s is above the limit " + formatNumber(plan.noise_limit_dps) +
+                                        " deg/s at " + formatNumber(rate) + " deg/s";
+                continue;
+            }
+            if (tg > need) {
+                need = tg;
+                governing = "slot " + std::to_string(u) + " gyro " + kGyro[g];
+            }
+        }
+    }
+    return need;
+}
+
+}  // namespace
+
 AveragingDecision decideAveraging(const Profile &profile, const std::vector<PlannedWindow> &plan,
                                   const std::vector<const StaticNoise *> &units)
 {
@@ -127,37 +170,8 @@ AveragingDecision decideAveraging(const Profile &profile, const std::vector<Plan
         if (a.mode == AveragingSpec::Mode::Fixed) {
             basis = "fixed " + formatFixed(t, 3) + " s";
         } else {
-            double need = 0;
             std::string governing;
-            for (std::size_t u = 0; u < units.size(); ++u) {
-                if (!units[u])
-                    continue;
-                for (int g = 0; g < 3; ++g) {
-                    const DevCurve &c = units[u]->curves[std::size_t(g)];
-                    const std::vector<AdevPoint> pts = toAdevPoints(c);
-                    if (pts.empty())
-                        continue;
-                    const AveragingPlan plan = planFromAdevCurve(pts, rate, a.accuracy_deg, a.noise_ratio);
-                    double tg = 0;
-                    if (plan.averaging_time_s) {
-                        tg = *plan.averaging_time_s;
-                    } else if (plan.floor_tau_s == pts.back().tau_s) {
-                        // Still falling at the capture's longest tau: extend it at the white-noise slope.
-                        tg = pts.back().tau_s * std::pow(pts.back().adev_dps / plan.noise_limit_dps, 2);
-                    } else {
-                        if (d.unit_failure[u].empty())
-                            d.unit_failure[u] = "gyro " + std::string(kGyro[g]) + " noise floor " +
-                                                formatNumber(plan.floor_dps) + " deg/s at " + formatFixed(plan.floor_tau_s, 2) +
-                                                " s is above the limit " + formatNumber(plan.noise_limit_dps) +
-                                                " deg/s at " + formatNumber(rate) + " deg/s";
-                        continue;
-                    }
-                    if (tg > need) {
-                        need = tg;
-                        governing = "slot " + std::to_string(u) + " gyro " + kGyro[g];
-                    }
-                }
-            }
+            const double need = autoAveragingNeedS(a, rate, units, d, governing);
             t = std::clamp(need, a.min_s, a.max_s);
             basis = "auto: " + formatFixed(need, 3) + " s needed (" + (governing.empty() ? std::string("no unit") : governing) +
                     ", Psi_T " + formatNumber(a.accuracy_deg) + " deg, k " + formatNumber(a.noise_ratio) +
@@ -174,6 +188,7 @@ AveragingDecision decideAveraging(const Profile &profile, const std::vector<Plan
             basis += ", whole revolutions";
         }
         d.time_s.push_back(t);
+        d.whole_revolutions.push_back(a.whole_revolutions);
         d.basis.push_back(basis + " -> " + formatFixed(t, 3) + " s");
     }
     return d;
@@ -187,7 +202,7 @@ double windowAveragingS(const PlannedWindow &window, const AveragingDecision &de
             if (!window.fixed_averaging_s)
                 return decision.time_s[k];
             // A step's own fixed time, rounded the same way as its rate's.
-            const bool rounded = decision.basis[k].find("whole revolutions") != std::string::npos;
+            const bool rounded = k < decision.whole_revolutions.size() && decision.whole_revolutions[k];
             return rounded ? roundUpToWholeRevolutionsS(*window.fixed_averaging_s, rate) : *window.fixed_averaging_s;
         }
     }
@@ -220,153 +235,6 @@ Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *n
         u[g] = std::sqrt(var);
     }
     return u;
-}
-
-std::string UnitAnalysis::reasonText() const
-{
-    std::string s;
-    for (const std::string &r : reasons)
-        s += (s.empty() ? "" : "; ") + r;
-    return s;
-}
-
-UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits)
-{
-    UnitAnalysis a;
-    a.slot = unit.slot;
-    a.serial = unit.serial;
-    const std::uint64_t expected = unit.frames_ok + unit.dropped_frames + unit.corrupt_frames;
-    a.dropped_fraction = expected ? double(unit.dropped_frames + unit.corrupt_frames) / double(expected) : 0.0;
-    if (!unit.failure.empty())
-        a.reasons.push_back(unit.failure);
-    if (!unit.averaging_failure.empty())
-        a.reasons.push_back("averaging: " + unit.averaging_failure);
-    if (a.dropped_fraction > limits.max_dropped_fraction)
-        a.reasons.push_back("dropped frames " + formatNumber(a.dropped_fraction) + " of the stream is above the limit " +
-                            formatNumber(limits.max_dropped_fraction));
-    const StaticNoise *noise = unit.noise ? &*unit.noise : nullptr;
-    const Eigen::Matrix3d unit_R_fixture = unit.fixture_R_unit.transpose();
-
-    std::vector<RateStep> cal;
-    for (const WindowStats &w : unit.windows) {
-        a.saturated_samples += w.saturated;
-        if (w.phase != StepPhase::Calibration || w.samples == 0)
-            continue;
-        RateStep s;
-        s.table_rate_dps = unit_R_fixture * w.axis_fixture * w.table_rate_dps;
-        s.gyro_mean_dps = w.mean_dps;
-        s.gyro_mean_u_dps = windowMeanUncertainty(w, noise, unit_R_fixture * w.axis_fixture);
-        s.time_s = double(w.t_start_ns + w.t_end_ns) * 0.5e-9;
-        cal.push_back(s);
-    }
-    if (a.saturated_samples > 0)
-        a.reasons.push_back(std::to_string(a.saturated_samples) + " saturated samples in the averaging windows");
-    if (!unit.failure.empty()) {
-        a.pass = false;
-        return a;  // the data stops where the unit failed: no matrix from a partial run
-    }
-    try {
-        a.fit = fitResponse(cal);
-        a.alignment = alignmentFromResponse(a.fit.M, a.fit.M_u);
-        a.decomposition = decomposeResponse(a.fit.M, a.fit.M_u);
-        a.has_matrix = true;
-    } catch (const std::exception &e) {
-        a.reasons.push_back(std::string("no alignment matrix: ") + e.what());
-        return a;
-    }
-    const MisalignmentDecomposition &d = a.decomposition;
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-            if (i == j)
-                continue;
-            a.max_angle_u_deg = std::max(a.max_angle_u_deg, d.phi_u_deg(i, j));
-            if (std::abs(d.phi_deg(i, j)) > limits.max_misalignment_deg)
-                a.reasons.push_back("out of spec: misalignment phi_" + std::string(kGyro[i]) + kGyro[j] + " " +
-                                    formatFixed(d.phi_deg(i, j), 4) + " deg is beyond " + formatNumber(limits.max_misalignment_deg) + " deg");
-        }
-        if (std::abs(d.scale_error_ppm[i]) > limits.max_scale_error_ppm)
-            a.reasons.push_back("out of spec: scale error of gyro " + std::string(kGyro[i]) + " " + formatFixed(d.scale_error_ppm[i], 0) +
-                                " ppm is beyond " + formatNumber(limits.max_scale_error_ppm) + " ppm");
-    }
-    if (a.max_angle_u_deg > limits.max_uncertainty_deg)
-        a.reasons.push_back("uncertainty " + formatNumber(a.max_angle_u_deg) + " deg of a misalignment angle is above " +
-                            formatNumber(limits.max_uncertainty_deg) + " deg");
-
-    // Verification: + and - windows of each verification step and rate, A applied.
-    struct Acc {
-        int step;
-        double rate;
-        std::string axis;
-        Eigen::Vector3d axis_unit;
-        Eigen::Vector3d pos = Eigen::Vector3d::Zero(), neg = Eigen::Vector3d::Zero();
-        Eigen::Vector3d pos_var = Eigen::Vector3d::Zero(), neg_var = Eigen::Vector3d::Zero();
-        double pos_rate = 0, neg_rate = 0;
-        int np = 0, nn = 0;
-    };
-    std::vector<Acc> groups;
-    for (const WindowStats &w : unit.windows) {
-        if (w.phase != StepPhase::Verification || w.samples == 0)
-            continue;
-        const double mag = std::abs(w.commanded_rate_dps);
-        auto it = std::find_if(groups.begin(), groups.end(), [&](const Acc &g) { return g.step == w.step && g.rate == mag; });
-        if (it == groups.end()) {
-            groups.push_back(Acc{w.step, mag, w.axis, unit_R_fixture * w.axis_fixture});
-            it = groups.end() - 1;
-        }
-        const Eigen::Vector3d u = windowMeanUncertainty(w, noise, unit_R_fixture * w.axis_fixture);
-        if (w.commanded_rate_dps > 0) {
-            it->pos += w.mean_dps;
-            it->pos_var += u.cwiseAbs2();
-            it->pos_rate += w.table_rate_dps;
-            ++it->np;
-        } else {
-            it->neg += w.mean_dps;
-            it->neg_var += u.cwiseAbs2();
-            it->neg_rate += w.table_rate_dps;
-            ++it->nn;
-        }
-    }
-    std::vector<VerificationPair> pairs;
-    for (const Acc &g : groups) {
-        if (g.np == 0 || g.nn == 0)
-            continue;
-        VerificationPair p;
-        p.axis = g.axis_unit;
-        // The measured table rates of the two signs: (w+ - w-) / 2.
-        p.rate_dps = (g.pos_rate / g.np - g.neg_rate / g.nn) / 2;
-        p.gyro_pos_dps = g.pos / g.np;
-        p.gyro_neg_dps = g.neg / g.nn;
-        p.gyro_pos_u_dps = (g.pos_var / (g.np * g.np)).cwiseSqrt();
-        p.gyro_neg_u_dps = (g.neg_var / (g.nn * g.nn)).cwiseSqrt();
-        pairs.push_back(p);
-    }
-    if (!pairs.empty()) {
-        // The bias cancels in G+ - G-; the (+ - symmetric) Earth rate along the axis too.
-        const std::vector<VerificationResidual> res = verifyAlignment(a.alignment.A, pairs);
-        std::size_t k = 0;
-        for (const Acc &g : groups) {
-            if (g.np == 0 || g.nn == 0)
-                continue;
-            a.verification.push_back(VerificationAxis{g.axis, g.rate, res[k]});
-            const VerificationResidual &r = res[k++];
-            if (!a.residual_misalignment_deg || r.misalignment_deg > *a.residual_misalignment_deg) {
-                a.residual_misalignment_deg = r.misalignment_deg;
-                a.residual_misalignment_u_deg = r.misalignment_u_deg;
-            }
-            if (!a.residual_scale_error_ppm || std::abs(r.scale_error_ppm) > std::abs(*a.residual_scale_error_ppm)) {
-                a.residual_scale_error_ppm = r.scale_error_ppm;
-                a.residual_scale_error_u_ppm = r.scale_error_u_ppm;
-            }
-        }
-        if (*a.residual_misalignment_deg > limits.max_residual_misalignment_deg)
-            a.reasons.push_back("verification: residual misalignment " + formatFixed(*a.residual_misalignment_deg, 4) +
-                                " deg is above " + formatNumber(limits.max_residual_misalignment_deg) + " deg");
-        if (std::abs(*a.residual_scale_error_ppm) > limits.max_residual_scale_error_ppm)
-            a.reasons.push_back("verification: residual scale error " + formatFixed(*a.residual_scale_error_ppm, 0) +
-                                " ppm is above " + formatNumber(limits.max_residual_scale_error_ppm) + " ppm");
-    }
-    a.pass = a.reasons.empty();
-    return a;
 }
 
 }  // namespace imualign

@@ -11,12 +11,12 @@ namespace imualign {
 
 // Ends the run: the table or the store failed (Faulted).
 struct RunEngine::Fault {
-    std::string code;
+    FailureCode code;
     std::string message;
 };
 // Ends the run: an abort was requested (operator, signal) or no unit is left.
 struct RunEngine::Aborted {
-    std::string code;
+    FailureCode code;
     std::string message;
 };
 
@@ -26,7 +26,7 @@ void RunEngine::record(F &&f)
     try {
         f();
     } catch (const std::exception &e) {
-        throw Fault{"database", std::string("results store: ") + e.what()};
+        throw Fault{FailureCode::Database, std::string("results store: ") + e.what()};
     }
 }
 

@@ -1,5 +1,6 @@
-// The run engine's building blocks: events, abort, table reads, the sample
-// pump, waiting, ramping and settling, and the physical minimum of a plan.
+// The run engine's building blocks: events, abort, table reads and commands,
+// the sample pump, the waits (streams, rest, window end), ramping and
+// settling, and the physical minimum of a plan.
 #include "run_engine_private.h"
 
 #include "imualign/core/errors.h"
@@ -90,19 +91,28 @@ void RunEngine::checkAbort()
     if (!abort_.load())
         return;
     std::lock_guard lock(abort_mutex_);
-    throw Aborted{"operator_abort", "aborted: " + abort_reason_};
+    throw Aborted{FailureCode::OperatorAbort, "aborted: " + abort_reason_};
 }
 
 TableReading RunEngine::readTable()
 {
     TableReading r;
     if (PortStatus s = table_.read(r); !s)
-        throw Fault{"table_comms", "table: " + s.error};
+        throw Fault{FailureCode::TableComms, "table: " + s.error};
     if (const std::string alarm = r.alarm(); !alarm.empty()) {
-        const std::string code = r.estop ? "estop" : r.door_open ? "interlock" : r.watchdog ? "watchdog" : "table_fault";
+        const FailureCode code = r.estop       ? FailureCode::Estop
+                                 : r.door_open ? FailureCode::Interlock
+                                 : r.watchdog  ? FailureCode::Watchdog
+                                               : FailureCode::TableFault;
         throw Fault{code, "table: " + alarm};
     }
     return r;
+}
+
+void RunEngine::command(double rate_dps, double accel_dps2)
+{
+    if (PortStatus s = table_.commandRate(rate_dps, accel_dps2); !s)
+        throw Fault{FailureCode::TableComms, "table: " + s.error};
 }
 
 std::size_t RunEngine::aliveUnits() const
@@ -125,7 +135,7 @@ void RunEngine::failUnit(std::size_t u, const std::string &why)
     if (sink_begun_)
         record([&] { sink_.event("unit_failed", "slot " + std::to_string(d.slot) + " (" + d.serial + "): " + why); });
     if (aliveUnits() == 0)
-        throw Aborted{"unit_failed", "no unit left: every unit on the fixture failed"};
+        throw Aborted{FailureCode::UnitFailed, "no unit left: every unit on the fixture failed"};
 }
 
 // Moves every unit's new samples into the open window or static capture, and
@@ -180,46 +190,153 @@ void RunEngine::waitUntilNs(std::int64_t t_ns, bool read_table, double *rate_sum
     }
 }
 
-// Commands a rate and waits until it is settled: the measured rate within the
-// tolerance continuously for the settle time. A timeout re-commands the rate
-// up to settle.retries times, then faults the run.
-void RunEngine::rampTo(double rate_dps, double accel_dps2, const SettleCriteria &settle, bool settle_needed)
+// Every unit streaming: samples arriving within the stream timeout; what was
+// queued before is discarded. A broken port or a silent unit faults the run.
+void RunEngine::waitForStreams()
 {
-    const auto poll_ns = std::int64_t(setup_->table_poll_s * 1e9);
-    for (int attempt = 0;; ++attempt) {
-        enter(RunState::Accelerate);
-        if (PortStatus s = table_.commandRate(rate_dps, accel_dps2); !s)
-            throw Fault{"table_comms", "table: " + s.error};
-        commanded_rate_ = rate_dps;
-        if (!settle_needed)
-            return;
-        enter(RunState::Settle);
-        const std::int64_t deadline = clock_.nowNs() + std::int64_t(settle.timeout_s * 1e9);
-        std::int64_t inside_since = -1;
-        double last_rate = 0;
-        for (;;) {
-            checkAbort();
-            const std::int64_t now = clock_.nowNs();
-            const TableReading r = readTable();
-            last_rate = r.measured_rate_dps;
-            if (std::abs(r.measured_rate_dps - rate_dps) <= settle.tolerance_dps) {
-                if (inside_since < 0)
-                    inside_since = now;
-                if (double(now - inside_since) * 1e-9 >= settle.time_s)
-                    return;
-            } else {
-                inside_since = -1;
+    const std::size_t n = report_.data.size();
+    const std::int64_t deadline = clock_.nowNs() + std::int64_t(setup_->stream_timeout_s * 1e9);
+    std::vector<bool> streaming(n, false);
+    std::vector<ImuSample> batch;
+    for (;;) {
+        checkAbort();
+        bool all = true;
+        for (std::size_t u = 0; u < n; ++u) {
+            batch.clear();
+            imus_.take(int(u), batch);
+            const UnitHealth h = imus_.health(int(u));
+            if (h.vanished || (!h.open && !h.error.empty()))
+                throw Fault{FailureCode::UnitPort, "slot " + std::to_string(setup_->units[u].slot) + ": " +
+                                                       (h.error.empty() ? std::string("the port is not open") : h.error)};
+            if (!batch.empty()) {
+                streaming[u] = true;
+                last_sample_ns_[u] = batch.back().host_time_ns;
             }
-            if (now >= deadline)
-                break;
-            clock_.sleepUntilNs(std::min(deadline, now + poll_ns));
-            pump();
+            all = all && streaming[u];
         }
+        if (all)
+            return;
+        const std::int64_t now = clock_.nowNs();
+        if (now >= deadline) {
+            std::string silent;
+            for (std::size_t u = 0; u < n; ++u)
+                if (!streaming[u])
+                    silent += (silent.empty() ? "" : ", ") + std::to_string(setup_->units[u].slot);
+            throw Fault{FailureCode::UnitPort, "no samples within " + formatFixed(setup_->stream_timeout_s, 1) + " s from slot(s) " + silent};
+        }
+        clock_.sleepUntilNs(now + std::int64_t(setup_->table_poll_s * 1e9));
+    }
+}
+
+// Polls the table until it stands still (measured rate within the rest
+// tolerance, not in motion), pumping samples and watching for an abort;
+// faults the run after timeout_s.
+void RunEngine::waitForRest(double timeout_s)
+{
+    const std::int64_t deadline = clock_.nowNs() + std::int64_t(timeout_s * 1e9);
+    for (;;) {
+        checkAbort();
+        const TableReading r = readTable();
+        if (std::abs(r.measured_rate_dps) <= setup_->rest_tolerance_dps && !r.in_motion)
+            return;
+        if (clock_.nowNs() >= deadline)
+            throw Fault{FailureCode::SettleTimeout, "table: not at rest within " + formatFixed(timeout_s, 1) + " s"};
+        clock_.sleepUntilNs(clock_.nowNs() + std::int64_t(setup_->table_poll_s * 1e9));
+        pump();
+    }
+}
+
+// The samples of window i, [t0, t1_ns), are in once a later one arrived from
+// each unit; a unit with none within the silence time fails.
+void RunEngine::waitForWindowEnd(std::size_t i, std::int64_t t1_ns)
+{
+    const std::size_t n = report_.data.size();
+    const std::int64_t late = t1_ns + std::int64_t(setup_->unit_silence_s * 1e9);
+    for (;;) {
+        bool all = true;
+        for (std::size_t u = 0; u < n; ++u)
+            all = all && (!window_acc_[u] || window_acc_[u]->complete());
+        if (all)
+            return;
+        if (clock_.nowNs() >= late) {
+            for (std::size_t u = 0; u < n; ++u)
+                if (window_acc_[u] && !window_acc_[u]->complete())
+                    failUnit(u, "no samples after the end of window " + std::to_string(i + 1));
+            return;
+        }
+        checkAbort();
+        clock_.sleepUntilNs(clock_.nowNs() + 2'000'000);
+        pump();
+    }
+}
+
+// Window i starts: its description and the time left (this window onwards at
+// the physical minimum).
+void RunEngine::reportProgress(std::size_t i, const PlannedWindow &w, double averaging_s)
+{
+    std::vector<PlannedWindow> rest(plan_.begin() + std::ptrdiff_t(i), plan_.end());
+    Profile none = setup_->profile;
+    none.static_capture_s = 0;
+    EngineEvent e;
+    e.kind = EngineEvent::Kind::Progress;
+    e.state = state_.load();
+    e.window = int(i);
+    e.windows = int(plan_.size());
+    e.time_left_s = physicalMinimumS(none, rest, report_.averaging);
+    e.text = toString(w.phase) + " about " + w.axis + " at " + formatFixed(w.rate_dps, 1) + " deg/s for " + formatFixed(averaging_s, 2) + " s";
+    if (observer_)
+        observer_->onEvent(e);
+}
+
+void RunEngine::accelerate(double rate_dps, double accel_dps2)
+{
+    enter(RunState::Accelerate);
+    command(rate_dps, accel_dps2);
+    commanded_rate_ = rate_dps;
+}
+
+// Waits until the measured rate stays within the tolerance for the settle
+// time (true) or the timeout passes (false, last_rate_dps the last reading).
+bool RunEngine::settle(double rate_dps, const SettleCriteria &criteria, double &last_rate_dps)
+{
+    enter(RunState::Settle);
+    const auto poll_ns = std::int64_t(setup_->table_poll_s * 1e9);
+    const std::int64_t deadline = clock_.nowNs() + std::int64_t(criteria.timeout_s * 1e9);
+    std::int64_t inside_since = -1;
+    for (;;) {
+        checkAbort();
+        const std::int64_t now = clock_.nowNs();
+        const TableReading r = readTable();
+        last_rate_dps = r.measured_rate_dps;
+        if (std::abs(r.measured_rate_dps - rate_dps) <= criteria.tolerance_dps) {
+            if (inside_since < 0)
+                inside_since = now;
+            if (double(now - inside_since) * 1e-9 >= criteria.time_s)
+                return true;
+        } else {
+            inside_since = -1;
+        }
+        if (now >= deadline)
+            return false;
+        clock_.sleepUntilNs(std::min(deadline, now + poll_ns));
+        pump();
+    }
+}
+
+// Commands a rate and waits until it is settled. A timeout re-commands the
+// rate up to criteria.retries times, then faults the run.
+void RunEngine::rampTo(double rate_dps, double accel_dps2, const SettleCriteria &criteria)
+{
+    for (int attempt = 0;; ++attempt) {
+        accelerate(rate_dps, accel_dps2);
+        double last_rate = 0;
+        if (settle(rate_dps, criteria, last_rate))
+            return;
         const std::string why = "the table did not settle at " + formatFixed(rate_dps, 3) + " deg/s within " +
-                                formatFixed(settle.timeout_s, 2) + " s (measured " + formatFixed(last_rate, 4) + " deg/s, tolerance " +
-                                formatFixed(settle.tolerance_dps, 4) + ")";
-        if (attempt >= settle.retries)
-            throw Fault{"settle_timeout", "table: " + why + " after " + std::to_string(attempt) + " retries"};
+                                formatFixed(criteria.timeout_s, 2) + " s (measured " + formatFixed(last_rate, 4) + " deg/s, tolerance " +
+                                formatFixed(criteria.tolerance_dps, 4) + ")";
+        if (attempt >= criteria.retries)
+            throw Fault{FailureCode::SettleTimeout, "table: " + why + " after " + std::to_string(attempt) + " retries"};
         notify(EngineEvent::Kind::Warning, why + "; commanding it again");
         record([&] { sink_.event("settle_retry", why); });
     }

@@ -16,6 +16,8 @@ add_library(db STATIC
   sqlite_runs.cpp
   passwords.cpp
   station_audit.cpp
+  unit_checks.cpp
+  unit_checks.h
 )
 add_library(imualign::db ALIAS db)
 target_include_directories(db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -28,4 +30,6 @@ qt_add_resources(db db_migrations
   FILES ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0001_initial.sql
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0002_outbox.sql
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0003_users.sql
-        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0001_initial.sql)
+        ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0004_unit_checks.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0001_initial.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0002_unit_checks.sql)

@@ -1,5 +1,7 @@
 #include "imualign/db/exports.h"
 
+#include "unit_checks.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -90,6 +92,7 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format)
         o[QStringLiteral("misalignment_deg")] = phi;
         o[QStringLiteral("scale_error_ppm")] =
             QJsonArray{a.scale_error_ppm[0], a.scale_error_ppm[1], a.scale_error_ppm[2]};
+        o[QStringLiteral("checks")] = detail::checksJson(a.checks);
         return QJsonDocument(o).toJson(QJsonDocument::Indented);
     }
     case ExportFormat::Csv: {
@@ -107,6 +110,7 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format)
             header << QStringLiteral("bias_%1_dps").arg(QChar(ax[i]));
             row << num(a.bias_dps[i]);
         }
+        detail::appendChecksCsv(a.checks, header, row);
         // Serials match the station's pattern (no commas or quotes), so no quoting is needed.
         return (header.join(QLatin1Char(',')) + QLatin1Char('\n') + row.join(QLatin1Char(',')) + QLatin1Char('\n')).toUtf8();
     }
@@ -157,6 +161,7 @@ std::optional<UnitAlignment> alignmentOf(const RunDetails &run, int slot)
     a.bias_dps = result->bias_dps;
     a.phi_deg = result->phi_deg;
     a.scale_error_ppm = result->scale_error_ppm;
+    a.checks = result->checks;
     return a;
 }
 

@@ -130,6 +130,7 @@ std::optional<RunPayload> Outbox::nextPending() const
     p.steps = rows(db, what, QStringLiteral("SELECT * FROM steps WHERE run_id = ? ORDER BY slot, seq"), id);
     p.results = rows(db, what, QStringLiteral("SELECT * FROM results WHERE run_id = ? ORDER BY slot"), id);
     p.raw_data = rows(db, what, QStringLiteral("SELECT * FROM raw_data WHERE run_id = ? ORDER BY slot, path"), id);
+    p.unit_checks = rows(db, what, QStringLiteral("SELECT * FROM unit_checks WHERE run_id = ? ORDER BY slot, seq"), id);
     p.events = rows(db, what, QStringLiteral("SELECT * FROM events WHERE run_id = ? ORDER BY id"), id);
     return p;
 }

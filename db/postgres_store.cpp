@@ -377,6 +377,7 @@ PostgresStore::Replicated PostgresStore::replicateRun(const RunPayload &p)
     insertRows(impl, what, QStringLiteral("steps"), p.steps, child_drop, child_extra);
     insertRows(impl, what, QStringLiteral("results"), p.results, child_drop, child_extra);
     insertRows(impl, what, QStringLiteral("raw_data"), p.raw_data, child_drop, child_extra);
+    insertRows(impl, what, QStringLiteral("unit_checks"), p.unit_checks, child_drop, child_extra);
     if (!p.events.empty()) {
         // origin_event_id from each row's own id: insertRows binds the same
         // extras for every row, so events go one statement per row set here.
@@ -478,7 +479,8 @@ CheckReport PostgresStore::check() const
         "runs_immutable_update", "runs_no_delete", "run_units_immutable_update", "run_units_no_delete",
         "run_units_insert_running", "steps_no_update", "steps_no_delete", "steps_insert_running", "results_no_update",
         "results_no_delete", "results_insert_running", "raw_data_no_update", "raw_data_no_delete",
-        "raw_data_insert_running", "events_no_update", "events_no_delete"};
+        "raw_data_insert_running", "unit_checks_no_update", "unit_checks_no_delete", "unit_checks_insert_running",
+        "events_no_update", "events_no_delete"};
     QSqlQuery tr = impl_->plain(what, QStringLiteral("SELECT tgname FROM pg_trigger WHERE NOT tgisinternal AND tgenabled <> 'D'"));
     QStringList present;
     while (tr.next())

@@ -81,6 +81,8 @@ UnitResult toUnitResult(const UnitAnalysis &a, const UnitRunData &d)
         r.phi_deg = a.decomposition.phi_deg;
         r.scale_error_ppm = a.decomposition.scale_error_ppm;
     }
+    for (const LimitCheck &c : a.checks)
+        r.checks.push_back(LimitCheckRecord{QString::fromStdString(c.id), c.value, c.u, c.limit, QString::fromStdString(c.unit), c.passed});
     r.residual_misalignment_deg = a.residual_misalignment_deg;
     r.residual_scale_error_ppm = a.residual_scale_error_ppm;
     if (d.noise) {
@@ -108,8 +110,8 @@ void StoreRunSink::finish(const RunReport &report)
     o.status = report.status == imualign::RunStatus::Passed   ? db::RunStatus::Passed
                : report.status == imualign::RunStatus::Failed ? db::RunStatus::Failed
                                                     : db::RunStatus::Aborted;
-    for (const std::string &c : report.failure_codes)
-        o.failure_codes << QString::fromStdString(c);
+    for (const FailureCode c : report.failure_codes)
+        o.failure_codes << QString::fromStdString(toString(c));  // the stored ids (failure_code.h)
     o.failure_message = QString::fromStdString(report.message);
     if (report.units.size() == report.data.size()) {
         for (std::size_t k = 0; k < report.units.size(); ++k)

@@ -4,6 +4,7 @@
 #include "imualign/db/sqlite_store.h"
 
 #include "sqlite_impl.h"
+#include "unit_checks.h"
 
 #include <QSqlRecord>
 
@@ -109,6 +110,8 @@ std::optional<RunDetails> SqliteStore::runDetails(const QString &uuid) const
         d.units.push_back(res);
     }
     u.finish();
+    for (UnitResult &res : d.units)
+        res.checks = detail::readUnitChecks(db, run_id, res.slot);
 
     QSqlQuery s = run(db, what, QStringLiteral("SELECT * FROM steps WHERE run_id = ? ORDER BY slot, seq"), {run_id});
     while (s.next()) {

@@ -3,6 +3,7 @@
 #include "imualign/db/sqlite_store.h"
 
 #include "sqlite_impl.h"
+#include "unit_checks.h"
 #include "store_queries.h"
 
 #include <QCryptographicHash>
@@ -109,6 +110,9 @@ QString canonicalRunText(const QSqlDatabase &db, qint64 run_id, const RunOverrid
     appendRows(out, db, QStringLiteral("steps"), QStringLiteral("slot, seq"), run_id);
     appendRows(out, db, QStringLiteral("results"), QStringLiteral("slot"), run_id);
     appendRows(out, db, QStringLiteral("raw_data"), QStringLiteral("slot, path"), run_id);
+    // Since schema 4; a run without checks (every older run) hashes as before.
+    if (hasUnitChecks(db, run_id))
+        appendRows(out, db, QStringLiteral("unit_checks"), QStringLiteral("slot, seq"), run_id);
     return out;
 }
 

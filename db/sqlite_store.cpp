@@ -1,6 +1,7 @@
 #include "imualign/db/sqlite_store.h"
 
 #include "sqlite_impl.h"
+#include "unit_checks.h"
 
 #include <QAtomicInteger>
 #include <QDir>
@@ -36,6 +37,15 @@ namespace {
 
 constexpr int kMaxIdChars = 256;         // ids, names, versions, serials
 constexpr int kMaxMessageChars = 65536;  // messages and reasons
+
+// The columns of results in the order finishRun binds them (schema 0001).
+const QLatin1String kResultColumns(
+    "run_id, slot, m11, m12, m13, m21, m22, m23, m31, m32, m33, "
+    "minv11, minv12, minv13, minv21, minv22, minv23, minv31, minv32, minv33, "
+    "m_u11, m_u12, m_u13, m_u21, m_u22, m_u23, m_u31, m_u32, m_u33, "
+    "bias_x_dps, bias_y_dps, bias_z_dps, phi_xy_deg, phi_xz_deg, phi_yx_deg, phi_yz_deg, phi_zx_deg, phi_zy_deg, "
+    "scale_error_x_ppm, scale_error_y_ppm, scale_error_z_ppm, residual_misalignment_deg, residual_scale_error_ppm, "
+    "arw_deg_per_rt_h, bias_instability_dph, averaging_time_s");
 
 QAtomicInteger<quint64> g_connection_counter;
 
@@ -518,6 +528,7 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
                             {toString(u.verdict), u.failure_reason, run_id, u.slot});
         if (upd.numRowsAffected() != 1)
             throw StoreError(QStringLiteral("%1: slot %2 is not a unit of this run").arg(what).arg(u.slot));
+        detail::insertUnitChecks(db, run_id, u, what);
         if (!u.has_matrix)
             continue;
         QVariantList v = {run_id, u.slot};
@@ -534,7 +545,7 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
         for (int k = 0; k < v.size(); ++k)
             marks += k ? QStringLiteral(", ?") : QStringLiteral("?");
         QSqlQuery q(db);
-        if (!q.prepare(QStringLiteral("INSERT INTO results VALUES (%1)").arg(marks)))
+        if (!q.prepare(QStringLiteral("INSERT INTO results (%1) VALUES (%2)").arg(kResultColumns, marks)))
             throw StoreError(QStringLiteral("%1: %2").arg(what, q.lastError().text()));
         for (const QVariant &x : v)
             q.addBindValue(x);

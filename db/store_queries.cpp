@@ -1,6 +1,7 @@
 // Read side of the results store, shared by both backends: the SQL here runs
 // unchanged on SQLite and PostgreSQL (same schema, portable expressions).
 #include "store_queries.h"
+#include "unit_checks.h"
 
 #include <QSqlRecord>
 
@@ -79,6 +80,7 @@ std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, cons
             if (i != j)
                 a.phi_deg(i, j) = val(QStringLiteral("phi_%1%2_deg").arg(QChar(axes[i])).arg(QChar(axes[j])));
     }
+    a.checks = readUnitChecks(db, rec.value(QStringLiteral("run_id")).toLongLong(), rec.value(QStringLiteral("slot")).toInt());
     return a;
 }
 

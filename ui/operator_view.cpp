@@ -494,9 +494,11 @@ void OperatorView::onFinished(const RunOutcome &o)
         const bool lost = link.last_failed_ns > link.last_ok_ns;
         devices_->finishRun(true, r.table_stopped, lost, QString::fromStdString(r.stop_error));
         if (r.status == RunStatus::Aborted) {
-            const auto has = [&](const char *c) { return std::find(r.failure_codes.begin(), r.failure_codes.end(), c) != r.failure_codes.end(); };
-            const QString headline = has("estop") ? tr("EMERGENCY STOP") : has("interlock") ? tr("INTERLOCK OPEN")
-                                     : has("operator_abort") ? tr("RUN ABORTED") : tr("STATION FAULT");
+            const auto has = [&](FailureCode c) { return std::find(r.failure_codes.begin(), r.failure_codes.end(), c) != r.failure_codes.end(); };
+            const QString headline = has(FailureCode::Estop)           ? tr("EMERGENCY STOP")
+                                     : has(FailureCode::Interlock)     ? tr("INTERLOCK OPEN")
+                                     : has(FailureCode::OperatorAbort) ? tr("RUN ABORTED")
+                                                                       : tr("STATION FAULT");
             showFault(headline, QString::fromStdString(r.message) + (r.table_stopped ? tr("  —  the table is stopped.") : QString()));
         } else {
             fault_banner_->hide();

@@ -236,8 +236,8 @@ int runRun(const QStringList &args)
         for (const UnitAnalysis &a : report.units)
             units.append(unitToJson(a, profile.limits));
         QJsonArray codes;
-        for (const std::string &c : report.failure_codes)
-            codes.append(QString::fromStdString(c));
+        for (const FailureCode c : report.failure_codes)
+            codes.append(QString::fromStdString(toString(c)));
         observer.line(QJsonObject{{"event", "result"},
                                   {"run_uuid", QString::fromStdString(report.run_id)},
                                   {"status", status},

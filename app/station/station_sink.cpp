@@ -63,8 +63,8 @@ void StationSink::finish(const RunReport &report)
                        : report.status == RunStatus::Failed ? QStringLiteral("failed")
                                                             : QStringLiteral("aborted");
     manifest_.message = QString::fromStdString(report.message);
-    for (const std::string &c : report.failure_codes)
-        manifest_.failure_codes << QString::fromStdString(c);
+    for (const FailureCode c : report.failure_codes)
+        manifest_.failure_codes << QString::fromStdString(toString(c));
     for (std::size_t k = 0; k < report.data.size() && k < manifest_.units.size(); ++k) {
         manifest_.units[k].failure = QString::fromStdString(report.data[k].failure);
         manifest_.units[k].frames_ok = report.data[k].frames_ok;

@@ -249,7 +249,7 @@ private slots:
             out.sink.fail_on_window = 3;
         runOn(rig, setup, out, fault == 3 ? 5 : -1);
         QVERIFY(out.report.status == RunStatus::Aborted);
-        QCOMPARE(QString::fromStdString(out.report.failure_codes.at(0)), code);
+        QCOMPARE(QString::fromStdString(toString(out.report.failure_codes.at(0))), code);
         QVERIFY(!out.report.message.empty());
         QVERIFY(out.stop_calls >= 1);
         QVERIFY(contains(out.observer.states, RunState::SafeStop));
@@ -259,6 +259,54 @@ private slots:
         // After the stop the table spins down and stays down.
         rig.sleepUntilNs(rig.nowNs() + 5'000'000'000);
         QVERIFY(std::abs(rig.table().axis(0).rate_dps) < 1e-9);
+    }
+
+    // An abort requested while the table comes to rest after the last window
+    // ends the run there: the rest wait watches for aborts like every other wait.
+    void abortDuringFinalRest_runAbortedTableStopped()
+    {
+        struct AbortAfterLastWindow : RecordingSink {
+            RunEngine *engine = nullptr;
+            int last = 0;
+            void windowDone(const std::vector<std::pair<int, WindowStats>> &per_slot) override
+            {
+                RecordingSink::windowDone(per_slot);
+                if (int(windows.size()) == last)
+                    engine->requestAbort("signal");
+            }
+        };
+        const RunSetup setup = setupFor(profileNamed("short"), 2);
+        VirtualRig rig(rigOptions(3, 2));
+        AbortAfterLastWindow sink;
+        sink.last = 1 + int(expandProfile(setup.profile).size());
+        RunEngine engine(rig, rig, rig, rig, sink);
+        sink.engine = &engine;
+        const RunReport r = engine.run(setup);
+        QCOMPARE(int(sink.windows.size()), sink.last);
+        QVERIFY(r.status == RunStatus::Aborted);
+        QVERIFY(r.final_state == RunState::Aborted);
+        QCOMPARE(QString::fromStdString(toString(r.failure_codes.at(0))), QStringLiteral("operator_abort"));
+        QVERIFY(r.units.empty());
+        QVERIFY(r.table_stopped);
+        QCOMPARE(sink.finishes, 1);
+    }
+
+    // The stored ids never change: old databases read the same.
+    void failureCodes_stableIdsRoundTrip()
+    {
+        const std::vector<std::pair<FailureCode, std::string>> ids = {
+            {FailureCode::Config, "config"},          {FailureCode::TableComms, "table_comms"},
+            {FailureCode::TableFault, "table_fault"}, {FailureCode::Estop, "estop"},
+            {FailureCode::Interlock, "interlock"},    {FailureCode::Watchdog, "watchdog"},
+            {FailureCode::SettleTimeout, "settle_timeout"}, {FailureCode::UnitPort, "unit_port"},
+            {FailureCode::OperatorAbort, "operator_abort"}, {FailureCode::UnitFailed, "unit_failed"},
+            {FailureCode::Database, "database"},      {FailureCode::Internal, "internal"}};
+        for (const auto &[code, id] : ids) {
+            QCOMPARE(toString(code), id);
+            QVERIFY(failureCodeFromId(id) == code);
+        }
+        QVERIFY(!failureCodeFromId("verification"));
+        QVERIFY(!failureCodeFromId(""));
     }
 
     void unplug_failsThatUnitOnly()
@@ -332,7 +380,7 @@ private slots:
         Outcome out;
         runOn(rig, setup, out);
         QVERIFY(out.report.status == RunStatus::Aborted);
-        QCOMPARE(QString::fromStdString(out.report.failure_codes.at(0)), QStringLiteral("config"));
+        QCOMPARE(QString::fromStdString(toString(out.report.failure_codes.at(0))), QStringLiteral("config"));
         QCOMPARE(out.sink.begins, 0);
         QVERIFY(!rig.table().axis(0).in_motion);
         QVERIFY(out.stop_calls >= 1);

@@ -7,6 +7,7 @@ imualign_add_qtest(tst_db_crash SOURCES tst_db_crash.cpp LIBS imualign::db Qt6::
 target_compile_definitions(tst_db_crash PRIVATE DB_CRASH_WRITER="$<TARGET_FILE:db_crash_writer>")
 add_dependencies(tst_db_crash db_crash_writer)
 imualign_add_qtest(tst_db_migrations SOURCES tst_db_migrations.cpp LIBS imualign::db Qt6::Sql LABELS unit)
+target_compile_definitions(tst_db_migrations PRIVATE IMUALIGN_DB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 imualign_add_qtest(tst_db_exports SOURCES tst_db_exports.cpp LIBS imualign::db Qt6::Sql LABELS unit)
 imualign_add_qtest(tst_run_details SOURCES tst_run_details.cpp LIBS imualign::db Qt6::Sql LABELS unit)
 imualign_add_qtest(tst_run_list SOURCES tst_run_list.cpp LIBS imualign::db Qt6::Sql LABELS unit)

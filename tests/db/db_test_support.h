@@ -92,6 +92,19 @@ inline UnitResult resultFor(int index, int slot)
     return u;
 }
 
+// Limit checks as the run sink stores them (core/limit_check.h ids), one NaN
+// value among them (stored NULL, read back NaN).
+inline std::vector<LimitCheckRecord> checksFor(const UnitResult &u)
+{
+    const bool pass = u.verdict == Verdict::Pass;
+    return {{QStringLiteral("dropped_fraction"), 0.0, 0.0, 0.001, QStringLiteral("fraction"), true},
+            {QStringLiteral("misalignment_uncertainty_deg"), std::nan(""), 0.0, 0.005, QStringLiteral("deg"), true},
+            {QStringLiteral("residual_misalignment_deg"), u.residual_misalignment_deg.value_or(0), 0.0021, 0.01,
+             QStringLiteral("deg"), pass},
+            {QStringLiteral("residual_scale_error_ppm"), u.residual_scale_error_ppm.value_or(0) + 1.0 / 3, 84.5, 500,
+             QStringLiteral("ppm"), true}};
+}
+
 inline RunOutcome outcomeFor(int index)
 {
     RunOutcome o;

@@ -15,6 +15,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 #include <sys/stat.h>
 
 using namespace imualign::db;
@@ -289,6 +291,60 @@ private slots:
         }
     }
 
+    // Each unit's limit checks (schema 4 / central 2) travel with their run:
+    // the central rows hash to the station's chain hash, and the central
+    // store reads the same checks back.
+    void limitChecks_replicatedWithTheirRun_sameHashSameChecks()
+    {
+        REQUIRE_PG();
+        const CentralConfig c = serverConfig(freshDatabaseName("checks"));
+        const QString path = dir_.filePath("checks.sqlite");
+        {
+            SqliteStore store({path});
+            RunHeader h = headerFor(3, "st-09");
+            h.fixture_id = QStringLiteral("st-09-fx");
+            const QString uuid = store.beginRun(h);
+            RunOutcome o = outcomeFor(3);
+            for (UnitResult &u : o.units)
+                u.checks = checksFor(u);
+            store.finishRun(uuid, o);
+        }
+        ReplicatorOptions ro;
+        ro.sqlite_path = path;
+        ro.central = c;
+        Replicator rep(ro);
+        const SyncReport r = rep.drain();
+        QVERIFY2(!r.failed, qPrintable(r.error));
+        QCOMPARE(r.runs_sent, 1);
+        PostgresStore central(c, true);
+        QCOMPARE(central.schemaVersion(), kCentralSchemaVersion);
+        const CheckReport cc = central.check();  // recomputes each run's hash from its central rows
+        QVERIFY2(cc.ok(), qPrintable(cc.problems.join("\n")));
+        SqliteOptions so;
+        so.path = path;
+        so.read_only = true;
+        SqliteStore local(so);
+        int compared = 0;
+        for (int slot = 0; slot < kUnitsPerRun; ++slot) {
+            const auto la = local.latestPassingAlignment(serialFor(3, slot)), lb = central.latestPassingAlignment(serialFor(3, slot));
+            QCOMPARE(bool(lb), bool(la));
+            if (!la)
+                continue;
+            QCOMPARE(int(la->checks.size()), 4);
+            QCOMPARE(lb->checks.size(), la->checks.size());
+            for (std::size_t k = 0; k < la->checks.size(); ++k) {
+                QCOMPARE(lb->checks[k].id, la->checks[k].id);
+                QVERIFY(lb->checks[k].value == la->checks[k].value || (std::isnan(lb->checks[k].value) && std::isnan(la->checks[k].value)));
+                QCOMPARE(lb->checks[k].u, la->checks[k].u);
+                QCOMPARE(lb->checks[k].limit, la->checks[k].limit);
+                QCOMPARE(lb->checks[k].unit, la->checks[k].unit);
+                QCOMPARE(lb->checks[k].passed, la->checks[k].passed);
+            }
+            ++compared;
+        }
+        QVERIFY(compared >= 1);
+    }
+
     // The crash window between the central commit and the local "sent" mark:
     // the next drain finds the run there and only marks it.
     void committedButNotMarked_resendIsANoop()
@@ -397,6 +453,7 @@ private slots:
             for (const char *sql : {"DROP TRIGGER runs_enqueue_finished", "DROP TRIGGER outbox_no_delete",
                                     "DROP TRIGGER outbox_sent_final", "DROP TABLE outbox", "DROP TABLE replication",
                                     "DROP TABLE users",  // schema 3
+                                    "DROP TABLE unit_checks",  // schema 4
                                     "PRAGMA user_version = 1"}) {
                 QString error;
                 QVERIFY2(raw.exec(sql, &error), qPrintable(error));

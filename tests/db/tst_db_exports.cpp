@@ -5,6 +5,7 @@
 #include "imualign/db/exports.h"
 
 #include <QFile>
+#include <cmath>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -38,6 +39,7 @@ UnitAlignment sample()
     a.bias_dps = r.bias_dps;
     a.phi_deg = r.phi_deg;
     a.scale_error_ppm = r.scale_error_ppm;
+    a.checks = checksFor(r);
     return a;
 }
 
@@ -72,6 +74,34 @@ private slots:
         QCOMPARE(row[header.indexOf("minv23")].toDouble(), a.M_inv(1, 2));
         QCOMPARE(row[header.indexOf("m_u11")].toDouble(), a.M_u(0, 0));
         QCOMPARE(row[header.indexOf("bias_y_dps")].toDouble(), a.bias_dps[1]);
+    }
+
+    void limitChecks_inJsonAndCsv_readBackExactly()
+    {
+        const UnitAlignment a = sample();
+        const QJsonArray checks = QJsonDocument::fromJson(exportAlignment(a, ExportFormat::Json)).object()["checks"].toArray();
+        QCOMPARE(checks.size(), qsizetype(a.checks.size()));
+        for (qsizetype k = 0; k < checks.size(); ++k) {
+            const QJsonObject c = checks[k].toObject();
+            const LimitCheckRecord &e = a.checks[std::size_t(k)];
+            QCOMPARE(c["id"].toString(), e.id);
+            if (std::isnan(e.value))
+                QVERIFY(c["value"].isNull());
+            else
+                QCOMPARE(c["value"].toDouble(), e.value);
+            QCOMPARE(c["u"].toDouble(), e.u);
+            QCOMPARE(c["limit"].toDouble(), e.limit);
+            QCOMPARE(c["unit"].toString(), e.unit);
+            QCOMPARE(c["passed"].toBool(), e.passed);
+        }
+        const QStringList lines = QString::fromUtf8(exportAlignment(a, ExportFormat::Csv)).split('\n', Qt::SkipEmptyParts);
+        const QStringList header = lines[0].split(','), row = lines[1].split(',');
+        QCOMPARE(header.size(), row.size());
+        QCOMPARE(row[header.indexOf("residual_scale_error_ppm")].toDouble(), a.checks[3].value);  // 1/3: all 17 digits
+        QCOMPARE(row[header.indexOf("residual_scale_error_ppm_u")].toDouble(), 84.5);
+        QCOMPARE(row[header.indexOf("residual_misalignment_deg_limit")].toDouble(), 0.01);
+        QCOMPARE(row[header.indexOf("residual_misalignment_deg_passed")], a.checks[2].passed ? QStringLiteral("1") : QStringLiteral("0"));
+        QCOMPARE(row[header.indexOf("misalignment_uncertainty_deg")], QString());  // NaN: empty
     }
 
     void cHeader_compilesAndCarriesTheMatrix()

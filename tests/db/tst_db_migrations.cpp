@@ -5,7 +5,10 @@
 
 #include "imualign/db/sqlite_store.h"
 
+#include <QFile>
 #include <QTemporaryDir>
+
+#include <cmath>
 #include <QTest>
 
 using namespace imualign::db;
@@ -65,6 +68,65 @@ private slots:
         QVERIFY(store.check().ok());
         if (!uuid.isEmpty())
             QCOMPARE(store.unitHistory(serialFor(5, 0)).front().run_uuid, uuid);
+    }
+
+    // A file the build of schema 3 wrote (tests/db/data/schema3_run.sqlite:
+    // `imualign run --simulate --profile short` of that build, two units): after
+    // the migration to 4 its run hashes to the chain hash it was sealed with
+    // (a run without limit checks hashes as before) and reads the same; a new
+    // run stores its checks, which are then part of its hash and immutable.
+    void schema3File_oldRunHashesTheSame_newRunStoresItsChecks()
+    {
+        const QString path = dir_.filePath("schema3.sqlite");
+        QVERIFY(QFile::copy(QStringLiteral(IMUALIGN_DB_TEST_DATA "/schema3_run.sqlite"), path));
+        QVERIFY(QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner));
+        const QString old_uuid = QStringLiteral("8bbd695a-eb4d-4e1f-8d7c-02f53ffbea79");
+        {
+            RawConnection raw(path);
+            QCOMPARE(raw.scalar(QStringLiteral("PRAGMA user_version")).toInt(), 3);
+        }
+        SqliteStore store({path});
+        QCOMPARE(store.schemaVersion(), kSchemaVersion);
+        const CheckReport c = store.check();
+        QVERIFY2(c.ok(), qPrintable(c.problems.join("\n")));
+        const auto old_run = store.runDetails(old_uuid);
+        QVERIFY(old_run);
+        QCOMPARE(old_run->chain_hash, QStringLiteral("f78008860a9c1c6c6753d9353d217afaa9ad1e9a9fa3adb122027ac2d02c0830"));
+        QCOMPARE(int(old_run->units.size()), 2);
+        for (const UnitResult &u : old_run->units) {
+            QVERIFY(u.verdict == Verdict::Pass);
+            QVERIFY(u.checks.empty());
+        }
+
+        const QString uuid = store.beginRun(headerFor(5));
+        RunOutcome o = outcomeFor(5);
+        for (UnitResult &u : o.units)
+            u.checks = checksFor(u);
+        store.finishRun(uuid, o);
+        QVERIFY(store.check().ok());
+        const auto d = store.runDetails(uuid);
+        QVERIFY(d);
+        for (std::size_t k = 0; k < o.units.size(); ++k) {
+            const std::vector<LimitCheckRecord> &want = o.units[k].checks, &got = d->units[k].checks;
+            QCOMPARE(got.size(), want.size());
+            for (std::size_t i = 0; i < want.size(); ++i) {
+                QCOMPARE(got[i].id, want[i].id);
+                QVERIFY(got[i].value == want[i].value || (std::isnan(got[i].value) && std::isnan(want[i].value)));
+                QCOMPARE(got[i].u, want[i].u);
+                QCOMPARE(got[i].limit, want[i].limit);
+                QCOMPARE(got[i].unit, want[i].unit);
+                QCOMPARE(got[i].passed, want[i].passed);
+            }
+        }
+        // Immutable, and in the hash: a check edited behind the store's back breaks the chain.
+        RawConnection raw(path);
+        QVERIFY(!raw.exec(QStringLiteral("UPDATE unit_checks SET value = 0.5")));
+        QVERIFY(!raw.exec(QStringLiteral("DELETE FROM unit_checks")));
+        QVERIFY(raw.exec(QStringLiteral("DROP TRIGGER unit_checks_no_update")));
+        QVERIFY(raw.exec(QStringLiteral("UPDATE unit_checks SET limit_value = 0.02 WHERE check_id = 'residual_misalignment_deg' AND slot = 0")));
+        const CheckReport bad = store.check();
+        QVERIFY(!bad.ok());
+        QCOMPARE(bad.chain_breaks, qint64(1));
     }
 };
 

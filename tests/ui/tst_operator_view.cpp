@@ -322,7 +322,7 @@ private slots:
         QVERIFY2(o.opened, qPrintable(o.error));
         QVERIFY(o.report.status == imualign::RunStatus::Aborted);
         QVERIFY(o.report.table_stopped);
-        QVERIFY(std::find(o.report.failure_codes.begin(), o.report.failure_codes.end(), "operator_abort") != o.report.failure_codes.end());
+        QVERIFY(std::find(o.report.failure_codes.begin(), o.report.failure_codes.end(), imualign::FailureCode::OperatorAbort) != o.report.failure_codes.end());
         QVERIFY(v.findChild<QFrame *>(QStringLiteral("faultBanner"))->isVisible());
         QCOMPARE(v.findChild<QLabel *>(QStringLiteral("faultHeadline"))->text(), QStringLiteral("RUN ABORTED"));
         QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("abort.sqlite")), QString::fromStdString(o.report.run_id)), QStringLiteral("aborted"));

@@ -1,6 +1,6 @@
 #pragma once
 // Gyro noise terms read off an Allan deviation curve of rate data (IEEE Std
-// 952 / 1431 conventions, DOMAIN_NOTES): quantization, angle random walk, bias
+// 952 / 1431 conventions; docs/allan.md): quantization, angle random walk, bias
 // instability, rate random walk; plus a least-squares fit of the whole model.
 // The curve's deviations are in deg/s (rate units); tau in seconds.
 

@@ -1,6 +1,7 @@
 #pragma once
 // Estimating the gyro response matrix M from rate-table steps
-// (article eq. 14-31; DOMAIN_NOTES "data reduction used in practice").
+// (the MEMS IMU gyroscope alignment article, eq. 14-31: least squares over
+// the steps, bias included).
 //
 // Model: G = M * w + b (+ d * t), where w is the applied rate in the reference
 // (table/global) frame, G the gyro output in the unit's frame, b the bias and

@@ -13,6 +13,7 @@
 #include "imualign/core/allan_noise.h"
 #include "imualign/core/allan_types.h"
 #include "imualign/core/imu_frame.h"
+#include "imualign/core/limit_check.h"
 #include "imualign/core/profile.h"
 #include "imualign/core/response_fit.h"
 
@@ -104,6 +105,7 @@ StaticNoise characteriseStatic(std::span<const ImuSample> samples);
 struct AveragingDecision {
     std::vector<double> rates_dps;            // distinct rate magnitudes of the plan
     std::vector<double> time_s;               // one per rate
+    std::vector<bool> whole_revolutions;      // one per rate: time_s was rounded to whole revolutions
     std::vector<std::string> basis;           // how each time was chosen, in words
     std::vector<std::string> unit_failure;    // per unit: why it cannot meet the goal (empty: it can)
 };
@@ -135,8 +137,14 @@ struct VerificationAxis {
 struct UnitAnalysis {
     int slot = 0;
     std::string serial;
+    // The verdict, derived from the three below (judgeUnit): pass when there is
+    // no run problem, no fit problem and every check passed; the reasons are the
+    // run problems, the failed checks' texts (in check order) and the fit problem.
     bool pass = false;
     std::vector<std::string> reasons;         // why it failed; empty when it passed
+    std::vector<std::string> run_problems;    // the unit failed during the run; its averaging goal cannot be met
+    std::vector<LimitCheck> checks;           // the typed measurements against the limits (limit_check.h)
+    std::string fit_problem;                  // "no alignment matrix: ..." (no matrix checks follow)
     bool has_matrix = false;
     ResponseFit fit;                          // M, M_u, bias, ...
     AlignmentMatrix alignment;                // A = M^-1
@@ -153,8 +161,10 @@ struct UnitAnalysis {
 };
 
 // M from the calibration windows (least squares with bias), A = M^-1, the
-// verification residuals with A applied, and the verdict.
+// verification residuals with A applied, the limit checks and the verdict.
 UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits);
+// Derives pass and reasons from run_problems, checks and fit_problem.
+void judgeUnit(UnitAnalysis &analysis);
 
 // The standard uncertainty of each gyro's window mean: the white part from the
 // window's own sample deviation (std^2 / n), the coloured part of the static

@@ -1,10 +1,10 @@
 #pragma once
-// The calibration run: an explicit state machine that drives the table and
+// The calibration run: a fixed sequence of phases that drives the table and
 // reads the fixture's IMUs through the ports of run_ports.h, and hands every
 // result to a RunSink (the results database). No UI, no Qt, no devices: the
-// CLI, the GUI and the tests run the same engine.
-//
-// States, in order (a state may be entered many times inside the step loop):
+// CLI, the GUI and the tests run the same engine. Each phase is one private
+// member of RunEngine; run() calls them in this order and reports each as a
+// RunState (a state may be entered many times inside the window loop):
 //   Connect        the table connects and identifies itself
 //   Preflight      no alarm on the table, servo enabled, every unit streaming,
 //                  serials entered and unique; then the run is recorded (Running)
@@ -15,9 +15,11 @@
 //     Accelerate   rate command (skipped when the rate equals the previous window's)
 //     Settle       measured rate within tolerance for the settle time (timeout, retries)
 //     Average      samples by host timestamp over [t0, t0 + T), table rate read alongside
-//   ComputeM       per unit: M, M^-1 and uncertainty from the calibration windows
-//   Verify         per unit: verification windows with M^-1 applied
-//   Judge          per unit: the verdict against the profile's limits
+//   ComputeM, Verify, Judge
+//                  per unit (analyzeUnit, one call): M, M^-1 and uncertainty from the
+//                  calibration windows; the verification windows with M^-1 applied;
+//                  the limit checks and the verdict. The three states are reported
+//                  back to back.
 //   SafeStop       the table commanded to stop (entered on every way out, also
 //                  after a fault; before Store, so nothing slow runs first)
 //   Store          the outcome, results and raw-data references, in one commit
@@ -34,6 +36,7 @@
 // Threads: run() blocks on the calling thread; requestAbort() and state() may be
 // called from any other thread.
 
+#include "imualign/core/failure_code.h"
 #include "imualign/core/profile.h"
 #include "imualign/core/run_analysis.h"
 #include "imualign/core/run_ports.h"
@@ -94,7 +97,7 @@ enum class RunStatus { Passed, Failed, Aborted };
 struct RunReport {
     RunStatus status = RunStatus::Aborted;
     RunState final_state = RunState::Aborted;
-    std::vector<std::string> failure_codes;  // "table_fault", "estop", "operator_abort", "unit_failed", ...
+    std::vector<FailureCode> failure_codes;  // why it did not pass (failure_code.h); empty when it passed
     std::string message;                     // why the run did not pass, for a person
     std::string run_id;                      // from the sink
     TableInfo table;
@@ -147,14 +150,37 @@ public:
 private:
     struct Fault;
     struct Aborted;
+    // The phases, in run() order (see the top of this file).
+    void prepare(const RunSetup &setup);
+    void connect();
+    void preflight();
+    void staticCapture();
+    void sizeAveraging();
+    void runWindow(std::size_t i);
+    void orient(const PlannedWindow &w);
+    void accelerate(double rate_dps, double accel_dps2);
+    bool settle(double rate_dps, const SettleCriteria &criteria, double &last_rate_dps);
+    void average(std::size_t i, const PlannedWindow &w, double averaging_s);
+    void finishMotion();
+    void judge();
+    void fail(RunStatus status, FailureCode code, const std::string &message);
+    void safeStop();
+    void store(RunState &final_state);
+    // The phases' building blocks.
+    void waitForStreams();
+    void promptMount(const PlannedWindow &w);
+    void waitForRest(double timeout_s);
+    void waitForWindowEnd(std::size_t i, std::int64_t t1_ns);
+    void reportProgress(std::size_t i, const PlannedWindow &w, double averaging_s);
     void enter(RunState s);
     void notify(EngineEvent::Kind kind, const std::string &text, int slot = -1);
     void checkAbort();
     TableReading readTable();
+    void command(double rate_dps, double accel_dps2);
     void pump();
     void failUnit(std::size_t u, const std::string &why);
     std::size_t aliveUnits() const;
-    void rampTo(double rate_dps, double accel_dps2, const SettleCriteria &settle, bool settle_needed);
+    void rampTo(double rate_dps, double accel_dps2, const SettleCriteria &criteria);
     void waitUntilNs(std::int64_t t_ns, bool read_table, double *rate_sum, int *reads);
     // Runs a sink call; its failure becomes a "database" fault.
     template <class F>
@@ -180,6 +206,10 @@ private:
     std::vector<bool> collecting_static_;
     std::vector<UnitHealth> baseline_;
     std::vector<SampleClock> clocks_;  // per unit, from the run's record on
+    std::vector<PlannedWindow> plan_;
+    std::string mounted_;              // the fixture axis up; empty until the first prompt
+    std::int64_t table_t0_ns_ = 0;     // the static capture's start (0: not reached)
+    std::int64_t static_end_ns_ = 0;
     double commanded_rate_ = 0;
     bool sink_begun_ = false;
 };

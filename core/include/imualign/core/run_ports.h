@@ -1,7 +1,7 @@
 #pragma once
 // The run engine's ports: the small interfaces it drives the station through
-// (ARCHITECTURE: "written against a rate table, an IMU sample source and a
-// clock"). devices/ adapts the Modbus table and the serial readers to them;
+// (the engine is written against a rate table, an IMU sample source, a clock
+// and an operator; docs/architecture.md). devices/ adapts the Modbus table and the serial readers to them;
 // core/virtual_rig.h implements all of them in simulated time for tests.
 //
 // Every call may block for a bounded time and reports failure as a value.

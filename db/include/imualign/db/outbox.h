@@ -47,7 +47,7 @@ struct RunPayload {
     QSqlRecord fixture;                // fixtures row
     std::vector<QSqlRecord> units;     // units rows of the run's serials
     QSqlRecord run;                    // runs row
-    std::vector<QSqlRecord> run_units, steps, results, raw_data, events;
+    std::vector<QSqlRecord> run_units, steps, results, raw_data, unit_checks, events;
 };
 
 // An event to send on its own (station-level, or logged after its run was sent).

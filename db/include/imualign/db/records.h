@@ -68,6 +68,16 @@ struct StepRecord {
     std::optional<double> temperature_c;
 };
 
+// One limit check of a unit as stored (core/limit_check.h: ids and rules).
+struct LimitCheckRecord {
+    QString id;              // stable, e.g. "residual_misalignment_deg"
+    double value = 0;        // in `unit`; NaN when not a number
+    double u = 0;            // standard uncertainty; 0 where none is estimated
+    double limit = 0;
+    QString unit;            // "deg", "ppm", "fraction", "samples"
+    bool passed = true;
+};
+
 struct UnitResult {
     int slot = 0;
     Verdict verdict = Verdict::Pending;
@@ -83,6 +93,7 @@ struct UnitResult {
     std::optional<double> arw_deg_per_rt_h;
     std::optional<double> bias_instability_dph;
     std::optional<double> averaging_time_s;
+    std::vector<LimitCheckRecord> checks;  // the verdict's limit checks, in analysis order (none before schema 4)
     bool has_matrix = true;  // false: the unit failed before M existed (only the verdict is stored)
 };
 
@@ -136,6 +147,7 @@ struct UnitAlignment {
     Eigen::Vector3d bias_dps = Eigen::Vector3d::Zero();
     Eigen::Matrix3d phi_deg = Eigen::Matrix3d::Zero();
     Eigen::Vector3d scale_error_ppm = Eigen::Vector3d::Zero();
+    std::vector<LimitCheckRecord> checks;  // the run's limit checks of this unit
 };
 
 enum class YieldGroup { Day, Station, FixtureSlot };
