@@ -3,6 +3,7 @@
 # no widgets.
 add_library(core STATIC
   errors.cpp
+  failure_code.cpp
   budget.cpp
   maneuver.cpp
   response_fit.cpp
@@ -19,6 +20,7 @@ add_library(core STATIC
   allan_io.cpp
   profile.cpp
   run_analysis.cpp
+  unit_analysis.cpp
   run_engine.cpp
   run_engine_steps.cpp
 )
