@@ -3,6 +3,8 @@
 # no widgets.
 add_library(core STATIC
   errors.cpp
+  id_text.cpp
+  input_file.cpp
   budget.cpp
   maneuver.cpp
   response_fit.cpp
@@ -21,6 +23,7 @@ add_library(core STATIC
   sim_physics.cpp
   profile.cpp
   run_analysis.cpp
+  run_completeness.cpp
   run_engine.cpp
   run_engine_steps.cpp
   virtual_rig.cpp

@@ -1,6 +1,7 @@
 #include "imualign/core/profile.h"
 
 #include "imualign/core/errors.h"
+#include "imualign/core/input_file.h"
 
 #include <QCryptographicHash>
 #include <QFile>
@@ -147,12 +148,9 @@ std::string toString(RateOrder order)
 
 Profile parseProfile(const std::string &json, const std::string &source)
 {
-    QJsonParseError err{};
-    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &err);
-    if (doc.isNull())
-        fail(source, "not JSON: " + err.errorString().toStdString() + " at byte " + std::to_string(err.offset));
-    if (!doc.isObject())
-        fail(source, "the top level must be an object");
+    if (const std::string why = strictJsonProblem(json); !why.empty())
+        fail(source, why);
+    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json));
     Reader top(doc.object(), source);
     const std::string format = top.text("format", true, "");
     if (format != "imualign profile")
@@ -285,10 +283,13 @@ Profile parseProfile(const std::string &json, const std::string &source)
 
 Profile loadProfile(const std::string &path)
 {
-    QFile f(QString::fromStdString(path));
-    if (!f.open(QIODevice::ReadOnly))
-        fail(path, "cannot read: " + f.errorString().toStdString());
-    return parseProfile(f.readAll().toStdString(), path);
+    std::string text;
+    try {
+        text = readInputFile(path);
+    } catch (const InputFileError &e) {
+        fail(path, e.what());
+    }
+    return parseProfile(text, path);
 }
 
 std::vector<std::string> validateProfile(const Profile &p, const StationCapabilities &st)

@@ -3,6 +3,7 @@
 #include "run_engine_private.h"
 
 #include "imualign/core/errors.h"
+#include "imualign/core/run_completeness.h"
 
 #include <algorithm>
 #include <cmath>
@@ -326,6 +327,8 @@ RunReport RunEngine::run(const RunSetup &setup)
         bool all_pass = true;
         for (const UnitRunData &d : report_.data) {
             report_.units.push_back(analyzeUnit(d, setup.profile.limits));
+            if (d.failure.empty())  // a verdict only for what was measured (run_completeness.h)
+                requireComplete(report_.units.back(), checkCompleteness(plan, d.windows, d.noise.has_value()));
             const UnitAnalysis &a = report_.units.back();
             all_pass = all_pass && a.pass;
             if (!a.pass)
@@ -375,7 +378,8 @@ RunReport RunEngine::run(const RunSetup &setup)
         } catch (const std::exception &e) {
             final_state = RunState::Faulted;
             report_.status = RunStatus::Aborted;
-            report_.failure_codes.push_back("database");
+            if (std::find(report_.failure_codes.begin(), report_.failure_codes.end(), "database") == report_.failure_codes.end())
+                report_.failure_codes.push_back("database");
             report_.message = std::string("results store: ") + e.what();
             notify(EngineEvent::Kind::Fault, report_.message);
         }

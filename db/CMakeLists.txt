@@ -4,6 +4,8 @@ add_library(db STATIC
   sqlite_store.cpp
   sqlite_queries.cpp
   exports.cpp
+  export_text.cpp
+  sqlite_recovery.cpp
   run_sink.cpp
   store_queries.cpp
   outbox.cpp

@@ -1,6 +1,8 @@
 #include "imualign/db/central_config.h"
 
 #include <QDir>
+#include "imualign/core/input_file.h"
+
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -52,15 +54,13 @@ void readFile(const QString &path, CentralConfig &c)
         throw ConfigError(QStringLiteral("central config '%1' is accessible by group or others (mode %2); it holds a "
                                          "password: chmod 600 '%1'")
                               .arg(path).arg(st.st_mode & 0777, 4, 8, QLatin1Char('0')));
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw ConfigError(QStringLiteral("central config '%1': %2").arg(path, f.errorString()));
-    QJsonParseError err{};
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw ConfigError(QStringLiteral("central config '%1': not a JSON object (%2 at offset %3)")
-                              .arg(path, err.errorString()).arg(err.offset));
-    const QJsonObject o = doc.object();
+    QByteArray bytes;
+    try {
+        bytes = QByteArray::fromStdString(readStrictJsonFile(path.toStdString()));
+    } catch (const InputFileError &e) {
+        throw ConfigError(QStringLiteral("central config '%1': %2").arg(path, QString::fromStdString(e.what())));
+    }
+    const QJsonObject o = QJsonDocument::fromJson(bytes).object();
     static const QSet<QString> known = {"version", "host", "port", "database", "user", "password",
                                         "connect_timeout_s", "create_database", "tls"};
     for (auto it = o.begin(); it != o.end(); ++it)

@@ -1,5 +1,8 @@
 #include "imualign/db/run_sink.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
+
 #include <algorithm>
 
 namespace imualign::db {
@@ -64,6 +67,16 @@ void StoreRunSink::windowDone(const std::vector<std::pair<int, WindowStats>> &pe
 void StoreRunSink::event(const std::string &kind, const std::string &message)
 {
     store_.addEvent(uuid_, QString::fromStdString(kind), QStringLiteral("engine"), QString::fromStdString(message));
+}
+
+QString rawDataAnnouncement(int slot, const QString &path)
+{
+    return QString::fromUtf8(QJsonDocument(QJsonObject{{"slot", slot}, {"path", path}}).toJson(QJsonDocument::Compact));
+}
+
+void StoreRunSink::announceRecording(int slot, const QString &path)
+{
+    store_.addEvent(uuid_, QStringLiteral("raw-data"), QStringLiteral("station"), rawDataAnnouncement(slot, path));
 }
 
 UnitResult toUnitResult(const UnitAnalysis &a, const UnitRunData &d)

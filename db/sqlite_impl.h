@@ -12,6 +12,8 @@
 #include <QVariant>
 
 #include <initializer_list>
+#include <optional>
+#include <vector>
 
 namespace imualign::db {
 
@@ -44,6 +46,30 @@ QString canonicalRunText(const QSqlDatabase &db, qint64 run_id, const RunOverrid
                          const QStringList &extra_excluded = {});
 QString chainHash(const QString &previous_hash, const QString &canonical_text);
 inline const QString kChainGenesis = QString(64, QLatin1Char('0'));
+
+// An event row of a run (or of the station when run_id is empty).
+void addEventRow(const QSqlDatabase &db, std::optional<qint64> run_id, const QString &kind, const QString &actor,
+                 const QString &message);
+// Sets the final status and chain hash of a running run (sqlite_store.cpp).
+void sealRun(const QSqlDatabase &db, qint64 run_id, RunStatus status, const QString &codes, const QString &message,
+             const QDateTime &ended);
+
+// Crash recovery (sqlite_recovery.cpp). The kernel's start time of a process,
+// to tell a live writer from a reused pid.
+std::optional<qint64> processStartTicks(qint64 pid);
+// Runs still 'running' whose writer (on this host) is gone: interrupted, not
+// yet recovered.
+struct InterruptedRun {
+    qint64 id = 0;
+    QString uuid;
+    qint64 pid = 0;
+};
+std::vector<InterruptedRun> interruptedRuns(const QSqlDatabase &db);
+// Seals every interrupted run as aborted ("interrupted"), each in one
+// transaction with its recordings linked in raw_data (the paths the station
+// announced in its raw-data events, with their SHA-256 as on disk) and its
+// pending units set to error, reason "interrupted". Returns their uuids.
+QStringList recoverInterruptedRuns(QSqlDatabase &db);
 
 // RAII transaction: rolls back unless committed.
 class Transaction {

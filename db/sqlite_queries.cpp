@@ -126,7 +126,16 @@ using detail::fromIsoUtc;
 using detail::isoUtc;
 using detail::run;
 
-std::vector<HistoryRow> SqliteStore::unitHistory(const QString &serial) const { return detail::unitHistory(impl_->db, serial); }
+std::vector<HistoryRow> SqliteStore::unitHistory(const QString &serial) const
+{
+    std::vector<HistoryRow> rows = detail::unitHistory(impl_->db, serial);
+    QStringList interrupted;
+    for (const detail::InterruptedRun &r : detail::interruptedRuns(impl_->db))
+        interrupted << r.uuid;
+    for (HistoryRow &h : rows)
+        h.interrupted = h.status == RunStatus::Running && interrupted.contains(h.run_uuid);
+    return rows;
+}
 
 std::optional<UnitAlignment> SqliteStore::latestPassingAlignment(const QString &serial) const
 {
@@ -167,6 +176,13 @@ CheckReport SqliteStore::check() const
     for (const QString &t : kTriggers)
         if (!present.contains(t))
             c.problems << QStringLiteral("trigger %1 is missing: the immutability guard was removed").arg(t);
+
+    // A run whose writer is gone is not finished, nor running: say so until a writer recovers it.
+    for (const detail::InterruptedRun &r : detail::interruptedRuns(db))
+        c.problems << QStringLiteral("run %1: interrupted, not yet recovered (its station process, pid %2, is gone); "
+                                     "the next run on this station marks it aborted and links its recordings")
+                          .arg(r.uuid)
+                          .arg(r.pid);
 
     // The hash chain, in finishing order.
     QSqlQuery runs = run(db, what,

@@ -2,6 +2,8 @@
 
 #include "sqlite_impl.h"
 
+#include "imualign/core/id_text.h"
+
 #include <QAtomicInteger>
 #include <QDir>
 #include <QFile>
@@ -31,10 +33,12 @@ namespace imualign::db {
 using detail::isoUtc;
 using detail::run;
 using detail::Transaction;
+using detail::addEventRow;
+using detail::sealRun;
 
 namespace {
 
-constexpr int kMaxIdChars = 256;         // ids, names, versions, serials
+constexpr int kMaxIdChars = int(imualign::kMaxIdChars);  // ids, names, versions, serials
 constexpr int kMaxMessageChars = 65536;  // messages and reasons
 
 QAtomicInteger<quint64> g_connection_counter;
@@ -81,34 +85,6 @@ QDateTime trustedCleanClose(const QString &path, int interval_days)
     return checked;
 }
 
-// The kernel's start time of a process (clock ticks since boot, /proc/PID/stat
-// field 22): with the pid it names a process unambiguously, even after pid reuse.
-std::optional<qint64> processStartTicks(qint64 pid)
-{
-    QFile f(QStringLiteral("/proc/%1/stat").arg(pid));
-    if (!f.open(QIODevice::ReadOnly))
-        return std::nullopt;
-    const QByteArray stat = f.readAll();
-    const int close = stat.lastIndexOf(')');  // the command name may hold spaces
-    if (close < 0)
-        return std::nullopt;
-    const QList<QByteArray> fields = stat.mid(close + 2).split(' ');
-    // fields[0] is field 3 (state); field 22 is fields[19].
-    if (fields.size() < 20)
-        return std::nullopt;
-    bool ok = false;
-    const qint64 ticks = fields[19].toLongLong(&ok);
-    return ok ? std::optional<qint64>(ticks) : std::nullopt;
-}
-
-bool processAlive(qint64 pid, qint64 start_ticks)
-{
-    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH))
-        return false;
-    const auto ticks = processStartTicks(pid);
-    return ticks && *ticks == start_ticks;
-}
-
 void checkText(const QString &field, const QString &value, int max_chars, bool required)
 {
     if (required && value.trimmed().isEmpty())
@@ -134,6 +110,10 @@ qint64 runIdOf(const QSqlDatabase &db, const QString &uuid, const QString &what,
         *status = q.value(1).toString();
     return q.value(0).toLongLong();
 }
+
+}  // namespace
+
+namespace detail {
 
 void addEventRow(const QSqlDatabase &db, std::optional<qint64> run_id, const QString &kind, const QString &actor,
                  const QString &message)
@@ -182,7 +162,7 @@ void sealRun(const QSqlDatabase &db, qint64 run_id, RunStatus status, const QStr
         {run_id});
 }
 
-}  // namespace
+}  // namespace detail
 
 QString defaultDatabasePath()
 {
@@ -310,35 +290,7 @@ SqliteStore::SqliteStore(const SqliteOptions &options) : impl_(std::make_unique<
     }
 
     // Crash recovery: a run still 'running' whose writer is gone was interrupted.
-    QSqlQuery running = run(db, what,
-                            QStringLiteral("SELECT id, uuid, writer_host, writer_pid, writer_start_ticks FROM runs "
-                                           "WHERE status = 'running' ORDER BY id"));
-    struct Orphan {
-        qint64 id;
-        QString uuid;
-        qint64 pid;
-    };
-    std::vector<Orphan> orphans;
-    const QString host = QSysInfo::machineHostName();
-    while (running.next()) {
-        const bool here = running.value(2).toString() == host;
-        const qint64 pid = running.value(3).toLongLong();
-        if (here && !processAlive(pid, running.value(4).toLongLong()))
-            orphans.push_back({running.value(0).toLongLong(), running.value(1).toString(), pid});
-    }
-    running.finish();
-    for (const Orphan &o : orphans) {
-        Transaction t(db, QStringLiteral("recover run %1").arg(o.uuid));
-        const QString message =
-            QStringLiteral("the station process (pid %1 on %2) ended while the run was running; marked aborted at the "
-                           "next open")
-                .arg(o.pid)
-                .arg(host);
-        sealRun(db, o.id, RunStatus::Aborted, QStringLiteral("interrupted"), message, QDateTime::currentDateTimeUtc());
-        addEventRow(db, o.id, QStringLiteral("recovered"), QStringLiteral("station"), message);
-        t.commit();
-        recovered_ << o.uuid;
-    }
+    recovered_ = detail::recoverInterruptedRuns(db);
 }
 
 SqliteStore::~SqliteStore()
@@ -361,9 +313,11 @@ int SqliteStore::schemaVersion() const
 QString SqliteStore::beginRun(const RunHeader &h)
 {
     const QString what = QStringLiteral("begin run");
-    checkText(QStringLiteral("station id"), h.station_id, kMaxIdChars, true);
-    checkText(QStringLiteral("fixture id"), h.fixture_id, kMaxIdChars, true);
-    checkText(QStringLiteral("operator"), h.operator_name, kMaxIdChars, true);
+    // The id rule (core/id_text.h), whatever the caller checked.
+    for (const auto &[field, value] : {std::pair{"station id", h.station_id}, std::pair{"fixture id", h.fixture_id},
+                                       std::pair{"operator", h.operator_name}})
+        if (const std::string why = idProblem(value.toStdString(), field); !why.empty())
+            throw StoreError(QString::fromStdString(why));
     for (const auto &[field, value] : {std::pair{QStringLiteral("software version"), h.software_version},
                                        std::pair{QStringLiteral("source revision"), h.source_revision},
                                        std::pair{QStringLiteral("profile name"), h.profile_name},
@@ -380,6 +334,8 @@ QString SqliteStore::beginRun(const RunHeader &h)
     std::set<int> used_slots;
     std::set<QString> serials;
     for (const RunUnit &u : h.units) {
+        if (const std::string why = idProblem(u.serial.toStdString(), "serial"); !why.empty())
+            throw StoreError(QString::fromStdString(why) + QStringLiteral(" (slot %1)").arg(u.slot));
         if (!serial_re.match(u.serial).hasMatch())
             throw StoreError(QStringLiteral("serial '%1' (slot %2) does not match the pattern %3")
                                  .arg(u.serial.left(80)).arg(u.slot).arg(options_.serial_pattern));
@@ -407,7 +363,7 @@ QString SqliteStore::beginRun(const RunHeader &h)
         run(db, what,
             QStringLiteral("INSERT OR IGNORE INTO units (serial, part_number, model, first_seen_utc) VALUES (?, ?, ?, ?)"),
             {u.serial, u.part_number, u.model, now});
-    static const qint64 start_ticks = processStartTicks(::getpid()).value_or(0);
+    static const qint64 start_ticks = detail::processStartTicks(::getpid()).value_or(0);
     QSqlQuery ins = run(db, what,
                         QStringLiteral("INSERT INTO runs (uuid, station_id, fixture_id, operator, software_version, "
                                        "source_revision, profile_name, profile_version, profile_sha256, limits_version, "

@@ -1,5 +1,7 @@
 #include "imualign/devices/recording.h"
 
+#include "imualign/core/input_file.h"
+
 #include <QJsonDocument>
 
 #include <array>
@@ -187,6 +189,13 @@ QString RecordingWriter::close()
 
 std::optional<Recording> readRecording(const QString &path, QString *error)
 {
+    try {
+        checkInputFile(path.toStdString(), kMaxRecordingBytes);  // no FIFO, no /dev/zero
+    } catch (const InputFileError &e) {
+        if (error)
+            *error = QStringLiteral("recording '%1': %2").arg(path, QString::fromStdString(e.what()));
+        return std::nullopt;
+    }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
         if (error)

@@ -1,6 +1,7 @@
 #include "imualign/devices/register_map.h"
 
 #include "imualign/core/errors.h"
+#include "imualign/core/input_file.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -262,13 +263,9 @@ void validate(const RegisterMap &m)
 Outcome<RegisterMap> parseRegisterMap(const QByteArray &json, const QString &source)
 {
     const std::string src = source.toStdString();
-    QJsonParseError perr;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
-    if (perr.error != QJsonParseError::NoError || !doc.isObject())
-        return DeviceError{DeviceError::Code::Config,
-                           "register map " + src + ": not a JSON object: " + perr.errorString().toStdString() +
-                               " at offset " + std::to_string(perr.offset),
-                           {}};
+    if (const std::string why = strictJsonProblem(json.toStdString()); !why.empty())
+        return DeviceError{DeviceError::Code::Config, "register map " + src + ": " + why, {}};
+    const QJsonDocument doc = QJsonDocument::fromJson(json);
     try {
         const QJsonObject o = doc.object();
         rejectUnknownKeys(o, {"version", "name", "axes", "axis_stride", "functions", "comment"}, "top level");
@@ -298,12 +295,13 @@ Outcome<RegisterMap> parseRegisterMap(const QByteArray &json, const QString &sou
 
 Outcome<RegisterMap> loadRegisterMap(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return DeviceError{DeviceError::Code::Config,
-                           "register map " + path.toStdString() + ": cannot read: " + file.errorString().toStdString(),
-                           {}};
-    return parseRegisterMap(file.readAll(), path);
+    std::string bytes;
+    try {
+        bytes = readInputFile(path.toStdString());
+    } catch (const InputFileError &e) {
+        return DeviceError{DeviceError::Code::Config, "register map " + path.toStdString() + ": " + e.what(), {}};
+    }
+    return parseRegisterMap(QByteArray::fromStdString(bytes), path);
 }
 
 QByteArray defaultRegisterMapJson()

@@ -1,10 +1,17 @@
 #include "imualign/devices/run_manifest.h"
 
+#include "imualign/core/id_text.h"
+#include "imualign/core/input_file.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
+
+#include <set>
+
+#include <unistd.h>
 
 namespace imualign::devices {
 namespace {
@@ -80,7 +87,9 @@ bool writeManifest(const QString &path, const RunManifest &m, QString *error)
                            {"windows", windows}};
     QSaveFile f(path);
     const QByteArray bytes = QJsonDocument(root).toJson();
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+    // fsync before the rename: a full disk must fail here (the old manifest
+    // stays), not after the rename with a 0-byte run.json.
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.flush() || ::fsync(f.handle()) != 0 || !f.commit()) {
         *error = QStringLiteral("cannot write the run manifest '%1': %2").arg(path, f.errorString());
         return false;
     }
@@ -89,18 +98,21 @@ bool writeManifest(const QString &path, const RunManifest &m, QString *error)
 
 std::optional<RunManifest> readManifest(const QString &path, QString *error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot read: %2").arg(path, f.errorString());
+    try {
+        return parseManifest(QByteArray::fromStdString(readInputFile(path.toStdString())), path, error);
+    } catch (const InputFileError &e) {
+        *error = QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what()));
         return std::nullopt;
     }
-    QJsonParseError pe{};
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
-    if (!doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, pe.errorString());
+}
+
+std::optional<RunManifest> parseManifest(const QByteArray &bytes, const QString &path, QString *error)
+{
+    if (const std::string why = strictJsonProblem(bytes.toStdString()); !why.empty()) {
+        *error = QStringLiteral("%1: %2").arg(path, QString::fromStdString(why));
         return std::nullopt;
     }
-    const QJsonObject o = doc.object();
+    const QJsonObject o = QJsonDocument::fromJson(bytes).object();
     auto bad = [&](const QString &key, const QString &why) {
         *error = QStringLiteral("%1: %2: %3").arg(path, key, why);
         return std::nullopt;
@@ -177,7 +189,43 @@ std::optional<RunManifest> readManifest(const QString &path, QString *error)
     }
     if (!ok)
         return std::nullopt;
+    if (const QString why = manifestProblem(m); !why.isEmpty()) {
+        *error = QStringLiteral("%1: %2").arg(path, why);
+        return std::nullopt;
+    }
     return m;
+}
+
+QString manifestProblem(const RunManifest &m)
+{
+    std::set<int> used_slots, window_ids;
+    std::set<QString> serials, recordings;
+    for (std::size_t k = 0; k < m.units.size(); ++k) {
+        const ManifestUnit &u = m.units[k];
+        const QString key = QStringLiteral("units[%1]").arg(k);
+        // A recording lies in the run folder: a plain file name, nothing else.
+        const QString &r = u.recording;
+        if (r.contains(QLatin1Char('/')) || r.contains(QLatin1Char('\\')) || r == QLatin1String(".") || r == QLatin1String("..") ||
+            r.contains(QChar(0)))
+            return QStringLiteral("%1.recording: '%2' is not a file name in the run folder (no path, no ..)")
+                .arg(key, QString::fromStdString(quotedForMessage(r.toStdString())));
+        if (!used_slots.insert(u.slot).second)
+            return QStringLiteral("%1: slot %2 given twice").arg(key).arg(u.slot);
+        if (!serials.insert(u.serial).second)
+            return QStringLiteral("%1: serial '%2' given twice").arg(key, QString::fromStdString(quotedForMessage(u.serial.toStdString())));
+        if (!recordings.insert(r).second)
+            return QStringLiteral("%1: recording '%2' given twice").arg(key, r);
+    }
+    if (m.static_end_ns < m.static_start_ns)
+        return QStringLiteral("static_capture: ends before it starts");
+    for (std::size_t k = 0; k < m.windows.size(); ++k) {
+        const WindowStats &w = m.windows[k];
+        if (w.t_end_ns <= w.t_start_ns)
+            return QStringLiteral("windows[%1]: window %2 has zero or negative length").arg(k).arg(w.window);
+        if (!window_ids.insert(w.window).second)
+            return QStringLiteral("windows[%1]: window %2 given twice").arg(k).arg(w.window);
+    }
+    return {};
 }
 
 }  // namespace imualign::devices

@@ -1,5 +1,7 @@
 #include "imualign/devices/station_config.h"
 
+#include "imualign/core/input_file.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -95,10 +97,9 @@ private:
 Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString &source, const QString &base_dir)
 {
     const std::string src = "station " + source.toStdString() + ": ";
-    QJsonParseError perr;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
-    if (perr.error != QJsonParseError::NoError || !doc.isObject())
-        return DeviceError{DeviceError::Code::Config, src + "not a JSON object: " + perr.errorString().toStdString(), {}};
+    if (const std::string why = strictJsonProblem(json.toStdString()); !why.empty())
+        return DeviceError{DeviceError::Code::Config, src + why, {}};
+    const QJsonDocument doc = QJsonDocument::fromJson(json);
     StationConfig c;
     try {
         const Reader top(doc.object(), "", {"version", "name", "id", "table", "limits", "fixture", "database", "comment"});
@@ -219,11 +220,13 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
 
 Outcome<StationConfig> loadStationConfig(const QString &path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return DeviceError{DeviceError::Code::Config,
-                           "station " + path.toStdString() + ": cannot read: " + f.errorString().toStdString(), {}};
-    return parseStationConfig(f.readAll(), path, QFileInfo(path).absolutePath());
+    std::string bytes;
+    try {
+        bytes = readInputFile(path.toStdString());
+    } catch (const InputFileError &e) {
+        return DeviceError{DeviceError::Code::Config, "station " + path.toStdString() + ": " + e.what(), {}};
+    }
+    return parseStationConfig(QByteArray::fromStdString(bytes), path, QFileInfo(path).absolutePath());
 }
 
 }  // namespace imualign::devices

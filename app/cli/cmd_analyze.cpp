@@ -6,12 +6,15 @@
 #include "run_table.h"
 
 #include "imualign/core/run_analysis.h"
+#include "imualign/core/run_completeness.h"
 #include "imualign/devices/recording.h"
 #include "imualign/devices/run_manifest.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
+
+#include <cstdio>
 
 namespace imualign::cli {
 
@@ -20,7 +23,8 @@ int runAnalyze(const QStringList &args)
     VerbParser p(QStringLiteral("analyze"),
                  QStringLiteral("Recompute a run from its raw recordings: RUN_DIR holds run.json and one slotK.imr per unit\n"
                                 "(imualign run writes them under the recordings directory, one folder per run uuid).\n"
-                                "Exit codes: 0 every unit passes, 1 a unit fails, 2 unreadable or inconsistent files."));
+                                "Exit codes: 0 every unit passes, 1 a unit fails or the run is incomplete (windows of the\n"
+                                "profile were not recorded: no unit passes, stderr names them), 2 unreadable or inconsistent files."));
     p.addPositional(QStringLiteral("run_dir"), QStringLiteral("The run's recording directory."));
     if (!p.parse(args))
         return kExitOk;
@@ -82,21 +86,33 @@ int runAnalyze(const QStringList &args)
         if (units[k].failure.empty())
             units[k].averaging_failure = decision.unit_failure[k];
 
+    // A verdict only for what was measured: the recorded windows against the profile's plan.
+    const std::vector<PlannedWindow> plan = expandProfile(profile);
+    const RunCompleteness run_complete = checkCompleteness(plan, manifest->windows, manifest->static_end_ns > manifest->static_start_ns);
     bool all_pass = true;
     QJsonArray json_units;
     QString t = QStringLiteral("Run %1 recomputed from %2 (profile %3 %4, limits %5; recorded status %6)\n\n")
                     .arg(manifest->run_uuid, dir.path(), QString::fromStdString(profile.name), QString::fromStdString(profile.version),
                          QString::fromStdString(profile.limits.version), manifest->status);
     for (const UnitRunData &d : units) {
-        const UnitAnalysis a = analyzeUnit(d, profile.limits);
+        UnitAnalysis a = analyzeUnit(d, profile.limits);
+        if (d.failure.empty())
+            requireComplete(a, checkCompleteness(plan, d.windows, d.noise.has_value() && run_complete.static_capture));
         all_pass = all_pass && a.pass;
         json_units.append(unitToJson(a, profile.limits));
         t += unitTable(a, profile.limits) + QLatin1Char('\n');
     }
+    QJsonArray missing;
+    for (const std::string &m : run_complete.missing)
+        missing.append(QString::fromStdString(m));
     if (p.json())
-        printJson(QJsonObject{{"run_uuid", manifest->run_uuid}, {"recorded_status", manifest->status}, {"units", json_units}});
+        printJson(QJsonObject{{"run_uuid", manifest->run_uuid}, {"recorded_status", manifest->status},
+                              {"complete", run_complete.complete()}, {"static_capture", run_complete.static_capture},
+                              {"missing_windows", missing}, {"units", json_units}});
     else
         printText(t);
+    if (!run_complete.complete())
+        std::fprintf(stderr, "imualign analyze: %s: no unit passes\n", run_complete.text().c_str());
     return all_pass ? kExitOk : kExitNotMet;
 }
 

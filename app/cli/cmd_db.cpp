@@ -98,7 +98,7 @@ int runHistory(const QStringList &args)
                                     {"started_utc", h.started_utc.toString(Qt::ISODateWithMs)},
                                     {"ended_utc", h.ended_utc.isValid() ? QJsonValue(h.ended_utc.toString(Qt::ISODateWithMs)) : QJsonValue()},
                                     {"status", toString(h.status)}, {"verdict", toString(h.verdict)},
-                                    {"failure_reason", h.failure_reason}});
+                                    {"interrupted", h.interrupted}, {"failure_reason", h.failure_reason}});
         printJson(QJsonObject{{"serial", serial}, {"runs", runs}});
     } else {
         QString out = QStringLiteral("Unit %1: %2 run(s)\n").arg(serial).arg(rows.size());
@@ -112,7 +112,8 @@ int runHistory(const QStringList &args)
                        .arg(timeText(h.started_utc), -20).arg(h.run_uuid, -37).arg(h.station_id, -12).arg(h.slot, 4)
                        .arg(toString(h.status), -8).arg(toString(h.verdict), -8)
                        .arg(h.profile_name + QLatin1Char(' ') + h.profile_version,
-                            h.failure_reason.isEmpty() ? QString() : QStringLiteral("  (%1)").arg(h.failure_reason));
+                            h.interrupted ? QStringLiteral("  (interrupted, not yet recovered)")
+                            : h.failure_reason.isEmpty() ? QString() : QStringLiteral("  (%1)").arg(h.failure_reason));
         printText(out);
     }
     return rows.empty() ? kExitNotMet : kExitOk;

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "run_table.h"
 
+#include "imualign/core/id_text.h"
 #include "imualign/core/run_engine.h"
 #include "imualign/db/sqlite_store.h"
 #include "imualign/station/station_session.h"
@@ -17,7 +18,9 @@
 
 #include <atomic>
 #include <csignal>
+#include <functional>
 #include <cstdio>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -121,10 +124,53 @@ private:
     std::atomic<bool> &aborting_;
 };
 
+// SIGINT/SIGTERM abort the run (the engine stops the table on its way out).
+// The handlers are installed when the verb starts, so a signal that comes
+// while the files are checked or the simulator starts is kept in the pipe
+// and aborts the run as soon as the session exists (exit 3, not 143).
+class SignalWatcher {
+public:
+    SignalWatcher()
+    {
+        if (g_pipe[0] < 0 && ::pipe(g_pipe) != 0)
+            throw UsageError(QStringLiteral("cannot set up signal handling"));
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+    }
+    ~SignalWatcher()
+    {
+        stop();
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+    }
+    void stop()
+    {
+        done_ = true;
+        if (thread_.joinable())
+            thread_.join();
+    }
+    void watch(std::function<void(int)> on_signal)
+    {
+        thread_ = std::thread([this, f = std::move(on_signal)] {
+            while (!done_.load()) {
+                pollfd fd{g_pipe[0], POLLIN, 0};
+                char sig = 0;
+                if (::poll(&fd, 1, 100) > 0 && ::read(g_pipe[0], &sig, 1) == 1)
+                    f(sig);
+            }
+        });
+    }
+
+private:
+    std::atomic<bool> done_{false};
+    std::thread thread_;
+};
+
 }  // namespace
 
 int runRun(const QStringList &args)
 {
+    SignalWatcher signal_watcher;
     VerbParser p(QStringLiteral("run"),
                  QStringLiteral("Calibrate the units on the fixture: static capture, the profile's rotation and\n"
                                 "verification steps, M and M^-1 per unit with uncertainty, verdicts, all stored.\n"
@@ -148,7 +194,12 @@ int runRun(const QStringList &args)
     if (!p.isSet(QStringLiteral("units")))
         throw UsageError(QStringLiteral("--units: give the serial numbers of the units on the fixture, e.g. --units SN1,SN2"));
 
-    // ---- files: everything is checked before anything is opened ----
+    // ---- ids and files: everything is checked before anything is opened ----
+    const QString operator_name =
+        p.isSet(QStringLiteral("operator")) ? p.text(QStringLiteral("operator")) : qEnvironmentVariable("USER", QStringLiteral("operator"));
+    if (const std::string why = idProblem(operator_name.toStdString(), p.isSet(QStringLiteral("operator")) ? "--operator" : "$USER (the operator)");
+        !why.empty())
+        throw UsageError(QString::fromStdString(why));
     station::RunRequest request;
     request.station_path = p.isSet(QStringLiteral("station")) ? p.text(QStringLiteral("station")) : QString();
     request.profile = p.isSet(QStringLiteral("profile")) ? p.text(QStringLiteral("profile")) : QStringLiteral("default");
@@ -172,6 +223,14 @@ int runRun(const QStringList &args)
     if (p.isSet(QStringLiteral("sim-truth")))
         sim.truth_path = p.text(QStringLiteral("sim-truth"));
     sim.extra_args = p.parser().values(QStringLiteral("sim-arg"));
+    // imualign-sim takes each option once: refuse a repeat here, before anything opens.
+    QStringList sim_names;
+    for (const QString &a : sim.extra_args)
+        if (a.startsWith(QLatin1String("--")))
+            sim_names << a.section(QLatin1Char('='), 0, 0);
+    for (const QString &name : sim_names)
+        if (sim_names.count(name) > 1)
+            throw UsageError(QStringLiteral("--sim-arg: %1 is given %2 times; the simulator takes each option once").arg(name).arg(sim_names.count(name)));
     const quint64 seed = sim.seed;
     const Profile profile = prepared.profile;
     const QString db_path = prepared.db_path;
@@ -180,52 +239,28 @@ int runRun(const QStringList &args)
 
     // ---- station: database, simulator, table, ports, engine ----
     station::Provenance provenance;
-    provenance.operator_name = p.isSet(QStringLiteral("operator")) ? p.text(QStringLiteral("operator")) : qEnvironmentVariable("USER", QStringLiteral("operator"));
+    provenance.operator_name = operator_name;
     provenance.software_version = QStringLiteral(IMUALIGN_VERSION);
     provenance.source_revision = QStringLiteral(IMUALIGN_SOURCE_REVISION);
     station::StationSession session(std::move(prepared), sim, provenance);
     std::atomic<bool> aborting{false};
     ConsoleOperator console(aborting);
+    // Stopped before the session goes, on every way out.
+    const std::unique_ptr<SignalWatcher, void (*)(SignalWatcher *)> stop_watching(&signal_watcher, [](SignalWatcher *w) { w->stop(); });
+    signal_watcher.watch([&](int sig) {
+        aborting = true;
+        session.requestAbort(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)");
+    });
     if (const QString err = session.open(&observer, &console); !err.isEmpty()) {  // StoreError -> exit 3 (main)
         std::fprintf(stderr, "imualign run: %s\n", qPrintable(err));
         return kExitStation;
     }
-
-    // SIGINT/SIGTERM abort the run (the engine stops the table on its way out).
-    if (g_pipe[0] < 0 && ::pipe(g_pipe) != 0)
-        throw UsageError(QStringLiteral("cannot set up signal handling"));
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    std::atomic<bool> done{false};
-    std::thread watcher([&] {
-        while (!done.load()) {
-            pollfd fd{g_pipe[0], POLLIN, 0};
-            if (::poll(&fd, 1, 100) > 0) {
-                char sig = 0;
-                if (::read(g_pipe[0], &sig, 1) == 1) {
-                    aborting = true;
-                    session.requestAbort(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)");
-                }
-            }
-        }
-    });
     observer.start();
     if (!p.json())
         std::printf("imualign run: %lld units, profile '%s' %s, station '%s', database %s%s\n", static_cast<long long>(n_units),
                     profile.name.c_str(), profile.version.c_str(), qPrintable(session.stationId()), qPrintable(db_path),
                     simulate ? qPrintable(QStringLiteral(", simulated (seed %1, table on 127.0.0.1:%2)").arg(seed).arg(session.simModbusPort())) : "");
-    RunReport report;
-    try {
-        report = session.run();  // stops the readers
-    } catch (...) {
-        done = true;
-        watcher.join();
-        throw;
-    }
-    done = true;
-    watcher.join();
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    const RunReport report = session.run();  // stops the readers
 
     // ---- the answer ----
     const QString status = report.status == RunStatus::Passed ? QStringLiteral("passed")

@@ -68,13 +68,13 @@ QString methodText(const CertificateData &c)
     return t;
 }
 
-void certificateBody(PageLayout &l, const CertificateData &c)
+// The title, the summary band (serial, model, date, verdict badge) and the simulation notice.
+void titleAndSummary(PageLayout &l, const CertificateData &c)
 {
-    const db::RunHeader &h = c.run.header;
-    const db::UnitResult &r = c.result;
-    const QFont body = l.font(8.5);
-    const QFont note = l.font(7.5);
-
+    [[maybe_unused]] const db::RunHeader &h = c.run.header;
+    [[maybe_unused]] const db::UnitResult &r = c.result;
+    [[maybe_unused]] const QFont body = l.font(8.5);
+    [[maybe_unused]] const QFont note = l.font(7.5);
     // ---- title and summary ----
     l.text(QRectF(l.left(), l.y, l.width(), 24), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("Certificate of Calibration"),
            l.font(19, true), kInk);
@@ -106,7 +106,15 @@ void certificateBody(PageLayout &l, const CertificateData &c)
                                    "physical hardware.")
                         .arg(*h.sim_seed),
                     l.font(7.5, true), kWarn);
+}
 
+// 1: identification, conditions and method.
+void identificationSection(PageLayout &l, const CertificateData &c)
+{
+    [[maybe_unused]] const db::RunHeader &h = c.run.header;
+    [[maybe_unused]] const db::UnitResult &r = c.result;
+    [[maybe_unused]] const QFont body = l.font(8.5);
+    [[maybe_unused]] const QFont note = l.font(7.5);
     // ---- 1 identification ----
     l.heading(QStringLiteral("1  Identification and conditions"));
     const QString ended = c.run.ended_utc.isValid() ? utcText(c.run.ended_utc) : QStringLiteral("(run not finished)");
@@ -127,7 +135,15 @@ void certificateBody(PageLayout &l, const CertificateData &c)
                 2, 62);
     l.y += 2;
     l.paragraph(methodText(c), note, kMuted);
+}
 
+// 2 to 4: M, M^-1 and the angles, scale errors and bias (or why there is no matrix).
+void matrixSections(PageLayout &l, const CertificateData &c)
+{
+    [[maybe_unused]] const db::RunHeader &h = c.run.header;
+    [[maybe_unused]] const db::UnitResult &r = c.result;
+    [[maybe_unused]] const QFont body = l.font(8.5);
+    [[maybe_unused]] const QFont note = l.font(7.5);
     if (!r.has_matrix) {
         l.heading(QStringLiteral("2  Result"));
         l.paragraph(QStringLiteral("No response matrix was determined for this unit. Reason: %1").arg(orDash(r.failure_reason)), body, kFail);
@@ -179,7 +195,15 @@ void certificateBody(PageLayout &l, const CertificateData &c)
                 scales, 8.5, l.left() + wl + gap, l.width() - wl - gap);
         l.y = std::max(l.y, y_left);
     }
+}
 
+// 5: verification with M^-1 applied, the acceptance criteria and the verdict with its reasons.
+void criteriaSection(PageLayout &l, const CertificateData &c)
+{
+    [[maybe_unused]] const db::RunHeader &h = c.run.header;
+    [[maybe_unused]] const db::UnitResult &r = c.result;
+    [[maybe_unused]] const QFont body = l.font(8.5);
+    [[maybe_unused]] const QFont note = l.font(7.5);
     // ---- 5 verification and criteria ----
     // Section 5 on one page: the verification and the criteria read together.
     l.ensure(40 + 15.0 * double(c.verification.size() + 1) + 15 * 6 + 70);
@@ -250,7 +274,15 @@ void certificateBody(PageLayout &l, const CertificateData &c)
         for (const QString &reason : reasons.isEmpty() ? QStringList{QStringLiteral("(none recorded)")} : reasons)
             l.paragraph(QStringLiteral("\u2022  ") + reason, l.font(8.5), verdictColor(r.verdict), 10);
     }
+}
 
+// 6: the static capture's Allan deviation and the stored noise summary.
+void allanSection(PageLayout &l, const CertificateData &c)
+{
+    [[maybe_unused]] const db::RunHeader &h = c.run.header;
+    [[maybe_unused]] const db::UnitResult &r = c.result;
+    [[maybe_unused]] const QFont body = l.font(8.5);
+    [[maybe_unused]] const QFont note = l.font(7.5);
     // ---- 6 Allan ----
     l.heading(QStringLiteral("6  Noise of the static capture (overlapping Allan deviation)"));
     if (c.allan.noise) {
@@ -270,7 +302,15 @@ void certificateBody(PageLayout &l, const CertificateData &c)
                               r.bias_instability_dph ? fx(*r.bias_instability_dph, 3) : QStringLiteral("-"),
                               r.averaging_time_s ? QString::number(*r.averaging_time_s, 'g', 6) : QStringLiteral("-"));
     l.paragraph(stored, note, kInk);
+}
 
+// 7: the record's hashes and the signature lines.
+void recordSection(PageLayout &l, const CertificateData &c)
+{
+    [[maybe_unused]] const db::RunHeader &h = c.run.header;
+    [[maybe_unused]] const db::UnitResult &r = c.result;
+    [[maybe_unused]] const QFont body = l.font(8.5);
+    [[maybe_unused]] const QFont note = l.font(7.5);
     // ---- 7 record ----
     l.heading(QStringLiteral("7  Record and traceability"));
     const QFont mono = l.font(7, false, true);
@@ -281,8 +321,8 @@ void certificateBody(PageLayout &l, const CertificateData &c)
                  {QStringLiteral("Raw recording"), c.raw.path.isEmpty() ? QStringLiteral("none") : c.raw.path},
                  {QStringLiteral("Raw SHA-256"), orDash(c.raw.sha256_db)}},
                 1, 80);
-    l.paragraph(QStringLiteral("The content SHA-256 is the hash of the canonical text of this record (imualign-certificate-v1: the "
-                               "stored fields shown here, numbers to 17 significant digits); `imualign report unit %1 --run %2 --json` "
+    l.paragraph(QStringLiteral("The content SHA-256 is the hash of the canonical text of this record (imualign-certificate-v2: the "
+                               "stored fields shown here, each a JSON string, numbers to 17 significant digits); `imualign report unit %1 --run %2 --json` "
                                "prints it and the text, so the page can be matched to the database. The run chain hash is checked by "
                                "`imualign db check`.")
                     .arg(c.unit.serial, h.uuid),
@@ -297,7 +337,17 @@ void certificateBody(PageLayout &l, const CertificateData &c)
     l.text(QRectF(l.left() + half + 20, l.y + 14, half, 10), Qt::AlignLeft, QStringLiteral("Reviewed / approved (name, date)"), note, kMuted);
     l.y += 28;
 }
+}
 
+void certificateBody(PageLayout &l, const CertificateData &c)
+{
+    titleAndSummary(l, c);
+    identificationSection(l, c);
+    matrixSections(l, c);
+    criteriaSection(l, c);
+    allanSection(l, c);
+    recordSection(l, c);
+}
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "imualign/report/report_data.h"
 
+#include "imualign/db/export_text.h"
 #include "imualign/devices/recording.h"
 #include "imualign/devices/run_manifest.h"
 
@@ -278,8 +279,12 @@ CertificateData buildCertificate(const db::RunDetails &run, int slot)
 QString canonicalCertificateText(const CertificateData &c)
 {
     const db::RunHeader &h = c.run.header;
-    QString t = QStringLiteral("imualign-certificate-v1\n");
-    auto line = [&t](const QString &key, const QString &value) { t += key + QLatin1Char('=') + value + QLatin1Char('\n'); };
+    QString t = QStringLiteral("imualign-certificate-v2\n");
+    // Every value is a JSON string literal (db::canonicalValue): a newline or
+    // "key=value" inside a serial or an operator stays inside its quotes.
+    auto line = [&t](const QString &key, const QString &value) {
+        t += key + QLatin1Char('=') + db::canonicalValue(value) + QLatin1Char('\n');
+    };
     line(QStringLiteral("serial"), c.unit.serial);
     line(QStringLiteral("part_number"), c.unit.part_number);
     line(QStringLiteral("model"), c.unit.model);

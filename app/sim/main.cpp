@@ -100,6 +100,13 @@ int main(int argc, char *argv[])
     opt("imu-unplug", "Fault: IMU UNIT is unplugged (pty closed) after S seconds.", "unit:s");
     opt("imu-misalign", "IMU UNIT's misalignments are drawn up to DEG instead of 1 deg (an out-of-spec unit).", "unit:deg");
     p.process(app);
+    // Each option holds one value: a repeated one (--imu-stop=0:5 --imu-stop=1:9)
+    // would silently keep only the last, so it is refused.
+    const QStringList given = p.optionNames();
+    for (const QString &name : given)
+        if (given.count(name) > 1)
+            return usage(QStringLiteral("--%1 is given %2 times: give it once (one fault of each kind per run)")
+                             .arg(name).arg(given.count(name)));
 
     SimOptions o;
     auto number = [&](const char *name, double fallback, double lo, double hi, bool *bad) {

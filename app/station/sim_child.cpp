@@ -6,6 +6,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
+#include <cerrno>
 #include <csignal>
 #include <sys/prctl.h>
 #include <unistd.h>
@@ -39,12 +40,34 @@ QString SimChild::errorOutput()
     return QString::fromLocal8Bit(process_.readAllStandardError()).trimmed();
 }
 
+namespace {
+
+// The ports' folders are named imualign-sim-<pid>-XXXXXX after the process
+// that made them; one whose process is gone (a SIGKILLed run) is removed by
+// the next simulated run, so none accumulate in the temporary directory.
+void removeStalePortDirs()
+{
+    const QDir tmp = QDir::temp();
+    const QRegularExpression name(QStringLiteral("^imualign-sim-(\\d+)-[A-Za-z0-9]{6}$"));
+    for (const QFileInfo &fi : tmp.entryInfoList({QStringLiteral("imualign-sim-*")}, QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const auto m = name.match(fi.fileName());
+        if (!m.hasMatch() || !fi.isDir() || fi.isSymLink() || fi.ownerId() != ::geteuid())
+            continue;
+        const pid_t pid = pid_t(m.captured(1).toLongLong());
+        if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH)
+            QDir(fi.absoluteFilePath()).removeRecursively();
+    }
+}
+
+}  // namespace
+
 QString SimChild::start(const SimChildOptions &o)
 {
     const QString exe = o.executable.isEmpty() ? simExecutablePath() : o.executable;
     if (!QFileInfo(exe).isExecutable())
         return QStringLiteral("--simulate: the simulator '%1' is not there (build the imualign-sim target)").arg(exe);
-    QString tmpl = QDir::temp().filePath(QStringLiteral("imualign-sim-XXXXXX"));
+    removeStalePortDirs();
+    QString tmpl = QDir::temp().filePath(QStringLiteral("imualign-sim-%1-XXXXXX").arg(::getpid()));
     QByteArray buf = tmpl.toLocal8Bit();
     if (!::mkdtemp(buf.data()))
         return QStringLiteral("--simulate: cannot create a directory for the simulated IMU ports in %1").arg(QDir::tempPath());

@@ -1,5 +1,7 @@
 #include "imualign/station/station_session.h"
 
+#include "imualign/core/id_text.h"
+#include "imualign/core/input_file.h"
 #include "imualign/db/run_sink.h"
 #include "imualign/db/sqlite_store.h"
 #include "imualign/devices/modbus_rate_table.h"
@@ -28,12 +30,14 @@ using namespace imualign::devices;
 
 namespace {
 
+// The strict, bounded reader (input_file.h): no FIFO, no device, a size cap.
 QByteArray readAllOf(const QString &path, const char *option)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw InputError(QStringLiteral("--%1: cannot read '%2': %3").arg(QLatin1String(option), path, f.errorString()));
-    return f.readAll();
+    try {
+        return QByteArray::fromStdString(readInputFile(path.toStdString()));
+    } catch (const InputFileError &e) {
+        throw InputError(QStringLiteral("--%1: '%2' %3").arg(QLatin1String(option), path, QString::fromStdString(e.what())));
+    }
 }
 
 QString sha256Of(const QByteArray &bytes)
@@ -50,7 +54,7 @@ StationFile loadStation(const QString &path_arg)
     if (!QFileInfo::exists(f.path))
         throw InputError(QStringLiteral("--station: cannot read '%1'").arg(f.path));
     f.bytes = readAllOf(f.path, "station");
-    Outcome<StationConfig> cfg_or = loadStationConfig(f.path);
+    Outcome<StationConfig> cfg_or = parseStationConfig(f.bytes, f.path, QFileInfo(f.path).absolutePath());
     if (!cfg_or)
         throw InputError(QString::fromStdString(cfg_or.error().message()));
     f.config = cfg_or.value();
@@ -81,11 +85,17 @@ StationCapabilities capabilitiesOf(const StationConfig &cfg)
 
 QString serialProblem(const QStringList &serials, qsizetype i, const QString &pattern)
 {
+    // The id rule first: whatever the station's pattern allows, no control
+    // character and no 10k-character serial reaches a record or a message.
+    const std::string serial = serials[i].toStdString();
+    if (const std::string why = idProblem(serial, "--units: serial"); !why.empty())
+        return QString::fromStdString(why) + QStringLiteral(" (slot %1)").arg(i);
+    const QString shown = QString::fromStdString(quotedForMessage(serial));
     const QRegularExpression re(QRegularExpression::anchoredPattern(pattern));
     if (!re.match(serials[i]).hasMatch())
-        return QStringLiteral("--units: serial '%1' (slot %2) does not match the station's pattern %3").arg(serials[i]).arg(i).arg(pattern);
+        return QStringLiteral("--units: serial '%1' (slot %2) does not match the station's pattern %3").arg(shown).arg(i).arg(pattern);
     if (serials.indexOf(serials[i]) != i)
-        return QStringLiteral("--units: serial '%1' is given twice").arg(serials[i]);
+        return QStringLiteral("--units: serial '%1' is given twice").arg(shown);
     return {};
 }
 
@@ -107,6 +117,10 @@ PreparedRun prepareRun(const RunRequest &rq)
                              .arg(QString::fromStdString(r.profile.name), QString::fromStdString(cfg.name),
                                   QString::fromStdString(problems.front())) +
                          (problems.size() > 1 ? QStringLiteral(" (and %1 more)").arg(problems.size() - 1) : QString()));
+    for (const auto &[what, id] : {std::pair{"--station: station_id", cfg.station_id}, std::pair{"--station: fixture id", cfg.fixture_id}})
+        if (!id.isEmpty())
+            if (const std::string why = idProblem(id.toStdString(), what); !why.empty())
+                throw InputError(QString::fromStdString(why));
     r.serials = rq.serials;
     for (QString &s : r.serials)
         s = s.trimmed();

@@ -30,6 +30,7 @@ std::string StationSink::begin(const RunSetup &setup)
         if (!writers_.back()->ok())
             throw std::runtime_error(writers_.back()->error().toStdString());
         samples_.record(int(k), writers_.back().get());
+        store_.announceRecording(setup.units[k].slot, path);  // for the recovery after a crash
     }
     writeManifest();
     return uuid;

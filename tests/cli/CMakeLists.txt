@@ -35,3 +35,12 @@ add_dependencies(tst_cli_report imualign imualign-sim)
 imualign_add_qtest(tst_cli_db_user SOURCES tst_cli_db_user.cpp LIBS imualign::db Qt6::Sql LABELS integration)
 target_compile_definitions(tst_cli_db_user PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_db_user imualign)
+
+# Records that cannot lie (issue 17): the certificate's canonical text, a
+# certificate PDF with hostile ids read back by poppler, the station's id rule.
+imualign_add_qtest(tst_records SOURCES tst_records.cpp LIBS imualign::report imualign::station Qt6::Gui LABELS unit)
+# A run SIGKILLed half way: analyze, db check/history, recovery; SIGTERM at start; bad input files.
+imualign_add_qtest(tst_cli_records SOURCES tst_cli_records.cpp LIBS imualign::db Qt6::Sql LABELS integration TIMEOUT 300 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_cli_records PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
+  IMUALIGN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+add_dependencies(tst_cli_records imualign imualign-sim)

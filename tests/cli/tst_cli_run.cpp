@@ -287,6 +287,15 @@ private slots:
         QTest::newRow("unknown profile") << QStringList{"run", "--simulate", "--units", "a", "--profile", "nope"} << "neither a file";
         QTest::newRow("seed without simulate") << QStringList{"run", "--units", "a", "--seed", "3"} << "need --simulate";
         QTest::newRow("bad seed") << QStringList{"run", "--simulate", "--units", "a", "--seed", "x"} << "--seed";
+        // The id rule at the door (issue 17): before the simulator or the database opens.
+        QTest::newRow("operator 300 characters") << QStringList{"run", "--simulate", "--units", "a", "--operator", QString(300, 'o')}
+                                                 << "--operator 'oooo";
+        QTest::newRow("operator with newline and ESC") << QStringList{"run", "--simulate", "--units", "a", "--operator", "eve\n\x1b[2J"}
+                                                       << "--operator 'eve\\x0A\\x1B[2J': holds a control character";
+        QTest::newRow("serial with newline") << QStringList{"run", "--simulate", "--units", "SN1\nSN2"} << "control character";
+        QTest::newRow("repeated simulator fault") << QStringList{"run", "--simulate", "--units", "a", "--sim-arg=--imu-stop=0:5",
+                                                                 "--sim-arg=--imu-stop=0:9"}
+                                                  << "--imu-stop is given 2 times";
     }
     void badInput_exit2NamingTheProblem_nothingWritten()
     {

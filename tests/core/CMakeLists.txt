@@ -14,3 +14,10 @@ imualign_add_qtest(tst_run_engine SOURCES tst_run_engine.cpp LIBS imualign::core
 target_compile_definitions(tst_run_engine PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 imualign_add_qtest(tst_profile SOURCES tst_profile.cpp LIBS imualign::core Qt6::Core LABELS unit)
 target_compile_definitions(tst_profile PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+
+# Records that cannot lie (issue 17): the id rule, the strict input reader,
+# the completeness of a run.
+imualign_add_qtest(tst_id_text SOURCES tst_id_text.cpp LIBS imualign::core Qt6::Core LABELS unit)
+imualign_add_qtest(tst_input_file SOURCES tst_input_file.cpp LIBS imualign::core Qt6::Core LABELS unit)
+imualign_add_qtest(tst_run_completeness SOURCES tst_run_completeness.cpp LIBS imualign::core Qt6::Core LABELS unit)
+target_compile_definitions(tst_run_completeness PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")

@@ -71,7 +71,8 @@ private slots:
         QTest::addColumn<QString>("from");
         QTest::addColumn<QString>("to");
         QTest::addColumn<QString>("message");
-        QTest::newRow("not json") << "{" << "[" << "not JSON";
+        QTest::newRow("not json") << "{" << "[" << "not valid JSON";
+        QTest::newRow("duplicate key") << "\"name\": \"short\"" << "\"name\": \"short\", \"name\": \"x\"" << "key \"name\" given twice in one object";
         QTest::newRow("format") << "\"imualign profile\"" << "\"profile\"" << "src.format: 'profile' is not";
         QTest::newRow("version") << "\"version\": 1" << "\"version\": 2" << "src.version: 2 is not a version";
         QTest::newRow("unknown top key") << "\"name\": \"short\"" << "\"name\": \"short\", \"nmae\": 1" << "src.nmae: unknown key";

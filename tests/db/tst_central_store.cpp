@@ -111,7 +111,7 @@ private slots:
         QTest::newRow("bad sslmode") << QByteArray(R"({"host":"h","user":"u","tls":{"sslmode":"maybe"}})") << "sslmode 'maybe'";
         QTest::newRow("unknown tls") << QByteArray(R"({"host":"h","user":"u","tls":{"sslfoo":"1"}})") << "unknown tls option 'sslfoo'";
         QTest::newRow("injection") << QByteArray(R"({"host":"h","user":"u","tls":{"sslmode":"require;host=evil"}})") << "must not contain";
-        QTest::newRow("not json") << QByteArray("host=h") << "not a JSON object";
+        QTest::newRow("not json") << QByteArray("host=h") << "not valid JSON";
     }
     void configErrors_nameTheKey()
     {

@@ -2,13 +2,16 @@
 // header compiles with the system C compiler and yields the same numbers.
 #include "db_test_support.h"
 
+#include "imualign/db/export_text.h"
 #include "imualign/db/exports.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -39,6 +42,50 @@ UnitAlignment sample()
     a.phi_deg = r.phi_deg;
     a.scale_error_ppm = r.scale_error_ppm;
     return a;
+}
+
+// Ids a hostile station pattern lets through (the CLI's id rule refuses the
+// control characters; the exports must hold whatever the record holds).
+const QStringList kHostileIds = {
+    QStringLiteral("Z */ int pwned(void) { return 42; } /*"),
+    QStringLiteral("X */ #include \"/etc/passwd\" /*"),
+    QStringLiteral("=cmd|' /C calc'!A0"),
+    QStringLiteral("+1-2"), QStringLiteral("-3"), QStringLiteral("@SUM(A1)"), QStringLiteral("\tTAB"), QStringLiteral("\rCR"),
+    QStringLiteral("Q\"uote,comma\nnew line"),
+    QStringLiteral("back\\\nslash continues // a line comment"),
+    QStringLiteral("trigraph ??/ ??= ??( and \"\\x41\" 0777"),
+    QString::fromUtf8("J\xc3\xb6rg \xe2\x80\xae bidi \x1b[31m esc"),
+    QStringLiteral("#define IMUALIGN_EVIL 1\n#pragma GCC poison printf"),
+    QStringLiteral(" leading and trailing "),
+};
+
+UnitAlignment hostile(const QString &id)
+{
+    UnitAlignment a = sample();
+    a.serial = id;
+    a.run_uuid = id + QStringLiteral(" run");
+    a.station_id = id + QStringLiteral(" station");
+    a.software_version = id;
+    a.source_revision = id;
+    a.profile_name = id;
+    a.profile_version = id;
+    a.limits_version = id;
+    a.chain_hash = id;
+    return a;
+}
+
+QString run(const QString &program, const QStringList &args, const QByteArray &input = {}, int *code = nullptr)
+{
+    QProcess p;
+    p.start(program, args);
+    if (!p.waitForStarted(10000))
+        return QStringLiteral("cannot start %1").arg(program);
+    p.write(input);
+    p.closeWriteChannel();
+    p.waitForFinished(60000);
+    if (code)
+        *code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    return QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
 }
 
 }  // namespace
@@ -106,6 +153,121 @@ private slots:
             QCOMPARE(out[1 + k].toDouble(), a.M_inv(k / 3, k % 3));
         for (int k = 0; k < 3; ++k)
             QCOMPARE(out[10 + k].toDouble(), a.bias_dps[k]);
+    }
+
+    // The firmware header with hostile text in every field: it compiles, the
+    // preprocessor defines exactly the header's own macros (no injected
+    // directive), it defines no function (no injected code), includes nothing,
+    // and the string literals hold the texts byte for byte.
+    void cHeader_hostileIds_noInjectionAndRoundTrip()
+    {
+        const QString cc = QStandardPaths::findExecutable("gcc");
+        if (cc.isEmpty())
+            QSKIP("no gcc on PATH to compile the exported header");
+        for (const QString &id : kHostileIds) {
+            const UnitAlignment a = hostile(id);
+            QTemporaryDir dir;
+            QFile h(dir.filePath("alignment.h"));
+            QVERIFY(h.open(QIODevice::WriteOnly));
+            const QByteArray header = exportAlignment(a, ExportFormat::CHeader);
+            h.write(header);
+            h.close();
+            const QString name = QStringLiteral("IMUALIGN_") + cIdentifierPart(id);
+            int code = 0;
+            // Macros: those of an empty file plus exactly our four.
+            const QStringList base = run(cc, {"-std=c99", "-dM", "-E", "-x", "c", "/dev/null"}).split('\n');
+            QStringList mine;
+            for (const QString &line : run(cc, {"-std=c99", "-trigraphs", "-dM", "-E", h.fileName()}, {}, &code).split('\n'))
+                if (!line.isEmpty() && !base.contains(line))
+                    mine << line.section(' ', 1, 1);
+            QCOMPARE(code, 0);
+            mine.sort();
+            QCOMPARE(mine, QStringList({QStringLiteral("IMUALIGN_ALIGNMENT_") + cIdentifierPart(id) + QStringLiteral("_H"),
+                                        name + QStringLiteral("_RUN_UUID"), name + QStringLiteral("_SERIAL"),
+                                        name + QStringLiteral("_STATION")}));
+            // No function and no other object: only the two arrays (nm of the header alone).
+            const QString obj = dir.filePath("h.o");
+            QCOMPARE((run(cc, {"-std=c99", "-trigraphs", "-c", "-x", "c", h.fileName(), "-o", obj}, {}, &code), code), 0);
+            QStringList symbols;
+            for (const QString &line : run(QStringLiteral("nm"), {obj}).split('\n', Qt::SkipEmptyParts))
+                symbols << line.section(' ', 1);
+            symbols.sort();
+            QCOMPARE(symbols, QStringList({QStringLiteral("r ") + name + QStringLiteral("_BIAS_DPS"),
+                                           QStringLiteral("r ") + name + QStringLiteral("_MINV")}));
+            // Nothing included.
+            const QString includes = run(cc, {"-std=c99", "-H", "-fsyntax-only", "-x", "c", h.fileName()});
+            QVERIFY2(!includes.contains(QRegularExpression(QStringLiteral("^\\.+ "), QRegularExpression::MultilineOption)),
+                     qPrintable(includes));
+            QVERIFY2(!header.contains("#include"), header.constData());
+            // The literals round-trip: a program prints them in hex.
+            QFile c(dir.filePath("main.c"));
+            QVERIFY(c.open(QIODevice::WriteOnly));
+            c.write(QStringLiteral("#include <stdio.h>\n#include \"alignment.h\"\n"
+                                   "static void hex(const char *s) { while (*s) printf(\"%02x\", (unsigned char)*s++); printf(\"\\n\"); }\n"
+                                   "int pwned(void) { return 7; }\n"
+                                   "int main(void) { hex(%1_SERIAL); hex(%1_RUN_UUID); hex(%1_STATION); return pwned() == 7 ? 0 : 1; }\n")
+                        .arg(name).toUtf8());
+            c.close();
+            const QString probe = dir.filePath("probe");
+            const QString build = run(cc, {"-std=c99", "-trigraphs", "-Wall", "-Wextra", "-Werror", "-Wno-unused-const-variable", "-o", probe, c.fileName()}, {}, &code);
+            QVERIFY2(code == 0, qPrintable(id + QStringLiteral(": ") + build));
+            const QStringList out = run(probe, {}, {}, &code).split('\n', Qt::SkipEmptyParts);
+            QCOMPARE(code, 0);
+            QCOMPARE(out.size(), 3);
+            QCOMPARE(out[0].toLatin1(), a.serial.toUtf8().toHex());
+            QCOMPARE(out[1].toLatin1(), a.run_uuid.toUtf8().toHex());
+            QCOMPARE(out[2].toLatin1(), a.station_id.toUtf8().toHex());
+        }
+    }
+
+    // CSV with hostile serials, parsed back by Python's csv module: one row,
+    // the columns in place, formula starts neutralised by a leading apostrophe.
+    void csv_hostileIds_parsedBackByPython()
+    {
+        const QString python = QStringLiteral("/usr/bin/python3");
+        if (!QFileInfo::exists(python))
+            QSKIP("no /usr/bin/python3 to parse the CSV independently");
+        for (const QString &id : kHostileIds) {
+            const UnitAlignment a = hostile(id);
+            int code = 0;
+            const QString out = run(python, {"-c", "import csv, io, json, sys\n"
+                                                   "rows = list(csv.reader(io.StringIO(sys.stdin.read(), newline='')))\n"
+                                                   "print(json.dumps(rows))"},
+                                    exportAlignment(a, ExportFormat::Csv), &code);
+            QVERIFY2(code == 0, qPrintable(out));
+            const QJsonArray rows = QJsonDocument::fromJson(out.toUtf8()).array();
+            QCOMPARE(rows.size(), 2);
+            const QJsonArray header = rows[0].toArray(), row = rows[1].toArray();
+            QCOMPARE(row.size(), header.size());
+            const bool formula = QStringLiteral("=+-@\t\r").contains(id.front());
+            QCOMPARE(row[0].toString(), formula ? QLatin1Char('\'') + id : id);
+            QCOMPARE(row[1].toString(), id + QStringLiteral(" run"));
+            QCOMPARE(row[header.toVariantList().indexOf(QVariant(QStringLiteral("minv23")))].toString().toDouble(), a.M_inv(1, 2));
+        }
+    }
+
+    void json_hostileIds_parsedBack()
+    {
+        for (const QString &id : kHostileIds) {
+            const UnitAlignment a = hostile(id);
+            QJsonParseError err{};
+            const QJsonObject o = QJsonDocument::fromJson(exportAlignment(a, ExportFormat::Json), &err).object();
+            QCOMPARE(err.error, QJsonParseError::NoError);
+            QCOMPARE(o["serial"].toString(), id);
+            QCOMPARE(o["station_id"].toString(), a.station_id);
+            QCOMPARE(o["Minv"].toArray()[1].toArray()[2].toDouble(), a.M_inv(1, 2));
+        }
+    }
+
+    void textCells_escapedAsDocumented()
+    {
+        QCOMPARE(csvTextCell(QStringLiteral("=1+1")), QStringLiteral("'=1+1"));
+        QCOMPARE(csvTextCell(QStringLiteral("a\"b")), QStringLiteral("\"a\"\"b\""));
+        QCOMPARE(csvTextCell(QStringLiteral("-x,y")), QStringLiteral("\"'-x,y\""));
+        QCOMPARE(csvTextCell(QStringLiteral("SN-1")), QStringLiteral("SN-1"));
+        QCOMPARE(cStringLiteral(QString::fromUtf8("a\"\\?\n\xc3\xa9")), QStringLiteral("\"a\\\"\\\\\\?\\012\\303\\251\""));
+        QCOMPARE(cCommentText(QStringLiteral("a */ b /* c // d \\")), QStringLiteral("a __ b __ c __ d _"));
+        QCOMPARE(canonicalValue(QStringLiteral("A\nmodel=B")), QStringLiteral("\"A\\nmodel=B\""));
     }
 
     void formatNames_parsed()

@@ -71,7 +71,8 @@ private slots:
         const QJsonObject d = defaultObject();
         QJsonObject e;
 
-        QTest::newRow("not json") << QByteArray("{nope") << "not a JSON object";
+        QTest::newRow("not json") << QByteArray("{nope") << "not valid JSON";
+        QTest::newRow("duplicate key") << QByteArray("{\"version\": 1,\n \"version\": 1}") << "line 2, column 2: key \"version\" given twice";
         QJsonObject o = d;
         o[QStringLiteral("version")] = 2;
         QTest::newRow("version") << bytes(o) << "version 2 is not supported";

@@ -3,3 +3,9 @@
 add_test(NAME fuzz_frame_decoder
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work 20)
 set_tests_properties(fuzz_frame_decoder PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The JSON loaders (station, profile, register map, run manifest): four
+# targets, 15 s each, seeded from tests/fuzz/corpus and resources/.
+add_test(NAME fuzz_json_loaders
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz_loaders.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-loaders 15)
+set_tests_properties(fuzz_json_loaders PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -117,6 +117,7 @@ struct HistoryRow {
     RunStatus status = RunStatus::Running;
     Verdict verdict = Verdict::Pending;
     QString failure_reason;
+    bool interrupted = false;  // 'running', but its writer is gone: interrupted, not yet recovered
 };
 
 struct UnitAlignment {

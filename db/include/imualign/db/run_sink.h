@@ -24,6 +24,10 @@ public:
     void finish(const RunReport &report) override;
 
     const QString &runUuid() const { return uuid_; }
+    // Records, right after begin(), where the unit in `slot` is recorded (a
+    // "raw-data" event), so the recovery of an interrupted run can link the
+    // recording with its SHA-256 when the station never reached finish().
+    void announceRecording(int slot, const QString &path);
 
 private:
     ResultsStore &store_;
@@ -34,6 +38,10 @@ private:
     std::vector<Eigen::Matrix3d> unit_R_fixture_;  // per slot index
     std::vector<int> slots_;
 };
+
+// The message of a "raw-data" event: {"slot": K, "path": "..."} (compact
+// JSON), read back by the SQLite store's crash recovery.
+QString rawDataAnnouncement(int slot, const QString &path);
 
 // The unit's result record from the engine's analysis.
 UnitResult toUnitResult(const UnitAnalysis &analysis, const UnitRunData &data);

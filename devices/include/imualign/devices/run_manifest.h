@@ -8,6 +8,7 @@
 
 #include "imualign/core/run_analysis.h"
 
+#include <QByteArray>
 #include <QString>
 #include <QStringList>
 
@@ -45,7 +46,14 @@ struct RunManifest {
 };
 
 bool writeManifest(const QString &path, const RunManifest &manifest, QString *error);
-// nullopt with `error` naming the file and the key when it cannot be read.
+// nullopt with `error` naming the file and the key when it cannot be read
+// (the strict reader of input_file.h, then manifestProblem()).
 std::optional<RunManifest> readManifest(const QString &path, QString *error);
+// The same from the file's bytes (`path` names it in messages).
+std::optional<RunManifest> parseManifest(const QByteArray &bytes, const QString &path, QString *error);
+// Why a manifest cannot be trusted, empty when it can: a recording that is
+// not a plain file name in the run folder (absolute, ../), a slot, serial,
+// recording or window given twice, a window of zero or negative length.
+QString manifestProblem(const RunManifest &manifest);
 
 }  // namespace imualign::devices

@@ -87,8 +87,10 @@ std::vector<VerificationRow> verificationRows(const db::RunDetails &run, int slo
 // ReportError when the run has no such unit.
 CertificateData buildCertificate(const db::RunDetails &run, int slot);
 
-// The certificate's canonical text: "imualign-certificate-v1" and then one
-// "key=value" line per stored field the page shows (the run's provenance and
+// The certificate's canonical text: "imualign-certificate-v2" and then one
+// key="value" line per stored field the page shows, every value a JSON
+// string literal (docs/records.md), so two different records never give the
+// same text (the run's provenance and
 // status, the unit's identification, verdict, M, M_u, M^-1, bias, angles,
 // scale errors, residuals, noise summary, averaging time, the raw recording's
 // reference and the table identity); numbers with 17 significant digits.
