@@ -53,7 +53,7 @@ const QStringList kHostileIds = {
     QStringLiteral("+1-2"), QStringLiteral("-3"), QStringLiteral("@SUM(A1)"), QStringLiteral("\tTAB"), QStringLiteral("\rCR"),
     QStringLiteral("Q\"uote,comma\nnew line"),
     QStringLiteral("back\\\nslash continues // a line comment"),
-    QStringLiteral("trigraph ??/ ??= ??( and \"\\x41\" 0777"),
+    QStringLiteral("trigraph ?\?/ ?\?= ?\?( and \"\\x41\" 0777"),
     QString::fromUtf8("J\xc3\xb6rg \xe2\x80\xae bidi \x1b[31m esc"),
     QStringLiteral("#define IMUALIGN_EVIL 1\n#pragma GCC poison printf"),
     QStringLiteral(" leading and trailing "),
@@ -198,7 +198,9 @@ private slots:
             const QString includes = run(cc, {"-std=c99", "-H", "-fsyntax-only", "-x", "c", h.fileName()});
             QVERIFY2(!includes.contains(QRegularExpression(QStringLiteral("^\\.+ "), QRegularExpression::MultilineOption)),
                      qPrintable(includes));
-            QVERIFY2(!header.contains("#include"), header.constData());
+            QVERIFY2(!QString::fromUtf8(header).contains(QRegularExpression(QStringLiteral("^\\s*#\\s*(include|pragma)"),
+                                                                           QRegularExpression::MultilineOption)),
+                     header.constData());
             // The literals round-trip: a program prints them in hex.
             QFile c(dir.filePath("main.c"));
             QVERIFY(c.open(QIODevice::WriteOnly));
@@ -241,7 +243,7 @@ private slots:
             QCOMPARE(row.size(), header.size());
             const bool formula = QStringLiteral("=+-@\t\r").contains(id.front());
             QCOMPARE(row[0].toString(), formula ? QLatin1Char('\'') + id : id);
-            QCOMPARE(row[1].toString(), id + QStringLiteral(" run"));
+            QCOMPARE(row[1].toString(), (formula ? QLatin1Char('\'') + id : id) + QStringLiteral(" run"));
             QCOMPARE(row[header.toVariantList().indexOf(QVariant(QStringLiteral("minv23")))].toString().toDouble(), a.M_inv(1, 2));
         }
     }

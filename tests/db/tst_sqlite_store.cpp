@@ -2,6 +2,7 @@
 // tamper evidence, corrupt files, recovery, hostile text and statistics.
 #include "db_test_support.h"
 
+#include "imualign/core/id_text.h"
 #include "imualign/db/sqlite_store.h"
 
 #include <QFile>
@@ -267,11 +268,11 @@ private slots:
         QTest::addColumn<int>("case_");
         QTest::addColumn<QString>("mention");
         QTest::newRow("serial with a quote") << 0 << "does not match the pattern";
-        QTest::newRow("empty serial") << 1 << "does not match the pattern";
+        QTest::newRow("empty serial") << 1 << "serial is empty";
         QTest::newRow("duplicate slot") << 2 << "slot 1 given twice";
         QTest::newRow("duplicate serial") << 3 << "given twice in one run";
         QTest::newRow("empty operator") << 4 << "operator is empty";
-        QTest::newRow("huge operator") << 5 << "operator is 300 characters long";
+        QTest::newRow("huge operator") << 5 << "longer than 256 characters";
         QTest::newRow("slot outside fixture") << 6 << "outside the fixture";
     }
     void badHeaders_refusedNamingTheField()
@@ -304,7 +305,9 @@ private slots:
             QString(10000, QChar(0x2603))};
         for (int k = 0; k < hostile.size(); ++k) {
             RunHeader h = headerFor(k);
-            h.operator_name = hostile[k].left(256);
+            // The operator is an id: printable, one line (core/id_text.h); the other texts are stored literally.
+            h.operator_name = imualign::idProblem(hostile[k].left(256).toStdString(), "operator").empty() ? hostile[k].left(256)
+                                                                                                          : QStringLiteral("op-%1").arg(k);
             h.profile_name = hostile[(k + 1) % hostile.size()].left(256);
             const QString uuid = store.beginRun(h);
             store.addEvent(uuid, "prompt", h.operator_name, hostile[k]);
@@ -326,6 +329,10 @@ private slots:
             QCOMPARE(q.value(0).toString(), h);
         }
         QVERIFY(store.check().ok());
+        RunHeader bad = headerFor(99);
+        bad.operator_name = hostile[2];
+        const QString control = storeErrorOf([&] { store.beginRun(bad); });
+        QVERIFY2(control.contains("operator 'tab\\x09new\\x0Aline") && control.contains("control character"), qPrintable(control));
         const QString too_long = storeErrorOf([&] { store.addEvent({}, "note", "op", QString(70000, 'x')); });
         QVERIFY2(too_long.contains("event message is 70000 characters long"), qPrintable(too_long));
     }
