@@ -4,6 +4,8 @@
 add_library(core STATIC
   errors.cpp
   failure_code.cpp
+  id_text.cpp
+  input_file.cpp
   budget.cpp
   maneuver.cpp
   response_fit.cpp
@@ -21,6 +23,7 @@ add_library(core STATIC
   profile.cpp
   run_analysis.cpp
   unit_analysis.cpp
+  run_completeness.cpp
   run_engine.cpp
   run_engine_steps.cpp
 )

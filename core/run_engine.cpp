@@ -3,6 +3,7 @@
 #include "run_engine_private.h"
 
 #include "imualign/core/errors.h"
+#include "imualign/core/run_completeness.h"
 
 #include <algorithm>
 #include <cmath>
@@ -91,7 +92,9 @@ void RunEngine::prepare(const RunSetup &setup)
 void RunEngine::fail(RunStatus status, FailureCode code, const std::string &message)
 {
     report_.status = status;
-    report_.failure_codes.push_back(code);
+    // Each code once: a store that fails twice is one "database" failure.
+    if (std::find(report_.failure_codes.begin(), report_.failure_codes.end(), code) == report_.failure_codes.end())
+        report_.failure_codes.push_back(code);
     report_.message = message;
     notify(EngineEvent::Kind::Fault, message);
 }
@@ -324,6 +327,8 @@ void RunEngine::judge()
     bool all_pass = true;
     for (const UnitRunData &d : report_.data) {
         report_.units.push_back(analyzeUnit(d, setup_->profile.limits));
+        if (d.failure.empty())  // a verdict only for what was measured (run_completeness.h)
+            requireComplete(report_.units.back(), checkCompleteness(plan_, d.windows, d.noise.has_value()));
         const UnitAnalysis &a = report_.units.back();
         all_pass = all_pass && a.pass;
         if (!a.pass)

@@ -338,7 +338,9 @@ bool OperatorView::checkSlot(int k)
         for (int j = 0; j <= k; ++j)
             upto << serials_[std::size_t(j)]->text().trimmed();
         const station::SerialIssue issue = station::checkSerial(upto, k, station_->serial_pattern);
-        if (issue.kind == station::SerialIssue::Kind::Pattern)
+        if (issue.kind == station::SerialIssue::Kind::NotAnId)
+            why = tr("Refused: a serial number holds no control characters and at most 256 characters");
+        else if (issue.kind == station::SerialIssue::Kind::Pattern)
             why = tr("Refused: not a serial number of this station (pattern %1)").arg(station_->serial_pattern);
         else if (issue.kind == station::SerialIssue::Kind::Duplicate)
             why = tr("Refused: already in slot %1").arg(issue.earlier_slot + 1);

@@ -1,5 +1,7 @@
 #include "imualign/station/station_session.h"
 
+#include "imualign/core/id_text.h"
+#include "imualign/core/input_file.h"
 #include "imualign/db/run_sink.h"
 #include "imualign/db/sqlite_store.h"
 #include "imualign/devices/modbus_rate_table.h"
@@ -28,12 +30,14 @@ using namespace imualign::devices;
 
 namespace {
 
+// The strict, bounded reader (input_file.h): no FIFO, no device, a size cap.
 QByteArray readAllOf(const QString &path, RunInput input)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw InputError(input, QStringLiteral("cannot read '%1': %2").arg(path, f.errorString()));
-    return f.readAll();
+    try {
+        return QByteArray::fromStdString(readInputFile(path.toStdString()));
+    } catch (const InputFileError &e) {
+        throw InputError(input, QStringLiteral("'%1' %2").arg(path, QString::fromStdString(e.what())));
+    }
 }
 
 QString sha256Of(const QByteArray &bytes)
@@ -50,7 +54,7 @@ StationFile loadStation(const QString &path_arg)
     if (!QFileInfo::exists(f.path))
         throw InputError(RunInput::Station, QStringLiteral("cannot read '%1'").arg(f.path));
     f.bytes = readAllOf(f.path, RunInput::Station);
-    Outcome<StationConfig> cfg_or = loadStationConfig(f.path);
+    Outcome<StationConfig> cfg_or = parseStationConfig(f.bytes, f.path, QFileInfo(f.path).absolutePath());
     if (!cfg_or)
         throw InputError(RunInput::Station, QString::fromStdString(cfg_or.error().message()));
     f.config = cfg_or.value();
@@ -81,6 +85,10 @@ StationCapabilities capabilitiesOf(const StationConfig &cfg)
 
 SerialIssue checkSerial(const QStringList &serials, qsizetype i, const QString &pattern)
 {
+    // The id rule first: whatever the station's pattern allows, no control
+    // character and no 10k-character serial reaches a record or a message.
+    if (!idProblem(serials[i].toStdString(), "serial").empty())
+        return {SerialIssue::Kind::NotAnId, -1};
     const QRegularExpression re(QRegularExpression::anchoredPattern(pattern));
     if (!re.match(serials[i]).hasMatch())
         return {SerialIssue::Kind::Pattern, -1};
@@ -91,11 +99,15 @@ SerialIssue checkSerial(const QStringList &serials, qsizetype i, const QString &
 
 QString serialProblem(const QStringList &serials, qsizetype i, const QString &pattern)
 {
+    const std::string serial = serials[i].toStdString();
+    const QString shown = QString::fromStdString(quotedForMessage(serial));
     switch (checkSerial(serials, i, pattern).kind) {
+    case SerialIssue::Kind::NotAnId:
+        return QString::fromStdString(idProblem(serial, "serial")) + QStringLiteral(" (slot %1)").arg(i);
     case SerialIssue::Kind::Pattern:
-        return QStringLiteral("serial '%1' (slot %2) does not match the station's pattern %3").arg(serials[i]).arg(i).arg(pattern);
+        return QStringLiteral("serial '%1' (slot %2) does not match the station's pattern %3").arg(shown).arg(i).arg(pattern);
     case SerialIssue::Kind::Duplicate:
-        return QStringLiteral("serial '%1' is given twice").arg(serials[i]);
+        return QStringLiteral("serial '%1' is given twice").arg(shown);
     case SerialIssue::Kind::None:
         break;
     }
@@ -120,6 +132,10 @@ PreparedRun prepareRun(const RunRequest &rq)
                              .arg(QString::fromStdString(r.profile.name), QString::fromStdString(cfg.name),
                                   QString::fromStdString(problems.front())) +
                          (problems.size() > 1 ? QStringLiteral(" (and %1 more)").arg(problems.size() - 1) : QString()));
+    for (const auto &[what, id] : {std::pair{"station_id", cfg.station_id}, std::pair{"fixture id", cfg.fixture_id}})
+        if (!id.isEmpty())
+            if (const std::string why = idProblem(id.toStdString(), what); !why.empty())
+                throw InputError(RunInput::Station, QString::fromStdString(why));
     r.serials = rq.serials;
     for (QString &s : r.serials)
         s = s.trimmed();

@@ -63,10 +63,11 @@ std::pair<Profile, QString> loadProfileArg(const QString &arg);
 StationCapabilities capabilitiesOf(const devices::StationConfig &config);
 
 // The one rule for a serial in a slot (0-based), shared by prepareRun() and
-// the GUI's serial fields: it must match the station's pattern and must not
-// equal the serial of an earlier slot. The caller words the result.
+// the GUI's serial fields: it must be an id (core/id_text.h: printable, at
+// most 256 characters), match the station's pattern and not equal the serial
+// of an earlier slot. The caller words the result.
 struct SerialIssue {
-    enum class Kind { None, Pattern, Duplicate };
+    enum class Kind { None, NotAnId, Pattern, Duplicate };
     Kind kind = Kind::None;
     qsizetype earlier_slot = -1;      // Duplicate: the first slot (0-based) that holds it
     explicit operator bool() const { return kind != Kind::None; }
