@@ -17,6 +17,8 @@ add_library(core STATIC
   allan_taus.cpp
   allan_noise.cpp
   allan_io.cpp
+  allan_io_text.cpp
+  allan_io_binary.cpp
   table_model.cpp
   sim_physics.cpp
   profile.cpp
@@ -28,5 +30,7 @@ add_library(core STATIC
 add_library(imualign::core ALIAS core)
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads Qt6::Core)
+# zlib: gzip-compressed Allan input (allan_io_binary.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads Qt6::Core ZLIB::ZLIB)
 target_compile_features(core PUBLIC cxx_std_20)

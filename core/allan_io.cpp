@@ -1,200 +1,295 @@
-#include "imualign/core/allan_io.h"
+// The sample reader's entry points: opening the input (file, FIFO, stdin),
+// recognising gzip and .npy by their signatures, and the text read loop.
+#include "allan_io_detail.h"
 
 #include "imualign/core/errors.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <cstdio>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <memory>
+#include <set>
 
-#if defined(__linux__)
+#include <fcntl.h>
 #include <sys/mman.h>
-#endif
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace imualign {
 
-namespace {
+namespace detail {
 
-constexpr std::size_t kChunk = std::size_t{1} << 20;
-
-struct FileCloser {
-    void operator()(std::FILE *f) const { std::fclose(f); }
-};
-using File = std::unique_ptr<std::FILE, FileCloser>;
-
-bool isSep(char c) { return c == ',' || c == ';' || c == ' ' || c == '\t' || c == '\r'; }
-
-// std::from_chars over the whole field; also accepts a leading '+' ("+2.7E-007"),
-// which from_chars does not.
-bool parseField(const char *b, const char *e, double &v)
+std::size_t MemorySource::read(char *dst, std::size_t n)
 {
-    if (e - b > 1 && *b == '+' && b[1] != '-' && b[1] != '+')
-        ++b;
-    const auto r = std::from_chars(b, e, v);
-    return r.ec == std::errc() && r.ptr == e;
+    n = std::min({n, chunk_, bytes_.size()});
+    std::memcpy(dst, bytes_.data(), n);
+    bytes_.remove_prefix(n);
+    return n;
 }
+
+std::string_view ByteReader::peek(std::size_t n)
+{
+    while (head_.size() - pos_ < n) {
+        const std::size_t have = head_.size();
+        head_.resize(pos_ + n);
+        const std::size_t got = src_.read(head_.data() + have, head_.size() - have);
+        head_.resize(have + got);
+        if (got == 0)
+            break;
+    }
+    return std::string_view(head_).substr(pos_, n);
+}
+
+std::size_t ByteReader::read(char *dst, std::size_t n)
+{
+    std::size_t done = std::min(n, head_.size() - pos_);
+    std::memcpy(dst, head_.data() + pos_, done);
+    pos_ += done;
+    while (done < n) {
+        const std::size_t got = src_.read(dst + done, n - done);
+        if (got == 0)
+            break;
+        done += got;
+    }
+    return done;
+}
+
+void ByteReader::skip(std::size_t n) { pos_ += std::min(n, head_.size() - pos_); }
 
 // First touch of fresh pages is expensive on the project's machines; ask for
 // transparent huge pages on the 2 MiB-aligned interior of a big column buffer
 // before it is filled (a hint only: failure is harmless).
-void adviseHugePages(const double *data, std::size_t count)
+void reserveColumn(std::vector<double> &col, std::size_t capacity)
 {
+    col.reserve(capacity);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
-    const auto begin = reinterpret_cast<std::uintptr_t>(data);
+    const auto begin = reinterpret_cast<std::uintptr_t>(col.data() + col.size());
     const std::uintptr_t a = (begin + kHuge - 1) & ~(kHuge - 1);
-    const std::uintptr_t e = (begin + count * sizeof(double)) & ~(kHuge - 1);
+    const std::uintptr_t e = reinterpret_cast<std::uintptr_t>(col.data() + col.capacity()) & ~(kHuge - 1);
     if (e > a)
         madvise(reinterpret_cast<void *>(a), e - a, MADV_HUGEPAGE);
-#else
-    (void)data;
-    (void)count;
 #endif
 }
 
-std::size_t countNewlines(std::FILE *f, std::vector<char> &buf)
-{
-    std::size_t lines = 0;
-    std::size_t got;
-    while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0)
-        lines += static_cast<std::size_t>(std::count(buf.data(), buf.data() + got, '\n'));
-    return lines + 1;
-}
+}  // namespace detail
 
-class LineParser {
+namespace {
+
+using namespace detail;
+
+class FdSource : public Source {
 public:
-    LineParser(const std::string &path, const std::vector<int> &columns, SampleColumns &out)
-        : path_(path), columns_(columns), out_(out)
+    FdSource(int fd, bool owned, std::string name) : fd_(fd), owned_(owned), name_(std::move(name)) {}
+    ~FdSource() override
     {
-        max_col_ = *std::max_element(columns.begin(), columns.end());
-        fields_.resize(static_cast<std::size_t>(max_col_));
+        if (owned_)
+            ::close(fd_);
     }
-
-    void line(const char *b, const char *e, std::int64_t line_no)
+    FdSource(const FdSource &) = delete;
+    FdSource &operator=(const FdSource &) = delete;
+    std::size_t read(char *dst, std::size_t n) override
     {
-        while (b < e && (*b == ' ' || *b == '\t' || *b == '\r'))
-            ++b;
-        while (e > b && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'))
-            --e;
-        if (b == e || *b == '#')
-            return;
-        // Split into at most max_col_ fields; commas/semicolons separate, runs of blanks too.
-        int nf = 0;
-        const char *p = b;
-        while (p < e && nf < max_col_) {
-            const char *s = p;
-            while (p < e && !isSep(*p))
-                ++p;
-            fields_[static_cast<std::size_t>(nf++)] = {s, p};
-            // Skip one separator (plus surrounding blanks).
-            while (p < e && (*p == ' ' || *p == '\t' || *p == '\r'))
-                ++p;
-            if (p < e && (*p == ',' || *p == ';')) {
-                ++p;
-                while (p < e && (*p == ' ' || *p == '\t'))
-                    ++p;
-            }
+        for (;;) {
+            const ssize_t got = ::read(fd_, dst, n);
+            if (got >= 0)
+                return static_cast<std::size_t>(got);
+            if (errno != EINTR)
+                throw PreconditionError(name_ + ": read error (" + std::strerror(errno) + ")");
         }
-        if (first_row_ && !anyNumeric(nf)) {
-            first_row_ = false;
-            out_.had_header = true;
-            return;
-        }
-        first_row_ = false;
-        for (std::size_t k = 0; k < columns_.size(); ++k) {
-            const int c = columns_[k];
-            if (c > nf)
-                throw PreconditionError(path_ + ":" + std::to_string(line_no) + ": column " + std::to_string(c) +
-                                        " missing (the line has " + std::to_string(nf) + ")");
-            const auto [fb, fe] = fields_[static_cast<std::size_t>(c - 1)];
-            double v = 0;
-            if (!parseField(fb, fe, v))
-                throw PreconditionError(path_ + ":" + std::to_string(line_no) + ": '" + std::string(fb, fe) +
-                                        "' in column " + std::to_string(c) + " is not a number");
-            if (!std::isfinite(v))
-                throw PreconditionError(path_ + ":" + std::to_string(line_no) + ": '" + std::string(fb, fe) +
-                                        "' in column " + std::to_string(c) + " is not a finite number");
-            out_.columns[k].push_back(v);
-        }
-        ++out_.rows;
     }
 
 private:
-    bool anyNumeric(int nf) const
-    {
-        for (int i = 0; i < nf; ++i) {
-            double v;
-            const auto [fb, fe] = fields_[static_cast<std::size_t>(i)];
-            if (parseField(fb, fe, v))
-                return true;
-        }
-        return false;
-    }
-
-    const std::string &path_;
-    const std::vector<int> &columns_;
-    SampleColumns &out_;
-    int max_col_ = 1;
-    bool first_row_ = true;
-    std::vector<std::pair<const char *, const char *>> fields_;
+    int fd_;
+    bool owned_;
+    std::string name_;
 };
+
+struct Opened {
+    std::unique_ptr<Source> source;
+    std::int64_t size = -1;  // bytes, for a regular file
+};
+
+std::string kindOf(mode_t m)
+{
+    if (S_ISDIR(m))
+        return "a directory";
+    if (S_ISCHR(m) || S_ISBLK(m))
+        return "a device";
+    if (S_ISSOCK(m))
+        return "a socket";
+    return "not a regular file";
+}
+
+Opened openInput(const std::string &path, const std::string &name)
+{
+    Opened o;
+    int fd = 0;
+    const bool std_in = path == "-";
+    if (!std_in) {
+        // O_NONBLOCK: opening a FIFO must not wait for a writer; cleared below.
+        fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+        if (fd < 0)
+            throw PreconditionError(name + ": cannot open (" + std::strerror(errno) + ")");
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !(S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode) || (std_in && !S_ISDIR(st.st_mode)))) {
+        const std::string what = kindOf(st.st_mode);
+        if (!std_in)
+            ::close(fd);
+        throw PreconditionError(name + ": " + what + ", not a file or a pipe");
+    }
+    if (std_in && isatty(fd))
+        throw PreconditionError("stdin is a terminal: pipe or redirect the data (imualign adev - < FILE)");
+    if (!std_in)
+        ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    if (S_ISREG(st.st_mode)) {
+        o.size = static_cast<std::int64_t>(st.st_size);
+        posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
+    }
+    o.source = std::make_unique<FdSource>(fd, !std_in, name);
+    return o;
+}
+
+std::size_t countNewlines(const char *b, const char *e) { return static_cast<std::size_t>(std::count(b, e, '\n')); }
+
+// Text: the first buffer decides the row estimate and catches binary input.
+void checkTextStart(std::string_view head, const std::string &name)
+{
+    if (head.size() >= 2 && (head.substr(0, 2) == "\xFF\xFE" || head.substr(0, 2) == "\xFE\xFF"))
+        throw PreconditionError(name + ": UTF-16 text; save it as UTF-8 or ASCII");
+    const std::size_t nul = head.substr(0, 65536).find('\0');
+    if (nul != std::string_view::npos)
+        throw PreconditionError(name + ": binary data (a NUL byte at offset " + std::to_string(nul) +
+                                "), not text; raw float64 needs --format f64 (.npy and gzip are recognised)");
+}
+
+void readText(ByteReader &in, const std::string &name, const SampleReadOptions &opt, std::int64_t size,
+              SampleColumns &out)
+{
+    if (in.peek(3) == "\xEF\xBB\xBF")
+        in.skip(3);  // UTF-8 byte-order mark
+    const std::size_t cap = std::max<std::size_t>(opt.buffer_bytes, 16);
+    std::vector<char> buf(cap + kParsePad + 1);
+    std::unique_ptr<TextParser> parser;
+    std::size_t have = 0;
+    for (bool eof = false; !eof;) {
+        const std::size_t got = in.read(buf.data() + have, cap - have);
+        eof = have + got < cap;
+        const bool first = !parser;
+        have += got;
+        if (eof && have > 0 && buf[have - 1] != '\n')
+            buf[have++] = '\n';  // the last line without its line end
+        if (first) {
+            checkTextStart(std::string_view(buf.data(), have), name);
+            const std::size_t lines = countNewlines(buf.data(), buf.data() + have);
+            std::int64_t expected = static_cast<std::int64_t>(lines);
+            if (!eof && size > 0 && have > 0)
+                expected = static_cast<std::int64_t>(static_cast<double>(size) / static_cast<double>(have) *
+                                                     static_cast<double>(lines) * 1.02) + 1024;
+            parser = std::make_unique<TextParser>(name, opt, out, std::min(expected, opt.max_rows + 1));
+        }
+        const char *last = static_cast<const char *>(memrchr(buf.data(), '\n', have));
+        if (!last) {
+            if (have == cap)
+                throw PreconditionError(name + ": a line longer than " + std::to_string(cap) +
+                                        " bytes (binary data? raw float64 needs --format f64)");
+            continue;
+        }
+        const std::size_t done = static_cast<std::size_t>(last + 1 - buf.data());
+        parser->parse(buf.data(), buf.data() + done);
+        std::memmove(buf.data(), buf.data() + done, have - done);
+        have -= done;
+    }
+    parser->finish();
+}
+
+void checkOptions(const SampleReadOptions &opt)
+{
+    if (opt.columns.empty())
+        throw PreconditionError("columns: need at least one");
+    std::set<int> seen;
+    for (int c : opt.columns) {
+        require(c >= 1, "column", c, "must be >= 1 (columns count from 1)");
+        if (!seen.insert(c).second)
+            throw PreconditionError("column " + std::to_string(c) + " is given twice");
+    }
+    require(opt.f64_columns >= 1, "f64 columns", opt.f64_columns, "must be >= 1");
+    require(opt.max_rows >= 1, "max rows", static_cast<double>(opt.max_rows), "must be >= 1");
+}
+
+SampleColumns readFrom(Source &raw, std::int64_t size, const SampleReadOptions &opt, const std::string &name)
+{
+    checkOptions(opt);
+    ByteReader outer(raw);
+    std::unique_ptr<Source> inflated;
+    std::unique_ptr<ByteReader> inner;
+    ByteReader *in = &outer;
+    if (isGzip(outer.peek(3))) {
+        inflated = gunzip(outer, name);
+        inner = std::make_unique<ByteReader>(*inflated);
+        in = inner.get();
+        size = -1;
+    }
+    const std::string_view head = in->peek(8);
+    if (head == std::string_view("IMUREC\0\1", 8))
+        throw PreconditionError(name + ": a station recording (.imr): imualign adev reads it by its file name");
+    SampleColumns out;
+    const bool npy = head.substr(0, 6) == "\x93NUMPY";
+    if (opt.format == SampleFormat::Npy || (opt.format == SampleFormat::Auto && npy))
+        readNpy(*in, name, opt, out);
+    else if (opt.format == SampleFormat::Float64)
+        readFloat64(*in, name, opt, size, out);
+    else if (npy)
+        throw PreconditionError(name + ": a NumPy .npy file, not text (leave out --format text)");
+    else
+        readText(*in, name, opt, size, out);
+    return out;
+}
 
 }  // namespace
 
-SampleColumns readSampleColumns(const std::string &path, const std::vector<int> &columns, std::size_t spare_capacity)
+std::string displayPath(const std::string &path)
 {
-    if (columns.empty())
-        throw PreconditionError("columns: need at least one");
-    for (int c : columns)
-        require(c >= 1, "column", c, "must be >= 1 (columns count from 1)");
-    File f(std::fopen(path.c_str(), "rb"));
-    if (!f)
-        throw PreconditionError(path + ": cannot open the file");
-    std::vector<char> buf(kChunk);
-    const std::size_t lines = countNewlines(f.get(), buf);
-    std::rewind(f.get());
-
-    SampleColumns out;
-    out.columns.resize(columns.size());
-    for (auto &c : out.columns) {
-        c.reserve(lines + spare_capacity);
-        adviseHugePages(c.data(), c.capacity());
-    }
-    LineParser parser(path, columns, out);
-
-    std::string carry;  // a line split across chunks
-    std::int64_t line_no = 1;
-    std::size_t got;
-    while ((got = std::fread(buf.data(), 1, buf.size(), f.get())) > 0) {
-        const char *p = buf.data();
-        const char *end = p + got;
-        while (p < end) {
-            const char *nl = static_cast<const char *>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-            if (!nl) {
-                carry.append(p, end);
-                break;
-            }
-            if (!carry.empty()) {
-                carry.append(p, nl);
-                parser.line(carry.data(), carry.data() + carry.size(), line_no);
-                carry.clear();
-            } else {
-                parser.line(p, nl, line_no);
-            }
-            ++line_no;
-            p = nl + 1;
+    if (path == "-")
+        return "stdin";
+    std::string s;
+    static const char hex[] = "0123456789abcdef";
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        const auto c = static_cast<unsigned char>(path[i]);
+        const bool c1 = c == 0xC2 && i + 1 < path.size() && static_cast<unsigned char>(path[i + 1]) < 0xA0 &&
+                        static_cast<unsigned char>(path[i + 1]) >= 0x80;  // U+0080..U+009F
+        if (c < 0x20 || c == 0x7f || c1) {
+            const auto b = c1 ? static_cast<unsigned char>(path[++i]) : c;
+            s += "\\x";
+            s += hex[b >> 4];
+            s += hex[b & 15];
+        } else {
+            s += static_cast<char>(c);
         }
     }
-    if (std::ferror(f.get()))
-        throw PreconditionError(path + ": read error");
-    if (!carry.empty())
-        parser.line(carry.data(), carry.data() + carry.size(), line_no);
-    if (out.rows == 0)
-        throw PreconditionError(path + ": no data rows (empty file, or only comments and a header)");
-    return out;
+    return s;
+}
+
+SampleColumns readSamples(const std::string &path, const SampleReadOptions &options)
+{
+    const std::string name = displayPath(path);
+    Opened o = openInput(path, name);
+    return readFrom(*o.source, o.size, options, name);
+}
+
+SampleColumns readSampleBytes(std::string_view bytes, const SampleReadOptions &options, const std::string &name)
+{
+    MemorySource src(bytes, std::max<std::size_t>(options.buffer_bytes, 1));
+    return readFrom(src, static_cast<std::int64_t>(bytes.size()), options, name);
+}
+
+SampleColumns readSampleColumns(const std::string &path, const std::vector<int> &columns, std::size_t spare_capacity)
+{
+    SampleReadOptions opt;
+    opt.columns = columns;
+    opt.spare_capacity = spare_capacity;
+    return readSamples(path, opt);
 }
 
 }  // namespace imualign

@@ -4,9 +4,12 @@ endforeach()
 
 imualign_add_qtest(tst_allan_estimators SOURCES tst_allan_estimators.cpp LIBS imualign::core)
 target_compile_definitions(tst_allan_estimators PRIVATE IMUALIGN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-foreach(t allan_confidence allan_taus allan_io allan_noise)
+foreach(t allan_confidence allan_taus allan_noise)
   imualign_add_qtest(tst_${t} SOURCES tst_${t}.cpp LIBS imualign::core)
 endforeach()
+find_package(ZLIB REQUIRED)  # tst_allan_io writes gzip input
+find_package(Threads REQUIRED)
+imualign_add_qtest(tst_allan_io SOURCES tst_allan_io.cpp LIBS imualign::core ZLIB::ZLIB Threads::Threads)
 
 imualign_add_qtest(tst_table_model SOURCES tst_table_model.cpp LIBS imualign::core LABELS unit TIMEOUT 30)
 
