@@ -155,7 +155,10 @@ std::string describeBytes(const char *b, const char *e)
         return "non-ASCII text (a " + std::to_string(n) + "-byte field)";
     if (n > 32)
         return "a " + std::to_string(n) + "-byte field";
-    return "'" + std::string(b, e) + "'";
+    std::string quoted(1, '\'');
+    quoted.append(b, e);
+    quoted += '\'';
+    return quoted;
 }
 
 TextParser::TextParser(const std::string &name, const SampleReadOptions &options, SampleColumns &out,

@@ -13,6 +13,10 @@ target_link_libraries(bench_imu_decode PRIVATE imualign::core)
 add_executable(bench_allan bench_allan.cpp)
 target_link_libraries(bench_allan PRIVATE imualign::core)
 
+# bench_adev_compute: the compute-only half of bench_adev_vs_allantools.sh (issue 17).
+add_executable(bench_adev_compute bench_adev_compute.cpp)
+target_link_libraries(bench_adev_compute PRIVATE imualign::core)
+
 add_executable(bench_table bench_table.cpp)
 target_link_libraries(bench_table PRIVATE imualign::devices Qt6::Core)
 

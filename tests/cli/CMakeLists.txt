@@ -8,7 +8,7 @@ imualign_add_qtest(tst_cli_db SOURCES tst_cli_db.cpp LIBS imualign::db Qt6::Sql 
 target_compile_definitions(tst_cli_db PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_db imualign)
 
-imualign_add_qtest(tst_cli_adev SOURCES tst_cli_adev.cpp LIBS Qt6::Core LABELS integration)
+imualign_add_qtest(tst_cli_adev SOURCES tst_cli_adev.cpp LIBS imualign::devices Qt6::Core LABELS integration)
 target_compile_definitions(tst_cli_adev PRIVATE IMUALIGN_BINARY="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_adev imualign)
 

@@ -1,6 +1,8 @@
 // The built `imualign adev` verb, run as a process: outputs and bad inputs.
 #include "../core/nbs1000.h"
 
+#include "imualign/devices/recording.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -30,6 +32,53 @@ Run runVerb(const QStringList &args)
 
 Run runAdev(const QStringList &args) { return runVerb(QStringList{QStringLiteral("adev")} + args); }
 
+// `imualign adev ARGS` with `input` on its stdin (then closed).
+Run runAdevStdin(const QStringList &args, const QByteArray &input)
+{
+    QProcess p;
+    p.start(QStringLiteral(IMUALIGN_BINARY), QStringList{QStringLiteral("adev")} + args);
+    if (!p.waitForStarted())
+        qFatal("imualign did not start");
+    p.write(input);
+    p.closeWriteChannel();
+    if (!p.waitForFinished(120000))
+        qFatal("imualign adev did not finish");
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+// The dev column of `imualign adev --csv` output.
+QList<QByteArray> devs(const QByteArray &csv)
+{
+    QList<QByteArray> out;
+    const QList<QByteArray> lines = csv.trimmed().split('\n');
+    for (qsizetype i = 1; i < lines.size(); ++i)
+        out << lines[i].split(',').value(3);
+    return out;
+}
+
+QByteArray doubles(const std::vector<double> &v) { return QByteArray(reinterpret_cast<const char *>(v.data()), qsizetype(v.size() * 8)); }
+
+// A .npy (version 1) holding `v` as little-endian float64, shape (n,).
+QByteArray npyOf(const std::vector<double> &v)
+{
+    QByteArray h = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + QByteArray::number(qsizetype(v.size())) + ",), }";
+    while ((10 + h.size() + 1) % 64)
+        h += ' ';
+    h += '\n';
+    QByteArray out("\x93NUMPY\x01\x00", 8);
+    out += char(h.size() & 0xff);
+    out += char(h.size() >> 8);
+    return out + h + doubles(v);
+}
+
+bool printableAscii(const QByteArray &b)
+{
+    for (char c : b)
+        if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || static_cast<unsigned char>(c) >= 0x7f)
+            return false;
+    return true;
+}
+
 }  // namespace
 
 class TstCliAdev : public QObject {
@@ -44,6 +93,12 @@ private slots:
     void plan_recordingAndAdevCsvAgreeWithArw();
     void badInput_exit2OneLineNoStdout_data();
     void badInput_exit2OneLineNoStdout();
+    void csv_17DigitsAsJson();
+    void decimalCommaOption_sameCurveAsPoints();
+    void bom_sameCurveAsWithout();
+    void stdin_dashAndDevStdin_sameCurveAsFile();
+    void binaryFormats_sameCurveAsText();
+    void stationRecording_axisOption();
 
 private:
     QString write(const QString &name, const QByteArray &text)
@@ -187,6 +242,19 @@ void TstCliAdev::badInput_exit2OneLineNoStdout_data()
     QTest::newRow("zero rate") << QByteArray("1\n2\n3\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("0")} << "--rate-hz: '0' must be > 0";
     QTest::newRow("missing column") << QByteArray("1,2\n3,4\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--column"), QStringLiteral("3")}
                                     << ":1: column 3 missing";
+    // Issue 17: decimal commas were split into two fields and "0" kept, exit 0.
+    QTest::newRow("decimal commas") << QByteArray("# rate\n0,2003\n0,1987\n-0,0012\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1")}
+                                    << "bad.txt:2: one comma between digits";
+    QTest::newRow("binary input") << doubles({0.25, 0.5, 1.0, 2.0}) << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1")}
+                                  << "bad.txt: binary data (a NUL byte at offset 0)";
+    QTest::newRow("escape sequence") << QByteArray("1\n\x1b]0;owned\x07\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1")}
+                                     << "bad.txt:2: binary data";
+    QTest::newRow("npy as text") << npyOf({1, 2, 3}) << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--format"), QStringLiteral("text")}
+                                 << "a NumPy .npy file, not text";
+    QTest::newRow("bad format") << QByteArray("1\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--format"), QStringLiteral("xls")}
+                                << "--format: 'xls' must be auto, text, f64 or npy";
+    QTest::newRow("axis on text") << QByteArray("1\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--axis"), QStringLiteral("x")}
+                                  << "--axis is for station recordings";
     QTest::newRow("unknown kind") << QByteArray("1\n2\n3\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--kind"), QStringLiteral("xdev")} << "--kind: 'xdev'";
 }
 
@@ -202,6 +270,140 @@ void TstCliAdev::badInput_exit2OneLineNoStdout()
     QCOMPARE(r.err.count('\n'), 1);
     QVERIFY2(r.err.startsWith("imualign adev: "), r.err.constData());
     QVERIFY2(QString::fromUtf8(r.err).contains(expected), r.err.constData());
+    QVERIFY2(printableAscii(r.err), r.err.toHex().constData());  // no input bytes echoed
+}
+
+void TstCliAdev::csv_17DigitsAsJson()
+{
+    const QStringList a = {nbs_, QStringLiteral("--rate-hz"), QStringLiteral("1")};
+    const Run csv = runAdev(a + QStringList{QStringLiteral("--csv")});
+    const Run json = runAdev(a + QStringList{QStringLiteral("--json")});
+    QCOMPARE(csv.code, 0);
+    const QJsonArray pts = QJsonDocument::fromJson(json.out).object()[QStringLiteral("channels")].toArray()[0].toObject()[QStringLiteral("points")].toArray();
+    const QList<QByteArray> lines = csv.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), pts.size() + 1);
+    for (qsizetype i = 0; i < pts.size(); ++i) {
+        const QList<QByteArray> c = lines[i + 1].split(',');
+        const QJsonObject p = pts[i].toObject();
+        // Before: 10 significant digits; now every value reads back to the JSON's double.
+        QCOMPARE(c[3].toDouble(), p[QStringLiteral("dev")].toDouble());
+        QCOMPARE(c[4].toDouble(), p[QStringLiteral("ci_lo")].toDouble());
+        QCOMPARE(c[5].toDouble(), p[QStringLiteral("ci_hi")].toDouble());
+        QCOMPARE(c[6].toDouble(), p[QStringLiteral("edf")].toDouble());
+    }
+}
+
+void TstCliAdev::decimalCommaOption_sameCurveAsPoints()
+{
+    QByteArray text = "rate\n";
+    for (double y : nbs1000Rate())
+        text += QByteArray::number(y, 'g', 17).replace('.', ',') + '\n';
+    const QString path = write(QStringLiteral("comma.txt"), text);
+    const QStringList a = {QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--csv")};
+    const Run refused = runAdev(QStringList{path} + a);
+    QCOMPARE(refused.code, 2);
+    QVERIFY2(refused.err.contains("comma.txt:2: ") && refused.err.contains("--decimal-comma"), refused.err.constData());
+    const Run comma = runAdev(QStringList{path, QStringLiteral("--decimal-comma")} + a);
+    QCOMPARE(comma.code, 0);
+    QCOMPARE(comma.out, runAdev(QStringList{nbs_} + a).out);
+    QVERIFY(devs(comma.out).first().startsWith("0.292231"));  // NIST SP 1065: 0.2922319
+}
+
+void TstCliAdev::bom_sameCurveAsWithout()
+{
+    QFile f(nbs_);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QByteArray text = f.readAll();
+    text.remove(0, text.indexOf('\n') + 1);  // the comment line: the BOM goes before the first sample
+    const QString path = write(QStringLiteral("bom.txt"), "\xEF\xBB\xBF" + text);
+    const QStringList a = {QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--json")};
+    const Run r = runAdev(QStringList{path} + a);
+    QCOMPARE(r.code, 0);
+    // Before the fix the BOM made the first sample a header: 999 samples.
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()[QStringLiteral("samples")].toInt(), 1000);
+    QCOMPARE(devs(runAdev({path, QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--csv")}).out),
+             devs(runAdev({nbs_, QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--csv")}).out));
+}
+
+void TstCliAdev::stdin_dashAndDevStdin_sameCurveAsFile()
+{
+    QFile f(nbs_);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    const QStringList a = {QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--csv")};
+    const Run file = runAdev(QStringList{nbs_} + a);
+    QCOMPARE(file.code, 0);
+    for (const QString &name : {QStringLiteral("-"), QStringLiteral("/dev/stdin")}) {
+        const Run r = runAdevStdin(QStringList{name} + a, text);  // a pipe: before, refused or "empty file"
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, file.out);
+    }
+    const Run empty = runAdevStdin(QStringList{QStringLiteral("-")} + a, QByteArray());
+    QCOMPARE(empty.code, 2);
+    QVERIFY2(empty.err.startsWith("imualign adev: stdin: no data rows"), empty.err.constData());
+}
+
+void TstCliAdev::binaryFormats_sameCurveAsText()
+{
+    const std::vector<double> y = nbs1000Rate();
+    const QStringList a = {QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--csv")};
+    const QList<QByteArray> want = devs(runAdev(QStringList{nbs_} + a).out);
+    QCOMPARE(want.size(), 9);
+    const QString f64 = write(QStringLiteral("nbs.f64"), doubles(y));
+    const Run r1 = runAdev(QStringList{f64, QStringLiteral("--format"), QStringLiteral("f64")} + a);
+    QVERIFY2(r1.code == 0, r1.err.constData());
+    QCOMPARE(devs(r1.out), want);
+    const QString npy = write(QStringLiteral("nbs.npy"), npyOf(y));
+    QCOMPARE(devs(runAdev(QStringList{npy} + a).out), want);
+    // gzip by the system's gzip (not our code), of the text and of the .npy.
+    for (const QString &path : {nbs_, npy}) {
+        QProcess gz;
+        gz.start(QStringLiteral("gzip"), {QStringLiteral("-k"), QStringLiteral("-f"), path});
+        if (!gz.waitForFinished(30000) || gz.exitCode() != 0)
+            QSKIP("no gzip program on this machine");
+        const Run r = runAdev(QStringList{path + QStringLiteral(".gz")} + a);
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(devs(r.out), want);
+    }
+    // Three interleaved channels of float64: the second is the data.
+    std::vector<double> three;
+    for (double v : y)
+        three.insert(three.end(), {0.0, v, 1.0});
+    const QString inter = write(QStringLiteral("three.f64"), doubles(three));
+    QCOMPARE(devs(runAdev(QStringList{inter, QStringLiteral("--format"), QStringLiteral("f64"), QStringLiteral("--f64-columns"),
+                                      QStringLiteral("3"), QStringLiteral("--column"), QStringLiteral("2")} + a).out),
+             want);
+}
+
+void TstCliAdev::stationRecording_axisOption()
+{
+    const std::vector<double> y = nbs1000Rate();
+    const QString imr = dir_.filePath(QStringLiteral("slot0.imr"));
+    {
+        imualign::devices::RecordingWriter w(imr, QJsonObject{{"serial", "SN-ADEV-1"}});
+        QVERIFY2(w.ok(), qPrintable(w.error()));
+        std::vector<imualign::ImuSample> samples(y.size());
+        for (std::size_t k = 0; k < y.size(); ++k) {
+            samples[k].device_sequence = k;
+            samples[k].gyro_dps = Eigen::Vector3d(0.5 * y[k], y[k], -y[k]);
+        }
+        QVERIFY(w.append(samples, imualign::DecodeCounters{}));
+        w.close();
+    }
+    const QStringList a = {QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--csv")};
+    const QList<QByteArray> want = devs(runAdev(QStringList{nbs_} + a).out);
+    const Run r = runAdev(QStringList{imr, QStringLiteral("--axis"), QStringLiteral("y")} + a);
+    QVERIFY2(r.code == 0, r.err.constData());
+    QCOMPARE(devs(r.out), want);
+    const Run three = runAdev(QStringList{imr, QStringLiteral("--axis"), QStringLiteral("x,y,z"), QStringLiteral("--json")} +
+                              QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1")});
+    QCOMPARE(three.code, 0);
+    const QJsonArray ch = QJsonDocument::fromJson(three.out).object()[QStringLiteral("channels")].toArray();
+    QCOMPARE(ch.size(), 3);
+    QCOMPARE(ch[2].toObject()[QStringLiteral("axis")].toString(), QStringLiteral("z"));
+    const Run bad = runAdev(QStringList{imr, QStringLiteral("--column"), QStringLiteral("2")} + a);
+    QCOMPARE(bad.code, 2);
+    QVERIFY2(bad.err.contains("use --axis"), bad.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TstCliAdev)

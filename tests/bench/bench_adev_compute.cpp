@@ -1,0 +1,56 @@
+// bench_adev_compute: the compute-only half of bench_adev_vs_allantools.sh.
+// Reads a text file of rate samples (untimed), then times what
+// allantools.oadev(y, rate, 'freq', taus='octave') does: phase build (mean
+// removed, cumulative sum) and the overlapping Allan deviation at every
+// octave tau. Usage: bench_adev_compute FILE RATE_HZ [REPS=5]
+// Prints one line: "compute_s <median> ... read_s <s> n <samples>".
+#include "imualign/core/allan.h"
+#include "imualign/core/allan_io.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <vector>
+
+using namespace imualign;
+using Clock = std::chrono::steady_clock;
+
+int main(int argc, char **argv)
+{
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: bench_adev_compute FILE RATE_HZ [REPS=5]\n");
+        return 2;
+    }
+    try {
+        const double rate_hz = std::atof(argv[2]);
+        const int reps = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;
+        const auto t0 = Clock::now();
+        SampleColumns data = readSamples(argv[1], SampleReadOptions{});
+        const double read_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        const std::vector<double> &y = data.columns[0];
+        std::vector<double> work;
+        work.reserve(y.size() + 1);
+        std::vector<double> times;
+        double check = 0;
+        for (int r = 0; r < reps; ++r) {
+            work.assign(y.begin(), y.end());  // untimed: the input as the reader leaves it
+            const auto a = Clock::now();
+            PhaseSeries ph = phaseFromRate(std::move(work), rate_hz);
+            const auto ms = tauGridFactors(parseTauGrid("octave"), DevKind::OverlappingAllan,
+                                           static_cast<std::int64_t>(ph.x.size()), rate_hz);
+            const std::vector<double> dev = overlappingAllanMany(ph.x, rate_hz, ms);
+            times.push_back(std::chrono::duration<double>(Clock::now() - a).count());
+            check += dev.front();
+            work = std::move(ph.x);
+        }
+        std::sort(times.begin(), times.end());
+        std::printf("compute_s %.6f min_s %.6f read_s %.6f n %zu dev0 %.17g\n", times[times.size() / 2], times.front(),
+                    read_s, y.size(), check / reps);
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "bench_adev_compute: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}
