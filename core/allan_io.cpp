@@ -158,7 +158,7 @@ void checkTextStart(std::string_view head, const std::string &name)
 {
     if (head.size() >= 2 && (head.substr(0, 2) == "\xFF\xFE" || head.substr(0, 2) == "\xFE\xFF"))
         throw PreconditionError(name + ": UTF-16 text; save it as UTF-8 or ASCII");
-    const std::size_t nul = head.substr(0, 65536).find('\0');
+    const std::size_t nul = head.find('\0');
     if (nul != std::string_view::npos)
         throw PreconditionError(name + ": binary data (a NUL byte at offset " + std::to_string(nul) +
                                 "), not text; raw float64 needs --format f64 (.npy and gzip are recognised)");
@@ -167,6 +167,7 @@ void checkTextStart(std::string_view head, const std::string &name)
 void readText(ByteReader &in, const std::string &name, const SampleReadOptions &opt, std::int64_t size,
               SampleColumns &out)
 {
+    checkTextStart(in.peek(4096), name);  // a fixed window: the verdict does not depend on the buffer size
     if (in.peek(3) == "\xEF\xBB\xBF")
         in.skip(3);  // UTF-8 byte-order mark
     const std::size_t cap = std::max<std::size_t>(opt.buffer_bytes, 16);
@@ -181,7 +182,6 @@ void readText(ByteReader &in, const std::string &name, const SampleReadOptions &
         if (eof && have > 0 && buf[have - 1] != '\n')
             buf[have++] = '\n';  // the last line without its line end
         if (first) {
-            checkTextStart(std::string_view(buf.data(), have), name);
             const std::size_t lines = countNewlines(buf.data(), buf.data() + have);
             std::int64_t expected = static_cast<std::int64_t>(lines);
             if (!eof && size > 0 && have > 0)

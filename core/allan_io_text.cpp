@@ -102,9 +102,8 @@ NumberParse fromChars(const char *p, const char *e, char mark, double &out)
     return {p + (r.ptr - q), true, integer};
 }
 
-}  // namespace
-
-NumberParse parseNumber(const char *p, const char *e, char mark, double &out)
+// parseNumber's body, inlined into the per-line loops.
+__attribute__((always_inline)) inline NumberParse parseFast(const char *p, const char *e, char mark, double &out)
 {
     const char *b = p;
     const bool neg = *p == '-';
@@ -137,6 +136,10 @@ NumberParse parseNumber(const char *p, const char *e, char mark, double &out)
     }
     return fromChars(b, e, mark, out);
 }
+
+}  // namespace
+
+NumberParse parseNumber(const char *p, const char *e, char mark, double &out) { return parseFast(p, e, mark, out); }
 
 std::string describeBytes(const char *b, const char *e)
 {
@@ -194,6 +197,14 @@ const char *TextParser::singleColumn(const char *b, const char *e)
 {
     auto &col = out_.columns[0];
     const char *ls = b;
+    // Counters in locals (not members) so they stay in registers.
+    std::int64_t lines = line_no_, rows = out_.rows;
+    bool integers = check_commas_;
+    auto sync = [&] {
+        line_no_ = lines;
+        out_.rows = rows;
+        check_commas_ = integers;
+    };
     for (const char *base = b; base < e; base += 64) {
         std::uint64_t nl = newlineMask(base);
         if (e - base < 64)
@@ -202,21 +213,28 @@ const char *TextParser::singleColumn(const char *b, const char *e)
             const char *end = base + __builtin_ctzll(nl);
             nl &= nl - 1;
             double v;
-            const NumberParse r = parseNumber(ls, e, mark_, v);
+            const NumberParse r = parseFast(ls, e, mark_, v);
             if (r.end + (*r.end == '\r') != end || !r.ok || !std::isfinite(v)) {
+                sync();
                 line(ls, e);
+                lines = line_no_;
+                rows = out_.rows;
+                integers = check_commas_;
             } else {
-                ++line_no_;
-                if (++out_.rows > options_.max_rows)
+                ++lines;
+                if (++rows > options_.max_rows) {
+                    sync();
                     lineError("more than " + std::to_string(options_.max_rows) + " rows, the reader's limit");
+                }
                 if (col.size() == col.capacity())
                     reserveColumn(col, col.capacity() + col.capacity() / 2 + 4096);
                 col.push_back(v);
-                check_commas_ = check_commas_ && r.integer;
+                integers = integers && r.integer;
             }
             ls = end + 1;
         }
     }
+    sync();
     return ls;
 }
 

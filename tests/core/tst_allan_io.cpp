@@ -320,7 +320,7 @@ void TstAllanIo::binaryOrHostileText_describedNotEchoed_data()
     std::vector<double> v{1.5, 2.5, 3.5};
     QTest::newRow("raw float64 read as text") << QByteArray::fromStdString(bytesOf(v)) << "in.txt: binary data (a NUL byte at offset 0)";
     QTest::newRow("terminal escape") << QByteArray("1\n\x1b[31mred\x1b[0m\n") << "in.txt:2: binary data (a 12-byte field with control bytes) in column 1";
-    QTest::newRow("NUL late") << (QByteArray("1\n").repeated(35000) + QByteArray("2\0\n", 3)) << "in.txt:35001: binary data";
+    QTest::newRow("NUL late") << (QByteArray("1\n").repeated(3000) + QByteArray("2\0\n", 3)) << "in.txt:3001: binary data";
     QTest::newRow("non-ASCII") << QByteArray("1\n\xc3\xa9t\xc3\xa9\n") << "in.txt:2: non-ASCII text (a 5-byte field) in column 1";
     QTest::newRow("long field") << QByteArray("1\n" + QByteArray(100, 'x') + "\n") << "in.txt:2: a 100-byte field in column 1";
     QTest::newRow("line beyond the buffer") << QByteArray(2 << 20, '7') << "longer than 1048576 bytes";
