@@ -11,6 +11,8 @@ add_library(devices STATIC
   rate_table.cpp
   modbus_link.cpp
   modbus_rate_table.cpp
+  modbus_table_worker.cpp
+  modbus_table_worker.h
   include/imualign/devices/modbus_rate_table.h
   station_config.cpp
   sim/sim_controller.cpp

@@ -1,230 +1,59 @@
 #include "imualign/devices/modbus_rate_table.h"
 
-#include "imualign/devices/register_codec.h"
+#include "modbus_table_worker.h"
 
 #include <QMetaObject>
-#include <QTimer>
 
 #include <algorithm>
+#include <cmath>
 #include <future>
-#include <map>
+#include <thread>
 
 namespace imualign::devices {
 
-// Lives on thread_. Owns the link; everything here runs on the worker thread.
-class ModbusRateTable::Worker : public QObject {
-public:
-    Worker(const ModbusTableOptions &o, ModbusRateTable *owner) : o_(o), link_(o.link), owner_(owner)
-    {
-        heartbeat_ = new QTimer(this);
-        heartbeat_->setInterval(o.heartbeat_period_ms);
-        heartbeat_->setTimerType(Qt::PreciseTimer);
-        QObject::connect(heartbeat_, &QTimer::timeout, this, [this] {
-            if (Status s = writeHeartbeat(); !s)
-                reportAsync(s.error());
-        });
+const char *awaitedName(Awaited what)
+{
+    switch (what) {
+    case Awaited::Enabled: return "enabled";
+    case Awaited::Disabled: return "disabled";
+    case Awaited::AtRest: return "at rest";
+    case Awaited::AtRate: return "at rate";
+    case Awaited::InPosition: return "in position";
+    case Awaited::FaultCleared: return "the fault cleared";
     }
+    return "?";
+}
 
-    Outcome<TableIdentity> connectAndIdentify()
-    {
-        error_reported_ = false;
-        if (Status s = link_.open(); !s)
-            return s.error();
-        TableIdentity id;
-        id.axes = o_.map.axes;
-        id.map_name = o_.map.name;
-        auto model = readValue(fn::kModelId, 0);
-        if (!model) {
-            link_.close();
-            return model.error();
-        }
-        id.model_id = int(model.value());
-        if (o_.map.find(fn::kFirmware)) {
-            auto fw = readValue(fn::kFirmware, 0);
-            if (!fw) {
-                link_.close();
-                return fw.error();
-            }
-            id.firmware_version = int(fw.value());
-        }
-        return id;
+namespace {
+
+bool reached(Awaited what, const TableState &s, double rest_tolerance_dps)
+{
+    switch (what) {
+    case Awaited::Enabled: return s.enabled;
+    case Awaited::Disabled: return !s.enabled;
+    case Awaited::AtRest: return std::fabs(s.measured_rate_dps) <= rest_tolerance_dps && !s.in_motion;
+    case Awaited::AtRate: return s.at_rate;
+    case Awaited::InPosition: return s.in_position;
+    case Awaited::FaultCleared: return !s.fault && !s.estop && !s.watchdog;
     }
+    return false;
+}
 
-    void close()
-    {
-        heartbeat_->stop();
-        link_.close();
-    }
+// What makes a wait for enable or motion hopeless (a stop wait goes on: the drive brakes).
+std::string alarmOf(const TableState &s)
+{
+    if (s.estop)
+        return "emergency stop active";
+    if (s.door_open)
+        return "door open (interlock)";
+    if (s.fault)
+        return "drive fault code " + std::to_string(s.fault_code);
+    if (s.watchdog)
+        return "the controller's watchdog stopped the table";
+    return {};
+}
 
-    Outcome<double> readValue(const char *name, int axis)
-    {
-        const RegisterSpec &s = o_.map.at(name);
-        auto w = link_.read(s.kind, o_.map.address(s, axis), s.words(), name);
-        if (!w)
-            return w.error();
-        return decodeValue(s, w.value());
-    }
-
-    // Writes the named values; adjacent registers of one kind go out as one request.
-    Status writeValues(int axis, const std::vector<std::pair<const char *, double>> &values)
-    {
-        struct Item {
-            const RegisterSpec *spec;
-            int address;
-            std::vector<std::uint16_t> words;
-        };
-        std::vector<Item> items;
-        for (const auto &[name, v] : values) {
-            const RegisterSpec *s = o_.map.find(name);
-            if (!s)
-                continue;  // optional function absent from this map
-            auto w = encodeValue(*s, v);
-            if (!w)
-                return w.error();
-            items.push_back({s, o_.map.address(*s, axis), w.value()});
-        }
-        std::sort(items.begin(), items.end(), [](const Item &a, const Item &b) {
-            return std::tie(a.spec->kind, a.address) < std::tie(b.spec->kind, b.address);
-        });
-        for (size_t i = 0; i < items.size();) {
-            std::vector<std::uint16_t> block = items[i].words;
-            std::string names = items[i].spec->function;
-            size_t j = i + 1;
-            while (j < items.size() && items[j].spec->kind == items[i].spec->kind &&
-                   items[j].address == items[i].address + int(block.size()) && block.size() + items[j].words.size() <= 120) {
-                block.insert(block.end(), items[j].words.begin(), items[j].words.end());
-                names += "+" + items[j].spec->function;
-                ++j;
-            }
-            if (Status s = link_.write(items[i].spec->kind, items[i].address, block, names); !s)
-                return s;
-            i = j;
-        }
-        return ok();
-    }
-
-    // Writes a command code; a refusal is explained from the status bits.
-    Status command(int axis, const std::string &name)
-    {
-        const RegisterSpec &s = o_.map.at(fn::kCommand);
-        const auto w = encodeRaw(s, std::uint32_t(s.values.at(name)));
-        Status r = link_.write(s.kind, o_.map.address(s, axis), w, std::string(fn::kCommand) + "=" + name);
-        if (r || r.error().code != DeviceError::Code::Exception)
-            return r;
-        return explainRefusal(axis, "'" + name + "' command", r.error());
-    }
-
-    Status setEnable(int axis, bool on)
-    {
-        const RegisterSpec &s = o_.map.at(fn::kServoEnable);
-        Status r = link_.write(s.kind, o_.map.address(s, axis), encodeRaw(s, on ? 1u : 0u), fn::kServoEnable);
-        if (r || r.error().code != DeviceError::Code::Exception)
-            return r;
-        return explainRefusal(axis, on ? "enable" : "disable", r.error());
-    }
-
-    Status explainRefusal(int axis, const std::string &what, const DeviceError &e)
-    {
-        auto st = readState(axis);
-        if (!st)
-            return e;
-        const TableState &t = st.value();
-        std::string why = "it gave no reason";
-        if (t.estop)
-            why = "emergency stop active";
-        else if (t.door_open)
-            why = "door open (interlock)";
-        else if (t.fault)
-            why = "drive fault code " + std::to_string(t.fault_code);
-        else if (!t.enabled)
-            why = "servo not enabled";
-        return DeviceError{DeviceError::Code::DeviceFault,
-                           "controller refused the " + what + " on axis " + std::to_string(axis) + ": " + why, e.context};
-    }
-
-    Outcome<TableState> readState(int axis)
-    {
-        // Read every state register of one kind in one request when they are close.
-        const char *names[] = {fn::kMeasuredRate, fn::kPosition, fn::kStatus, fn::kFaultCode};
-        std::map<RegisterKind, std::pair<int, int>> span;  // kind -> [lo, hi)
-        for (const char *n : names) {
-            const RegisterSpec &s = o_.map.at(n);
-            const int a = o_.map.address(s, axis);
-            auto it = span.find(s.kind);
-            if (it == span.end())
-                span[s.kind] = {a, a + s.words()};
-            else
-                it->second = {std::min(it->second.first, a), std::max(it->second.second, a + s.words())};
-        }
-        std::map<RegisterKind, std::vector<std::uint16_t>> data;
-        for (const auto &[kind, range] : span) {
-            if (range.second - range.first > 120)
-                return DeviceError{DeviceError::Code::Config, "state registers are too far apart to poll", o_.map.name};
-            auto w = link_.read(kind, range.first, range.second - range.first, "state");
-            if (!w)
-                return w.error();
-            data[kind] = w.value();
-        }
-        auto slice = [&](const char *n) {
-            const RegisterSpec &s = o_.map.at(n);
-            const int off = o_.map.address(s, axis) - span[s.kind].first;
-            const auto &d = data[s.kind];
-            return std::vector<std::uint16_t>(d.begin() + off, d.begin() + off + s.words());
-        };
-        TableState t;
-        t.measured_rate_dps = decodeValue(o_.map.at(fn::kMeasuredRate), slice(fn::kMeasuredRate));
-        t.position_deg = decodeValue(o_.map.at(fn::kPosition), slice(fn::kPosition));
-        t.fault_code = int(decodeValue(o_.map.at(fn::kFaultCode), slice(fn::kFaultCode)));
-        const RegisterSpec &st = o_.map.at(fn::kStatus);
-        const std::uint32_t bits = decodeRaw(st, slice(fn::kStatus));
-        auto bit = [&](const char *b) {
-            const auto it = st.bits.find(b);
-            return it != st.bits.end() && (bits >> it->second) & 1u;
-        };
-        t.enabled = bit("enabled");
-        t.in_motion = bit("in_motion");
-        t.at_rate = bit("at_rate");
-        t.in_position = bit("in_position");
-        t.fault = bit("fault");
-        t.estop = bit("estop");
-        t.door_open = bit("door_open");
-        t.watchdog = bit("watchdog");
-        return t;
-    }
-
-    Status writeHeartbeat()
-    {
-        ++heartbeat_counter_;
-        const RegisterSpec &s = o_.map.at(fn::kHeartbeat);
-        return link_.write(s.kind, o_.map.address(s, 0), encodeRaw(s, heartbeat_counter_ & 0xFFFF), fn::kHeartbeat);
-    }
-
-    void setHeartbeat(bool on)
-    {
-        if (on && !heartbeat_->isActive())
-            heartbeat_->start();
-        else if (!on)
-            heartbeat_->stop();
-    }
-
-    LinkCounters counters() const { return link_.counters(); }
-
-    void reportAsync(const DeviceError &e)
-    {
-        if (error_reported_)
-            return;
-        error_reported_ = true;
-        emit owner_->deviceError(e);
-    }
-
-private:
-    const ModbusTableOptions &o_;
-    ModbusLink link_;
-    ModbusRateTable *owner_;
-    QTimer *heartbeat_;
-    std::uint32_t heartbeat_counter_ = 0;
-    bool error_reported_ = false;
-};
+}  // namespace
 
 ModbusRateTable::ModbusRateTable(ModbusTableOptions options, QObject *parent)
     : QObject(parent), options_(std::move(options))
@@ -249,8 +78,18 @@ std::chrono::milliseconds ModbusRateTable::callDeadline() const
     const ModbusSettings &l = options_.link;
     const int per_request = (l.retries + 1) * (l.response_timeout_ms + 2 * l.byte_timeout_ms) +
                             l.retry_backoff_ms * ((1 << (l.retries + 1)) - 1);
-    // The longest call (a refused command explained from the state) makes ~4 requests.
-    return std::chrono::milliseconds(6 * per_request + 1000);
+    // The longest call stops every axis: per axis the zero set point, the stop
+    // action's writes and a refusal explained from the state (~4 requests);
+    // plus every delay an action may hold.
+    std::size_t steps = 0;
+    int delays_ms = 0;
+    for (const auto &[name, list] : options_.map.actions) {
+        steps = std::max(steps, list.size());
+        for (const ActionStep &step : list)
+            delays_ms += step.delay_ms;
+    }
+    const int requests = std::max(6, options_.map.axes * (2 + int(steps) + 4));
+    return std::chrono::milliseconds(requests * per_request + options_.map.axes * delays_ms + 1000);
 }
 
 LinkCounters ModbusRateTable::linkCounters() const { return worker_->counters(); }
@@ -282,6 +121,13 @@ Status ModbusRateTable::checkAxis(int axis) const
     return ok();
 }
 
+Status ModbusRateTable::checkAction(const std::string &action) const
+{
+    if (!options_.map.action(action))
+        return DeviceError{DeviceError::Code::Refused, options_.map.missing(action), {}};
+    return ok();
+}
+
 Outcome<TableIdentity> ModbusRateTable::connect()
 {
     auto r = call<Outcome<TableIdentity>>([](Worker &w) { return w.connectAndIdentify(); });
@@ -306,18 +152,60 @@ void ModbusRateTable::disconnect()
     emit connectedChanged(false);
 }
 
+Outcome<TableState> ModbusRateTable::awaitState(int axis, Awaited what, int timeout_ms, const std::function<bool()> &cancel)
+{
+    if (Status s = checkAxis(axis); !s)
+        return s.error();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    const bool alarms_matter = what == Awaited::Enabled || what == Awaited::AtRate || what == Awaited::InPosition;
+    for (;;) {
+        Outcome<TableState> st = call<Outcome<TableState>>([axis](Worker &w) { return w.readState(axis); });
+        if (!st)
+            return st;
+        const TableState &t = st.value();
+        if (reached(what, t, options_.waits.rest_tolerance_dps) || (cancel && cancel()))
+            return st;
+        const std::string why = "waiting until " + std::string(awaitedName(what)) + " on axis " + std::to_string(axis);
+        if (const std::string alarm = alarmOf(t); alarms_matter && !alarm.empty())
+            return DeviceError{DeviceError::Code::DeviceFault, alarm + " while " + why, "last read: " + describeState(t)};
+        if (std::chrono::steady_clock::now() >= deadline)
+            return DeviceError{DeviceError::Code::Timeout,
+                               "the table did not report " + std::string(awaitedName(what)) + " within " +
+                                   std::to_string(timeout_ms) + " ms on axis " + std::to_string(axis),
+                               "last read: " + describeState(t)};
+        std::this_thread::sleep_for(std::chrono::milliseconds(options_.waits.poll_ms));
+    }
+}
+
 Status ModbusRateTable::enable(int axis)
 {
     if (Status s = checkAxis(axis); !s)
         return s;
-    return call<Status>([axis](Worker &w) { return w.setEnable(axis, true); });
+    // A drive that kept its last set point would resume it once enabled.
+    Status r = call<Status>([axis](Worker &w) {
+        if (Status s = w.zeroRate(axis); !s)
+            return s;
+        return w.runAction(axis, act::kEnable);
+    });
+    if (!r)
+        return r;
+    auto st = awaitState(axis, Awaited::Enabled, options_.waits.enable_timeout_ms);
+    return st ? ok() : Status(st.error());
 }
 
 Status ModbusRateTable::disable(int axis)
 {
     if (Status s = checkAxis(axis); !s)
         return s;
-    return call<Status>([axis](Worker &w) { return w.setEnable(axis, false); });
+    Status r = call<Status>([axis](Worker &w) {
+        if (Status s = w.zeroRate(axis); !s)
+            return s;
+        return w.runAction(axis, act::kDisable);
+    });
+    if (!r)
+        return r;
+    auto st = awaitState(axis, Awaited::Disabled, options_.waits.enable_timeout_ms);
+    return st ? ok() : Status(st.error());
 }
 
 Status ModbusRateTable::commandRate(int axis, double rate_dps, double accel_dps2)
@@ -327,55 +215,98 @@ Status ModbusRateTable::commandRate(int axis, double rate_dps, double accel_dps2
     if (Status s = checkRateCommand(options_.limits, rate_dps, accel_dps2); !s)
         return s;
     motion_commanded_ = true;  // before sending: a lost reply may still have started it
-    return call<Status>([=](Worker &w) {
-        if (Status s = w.writeValues(axis, {{fn::kAccelLimit, accel_dps2}, {fn::kRateCommand, rate_dps}}); !s)
-            return s;
-        return w.command(axis, "rate");
-    });
+    return call<Status>([=](Worker &w) { return w.commandRate(axis, rate_dps, accel_dps2); });
 }
 
 Status ModbusRateTable::moveTo(int axis, double position_deg, double move_rate_dps, double accel_dps2)
 {
     if (Status s = checkAxis(axis); !s)
         return s;
+    if (Status s = checkAction(act::kPosition); !s)
+        return s;
     if (Status s = checkMoveCommand(options_.limits, position_deg, move_rate_dps, accel_dps2); !s)
         return s;
     motion_commanded_ = true;
-    return call<Status>([=](Worker &w) {
-        if (Status s = w.writeValues(axis, {{fn::kPositionCommand, position_deg},
-                                            {fn::kMoveRate, move_rate_dps},
-                                            {fn::kAccelLimit, accel_dps2}});
-            !s)
-            return s;
-        return w.command(axis, "position");
+    return call<Status>([=](Worker &w) { return w.moveTo(axis, position_deg, move_rate_dps, accel_dps2); });
+}
+
+// Zero set point and stop command on each axis of [first, last], then the
+// wait until each is at rest, then disable where configured. Every axis is
+// tried; the first error is returned.
+Status ModbusRateTable::stopAxes(int first, int last)
+{
+    Status result = call<Status>([first, last, stop = has(act::kStop)](Worker &w) {
+        Status first_error = ok();
+        for (int a = first; a <= last; ++a) {
+            if (Status s = w.zeroRate(a); !s && first_error)
+                first_error = s;
+            if (stop)
+                if (Status s = w.runAction(a, act::kStop); !s && first_error)
+                    first_error = s;
+        }
+        return first_error;
     });
+    for (int a = first; a <= last; ++a) {
+        auto st = awaitState(a, Awaited::AtRest, options_.waits.stop_timeout_ms);
+        if (!st && result)
+            result = DeviceError{st.error().code, "the stop was not confirmed: " + st.error().text, st.error().context};
+    }
+    if (options_.disable_on_stop) {
+        Status d = call<Status>([first, last](Worker &w) {
+            Status first_error = ok();
+            for (int a = first; a <= last; ++a)
+                if (Status s = w.runAction(a, act::kDisable); !s && first_error)
+                    first_error = s;
+            return first_error;
+        });
+        if (!d && result)
+            result = d;
+    }
+    return result;
 }
 
 Status ModbusRateTable::stop(int axis)
 {
     if (Status s = checkAxis(axis); !s)
         return s;
-    return call<Status>([axis](Worker &w) { return w.command(axis, "stop"); });
+    return stopAxes(axis, axis);
 }
 
 Status ModbusRateTable::emergencyStop()
 {
     if (Status s = checkAxis(0); !s)
         return s;
-    return call<Status>([n = axes()](Worker &w) {
+    if (Status s = checkAction(act::kEStop); !s)
+        return s;
+    Status r = call<Status>([n = axes()](Worker &w) {
         Status first = ok();
         for (int a = 0; a < n; ++a)
-            if (Status s = w.command(a, "estop"); !s && first)
+            if (Status s = w.runAction(a, act::kEStop); !s && first)
+                first = s;
+        for (int a = 0; a < n; ++a)
+            if (Status s = w.zeroRate(a); !s && first)
                 first = s;
         return first;
     });
+    for (int a = 0; a < axes(); ++a) {
+        auto st = awaitState(a, Awaited::AtRest, options_.waits.stop_timeout_ms);
+        if (!st && r)
+            r = DeviceError{st.error().code, "the emergency stop was not confirmed: " + st.error().text, st.error().context};
+    }
+    return r;
 }
 
 Status ModbusRateTable::resetFault(int axis)
 {
     if (Status s = checkAxis(axis); !s)
         return s;
-    return call<Status>([axis](Worker &w) { return w.command(axis, "reset"); });
+    if (Status s = checkAction(act::kReset); !s)
+        return s;
+    Status r = call<Status>([axis](Worker &w) { return w.runAction(axis, act::kReset); });
+    if (!r)
+        return r;
+    auto st = awaitState(axis, Awaited::FaultCleared, options_.waits.enable_timeout_ms);
+    return st ? ok() : Status(st.error());
 }
 
 Outcome<TableState> ModbusRateTable::readState(int axis)
@@ -402,19 +333,13 @@ Status ModbusRateTable::keepAlive()
 
 Status ModbusRateTable::stopAll()
 {
+    // Never connected and nothing commanded: there is nothing of ours to stop
+    // (and "not connected" would only hide the connect failure before it).
+    if (!connected_ && !motion_commanded_)
+        return ok();
     if (Status s = checkAxis(0); !s)
         return s;
-    Status result = call<Status>([n = axes(), disable = options_.disable_on_stop](Worker &w) {
-        Status first = ok();
-        for (int a = 0; a < n; ++a) {
-            if (Status s = w.command(a, "stop"); !s && first)
-                first = s;
-            if (disable)
-                if (Status s = w.setEnable(a, false); !s && first)
-                    first = s;
-        }
-        return first;
-    });
+    Status result = stopAxes(0, axes() - 1);
     if (result)
         motion_commanded_ = false;
     return result;

@@ -12,6 +12,33 @@ DeviceError refused(const std::string &text) { return DeviceError{DeviceError::C
 
 }  // namespace
 
+std::string stateFlags(const TableState &s)
+{
+    std::string f;
+    auto add = [&](bool on, const char *name) {
+        if (!on)
+            return;
+        if (!f.empty())
+            f.append(" ");
+        f.append(name);  // (append: GCC 12 warns falsely on an operator+ chain here)
+    };
+    add(s.enabled, "enabled");
+    add(s.in_motion, "in-motion");
+    add(s.at_rate, "at-rate");
+    add(s.in_position, "in-position");
+    add(s.fault, "FAULT");
+    add(s.estop, "E-STOP");
+    add(s.door_open, "DOOR-OPEN");
+    add(s.watchdog, "WATCHDOG-STOP");
+    return f.empty() ? "disabled" : f;
+}
+
+std::string describeState(const TableState &s)
+{
+    return "rate " + formatFixed(s.measured_rate_dps, 4) + " deg/s, position " + formatFixed(s.position_deg, 4) + " deg, " +
+           stateFlags(s) + ", fault code " + std::to_string(s.fault_code);
+}
+
 Status checkRateCommand(const TableLimits &limits, double rate_dps, double accel_dps2)
 {
     if (!std::isfinite(rate_dps))

@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -71,14 +72,51 @@ int RegisterMap::address(const RegisterSpec &spec, int axis) const
     return spec.address + (spec.per_axis ? axis * axis_stride : 0);
 }
 
-const std::vector<std::string> &requiredStatusBits()
+const std::vector<ActionStep> *RegisterMap::action(const std::string &name) const
 {
-    static const std::vector<std::string> bits = {"enabled", "in_motion", "at_rate", "in_position",
-                                                  "fault",   "estop",     "door_open"};
+    const auto it = actions.find(name);
+    return it == actions.end() ? nullptr : &it->second;
+}
+
+bool RegisterMap::hasStatusBit(const std::string &bit) const
+{
+    const RegisterSpec *s = find(fn::kStatus);
+    return s && s->bits.count(bit);
+}
+
+// How a map gives an action, for messages: "" when `what` is a function.
+static std::string actionHint(const std::string &what)
+{
+    if (what == act::kRate || what == act::kPosition || what == act::kStop || what == act::kEStop || what == act::kReset)
+        return " (neither actions." + what + " nor a 'command' value '" + what + "')";
+    if (what == act::kEnable || what == act::kDisable)
+        return " (neither actions." + what + " nor a 'servo_enable' function)";
+    if (what == act::kHeartbeat)
+        return " (neither actions.heartbeat nor a 'heartbeat' function)";
+    return {};
+}
+
+std::string RegisterMap::missing(const std::string &what) const
+{
+    const std::string hint = actionHint(what);
+    return "the register map '" + name + "' has no '" + what + "' " + (hint.empty() ? "function" : "action") + hint;
+}
+
+const std::vector<std::string> &actionNames()
+{
+    static const std::vector<std::string> names = {act::kEnable, act::kDisable, act::kRate,  act::kPosition,
+                                                   act::kStop,   act::kEStop,   act::kReset, act::kHeartbeat};
+    return names;
+}
+
+const std::vector<std::string> &knownStatusBits()
+{
+    static const std::vector<std::string> bits = {"enabled", "in_motion", "at_rate",   "in_position",
+                                                  "fault",   "estop",     "door_open", "watchdog"};
     return bits;
 }
 
-const std::vector<std::string> &requiredCommandValues()
+const std::vector<std::string> &knownCommandValues()
 {
     static const std::vector<std::string> values = {"rate", "position", "stop", "estop", "reset"};
     return values;
@@ -204,38 +242,122 @@ RegisterSpec parseEntry(const std::string &name, const QJsonValue &value)
     return s;
 }
 
-struct Need {
-    const char *name;
-    bool writable;
-    bool numeric;  // must carry a number (not a bool)
-};
+std::string joined(const std::vector<std::string> &names)
+{
+    std::string out;
+    for (const std::string &n : names)
+        out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+ActionStep parseStep(const RegisterMap &m, const QJsonValue &v, const std::string &where)
+{
+    if (!v.isObject())
+        fail(where + " must be an object {\"write\": FUNCTION, \"value\": N}");
+    const QJsonObject o = v.toObject();
+    rejectUnknownKeys(o, {"write", "value", "delay_ms", "comment"}, where);
+    ActionStep step;
+    step.function = o.value(QStringLiteral("write")).toString().toStdString();
+    const RegisterSpec *s = m.find(step.function);
+    if (step.function.empty())
+        fail(where + ": missing key 'write' (the function to write)");
+    if (!s)
+        fail(where + ": writes '" + step.function + "', which is not in 'functions'");
+    if (!s->writable())
+        fail(where + ": writes '" + step.function + "', which is read-only (" + kindName(s->kind) + ")");
+    const QJsonValue value = o.value(QStringLiteral("value"));
+    if (value.isString() && value.toString() == QLatin1String("counter") && s->type != DataType::Bool)
+        step.counter = true;
+    else if (value.isDouble() && std::isfinite(value.toDouble()))
+        step.value = value.toDouble();
+    else if (value.isBool() && s->type == DataType::Bool)
+        step.value = value.toBool() ? 1 : 0;
+    else
+        fail(where + ": value must be a number" + (s->type == DataType::Bool ? " (0 or 1)" : " or \"counter\""));
+    if (s->type == DataType::Bool && step.value != 0 && step.value != 1)
+        fail(where + ": value of coil '" + step.function + "' must be 0 or 1");
+    if (o.contains(QStringLiteral("delay_ms")))
+        step.delay_ms = integer(o.value(QStringLiteral("delay_ms")), where + ": delay_ms", 0, 10000);
+    return step;
+}
+
+void parseActions(RegisterMap &m, const QJsonValue &v)
+{
+    if (!v.isObject())
+        fail("'actions' must be an object of action: [writes]");
+    const QJsonObject o = v.toObject();
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        const std::string name = it.key().toStdString();
+        if (name == "comment")
+            continue;
+        const std::string where = "action '" + name + "'";
+        const auto &known = actionNames();
+        if (std::find(known.begin(), known.end(), name) == known.end())
+            fail(where + " is not one of " + joined(known));
+        if (!it.value().isArray() || it.value().toArray().size() > 8)
+            fail(where + " must be a list of at most 8 writes");
+        std::vector<ActionStep> steps;
+        const QJsonArray arr = it.value().toArray();
+        for (qsizetype k = 0; k < arr.size(); ++k)
+            steps.push_back(parseStep(m, arr[k], where + " step " + std::to_string(k + 1)));
+        if (steps.empty() && name != act::kRate)
+            fail(where + " is empty (only 'rate' may be: the drive follows rate_command)");
+        m.actions[name] = std::move(steps);
+    }
+}
+
+// Actions the classic functions imply, where the map gave none explicitly.
+void deriveActions(RegisterMap &m)
+{
+    if (m.find(fn::kServoEnable)) {
+        m.actions.try_emplace(act::kEnable, std::vector<ActionStep>{{fn::kServoEnable, 1, false, 0}});
+        m.actions.try_emplace(act::kDisable, std::vector<ActionStep>{{fn::kServoEnable, 0, false, 0}});
+    }
+    if (const RegisterSpec *c = m.find(fn::kCommand))
+        for (const auto &[value_name, raw] : c->values)
+            m.actions.try_emplace(value_name, std::vector<ActionStep>{{fn::kCommand, double(raw) * c->scale, false, 0}});
+    if (m.find(fn::kHeartbeat))
+        m.actions.try_emplace(act::kHeartbeat, std::vector<ActionStep>{{fn::kHeartbeat, 0, true, 0}});
+}
 
 void validate(const RegisterMap &m)
 {
-    const Need needs[] = {
-        {fn::kModelId, false, true},         {fn::kServoEnable, true, false},     {fn::kCommand, true, true},
-        {fn::kRateCommand, true, true},      {fn::kAccelLimit, true, true},      {fn::kPositionCommand, true, true},
-        {fn::kHeartbeat, true, true},        {fn::kMeasuredRate, false, true},   {fn::kPosition, false, true},
-        {fn::kStatus, false, true},          {fn::kFaultCode, false, true},
-    };
-    for (const Need &n : needs) {
-        const RegisterSpec *s = m.find(n.name);
-        if (!s)
-            fail(std::string("missing required function '") + n.name + "'");
-        if (n.writable && !s->writable())
-            fail(std::string("function '") + n.name + "' is written by the driver: kind must be holding or coil, got " +
+    for (const char *name : {fn::kRateCommand, fn::kMeasuredRate, fn::kStatus})
+        if (!m.find(name))
+            fail(std::string("missing required function '") + name + "'");
+    const char *written[] = {fn::kServoEnable, fn::kCommand, fn::kRateCommand, fn::kAccelLimit, fn::kPositionCommand,
+                             fn::kMoveRate, fn::kHeartbeat};
+    for (const char *name : written)
+        if (const RegisterSpec *s = m.find(name); s && !s->writable())
+            fail(std::string("function '") + name + "' is written by the driver: kind must be holding or coil, got " +
                  kindName(s->kind));
-        if (n.numeric && s->type == DataType::Bool)
-            fail(std::string("function '") + n.name + "' must be a register, not a " + kindName(s->kind));
-    }
-    if (const RegisterSpec *s = m.find(fn::kMoveRate); s && (!s->writable() || s->type == DataType::Bool))
+    const char *numeric[] = {fn::kModelId, fn::kFirmware, fn::kCommand, fn::kRateCommand, fn::kAccelLimit,
+                             fn::kPositionCommand, fn::kMoveRate, fn::kHeartbeat, fn::kMeasuredRate, fn::kPosition,
+                             fn::kStatus, fn::kFaultCode};
+    for (const char *name : numeric)
+        if (const RegisterSpec *s = m.find(name); s && s->type == DataType::Bool)
+            fail(std::string("function '") + name + "' must be a register, not a " + kindName(s->kind));
+    if (const RegisterSpec *s = m.find(fn::kMoveRate); s && s->kind != RegisterKind::Holding)
         fail("function 'move_rate' must be a holding register");
-    for (const std::string &bit : requiredStatusBits())
-        if (!m.at(fn::kStatus).bits.count(bit))
-            fail("function 'status': missing bit '" + bit + "'");
-    for (const std::string &value : requiredCommandValues())
-        if (!m.at(fn::kCommand).values.count(value))
-            fail("function 'command': missing value '" + value + "'");
+    const RegisterSpec &status = m.at(fn::kStatus);
+    for (const auto &[bit, pos] : status.bits) {
+        const auto &known = knownStatusBits();
+        if (std::find(known.begin(), known.end(), bit) == known.end())
+            fail("function 'status': unknown bit '" + bit + "' (" + joined(known) + ")");
+    }
+    if (!status.bits.count("enabled"))
+        fail("function 'status': missing bit 'enabled'");
+    if (const RegisterSpec *c = m.find(fn::kCommand)) {
+        const auto &known = knownCommandValues();
+        for (const auto &[value, raw] : c->values)
+            if (std::find(known.begin(), known.end(), value) == known.end())
+                fail("function 'command': unknown value '" + value + "' (" + joined(known) + ")");
+    }
+    for (const char *a : {act::kEnable, act::kDisable, act::kRate})
+        if (!m.action(a))
+            fail(std::string("missing action '") + a + "'" + actionHint(a) + ", which the station needs");
+    if (m.action(act::kPosition) && !m.find(fn::kPositionCommand))
+        fail("action 'position' needs the function 'position_command'");
 
     // Overlaps: every (kind, address) is owned by at most one function and axis.
     std::map<std::pair<RegisterKind, int>, std::string> owner;
@@ -271,7 +393,7 @@ Outcome<RegisterMap> parseRegisterMap(const QByteArray &json, const QString &sou
                            {}};
     try {
         const QJsonObject o = doc.object();
-        rejectUnknownKeys(o, {"version", "name", "axes", "axis_stride", "functions", "comment"}, "top level");
+        rejectUnknownKeys(o, {"version", "name", "axes", "axis_stride", "functions", "actions", "comment"}, "top level");
         if (!o.contains(QStringLiteral("version")))
             fail("missing key 'version'");
         if (integer(o.value(QStringLiteral("version")), "version", 0, 1000000) != 1)
@@ -289,6 +411,9 @@ Outcome<RegisterMap> parseRegisterMap(const QByteArray &json, const QString &sou
         const QJsonObject f = o.value(QStringLiteral("functions")).toObject();
         for (auto it = f.begin(); it != f.end(); ++it)
             m.functions[it.key().toStdString()] = parseEntry(it.key().toStdString(), it.value());
+        if (o.contains(QStringLiteral("actions")))
+            parseActions(m, o.value(QStringLiteral("actions")));
+        deriveActions(m);
         validate(m);
         return m;
     } catch (const MapError &e) {

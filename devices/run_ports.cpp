@@ -25,7 +25,7 @@ PortStatus TablePortAdapter::connect(TableInfo &info)
         return PortStatus::failure(id.error().message());
     const TableIdentity &t = id.value();
     info.axes = t.axes;
-    info.identity = "model 0x" + QString::number(t.model_id, 16).toUpper().toStdString() +
+    info.identity = (t.model_id >= 0 ? "model 0x" + QString::number(t.model_id, 16).toUpper().toStdString() : std::string("no model id")) +
                     (t.firmware_version >= 0 ? ", firmware " + std::to_string(t.firmware_version >> 8) + "." +
                                                    std::to_string(t.firmware_version & 0xFF)
                                              : std::string()) +

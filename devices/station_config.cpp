@@ -90,6 +90,19 @@ private:
     std::string path_;
 };
 
+// How long the driver waits for a confirmed state (docs/rate-table.md).
+void readTableWaits(const Reader &t, TableWaits &w)
+{
+    w.enable_timeout_ms = int(t.number("enable_timeout_ms", w.enable_timeout_ms, 1, 600000, false, true));
+    w.stop_timeout_ms = int(t.number("stop_timeout_ms", w.stop_timeout_ms, 1, 600000, false, true));
+    w.at_rate_timeout_ms = int(t.number("at_rate_timeout_ms", w.at_rate_timeout_ms, 1, 600000, false, true));
+    w.position_timeout_ms = int(t.number("position_timeout_ms", w.position_timeout_ms, 1, 3600000, false, true));
+    w.poll_ms = int(t.number("state_poll_ms", w.poll_ms, 1, 10000, false, true));
+    w.rest_tolerance_dps = t.number("rest_tolerance_dps", w.rest_tolerance_dps, 1e-6, 100);
+    w.rate_tolerance_dps = t.number("rate_tolerance_dps", w.rate_tolerance_dps, 1e-6, 100);
+    w.position_tolerance_deg = t.number("position_tolerance_deg", w.position_tolerance_deg, 1e-6, 10);
+}
+
 }  // namespace
 
 Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString &source, const QString &base_dir)
@@ -116,7 +129,9 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
         }
         const Reader t(top.object("table", true), "table",
                        {"transport", "tcp", "rtu", "register_map", "response_timeout_ms", "byte_timeout_ms", "retries",
-                        "retry_backoff_ms", "heartbeat_period_ms", "disable_on_stop"});
+                        "retry_backoff_ms", "heartbeat_period_ms", "disable_on_stop", "enable_timeout_ms", "stop_timeout_ms",
+                        "at_rate_timeout_ms", "position_timeout_ms", "state_poll_ms", "rest_tolerance_dps",
+                        "rate_tolerance_dps", "position_tolerance_deg"});
         ModbusSettings &l = c.table.link;
         const std::string transport = t.text("transport", "", true);
         // Both sections are checked when present (a station may keep both); the
@@ -150,6 +165,7 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
         l.retry_backoff_ms = int(t.number("retry_backoff_ms", 20, 0, 10000, false, true));
         c.table.heartbeat_period_ms = int(t.number("heartbeat_period_ms", 100, 1, 60000, false, true));
         c.table.disable_on_stop = t.flag("disable_on_stop", true);
+        readTableWaits(t, c.table.waits);
 
         const QString map = QString::fromStdString(t.nonEmpty("register_map"));
         if (map == QLatin1String("builtin")) {

@@ -27,13 +27,17 @@ struct SimSetpoints {
 };
 
 struct SimController::Impl {
-    explicit Impl(SimOptions o) : opt(std::move(o)), model(opt.model), setpoints(size_t(opt.model.axes)) {}
+    explicit Impl(SimOptions o)
+        : opt(std::move(o)), model(opt.model), setpoints(size_t(opt.model.axes)), enable_at_s(size_t(opt.model.axes), -1)
+    {
+    }
 
     SimOptions opt;
     mutable std::mutex mutex;  // guards model, mapping, faults, counters
     mutable std::condition_variable ticked;
     TableModel model;
     std::vector<SimSetpoints> setpoints;
+    std::vector<double> enable_at_s;  // a slow enable completes at this model time (-1: none pending)
     modbus_t *ctx = nullptr;
     modbus_mapping_t *mapping = nullptr;
     int listen_fd = -1;
@@ -62,6 +66,11 @@ struct SimController::Impl {
     void publish();
     bool applyFaultRegister(int address, std::uint16_t value);
     int onWrite(bool bits, int address, int count);  // returns exception code or 0
+    bool touched(const RegisterSpec &s, int axis, bool bits, int address, int count) const;
+    void writeSetpoints(int axis, bool bits, int address, int count);
+    int runActions(int axis, bool bits, int address, int count, bool *motion);
+    CommandResult execute(int axis, const std::string &action);
+    void completeEnable(int axis);
     std::vector<std::uint16_t> readWords(const RegisterSpec &s, int axis) const;
     void writeWords(const RegisterSpec &s, int axis, const std::vector<std::uint16_t> &w);
     void teardown();

@@ -6,6 +6,7 @@
 #include "imualign/devices/sim_registers.h"
 
 #include <algorithm>
+#include <set>
 #include <cmath>
 
 namespace imualign::devices {
@@ -72,9 +73,8 @@ void SimController::Impl::publish()
         writeWords(status, axis, encodeRaw(status, bits));
         put(fn::kFaultCode, axis, st.fault_code);
         // A real drive shows its enable state on the enable coil too.
-        const RegisterSpec &en = m.at(fn::kServoEnable);
-        if (en.kind == RegisterKind::Coil)
-            writeWords(en, axis, {std::uint16_t(st.enabled)});
+        if (const RegisterSpec *en = m.find(fn::kServoEnable); en && en->kind == RegisterKind::Coil)
+            writeWords(*en, axis, {std::uint16_t(st.enabled)});
     }
 }
 
@@ -86,6 +86,9 @@ void SimController::Impl::tick(double dt_s)
         model.step(h);
         dt_s -= h;
     }
+    for (int axis = 0; axis < model.axes(); ++axis)
+        if (enable_at_s[size_t(axis)] >= 0 && model.time_s() >= enable_at_s[size_t(axis)])
+            completeEnable(axis);
     if (drive_fault_at_s >= 0 && model.time_s() >= drive_fault_at_s) {
         model.injectDriveFault(0, kFaultDrive);
         drive_fault_at_s = -2;  // once
@@ -124,88 +127,154 @@ bool SimController::Impl::applyFaultRegister(int address, std::uint16_t v)
     }
 }
 
+bool SimController::Impl::touched(const RegisterSpec &s, int axis, bool bits, int address, int count) const
+{
+    const bool isBits = s.kind == RegisterKind::Coil;
+    if (isBits != bits || (s.kind != RegisterKind::Holding && s.kind != RegisterKind::Coil))
+        return false;
+    const int lo = opt.map.address(s, axis), hi = lo + s.words();
+    return lo < address + count && address < hi;
+}
+
+void SimController::Impl::writeSetpoints(int axis, bool bits, int address, int count)
+{
+    const RegisterMap &m = opt.map;
+    SimSetpoints &sp = setpoints[size_t(axis)];
+    const AxisState &st = model.axis(axis);
+    auto value = [&](const RegisterSpec &s) { return decodeValue(s, readWords(s, axis)); };
+    bool rate_changed = false;
+    if (const RegisterSpec *s = m.find(fn::kRateCommand); s && touched(*s, axis, bits, address, count)) {
+        sp.rate_dps = value(*s);
+        rate_changed = true;
+    }
+    if (const RegisterSpec *s = m.find(fn::kAccelLimit); s && touched(*s, axis, bits, address, count)) {
+        sp.accel_dps2 = value(*s);
+        rate_changed = true;
+    }
+    if (const RegisterSpec *s = m.find(fn::kPositionCommand); s && touched(*s, axis, bits, address, count))
+        sp.position_deg = value(*s);
+    if (const RegisterSpec *s = m.find(fn::kMoveRate); s && touched(*s, axis, bits, address, count))
+        sp.move_rate_dps = value(*s);
+    // A drive in rate mode follows a new set point at once; a velocity-mode
+    // drive (keep_setpoint, or a map whose 'rate' action writes nothing)
+    // follows it whenever enabled.
+    const std::vector<ActionStep> *rate = m.action(act::kRate);
+    const bool follows = opt.keep_setpoint || (rate && rate->empty());
+    if (rate_changed && (st.mode == AxisMode::Rate || (follows && st.enabled && sp.rate_dps != 0)))
+        model.commandRate(axis, sp.rate_dps, sp.accel_dps2 > 0 ? sp.accel_dps2 : opt.model.axis.max_accel_dps2);
+}
+
+void SimController::Impl::completeEnable(int axis)
+{
+    enable_at_s[size_t(axis)] = -1;
+    if (model.enable(axis) != CommandResult::Accepted)
+        return;
+    const SimSetpoints &sp = setpoints[size_t(axis)];
+    const std::vector<ActionStep> *rate = opt.map.action(act::kRate);
+    // What makes a stale set point dangerous: the drive resumes it.
+    if ((opt.keep_setpoint || (rate && rate->empty())) && sp.rate_dps != 0)
+        model.commandRate(axis, sp.rate_dps, sp.accel_dps2 > 0 ? sp.accel_dps2 : opt.model.axis.max_accel_dps2);
+}
+
+CommandResult SimController::Impl::execute(int axis, const std::string &action)
+{
+    const SimSetpoints &sp = setpoints[size_t(axis)];
+    const double accel = sp.accel_dps2 > 0 ? sp.accel_dps2 : opt.model.axis.max_accel_dps2;
+    if (action == act::kEnable) {
+        const AxisState &st = model.axis(axis);
+        if (st.estop)
+            return CommandResult::EStop;
+        if (st.fault)
+            return CommandResult::Faulted;
+        if (opt.enable_delay_ms > 0 && !st.enabled) {
+            if (enable_at_s[size_t(axis)] < 0)
+                enable_at_s[size_t(axis)] = model.time_s() + opt.enable_delay_ms / 1000.0;
+            return CommandResult::Accepted;
+        }
+        completeEnable(axis);
+        return CommandResult::Accepted;
+    }
+    if (action == act::kDisable) {
+        enable_at_s[size_t(axis)] = -1;
+        return model.disable(axis);
+    }
+    if (action == act::kRate)
+        return model.commandRate(axis, sp.rate_dps, accel);
+    if (action == act::kPosition)
+        return model.moveTo(axis, sp.position_deg, sp.move_rate_dps, accel);
+    if (action == act::kStop)
+        return model.stop(axis);
+    if (action == act::kEStop) {
+        model.emergencyStop();
+        return CommandResult::Accepted;
+    }
+    if (action == act::kReset)
+        return model.resetFault(axis);
+    return CommandResult::BadValue;
+}
+
+// Executes every action whose first write this request made. A write to an
+// action's register with a value no action has (other than 0, "no
+// command") is an illegal data value.
+int SimController::Impl::runActions(int axis, bool bits, int address, int count, bool *motion)
+{
+    const RegisterMap &m = opt.map;
+    int exception = 0;
+    std::set<std::string> written, matched;
+    for (const auto &[name, steps] : m.actions) {
+        if (steps.empty() || name == act::kHeartbeat)
+            continue;
+        const ActionStep &trigger = steps.front();
+        const RegisterSpec &s = m.at(trigger.function);
+        if (!touched(s, axis, bits, address, count))
+            continue;
+        written.insert(trigger.function);
+        if (decodeValue(s, readWords(s, axis)) != trigger.value)
+            continue;
+        matched.insert(trigger.function);
+        const CommandResult r = execute(axis, name);
+        if (r != CommandResult::Accepted)
+            exception = MODBUS_EXCEPTION_SLAVE_OR_SERVER_FAILURE;
+        else if (name == act::kRate || name == act::kPosition)
+            *motion = true;
+        // A command coil is a push button: it reads 0 again once taken.
+        if (s.kind == RegisterKind::Coil && trigger.function != fn::kServoEnable)
+            writeWords(s, axis, {0});
+    }
+    for (const std::string &f : written) {
+        const RegisterSpec &s = m.at(f);
+        if (!matched.count(f) && decodeValue(s, readWords(s, axis)) != 0 && !exception)
+            exception = MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE;
+    }
+    return exception;
+}
+
 int SimController::Impl::onWrite(bool bits, int address, int count)
 {
-    int exception = 0;
     for (int a = address; a < address + count; ++a)
         if (!bits && a >= sim::kFaultBase && a < sim::kFaultEnd)
             applyFaultRegister(a, mapping->tab_registers[a]);
-    const RegisterMap &m = opt.map;
-    auto touched = [&](const RegisterSpec &s, int axis) {
-        const bool isBits = s.kind == RegisterKind::Coil;
-        if (isBits != bits || (s.kind != RegisterKind::Holding && s.kind != RegisterKind::Coil))
-            return false;
-        const int lo = m.address(s, axis), hi = lo + s.words();
-        return lo < address + count && address < hi;
-    };
-    auto value = [&](const RegisterSpec &s, int axis) { return decodeValue(s, readWords(s, axis)); };
     const bool first_motion = drive_fault_at_s == -1;
     const bool first_motion_estop = estop_at_s == -1;
-    bool motion = false;
+    int exception = 0;
     for (int axis = 0; axis < model.axes(); ++axis) {
-        SimSetpoints &sp = setpoints[size_t(axis)];
-        const AxisState &st = model.axis(axis);
         // Set points first, then enable and command, whatever their address order.
-        bool rate_changed = false;
-        if (const RegisterSpec &s = m.at(fn::kRateCommand); touched(s, axis)) {
-            sp.rate_dps = value(s, axis);
-            rate_changed = true;
-        }
-        if (const RegisterSpec &s = m.at(fn::kAccelLimit); touched(s, axis)) {
-            sp.accel_dps2 = value(s, axis);
-            rate_changed = true;
-        }
-        if (const RegisterSpec &s = m.at(fn::kPositionCommand); touched(s, axis))
-            sp.position_deg = value(s, axis);
-        if (const RegisterSpec *s = m.find(fn::kMoveRate); s && touched(*s, axis))
-            sp.move_rate_dps = value(*s, axis);
-        // A drive in rate mode follows a new set point at once.
-        if (rate_changed && st.mode == AxisMode::Rate)
-            model.commandRate(axis, sp.rate_dps, sp.accel_dps2 > 0 ? sp.accel_dps2 : opt.model.axis.max_accel_dps2);
-        if (const RegisterSpec &s = m.at(fn::kServoEnable); touched(s, axis)) {
-            const CommandResult r = value(s, axis) != 0 ? model.enable(axis) : model.disable(axis);
-            if (r != CommandResult::Accepted)
-                exception = MODBUS_EXCEPTION_SLAVE_OR_SERVER_FAILURE;
-        }
-        if (const RegisterSpec &s = m.at(fn::kCommand); touched(s, axis)) {
-            const auto code = int(decodeRaw(s, readWords(s, axis)));
-            std::string name;
-            for (const auto &[n, v] : s.values)
-                if (v == code)
-                    name = n;
-            CommandResult r = CommandResult::BadValue;
-            const double accel = sp.accel_dps2 > 0 ? sp.accel_dps2 : opt.model.axis.max_accel_dps2;
-            if (name == "rate") {
-                r = model.commandRate(axis, sp.rate_dps, accel);
-                motion = true;
-            } else if (name == "position") {
-                r = model.moveTo(axis, sp.position_deg, sp.move_rate_dps, accel);
-                motion = true;
-            } else if (name == "stop") {
-                r = model.stop(axis);
-            } else if (name == "estop") {
-                model.emergencyStop();
-                r = CommandResult::Accepted;
-            } else if (name == "reset") {
-                r = model.resetFault(axis);
-            } else if (code == 0) {
-                r = CommandResult::Accepted;  // "no command"
-            }
-            if (r != CommandResult::Accepted)
-                exception = code == 0 || name.empty() ? MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE
-                                                      : MODBUS_EXCEPTION_SLAVE_OR_SERVER_FAILURE;
-            else if (motion) {
-                if (first_motion && opt.drive_fault_after_s >= 0)
-                    drive_fault_at_s = model.time_s() + opt.drive_fault_after_s;
-                if (first_motion_estop && opt.estop_after_s >= 0)
-                    estop_at_s = model.time_s() + opt.estop_after_s;
-            }
+        writeSetpoints(axis, bits, address, count);
+        bool motion = false;
+        if (const int e = runActions(axis, bits, address, count, &motion); e && !exception)
+            exception = e;
+        if (motion && !exception) {
+            if (first_motion && opt.drive_fault_after_s >= 0)
+                drive_fault_at_s = model.time_s() + opt.drive_fault_after_s;
+            if (first_motion_estop && opt.estop_after_s >= 0)
+                estop_at_s = model.time_s() + opt.estop_after_s;
         }
     }
-    if (const RegisterSpec &s = m.at(fn::kHeartbeat); touched(s, 0)) {
-        model.heartbeat();
-        ++heartbeat_count;
-    }
+    if (const std::vector<ActionStep> *hb = opt.map.action(act::kHeartbeat); hb && !hb->empty())
+        if (touched(opt.map.at(hb->front().function), 0, bits, address, count)) {
+            model.heartbeat();
+            ++heartbeat_count;
+        }
     publish();
     return exception;
 }

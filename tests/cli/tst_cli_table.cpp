@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
 #include <csignal>
 
 using namespace imualign;
@@ -113,14 +114,74 @@ private slots:
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains(QStringLiteral("unknown key 'table.speed'")), qPrintable(r.err));
     }
-    void refusedByController_exitsThreeWithReason()
+    void rateWhileDisabled_exitsTwoAndSendsNoCommand()
     {
         SimController sim(simOptions());
         QVERIFY(sim.start().ok());
         const Run r = run(args(sim, {QStringLiteral("rate"), QStringLiteral("20")}));
+        QCOMPARE(r.code, 2);
+        QCOMPARE(r.err, QStringLiteral("imualign table: the servo on axis 0 is disabled: run 'imualign table enable' first, or give --enable\n"));
+        QVERIFY(!sim.axis(0).enabled);
+        QCOMPARE(sim.axis(0).mode, AxisMode::Idle);
+    }
+    void rateWithEnable_enablesFirst_refusalExitsThreeWithReason()
+    {
+        SimController sim(simOptions());
+        QVERIFY(sim.start().ok());
+        const Run r = run(args(sim, {QStringLiteral("rate"), QStringLiteral("30"), QStringLiteral("--enable"), QStringLiteral("--duration-s"),
+                                     QStringLiteral("0.3")}));
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains(QStringLiteral("at rate after")), qPrintable(r.out));
+        sim.setEStop(true);
+        const Run refused = run(args(sim, {QStringLiteral("rate"), QStringLiteral("30"), QStringLiteral("--enable")}));
+        QCOMPARE(refused.code, 3);
+        QVERIFY2(refused.err.startsWith(QStringLiteral("imualign table: controller refused the enable on axis 0: emergency stop active")),
+                 qPrintable(refused.err));
+    }
+    void enable_slowDrive_printsTheConfirmedState()
+    {
+        SimOptions o = simOptions();
+        o.enable_delay_ms = 500;
+        SimController sim(o);
+        QVERIFY(sim.start().ok());
+        QElapsedTimer t;
+        t.start();
+        const Run r = run(args(sim, {QStringLiteral("enable")}));
+        QCOMPARE(r.code, 0);
+        QVERIFY2(t.elapsed() >= 500, qPrintable(QString::number(t.elapsed())));
+        QCOMPARE(r.out, QStringLiteral("axis 0: rate 0.0000 deg/s  position 0.0000 deg  enabled  fault code 0\n"));
+        QVERIFY(sim.axis(0).enabled);
+    }
+    void enable_tooSlowDrive_exitsThreeNamingWhatWasAwaited()
+    {
+        SimOptions o = simOptions();
+        o.enable_delay_ms = 60000;
+        SimController sim(o);
+        QVERIFY(sim.start().ok());
+        const Run r = run(args(sim, {QStringLiteral("enable")}));  // the station's enable_timeout_ms: 5000 by default
         QCOMPARE(r.code, 3);
-        QVERIFY2(r.err.startsWith(QStringLiteral("imualign table: controller refused the 'rate' command on axis 0: servo not enabled")),
-                 qPrintable(r.err));
+        QCOMPARE(r.err, QStringLiteral("imualign table: the table did not report enabled within 5000 ms on axis 0 "
+                                       "(last read: rate 0.0000 deg/s, position 0.0000 deg, disabled, fault code 0)\n"));
+    }
+    void staleSetpointAfterKill_enableDoesNotTurnTheTable()
+    {
+        SimOptions o = simOptions();
+        o.keep_setpoint = true;  // a drive that resumes its set point once enabled
+        SimController sim(o);
+        QVERIFY(sim.start().ok());
+        QCOMPARE(run(args(sim, {QStringLiteral("enable")})).code, 0);
+        QProcess p;
+        p.start(QStringLiteral(IMUALIGN_CLI), args(sim, {QStringLiteral("rate"), QStringLiteral("90")}));
+        QVERIFY(sim.waitUntil([](const TableModel &m) { return m.axis(0).at_rate; }, 5000ms));
+        ::kill(pid_t(p.processId()), SIGKILL);  // an aborted station: no stop, no zero
+        QVERIFY(p.waitForFinished(5000));
+        QVERIFY(stopped(sim, 2000ms));  // the watchdog
+        QCOMPARE(run(args(sim, {QStringLiteral("reset")})).code, 0);
+        QCOMPARE(sim.holdingRegister(12) != 0 || sim.holdingRegister(13) != 0, true);  // the stale 90 deg/s set point
+        const Run e = run(args(sim, {QStringLiteral("enable")}));
+        QCOMPARE(e.code, 0);
+        QVERIFY(sim.axis(0).enabled);
+        QVERIFY(!sim.waitUntil([](const TableModel &m) { return std::fabs(m.axis(0).rate_dps) > 0.5; }, 700ms));
     }
     void rateForDuration_endsStoppedAndDisabled()
     {

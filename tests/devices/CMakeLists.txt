@@ -17,3 +17,13 @@ imualign_add_qtest(tst_sim_app SOURCES tst_sim_app.cpp table_test_support.h
 target_compile_definitions(tst_sim_app PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>")
 add_dependencies(tst_sim_app imualign-sim)
 imualign_add_qtest(tst_sim_imus SOURCES tst_sim_imus.cpp LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+# Waits for a confirmed state, set point safety, the coil-commanded map on the simulator.
+imualign_add_qtest(tst_table_waits SOURCES tst_table_waits.cpp table_test_support.h
+                   LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_table_waits PRIVATE ${res_def})
+# An independent coil-commanded controller (pymodbus, coil_table_peer.py) driven by `imualign table`.
+imualign_add_qtest(tst_coil_table_peer SOURCES tst_coil_table_peer.cpp
+                   LIBS imualign::devices LABELS integration TIMEOUT 180 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_coil_table_peer PRIVATE ${res_def} IMUALIGN_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  IMUALIGN_CLI="$<TARGET_FILE:imualign>")
+add_dependencies(tst_coil_table_peer imualign)

@@ -1,6 +1,7 @@
 #include "imualign/devices/register_map.h"
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTest>
@@ -48,6 +49,33 @@ private slots:
         QCOMPARE(m.value().at(fn::kPosition).scale, 0.0001);
         QCOMPARE(m.value().at(fn::kStatus).bits.at("at_rate"), 2);
         QCOMPARE(m.value().at(fn::kServoEnable).kind, RegisterKind::Coil);
+    }
+    void defaultMap_impliesTheClassicActions()
+    {
+        const RegisterMap m = defaultRegisterMap();
+        for (const std::string &a : actionNames())
+            QVERIFY2(m.action(a), a.c_str());
+        const ActionStep &stop = m.action(act::kStop)->front();
+        QCOMPARE(stop.function, std::string("command"));
+        QCOMPARE(stop.value, 3.0);
+        QCOMPARE(m.action(act::kDisable)->front().value, 0.0);
+        QVERIFY(m.action(act::kHeartbeat)->front().counter);
+    }
+    void coilMap_loadsWithItsActionsAndWithoutTheOptionalFunctions()
+    {
+        const Outcome<RegisterMap> m = loadRegisterMap(QStringLiteral(IMUALIGN_RESOURCES_DIR "/maps/coil-table-example.json"));
+        QVERIFY2(m.ok(), m.ok() ? "" : m.error().message().c_str());
+        const RegisterMap &r = m.value();
+        QVERIFY(!r.find(fn::kModelId) && !r.find(fn::kCommand) && !r.find(fn::kPositionCommand));
+        QVERIFY(r.action(act::kRate) && r.action(act::kRate)->empty());
+        QCOMPARE(r.action(act::kReset)->size(), std::size_t(2));
+        QCOMPARE(r.action(act::kReset)->at(1).function, std::string("fault_reset"));
+        QCOMPARE(r.at("stop_request").kind, RegisterKind::Coil);
+        QCOMPARE(r.action(act::kEnable)->front().function, std::string("servo_enable"));
+        QVERIFY(!r.action(act::kEStop) && !r.action(act::kPosition));
+        QCOMPARE(r.missing(act::kEStop), std::string("the register map 'coil-commanded rate table (example)' has no 'estop' action "
+                                                     "(neither actions.estop nor a 'command' value 'estop')"));
+        QVERIFY(!r.hasStatusBit("in_motion") && r.hasStatusBit("enabled"));
     }
     void resourceFile_matchesCompiledInMap()
     {
@@ -98,17 +126,23 @@ private slots:
         o[QStringLiteral("axes")] = 2;
         o[QStringLiteral("axis_stride")] = 2;
         QTest::newRow("stride overlap") << bytes(o) << "overlap at";
-        QTest::newRow("missing function") << bytes(withFunction(d, QStringLiteral("heartbeat"), QJsonValue::Undefined))
-                                          << "missing required function 'heartbeat'";
+        QTest::newRow("missing function") << bytes(withFunction(d, QStringLiteral("measured_rate"), QJsonValue::Undefined))
+                                          << "missing required function 'measured_rate'";
         e = entry(d, QStringLiteral("rate_command"));
         e[QStringLiteral("kind")] = QStringLiteral("input");
         QTest::newRow("read-only command") << bytes(withFunction(d, QStringLiteral("rate_command"), e))
                                            << "function 'rate_command' is written by the driver: kind must be holding or coil, got input";
         e = entry(d, QStringLiteral("status"));
         QJsonObject bits = e.value(QStringLiteral("bits")).toObject();
-        bits.remove(QStringLiteral("estop"));
+        bits.remove(QStringLiteral("enabled"));
         e[QStringLiteral("bits")] = bits;
-        QTest::newRow("missing bit") << bytes(withFunction(d, QStringLiteral("status"), e)) << "function 'status': missing bit 'estop'";
+        QTest::newRow("missing bit") << bytes(withFunction(d, QStringLiteral("status"), e)) << "function 'status': missing bit 'enabled'";
+        bits[QStringLiteral("enabled")] = 0;
+        bits[QStringLiteral("ready")] = 9;
+        e[QStringLiteral("bits")] = bits;
+        QTest::newRow("unknown bit") << bytes(withFunction(d, QStringLiteral("status"), e)) << "function 'status': unknown bit 'ready'";
+        bits.remove(QStringLiteral("ready"));
+        bits.remove(QStringLiteral("estop"));
         bits[QStringLiteral("estop")] = 0;
         e[QStringLiteral("bits")] = bits;
         QTest::newRow("bit twice") << bytes(withFunction(d, QStringLiteral("status"), e)) << "function 'status': bit 0 is used twice";
@@ -117,8 +151,35 @@ private slots:
         QTest::newRow("bit range") << bytes(withFunction(d, QStringLiteral("status"), e))
                                    << "function 'status': bits.estop must be an integer in [0, 15]";
         e = entry(d, QStringLiteral("command"));
-        e[QStringLiteral("values")] = QJsonObject{{QStringLiteral("rate"), 1}};
-        QTest::newRow("missing value") << bytes(withFunction(d, QStringLiteral("command"), e)) << "function 'command': missing value 'position'";
+        e[QStringLiteral("values")] = QJsonObject{{QStringLiteral("rate"), 1}, {QStringLiteral("stpo"), 3}};
+        QTest::newRow("unknown value") << bytes(withFunction(d, QStringLiteral("command"), e))
+                                       << "function 'command': unknown value 'stpo' (rate, position, stop, estop, reset)";
+        e[QStringLiteral("values")] = QJsonObject{{QStringLiteral("stop"), 3}};
+        QTest::newRow("no way to start a rate") << bytes(withFunction(d, QStringLiteral("command"), e))
+                                                << "missing action 'rate' (neither actions.rate nor a 'command' value 'rate'), which the station needs";
+        QTest::newRow("no enable") << bytes(withFunction(d, QStringLiteral("servo_enable"), QJsonValue::Undefined))
+                                   << "missing action 'enable' (neither actions.enable nor a 'servo_enable' function)";
+        auto withActions = [&](const QJsonValue &actions) {
+            QJsonObject m = d;
+            m[QStringLiteral("actions")] = actions;
+            return bytes(m);
+        };
+        auto one = [](const QString &action, const QJsonObject &step) { return QJsonObject{{action, QJsonArray{step}}}; };
+        QTest::newRow("action: unknown name") << withActions(one(QStringLiteral("halt"), {{"write", "command"}, {"value", 3}}))
+                                              << "action 'halt' is not one of enable, disable, rate, position, stop, estop, reset, heartbeat";
+        QTest::newRow("action: unknown function") << withActions(one(QStringLiteral("stop"), {{"write", "stop_coil"}, {"value", 1}}))
+                                                  << "action 'stop' step 1: writes 'stop_coil', which is not in 'functions'";
+        QTest::newRow("action: read-only") << withActions(one(QStringLiteral("stop"), {{"write", "status"}, {"value", 1}}))
+                                           << "action 'stop' step 1: writes 'status', which is read-only (input)";
+        QTest::newRow("action: coil value") << withActions(one(QStringLiteral("enable"), {{"write", "servo_enable"}, {"value", 2}}))
+                                            << "action 'enable' step 1: value of coil 'servo_enable' must be 0 or 1";
+        QTest::newRow("action: no value") << withActions(one(QStringLiteral("stop"), {{"write", "command"}}))
+                                          << "action 'stop' step 1: value must be a number or \"counter\"";
+        QTest::newRow("action: unknown key") << withActions(one(QStringLiteral("stop"), {{"write", "command"}, {"value", 3}, {"wait", 1}}))
+                                             << "action 'stop' step 1: unknown key 'wait'";
+        QTest::newRow("action: empty") << withActions(QJsonObject{{"stop", QJsonArray{}}})
+                                       << "action 'stop' is empty (only 'rate' may be";
+        QTest::newRow("action: not a list") << withActions(QJsonObject{{"stop", 3}}) << "action 'stop' must be a list of at most 8 writes";
         e = entry(d, QStringLiteral("fault_code"));
         e[QStringLiteral("adress")] = 3;
         QTest::newRow("unknown entry key") << bytes(withFunction(d, QStringLiteral("fault_code"), e))

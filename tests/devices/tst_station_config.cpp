@@ -58,6 +58,36 @@ private slots:
         QCOMPARE(c.value().table.link.transport, ModbusSettings::Transport::Rtu);
         QCOMPARE(c.value().table.link.describe(), std::string("rtu /tmp/imualign-table 115200 8N1 slave 1"));
     }
+    void tableWaits_defaultsAndKeys()
+    {
+        const Outcome<StationConfig> d = parse(simStation());
+        QVERIFY(d.ok());
+        QCOMPARE(d.value().table.waits.enable_timeout_ms, 5000);
+        QCOMPARE(d.value().table.waits.stop_timeout_ms, 30000);
+        QJsonObject o = set(simStation(), QStringLiteral("table"), QStringLiteral("enable_timeout_ms"), 1500);
+        o = set(o, QStringLiteral("table"), QStringLiteral("stop_timeout_ms"), 9000);
+        o = set(o, QStringLiteral("table"), QStringLiteral("at_rate_timeout_ms"), 8000);
+        o = set(o, QStringLiteral("table"), QStringLiteral("position_timeout_ms"), 7000);
+        o = set(o, QStringLiteral("table"), QStringLiteral("state_poll_ms"), 5);
+        o = set(o, QStringLiteral("table"), QStringLiteral("rest_tolerance_dps"), 0.02);
+        const Outcome<StationConfig> c = parse(o);
+        QVERIFY2(c.ok(), c.ok() ? "" : c.error().message().c_str());
+        const TableWaits &w = c.value().table.waits;
+        QCOMPARE(w.enable_timeout_ms, 1500);
+        QCOMPARE(w.stop_timeout_ms, 9000);
+        QCOMPARE(w.at_rate_timeout_ms, 8000);
+        QCOMPARE(w.position_timeout_ms, 7000);
+        QCOMPARE(w.poll_ms, 5);
+        QCOMPARE(w.rest_tolerance_dps, 0.02);
+    }
+    void coilExampleStation_loads()
+    {
+        const Outcome<StationConfig> c = loadStationConfig(QStringLiteral(IMUALIGN_RESOURCES_DIR "/stations/coil-table-example.json"));
+        QVERIFY2(c.ok(), c.ok() ? "" : c.error().message().c_str());
+        QCOMPARE(c.value().table.link.unit_id, 7);
+        QVERIFY(c.value().table.map.find("stop_request"));
+        QCOMPARE(c.value().table.waits.enable_timeout_ms, 3000);
+    }
     void builtinMap_isAccepted()
     {
         const Outcome<StationConfig> c = parse(set(simStation(), QStringLiteral("table"), QStringLiteral("register_map"), QStringLiteral("builtin")));
@@ -148,6 +178,8 @@ private slots:
                                         << "station s.json: 'limits.max_rate_dps' must be a number in";
         QTest::newRow("missing map") << set(d, QStringLiteral("table"), QStringLiteral("register_map"), QStringLiteral("nope.json"))
                                      << "station s.json: table.register_map: register map " IMUALIGN_RESOURCES_DIR "/stations/nope.json: cannot read";
+        QTest::newRow("enable timeout") << set(d, QStringLiteral("table"), QStringLiteral("enable_timeout_ms"), 0)
+                                        << "station s.json: 'table.enable_timeout_ms' must be an integer in [1, 600000]";
         o = d;
         o[QStringLiteral("version")] = 7;
         QTest::newRow("version") << o << "station s.json: version must be 1";

@@ -10,7 +10,15 @@
 // Safety: commands beyond the TableLimits are refused before anything is
 // sent; while a run is active the heartbeat is written every
 // heartbeat_period_ms; disconnect() and the destructor stop every axis (and
-// disable it when disable_on_stop) if any motion was commanded.
+// disable it when disable_on_stop) if any motion was commanded. Before every
+// enable and in every stop the rate set point is written to zero, so a drive
+// that keeps its set point never resumes a stale one.
+//
+// Confirmed state: enable() and disable() return once the status reports it,
+// stop() and stopAll() once the measured rate is at rest, resetFault() once
+// the fault is gone; each within its TableWaits deadline, polling every
+// poll_ms. A timeout names what was awaited and the last state read. A verb
+// the register map lacks is refused (Code::Refused) naming the missing action.
 //
 // Errors: every call returns its error; errors of the background heartbeat are
 // emitted as deviceError(), at most once per connect cycle.
@@ -29,13 +37,31 @@
 
 namespace imualign::devices {
 
+// How long the driver waits for the controller to confirm a state (station
+// file keys of the same names under "table"; docs/rate-table.md).
+struct TableWaits {
+    int enable_timeout_ms = 5000;       // enabled / disabled / fault cleared
+    int stop_timeout_ms = 30000;        // at rest after a stop
+    int at_rate_timeout_ms = 30000;     // at the commanded rate (imualign table rate)
+    int position_timeout_ms = 60000;    // in position after a move
+    int poll_ms = 20;                   // state polls while waiting
+    double rest_tolerance_dps = 0.1;    // at rest: |measured rate| at most this
+    double rate_tolerance_dps = 0.1;    // at rate, when the map has no at_rate bit
+    double position_tolerance_deg = 0.01;  // in position (also checks an in_position bit)
+};
+
 struct ModbusTableOptions {
     ModbusSettings link;
     RegisterMap map;
     TableLimits limits;
+    TableWaits waits;
     int heartbeat_period_ms = 100;
     bool disable_on_stop = true;
 };
+
+// What a wait is for (awaitState()).
+enum class Awaited { Enabled, Disabled, AtRest, AtRate, InPosition, FaultCleared };
+const char *awaitedName(Awaited what);  // "enabled", "at rest", ...
 
 class ModbusRateTable : public QObject, public RateTable {
     Q_OBJECT
@@ -60,6 +86,12 @@ public:
     Status keepAlive() override;
     Status stopAll() override;
 
+    // Polls axis until `what` holds (or an alarm makes it impossible: e-stop,
+    // fault, door while awaiting motion or enable), at most timeout_ms, or
+    // until cancel() returns true (then the last state is returned as is).
+    Outcome<TableState> awaitState(int axis, Awaited what, int timeout_ms, const std::function<bool()> &cancel = {});
+    bool has(const std::string &action) const { return options_.map.action(action) != nullptr; }
+
     // Longest a facade call waits for the worker: every request of the call
     // exhausting its retries, plus a margin.
     std::chrono::milliseconds callDeadline() const;
@@ -75,6 +107,8 @@ private:
     template <class R>
     R call(std::function<R(Worker &)> fn);
     Status checkAxis(int axis) const;
+    Status checkAction(const std::string &action) const;
+    Status stopAxes(int first, int last);
 
     const ModbusTableOptions options_;
     QThread thread_;

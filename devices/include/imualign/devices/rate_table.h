@@ -11,7 +11,7 @@
 namespace imualign::devices {
 
 struct TableIdentity {
-    int model_id = 0;
+    int model_id = -1;          // -1: the map has no model register
     int firmware_version = -1;  // -1: the map has no firmware register
     int axes = 1;
     std::string map_name;
@@ -39,6 +39,11 @@ struct TableLimits {
     double imu_range_dps = 0;    // > 0: the unit under test must not saturate
     double effectiveMaxRateDps() const { return max_rate_dps < imu_range_dps ? max_rate_dps : imu_range_dps; }
 };
+
+// "enabled in-motion at-rate" (or "disabled"): the state's flags in words.
+std::string stateFlags(const TableState &s);
+// "rate 0.0000 deg/s, position 0.0000 deg, disabled, fault code 0".
+std::string describeState(const TableState &s);
 
 // Checks a rate command against the limits (Code::Refused, naming the limit).
 Status checkRateCommand(const TableLimits &limits, double rate_dps, double accel_dps2);

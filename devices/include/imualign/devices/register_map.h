@@ -37,20 +37,40 @@ struct RegisterSpec {
     bool writable() const { return kind == RegisterKind::Holding || kind == RegisterKind::Coil; }
 };
 
+// One write of an action: `function` (a writable entry of `functions`) is
+// set to `value` (engineering units, like any value of that function), or to
+// the next count of a 16-bit counter when `counter`, after waiting delay_ms.
+struct ActionStep {
+    std::string function;
+    double value = 0;
+    bool counter = false;
+    int delay_ms = 0;
+};
+
 struct RegisterMap {
     std::string name;
     int axes = 1;
     int axis_stride = 0;
     std::map<std::string, RegisterSpec> functions;
+    // Action name (act::) -> its writes, in order: the map's "actions" merged
+    // with the ones implied by the classic functions (servo_enable, command
+    // values, heartbeat). An action absent here is one the controller lacks.
+    std::map<std::string, std::vector<ActionStep>> actions;
 
     const RegisterSpec *find(const std::string &function) const;
     const RegisterSpec &at(const std::string &function) const;  // precondition: validated map
     int address(const RegisterSpec &spec, int axis) const;
+    const std::vector<ActionStep> *action(const std::string &name) const;
+    bool hasStatusBit(const std::string &bit) const;
+    // "the register map 'NAME' has no 'estop' action (...)": the refusal text
+    // for a verb whose function the map lacks.
+    std::string missing(const std::string &what) const;
 };
 
-// Names the driver needs (validated at load).
+// Function names the driver knows. Required: rate_command, measured_rate,
+// status (with bit "enabled"); everything else is optional.
 namespace fn {
-inline constexpr const char *kModelId = "model_id";
+inline constexpr const char *kModelId = "model_id";           // optional
 inline constexpr const char *kFirmware = "firmware_version";  // optional
 inline constexpr const char *kServoEnable = "servo_enable";
 inline constexpr const char *kCommand = "command";
@@ -65,9 +85,25 @@ inline constexpr const char *kStatus = "status";
 inline constexpr const char *kFaultCode = "fault_code";
 }  // namespace fn
 
-// Status bits and command values every map must define.
-const std::vector<std::string> &requiredStatusBits();    // enabled, in_motion, at_rate, in_position, fault, estop, door_open
-const std::vector<std::string> &requiredCommandValues();  // rate, position, stop, estop, reset
+// Actions a map may define (docs/rate-table.md). enable, disable and rate are
+// required; rate may be an empty list (the drive follows rate_command).
+namespace act {
+inline constexpr const char *kEnable = "enable";
+inline constexpr const char *kDisable = "disable";
+inline constexpr const char *kRate = "rate";
+inline constexpr const char *kPosition = "position";
+inline constexpr const char *kStop = "stop";
+inline constexpr const char *kEStop = "estop";
+inline constexpr const char *kReset = "reset";
+inline constexpr const char *kHeartbeat = "heartbeat";
+}  // namespace act
+const std::vector<std::string> &actionNames();
+
+// Status bits a map may define (only "enabled" is required; the driver derives
+// in_motion, at_rate and in_position from the measurements when absent) and
+// the command values the classic "command" enumeration may carry.
+const std::vector<std::string> &knownStatusBits();     // enabled, in_motion, at_rate, in_position, fault, estop, door_open, watchdog
+const std::vector<std::string> &knownCommandValues();  // rate, position, stop, estop, reset
 
 // Parses and validates; the error text names the entry (and key) at fault.
 // `source` is used in messages (usually the file path).

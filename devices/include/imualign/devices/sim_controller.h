@@ -1,8 +1,9 @@
 #pragma once
 // The simulated rate-table controller: a libmodbus server (TCP or RTU over a
 // pty) that serves a register map (by default resources/maps/imualign-sim.json)
-// in front of the core TableModel. It behaves like a real controller: writes
-// to "command" execute, a refused command answers with Modbus exception 4
+// in front of the core TableModel. It behaves like a real controller: the
+// map's actions execute when a write sets an action's first step (a command
+// value, a coil), a refused command answers with Modbus exception 4
 // (server device failure) and leaves the status bits to explain why, status
 // and measurements refresh every tick, the heartbeat register feeds the model's
 // watchdog. Faults are injected through options (SimOptions) or the dedicated
@@ -41,6 +42,10 @@ struct SimOptions {
     int stall_axis = -1;
     double drive_fault_after_s = -1;  // drive fault on axis 0 this long after the first motion command
     double estop_after_s = -1;        // the e-stop is pressed this long after the first motion command
+    // Personalities of real drives.
+    int enable_delay_ms = 0;       // the drive reports enabled (and accepts motion) only this long after the enable
+    bool keep_setpoint = false;    // a velocity-mode drive: follows its stored rate set point whenever enabled,
+                                   // and keeps it across a stop and a disable
 
     SimOptions();
 };
