@@ -231,7 +231,7 @@ Status ModbusRateTable::moveTo(int axis, double position_deg, double move_rate_d
 }
 
 // Zero set point and stop command on each axis of [first, last], then the
-// wait until each is at rest, then disable where configured. Every axis is
+// wait until each is at rest, then disable where configured (confirmed too). Every axis is
 // tried; the first error is returned.
 Status ModbusRateTable::stopAxes(int first, int last)
 {
@@ -261,6 +261,11 @@ Status ModbusRateTable::stopAxes(int first, int last)
         });
         if (!d && result)
             result = d;
+        for (int a = first; d && a <= last; ++a) {  // a controller may show it a few ms later
+            auto st = awaitState(a, Awaited::Disabled, options_.waits.enable_timeout_ms);
+            if (!st && result)
+                result = st.error();
+        }
     }
     return result;
 }

@@ -148,7 +148,7 @@ struct Verb {
 // One verb against a connected table.
 class Session {
 public:
-    Session(ModbusRateTable &table, const Verb &verb, const StopSignals &signals) : table_(table), v_(verb), signals_(signals) {}
+    Session(ModbusRateTable &table, const Verb &verb, const StopSignals &stop_signals) : table_(table), v_(verb), signals_(stop_signals) {}
 
     void print(const TableState &s) const
     {

@@ -14,7 +14,7 @@ imualign_add_qtest(tst_station_config SOURCES tst_station_config.cpp LIBS imuali
 target_compile_definitions(tst_station_config PRIVATE ${res_def})
 imualign_add_qtest(tst_sim_app SOURCES tst_sim_app.cpp table_test_support.h
                    LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
-target_compile_definitions(tst_sim_app PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>")
+target_compile_definitions(tst_sim_app PRIVATE ${res_def} IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>")
 add_dependencies(tst_sim_app imualign-sim)
 imualign_add_qtest(tst_sim_imus SOURCES tst_sim_imus.cpp LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
 # Waits for a confirmed state, set point safety, the coil-commanded map on the simulator.

@@ -4,11 +4,13 @@
 
 #include "imualign/devices/sim_registers.h"
 
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTest>
 
+#include <cmath>
 #include <csignal>
 
 using namespace imualign;
@@ -70,7 +72,7 @@ private slots:
         for (const char *o : {"--modbus-tcp", "--modbus-rtu", "--imu-ports", "--units", "--truth", "--mount", "--imu-unplug", "--slave-id", "--map", "--axes", "--tick-hz", "--watchdog-ms",
                               "--max-accel-dps2", "--overspeed-dps", "--settle-s", "--settle-band-dps", "--ripple-dps",
                               "--ripple-per-rev", "--noise-dps", "--seed", "--reply-delay-ms", "--no-reply", "--exception",
-                              "--estop", "--door-open", "--stall", "--drive-fault-after-s"})
+                              "--estop", "--door-open", "--stall", "--drive-fault-after-s", "--enable-delay-ms", "--keep-setpoint"})
             QVERIFY2(help.contains(QLatin1String(o)), o);
     }
     void badUsage_exitsTwo_data()
@@ -116,6 +118,41 @@ private slots:
         QVERIFY(sim.p.waitForFinished(5000));
         QCOMPARE(sim.p.exitStatus(), QProcess::NormalExit);
         QCOMPARE(sim.p.exitCode(), 0);
+    }
+    void coilMapSlowEnableKeepSetpoint_personalitiesServeTheDriver()
+    {
+        const QString map = QStringLiteral(IMUALIGN_RESOURCES_DIR "/maps/coil-table-example.json");
+        SimProcess sim;
+        QVERIFY2(sim.start({QStringLiteral("--modbus-tcp"), QStringLiteral("127.0.0.1:0"), QStringLiteral("--map"), map,
+                            QStringLiteral("--enable-delay-ms"), QStringLiteral("300"), QStringLiteral("--keep-setpoint"),
+                            QStringLiteral("--max-accel-dps2"), QStringLiteral("2000")}),
+                 qPrintable(sim.line));
+        ModbusTableOptions o = tcpOptions(sim.port());
+        o.map = loadRegisterMap(map).value();
+        ModbusRateTable table(o);
+        const auto id = table.connect();
+        QVERIFY_OK(id);
+        QCOMPARE(id.value().model_id, -1);  // the map has no model register
+        QElapsedTimer t;
+        t.start();
+        QVERIFY_OK(table.enable(0));
+        QVERIFY2(t.elapsed() >= 300, qPrintable(QString::number(t.elapsed())));
+        QVERIFY_OK(table.setRunActive(true));
+        QVERIFY_OK(table.commandRate(0, 40, 1000));
+        QVERIFY_OK(table.awaitState(0, Awaited::AtRate, 3000));
+        QVERIFY_OK(table.stopAll());  // the stop coil, confirmed at rest, then disabled
+        const auto st = table.readState(0);
+        QVERIFY_OK(st);
+        QVERIFY(!st.value().enabled && std::fabs(st.value().measured_rate_dps) <= 0.1);
+        QVERIFY_OK(table.enable(0));  // the set point was zeroed: enabling does not resume 40 deg/s
+        QElapsedTimer watch;
+        watch.start();
+        while (watch.elapsed() < 600) {  // a drive resuming 40 deg/s at 2000 deg/s^2 would show it within 20 ms
+            const auto still = table.readState(0);
+            QVERIFY_OK(still);
+            QVERIFY2(std::fabs(still.value().measured_rate_dps) < 0.1, qPrintable(QString::number(still.value().measured_rate_dps)));
+        }
+        table.disconnect();
     }
     void rtu_createsSymlinkServesAndRemovesIt()
     {
