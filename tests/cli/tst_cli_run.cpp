@@ -243,6 +243,20 @@ private slots:
         QVERIFY(r.out.contains(QStringLiteral("\"state\":\"safe stop\"")));
     }
 
+    void slowEnablingDriveKeepingItsSetpoint_runPasses()
+    {
+        // The drive reports enabled 1.5 s after the enable (a preflight that sampled
+        // once faulted "the servo did not enable") and resumes its set point once
+        // enabled (the station zeroes it first).
+        const CliRun r = runCli({"run", "--simulate", "--seed", "7", "--profile", "short", "--units", "E1", "--db", db(), "--json",
+                                 "--sim-arg=--enable-delay-ms=1500", "--sim-arg=--keep-setpoint", kSimRate},
+                                240000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err + r.out.right(1500)));
+        const QJsonObject result = resultEvent(r.out);
+        QCOMPARE(result.value("status").toString(), QStringLiteral("passed"));
+        QVERIFY(result.value("table_stopped").toBool());
+        QVERIFY(!r.out.contains(QStringLiteral("did not enable")));
+    }
     void sigterm_abortsRecordsAndStopsTheSimulator()
     {
         QProcess p;

@@ -20,6 +20,15 @@
         QVERIFY2(r_.ok(), r_.ok() ? "" : r_.error().message().c_str());              \
     } while (0)
 
+// Starts a Bench's simulator and connects its driver; the message names why not.
+#define START(b)                                                                     \
+    do {                                                                             \
+        const imualign::devices::Status s_ = (b).start();                            \
+        QVERIFY2(s_.ok(), s_.ok() ? "" : s_.error().message().c_str());              \
+        const auto id_ = (b).table->connect();                                       \
+        QVERIFY2(id_.ok(), id_.ok() ? "" : id_.error().message().c_str());           \
+    } while (0)
+
 namespace imualign::test {
 
 // Data rows for a test that runs over both transports.

@@ -18,14 +18,6 @@ using namespace imualign;
 using namespace imualign::devices;
 using namespace imualign::test;
 
-#define START(b)                                                                     \
-    do {                                                                             \
-        const Status s_ = (b).start();                                               \
-        QVERIFY2(s_.ok(), s_.ok() ? "" : s_.error().message().c_str());              \
-        const auto id_ = (b).table->connect();                                       \
-        QVERIFY2(id_.ok(), id_.ok() ? "" : id_.error().message().c_str());           \
-    } while (0)
-
 namespace {
 
 SimOptions withPersonality(int enable_delay_ms, bool keep_setpoint)
