@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 #include <limits>
 
 namespace imualign {
@@ -188,16 +189,11 @@ void BinaryFrameDecoder::feed(std::span<const std::uint8_t> bytes, std::int64_t 
 
 TextLineDecoder::TextLineDecoder(const TextFormat &format) : format_(format) {}
 
-void TextLineDecoder::decodeLine(std::string_view line, std::int64_t host_time_ns, std::vector<ImuSample> &out)
+// Splits the comma-separated numbers of a line into v (at most kMaxTextFields);
+// false for anything that is not a finite number.
+bool TextLineDecoder::splitFields(std::string_view line, double *v, int &count)
 {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t'))
-        line.remove_suffix(1);
-    while (!line.empty() && (line.front() == ' ' || line.front() == '\t'))
-        line.remove_prefix(1);
-    if (line.empty() || line.front() == '#')
-        return;
-    double v[7];
-    int count = 0;
+    count = 0;
     std::size_t pos = 0;
     while (pos <= line.size()) {
         const std::size_t comma = line.find(',', pos);
@@ -206,40 +202,73 @@ void TextLineDecoder::decodeLine(std::string_view line, std::int64_t host_time_n
             field.remove_prefix(1);
         while (!field.empty() && field.back() == ' ')
             field.remove_suffix(1);
-        if (count == 7 || field.empty()) {
-            ++counters_.malformed_lines;
-            return;
-        }
+        if (count == kMaxTextFields || field.empty())
+            return false;
         const auto r = std::from_chars(field.data(), field.data() + field.size(), v[count]);
-        if (r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(v[count])) {
-            ++counters_.malformed_lines;
-            return;
-        }
+        if (r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(v[count]))
+            return false;
         ++count;
         if (comma == std::string_view::npos)
             break;
         pos = comma + 1;
     }
-    if (count != 3 && count != 6 && count != 7) {
+    return true;
+}
+
+void TextLineDecoder::decodeLine(std::string_view line, std::int64_t host_time_ns, std::vector<ImuSample> &out)
+{
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t'))
+        line.remove_suffix(1);
+    while (!line.empty() && (line.front() == ' ' || line.front() == '\t'))
+        line.remove_prefix(1);
+    if (line.empty() || line.front() == '#')
+        return;
+    double v[kMaxTextFields];
+    int count = 0;
+    const bool positional = format_.columns.empty();
+    if (!splitFields(line, v, count) || (positional && count != 3 && count != 6 && count != 7) ||
+        (!positional && count != int(format_.columns.size()))) {
         ++counters_.malformed_lines;
         return;
+    }
+    double gyro[3] = {}, accel[3] = {}, temp = 0;
+    bool have_accel = false;
+    if (positional) {
+        std::copy(v, v + 3, gyro);
+        have_accel = count >= 6;
+        if (have_accel)
+            std::copy(v + 3, v + 6, accel);
+        if (count == 7)
+            temp = v[6];
+    } else {
+        for (int k = 0; k < count; ++k) {
+            const auto c = int(format_.columns[std::size_t(k)]);
+            if (format_.columns[std::size_t(k)] == TextColumn::TempC)
+                temp = v[k];
+            else if (c >= int(TextColumn::Ax)) {
+                accel[c - int(TextColumn::Ax)] = v[k];
+                have_accel = true;
+            } else if (c >= int(TextColumn::Gx))
+                gyro[c - int(TextColumn::Gx)] = v[k];
+        }
     }
     ImuSample s;
     s.device_sequence = lines_;
     s.device_time_s = double(lines_) / format_.rate_hz;
     s.host_time_ns = host_time_ns;
     ++lines_;
-    const double g = format_.gyro_unit == TextFormat::GyroUnit::Rps ? 180.0 / M_PI : 1.0;
+    const double g = format_.gyro_unit == TextFormat::GyroUnit::Rps      ? 180.0 / M_PI
+                     : format_.gyro_unit == TextFormat::GyroUnit::Counts ? format_.gyro_scale_dps
+                                                                         : 1.0;
     const double a = format_.accel_unit == TextFormat::AccelUnit::Mps2 ? 1.0 / 9.80665 : 1.0;
     for (int i = 0; i < 3; ++i) {
-        s.gyro_dps[i] = v[i] * g;
+        s.gyro_dps[i] = gyro[i] * g;
         if (std::abs(s.gyro_dps[i]) >= format_.gyro_range_dps)
             s.status |= static_cast<std::uint16_t>(kStatusGyroSaturatedX << i);
-        if (count >= 6)
-            s.accel_g[i] = v[3 + i] * a;
+        if (have_accel)
+            s.accel_g[i] = accel[i] * a;
     }
-    if (count == 7)
-        s.temperature_c = v[6];
+    s.temperature_c = temp;
     if (s.saturated())
         ++counters_.saturated_samples;
     ++counters_.frames_ok;
@@ -263,6 +292,77 @@ void TextLineDecoder::feed(std::span<const std::uint8_t> bytes, std::int64_t hos
         ++counters_.malformed_lines;
         counters_.garbage_bytes += pending_.size();
         pending_.clear();
+    }
+}
+
+// ---- axis map ---------------------------------------------------------------
+
+Eigen::Vector3d AxisMap::toUnit(const Eigen::Vector3d &stream) const
+{
+    Eigen::Vector3d u;
+    for (int i = 0; i < 3; ++i)
+        u[i] = sign[std::size_t(i)] * stream[source[std::size_t(i)]];
+    return u;
+}
+
+Eigen::Vector3d AxisMap::toStream(const Eigen::Vector3d &unit) const
+{
+    Eigen::Vector3d s;
+    for (int i = 0; i < 3; ++i)
+        s[source[std::size_t(i)]] = sign[std::size_t(i)] * unit[i];
+    return s;
+}
+
+std::optional<AxisMap> parseAxisMap(std::string_view text)
+{
+    AxisMap m;
+    bool used[3] = {false, false, false};
+    int i = 0;
+    std::size_t pos = 0;
+    for (; i < 3; ++i) {
+        const std::size_t comma = text.find(',', pos);
+        std::string_view f = text.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
+        while (!f.empty() && f.front() == ' ')
+            f.remove_prefix(1);
+        while (!f.empty() && f.back() == ' ')
+            f.remove_suffix(1);
+        int sign = 1;
+        if (!f.empty() && (f.front() == '-' || f.front() == '+')) {
+            sign = f.front() == '-' ? -1 : 1;
+            f.remove_prefix(1);
+        }
+        if (f.size() != 1 || f[0] < 'x' || f[0] > 'z' || used[f[0] - 'x'])
+            return std::nullopt;
+        used[f[0] - 'x'] = true;
+        m.source[std::size_t(i)] = f[0] - 'x';
+        m.sign[std::size_t(i)] = sign;
+        if (comma == std::string_view::npos) {
+            ++i;
+            break;
+        }
+        pos = comma + 1;
+        if (i == 2)
+            return std::nullopt;  // a fourth field
+    }
+    if (i != 3)
+        return std::nullopt;
+    return m;
+}
+
+void applyAxisMap(const AxisMap &map, std::span<ImuSample> samples)
+{
+    if (map.identity())
+        return;
+    for (ImuSample &s : samples) {
+        s.gyro_dps = map.toUnit(s.gyro_dps);
+        s.accel_g = map.toUnit(s.accel_g);
+        // Saturation flags follow their axes.
+        const std::uint16_t sat = s.status & (kStatusGyroSaturatedX | kStatusGyroSaturatedY | kStatusGyroSaturatedZ);
+        std::uint16_t moved = 0;
+        for (int i = 0; i < 3; ++i)
+            if (sat & (kStatusGyroSaturatedX << map.source[std::size_t(i)]))
+                moved |= std::uint16_t(kStatusGyroSaturatedX << i);
+        s.status = std::uint16_t((s.status & ~sat) | moved);
     }
 }
 

@@ -222,12 +222,15 @@ RunReport RunEngine::run(const RunSetup &setup)
                     e.state = state_.load();
                     e.text = p.text;
                     e.fixture_axis_up = p.fixture_axis_up;
+                    e.window = int(i);
+                    e.windows = int(plan.size());
+                    e.step = w.step;
                     if (observer_)
                         observer_->onEvent(e);
                 }
                 record([&] { sink_.event("prompt", p.text); });
                 table_.setRunActive(true);
-                if (!op_.prompt(p))
+                if (!promptDraining(op_, imus_, p))  // the readers drop what arrives meanwhile
                     throw Aborted{"operator_abort", "aborted by the operator at the prompt: " + p.text};
                 checkAbort();
                 // The prompt may have lasted long: drop what arrived while the fixture was handled.

@@ -13,6 +13,7 @@ add_library(devices STATIC
   modbus_rate_table.cpp
   include/imualign/devices/modbus_rate_table.h
   station_config.cpp
+  slot_stream.cpp
   sim/sim_controller.cpp
   sim/sim_controller_registers.cpp
   sim/sim_imus.cpp

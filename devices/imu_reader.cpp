@@ -5,9 +5,17 @@
 #include <QThread>
 #include <QTimer>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 
 #include <poll.h>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 namespace imualign::devices {
 
@@ -20,6 +28,11 @@ std::int64_t monotonicNs()
 void SampleBuffer::push(std::vector<ImuSample> &batch)
 {
     std::lock_guard lock(mutex_);
+    if (draining_) {
+        drained_ += batch.size();
+        batch.clear();
+        return;
+    }
     const std::size_t room = capacity_ > held_.size() ? capacity_ - held_.size() : 0;
     const std::size_t n = std::min(room, batch.size());
     held_.insert(held_.end(), batch.begin(), batch.begin() + static_cast<std::ptrdiff_t>(n));
@@ -48,6 +61,51 @@ std::uint64_t SampleBuffer::overflowed() const
     return overflowed_;
 }
 
+void SampleBuffer::setDraining(bool on)
+{
+    std::lock_guard lock(mutex_);
+    draining_ = on;
+}
+
+std::uint64_t SampleBuffer::drained() const
+{
+    std::lock_guard lock(mutex_);
+    return drained_;
+}
+
+void applySlotStream(const SlotStream &stream, ImuPortSettings &s)
+{
+    s.decoder = stream.decoder;
+    s.scale = stream.scale;
+    s.text = stream.text;
+    s.axes = stream.axes;
+    s.rate_hz = stream.rate_hz;
+    if (stream.rate_hz > 0)
+        s.buffer_capacity = std::max(s.buffer_capacity, std::size_t(std::ceil(stream.rate_hz)));
+}
+
+namespace {
+
+// SCHED_FIFO (a modest 20 of 99), else nice -10, for the calling thread; the
+// first refusal in the process is reported once.
+void raiseThreadPriority()
+{
+    sched_param sp{};
+    sp.sched_priority = 20;
+    const int fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    if (fifo == 0)
+        return;
+    if (::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), -10) == 0)
+        return;
+    static std::atomic<bool> noted{false};
+    if (!noted.exchange(true))
+        qWarning("imualign: the IMU readers run at normal scheduling priority (SCHED_FIFO and nice -10 were refused: %s); "
+                 "on a loaded station PC grant CAP_SYS_NICE or an rtprio limit (docs/imu-streams.md)",
+                 std::strerror(fifo));
+}
+
+}  // namespace
+
 // Owns the port and the decoder; lives on the reader's worker thread.
 class PortWorker : public QObject {
     Q_OBJECT
@@ -58,6 +116,8 @@ public:
             decoder_ = std::make_unique<TextLineDecoder>(s.text);
         else
             decoder_ = std::make_unique<BinaryFrameDecoder>(s.scale);
+        if (s.rate_hz > 0)
+            rate_check_ = std::make_unique<StreamRateCheck>(s.rate_hz, s.decoder != QLatin1String("text"), 1.0, s.rate_tolerance);
     }
 
     ReaderStatus status() const
@@ -65,12 +125,15 @@ public:
         std::lock_guard lock(status_mutex_);
         ReaderStatus st = status_;
         st.overflowed = buffer_->overflowed();
+        st.drained = buffer_->drained();
         return st;
     }
 
 public slots:
     void open()
     {
+        if (settings_.raise_priority)
+            raiseThreadPriority();
         port_ = new QSerialPort(this);
         port_->setPortName(settings_.port_path);
         if (!port_->open(QIODevice::ReadOnly)) {
@@ -130,6 +193,9 @@ private slots:
         last_rx_ns_ = now;
         decoder_->feed(std::span(reinterpret_cast<const std::uint8_t *>(bytes.constData()), std::size_t(bytes.size())), now,
                        batch_);
+        applyAxisMap(settings_.axes, batch_);
+        if (!checkRate(now))
+            return;
         bool was_silent = false;
         {
             std::lock_guard lock(status_mutex_);
@@ -155,6 +221,36 @@ private slots:
         // Line-setting refusals on a pty are not fatal; losing the device is.
         if (e == QSerialPort::ResourceError || e == QSerialPort::DeviceNotFoundError || e == QSerialPort::PermissionError)
             reportVanished(port_->errorString());
+    }
+
+    // The declared rate against the measured one, while it is being measured:
+    // those samples are not passed on. false: the port was closed (a mismatch).
+    bool checkRate(std::int64_t now)
+    {
+        if (!rate_check_ || rate_check_->state() == StreamRateCheck::State::Ok)
+            return true;
+        const StreamRateCheck::State st = rate_check_->add(batch_, now);
+        std::lock_guard lock(status_mutex_);
+        if (st == StreamRateCheck::State::Measuring) {
+            status_.rate_check_samples += batch_.size();
+            batch_.clear();
+            return true;
+        }
+        status_.measured_rate_hz = rate_check_->measuredHz();
+        if (st == StreamRateCheck::State::Ok)
+            return true;
+        const double off = 100.0 * (rate_check_->measuredHz() / settings_.rate_hz - 1.0);
+        const QString e = QStringLiteral("IMU port '%1': the stream runs at %2 Hz, the station file declares rate_hz %3 Hz "
+                                         "(%4 %, more than %5 %): fix rate_hz or the IMU's output rate")
+                              .arg(settings_.port_path)
+                              .arg(rate_check_->measuredHz(), 0, 'f', 1)
+                              .arg(settings_.rate_hz, 0, 'g', 10)
+                              .arg(off, 0, 'f', 1)
+                              .arg(100.0 * settings_.rate_tolerance, 0, 'g', 3);
+        status_.error = e;
+        batch_.clear();
+        QMetaObject::invokeMethod(this, [this, e] { close(); emit failed(e); }, Qt::QueuedConnection);
+        return false;
     }
 
     void reportVanished(const QString &why)
@@ -211,6 +307,7 @@ private:
     ImuPortSettings settings_;
     std::shared_ptr<SampleBuffer> buffer_;
     std::unique_ptr<FrameDecoder> decoder_;
+    std::unique_ptr<StreamRateCheck> rate_check_;
     QSerialPort *port_ = nullptr;
     QTimer *watchdog_ = nullptr;
     std::vector<ImuSample> batch_;

@@ -102,6 +102,12 @@ UnitHealth ReaderSamplePort::health(int unit) const
     return h;
 }
 
+void ReaderSamplePort::setDraining(bool on)
+{
+    for (ImuReader *r : readers_)
+        r->buffer().setDraining(on);
+}
+
 void ReaderSamplePort::record(int unit, RecordingWriter *writer)
 {
     std::lock_guard lock(mutex_);

@@ -179,12 +179,16 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
                 const std::string where = "fixture.slots[" + std::to_string(k) + "]";
                 if (!arr[k].isObject())
                     throw ConfigError("'" + where + "' must be an object");
-                const Reader sr(arr[k].toObject(), where, {"port", "decoder", "baud", "fixture_R_unit", "comment"});
+                std::set<QString> slot_keys{"port", "baud", "fixture_R_unit", "comment"};
+                slot_keys.insert(slotStreamKeys().begin(), slotStreamKeys().end());
+                const Reader sr(arr[k].toObject(), where, slot_keys);
                 FixtureSlot slot;
                 slot.port = QString::fromStdString(sr.nonEmpty("port"));
-                slot.decoder = QString::fromStdString(sr.text("decoder", "binary"));
-                if (slot.decoder != QLatin1String("binary") && slot.decoder != QLatin1String("text"))
-                    throw ConfigError("'" + where + ".decoder' must be \"binary\" or \"text\"");
+                SlotStreamResult stream = parseSlotStream(arr[k].toObject(), where);  // decoder, rate, units, axes, columns
+                if (!stream.error.empty())
+                    throw ConfigError(stream.error);
+                slot.stream = stream.stream;
+                slot.decoder = slot.stream.decoder;
                 slot.baud = int(sr.number("baud", 921600, 50, 20000000, false, true));
                 const QJsonValue rv = arr[k].toObject().value(QLatin1String("fixture_R_unit"));
                 if (!rv.isUndefined()) {

@@ -88,7 +88,7 @@ int runRecord(const QStringList &args)
     for (std::size_t k = 0; k < slots_cfg.size(); ++k) {
         ImuPortSettings s;
         s.port_path = slots_cfg[k].port;
-        s.decoder = slots_cfg[k].decoder;
+        applySlotStream(slots_cfg[k].stream, s);  // decoder, rate, units, axes
         s.baud = slots_cfg[k].baud;
         units[k].reader = std::make_unique<ImuReader>(s);
         ImuReader *r = units[k].reader.get();

@@ -15,6 +15,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -33,6 +34,67 @@ void onSignal(int sig)
 {
     const char b = char(sig);
     [[maybe_unused]] const auto n = ::write(g_pipe[1], &b, 1);
+}
+
+// A mount prompt for a driver: the axis to point up and where in the profile
+// it is. "step" counts from 1 for people; "step_index" is the 0-based index
+// into the profile's steps that the data uses (each window's "step"); "window"
+// counts from 1 like the progress events.
+QJsonObject promptJson(const EngineEvent &e)
+{
+    QJsonObject o{{"event", "prompt"}, {"text", QString::fromStdString(e.text)}};
+    if (!e.fixture_axis_up.empty())
+        o["fixture_axis_up"] = QString::fromStdString(e.fixture_axis_up);
+    if (e.step >= 0) {
+        o["step"] = e.step + 1;
+        o["step_index"] = e.step;
+    }
+    if (e.window >= 0) {
+        o["window"] = e.window + 1;
+        o["windows"] = e.windows;
+    }
+    return o;
+}
+
+// Every unit of the run: the judged ones in full; when the run ended before
+// judging, each unit with its reason (its own failure, or why the run ended).
+QJsonArray unitsJson(const RunReport &report, const ProfileLimits &limits)
+{
+    QJsonArray units;
+    for (const UnitRunData &d : report.data) {
+        const auto judged = std::find_if(report.units.begin(), report.units.end(), [&](const UnitAnalysis &a) { return a.slot == d.slot; });
+        if (judged != report.units.end()) {
+            units.append(unitToJson(*judged, limits));
+            continue;
+        }
+        const std::string why = !d.failure.empty() ? d.failure : "the run ended before this unit was judged: " + report.message;
+        units.append(QJsonObject{{"slot", d.slot},
+                                 {"serial", QString::fromStdString(d.serial)},
+                                 {"verdict", d.failure.empty() ? "not_judged" : "fail"},
+                                 {"reasons", QJsonArray{QString::fromStdString(why)}},
+                                 {"has_matrix", false}});
+    }
+    return units;
+}
+
+// What each unit's stream delivered and what was dropped on purpose: samples
+// that arrived while the run waited at a prompt, and those the station lost
+// because it read too slowly (its buffer overflowed; 0 on a healthy station).
+QJsonArray streamsJson(const std::vector<devices::ReaderStatus> &status)
+{
+    QJsonArray out;
+    for (std::size_t k = 0; k < status.size(); ++k) {
+        const devices::ReaderStatus &s = status[k];
+        QJsonObject o{{"slot", int(k)},
+                      {"frames_ok", double(s.counters.frames_ok)},
+                      {"dropped_frames", double(s.counters.dropped_frames)},
+                      {"samples_drained_in_prompts", double(s.drained)},
+                      {"samples_lost", double(s.overflowed)}};
+        if (s.measured_rate_hz > 0)
+            o["measured_rate_hz"] = s.measured_rate_hz;
+        out.append(o);
+    }
+    return out;
 }
 
 // Prints the engine's events: progress lines, or a JSON event stream.
@@ -56,7 +118,7 @@ public:
                 o = {{"event", "unit_failed"}, {"slot", e.slot}, {"text", QString::fromStdString(e.text)}};
                 break;
             case EngineEvent::Kind::Fault: o = {{"event", "fault"}, {"text", QString::fromStdString(e.text)}}; break;
-            case EngineEvent::Kind::Prompt: o = {{"event", "prompt"}, {"text", QString::fromStdString(e.text)}}; break;
+            case EngineEvent::Kind::Prompt: o = promptJson(e); break;
             }
             o["t_s"] = t0_ns_ ? double(devices::monotonicNs() - t0_ns_) * 1e-9 : 0.0;
             line(o);
@@ -232,9 +294,7 @@ int runRun(const QStringList &args)
                            : report.status == RunStatus::Failed ? QStringLiteral("failed")
                                                                 : QStringLiteral("aborted");
     if (p.json()) {
-        QJsonArray units;
-        for (const UnitAnalysis &a : report.units)
-            units.append(unitToJson(a, profile.limits));
+        const QJsonArray units = unitsJson(report, profile.limits);
         QJsonArray codes;
         for (const std::string &c : report.failure_codes)
             codes.append(QString::fromStdString(c));
@@ -248,7 +308,8 @@ int runRun(const QStringList &args)
                                   {"physical_minimum_s", report.physical_minimum_s},
                                   {"database", db_path},
                                   {"recordings", session.recordingsDir()},
-                                  {"units", units}});
+                                  {"units", units},
+                                  {"streams", streamsJson(session.unitStatus())}});
     } else {
         QString t = QStringLiteral("\nRun %1: %2").arg(QString::fromStdString(report.run_id).isEmpty() ? QStringLiteral("(not recorded)") : QString::fromStdString(report.run_id), status.toUpper());
         if (!report.message.empty())
@@ -259,6 +320,17 @@ int runRun(const QStringList &args)
         t += QStringLiteral("\ndatabase %1; recordings %2\n\n").arg(db_path, session.recordingsDir());
         for (const UnitAnalysis &a : report.units)
             t += unitTable(a, profile.limits) + QLatin1Char('\n');
+        if (report.units.size() < report.data.size())  // the run ended early: every unit's reason
+            for (const QJsonValue &u : unitsJson(report, profile.limits))
+                if (u[QStringLiteral("verdict")].toString() != QLatin1String("pass") && !u[QStringLiteral("has_matrix")].toBool())
+                    t += QStringLiteral("slot %1 (%2): %3\n").arg(u[QStringLiteral("slot")].toInt()).arg(u[QStringLiteral("serial")].toString(),
+                                                                      u[QStringLiteral("reasons")][0].toString());
+        for (const QJsonValue &st : streamsJson(session.unitStatus()))
+            t += QStringLiteral("stream slot %1: %2 frames, %3 samples drained during prompts, %4 lost\n")
+                     .arg(st[QStringLiteral("slot")].toInt())
+                     .arg(qint64(st[QStringLiteral("frames_ok")].toDouble()))
+                     .arg(qint64(st[QStringLiteral("samples_drained_in_prompts")].toDouble()))
+                     .arg(qint64(st[QStringLiteral("samples_lost")].toDouble()));
         printText(t);
     }
     if (!report.table_stopped) {

@@ -39,6 +39,44 @@ int usage(const QString &message)
     return 2;
 }
 
+// The IMU stream's shape, as a real IMU might send it: text lines or the
+// binary frame, the gyro unit of text lines, the axes as they go out.
+void addImuStreamOptions(QCommandLineParser &p)
+{
+    p.addOption(QCommandLineOption(QStringLiteral("imu-format"),
+                                   QStringLiteral("What the IMUs send: binary (the station's frame, default) or text (lines gx,gy,gz,ax,ay,az,temp_c)."),
+                                   QStringLiteral("binary|text")));
+    p.addOption(QCommandLineOption(QStringLiteral("imu-gyro-unit"), QStringLiteral("Gyro unit of text lines: dps (default) or rad_s."),
+                                   QStringLiteral("dps|rad_s")));
+    p.addOption(QCommandLineOption(QStringLiteral("imu-axes"),
+                                   QStringLiteral("Axes as sent, in the form of a station slot's \"axes\" (the unit's x, y, z in terms of the "
+                                                  "sent columns, e.g. -y,x,z): a slot with the same string recovers the unit frame (default x,y,z)."),
+                                   QStringLiteral("map")));
+}
+
+// Empty, or what is wrong with the stream options.
+QString readImuStreamOptions(const QCommandLineParser &p, SimImuOptions &io)
+{
+    const QString format = p.value(QStringLiteral("imu-format"));
+    if (!format.isEmpty() && format != QLatin1String("binary") && format != QLatin1String("text"))
+        return QStringLiteral("--imu-format: '%1' must be binary or text").arg(format);
+    io.format = format == QLatin1String("text") ? SimImuOptions::Format::Text : SimImuOptions::Format::Binary;
+    const QString unit = p.value(QStringLiteral("imu-gyro-unit"));
+    if (!unit.isEmpty() && unit != QLatin1String("dps") && unit != QLatin1String("rad_s"))
+        return QStringLiteral("--imu-gyro-unit: '%1' must be dps or rad_s").arg(unit);
+    if (!unit.isEmpty() && io.format != SimImuOptions::Format::Text)
+        return QStringLiteral("--imu-gyro-unit needs --imu-format text");
+    io.text_rad_s = unit == QLatin1String("rad_s");
+    if (p.isSet(QStringLiteral("imu-axes"))) {
+        const auto m = imualign::parseAxisMap(p.value(QStringLiteral("imu-axes")).toStdString());
+        if (!m)
+            return QStringLiteral("--imu-axes: '%1' must name x, y and z once each, with optional signs, e.g. -y,x,z")
+                .arg(p.value(QStringLiteral("imu-axes")));
+        io.stream_axes = *m;
+    }
+    return {};
+}
+
 }  // namespace
 
 int main(int argc, char *argv[])
@@ -99,6 +137,7 @@ int main(int argc, char *argv[])
     opt("imu-stop", "Fault: IMU UNIT stops streaming after S seconds.", "unit:s");
     opt("imu-unplug", "Fault: IMU UNIT is unplugged (pty closed) after S seconds.", "unit:s");
     opt("imu-misalign", "IMU UNIT's misalignments are drawn up to DEG instead of 1 deg (an out-of-spec unit).", "unit:deg");
+    addImuStreamOptions(p);
     p.process(app);
 
     SimOptions o;
@@ -172,6 +211,8 @@ int main(int argc, char *argv[])
             return usage(QStringLiteral("--imu-ports: '%1' is not a directory").arg(QString::fromStdString(io.dir)));
         io.units = int(number("units", 1, 1, 16, &bad));
         io.rate_hz = number("imu-rate-hz", 2460, 1, 100000, &bad);
+        if (const QString e = readImuStreamOptions(p, io); !e.isEmpty())
+            return usage(e);
         io.seed = std::uint64_t(number("imu-seed", 1, 0, 1e15, &bad));
         io.noise.arw_deg_per_rt_h = number("arw", io.noise.arw_deg_per_rt_h, 0, 1e3, &bad);
         io.noise.bias_instability_dph = number("bias-instability", io.noise.bias_instability_dph, 0, 1e5, &bad);

@@ -209,6 +209,7 @@ QString StationSession::open(RunObserver *observer, OperatorPort *manual_operato
         for (qsizetype k = 0; k < serials.size(); ++k) {
             cfg.fixture_slots[std::size_t(k)].port = p->sim.imuPorts()[std::size_t(k)];
             cfg.fixture_slots[std::size_t(k)].decoder = QStringLiteral("binary");
+            cfg.fixture_slots[std::size_t(k)].stream = SlotStream{};  // the simulator's binary frames
         }
     }
     p->table = std::make_unique<ModbusRateTable>(cfg.table);
@@ -216,7 +217,7 @@ QString StationSession::open(RunObserver *observer, OperatorPort *manual_operato
     for (qsizetype k = 0; k < serials.size(); ++k) {
         ImuPortSettings s;
         s.port_path = cfg.fixture_slots[std::size_t(k)].port;
-        s.decoder = cfg.fixture_slots[std::size_t(k)].decoder;
+        applySlotStream(cfg.fixture_slots[std::size_t(k)].stream, s);  // decoder, rate, units, axes
         s.baud = cfg.fixture_slots[std::size_t(k)].baud;
         p->readers.push_back(std::make_unique<ImuReader>(s));
         reader_ptrs.push_back(p->readers.back().get());

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -70,6 +71,59 @@ struct SimImuFarm::Impl {
     std::atomic<bool> running{false};
     std::mt19937_64 fault_rng;
 
+    // One sample as the unit sends it: the binary frame, or a text line.
+    std::vector<std::uint8_t> encodeSample(const ImuModel &model, const FrameFields &fields) const
+    {
+        if (o.format == SimImuOptions::Format::Binary) {
+            const auto f = encodeFrame(fields);
+            return {f.begin(), f.end()};
+        }
+        const FrameScale scale;
+        Eigen::Vector3d gyro = o.stream_axes.toStream(model.lastOutputDps()), accel;
+        for (int i = 0; i < 3; ++i)
+            accel[i] = fields.accel[std::size_t(i)] * scale.accel_lsb_g;
+        accel = o.stream_axes.toStream(accel);
+        if (o.text_rad_s)
+            gyro *= M_PI / 180.0;
+        char line[192];
+        const int n = std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.6f,%.6f,%.6f,%.2f\n", gyro[0], gyro[1], gyro[2],
+                                    accel[0], accel[1], accel[2], fields.temperature_centi_c * 0.01);
+        return {line, line + std::max(0, std::min(n, int(sizeof line) - 1))};
+    }
+
+    // A byte of the sample flipped (binary: the CRC catches it; text: the line
+    // no longer parses).
+    void corrupt(std::vector<std::uint8_t> &frame)
+    {
+        if (o.format == SimImuOptions::Format::Binary)
+            frame[10 + fault_rng() % 28] ^= std::uint8_t(1u << (fault_rng() % 8));
+        else
+            frame[fault_rng() % (frame.size() - 1)] = 'x';
+    }
+
+    // Text lines the pty could not take beyond `limit` bytes: the oldest whole
+    // lines are lost (the start of a line the pty already has is kept whole).
+    static std::uint64_t trimTextBacklog(Unit &u, std::size_t limit)
+    {
+        if (u.backlog.size() <= limit)
+            return 0;
+        auto from = std::find(u.backlog.begin(), u.backlog.end(), std::uint8_t('\n'));
+        if (from == u.backlog.end())
+            return 0;
+        ++from;
+        auto to = from;
+        std::uint64_t lines = 0;
+        while (to != u.backlog.end() && std::size_t(u.backlog.end() - to) > limit) {
+            to = std::find(to, u.backlog.end(), std::uint8_t('\n'));
+            if (to == u.backlog.end())
+                break;
+            ++to;
+            ++lines;
+        }
+        u.backlog.erase(from, to);
+        return lines;
+    }
+
     void stream()
     {
         using clock = std::chrono::steady_clock;
@@ -109,9 +163,9 @@ struct SimImuFarm::Impl {
                         ++trailing;
                         continue;
                     }
-                    auto frame = encodeFrame(fields);
+                    std::vector<std::uint8_t> frame = encodeSample(*u.model, fields);
                     if (o.corrupt_frame_rate > 0 && u01(fault_rng) < o.corrupt_frame_rate) {
-                        frame[10 + fault_rng() % 28] ^= std::uint8_t(1u << (fault_rng() % 8));
+                        corrupt(frame);
                         ++delta.frames_corrupted;
                         ++trailing;
                     } else {
@@ -132,7 +186,11 @@ struct SimImuFarm::Impl {
                     u.bytes_out += written;
                 }
                 const auto limit = std::size_t(std::max(0.0, o.backlog_s) * o.rate_hz) * kFrameBytes;
-                if (u.backlog.size() > limit) {
+                if (o.format == SimImuOptions::Format::Text) {
+                    delta.frames_unread += trimTextBacklog(u, limit * 2);  // a text line is about twice a frame
+                    if (delta.frames_unread)
+                        trailing = 0;
+                } else if (u.backlog.size() > limit) {
                     // Keep the rest of a frame the pty already has the start of.
                     const std::size_t pos = std::size_t(u.bytes_out % kFrameBytes);
                     const std::size_t keep = std::min(u.backlog.size(), pos ? kFrameBytes - pos : 0);

@@ -1,7 +1,17 @@
 // End to end: N simulated IMUs (imualign-sim, a separate process) stream over
 // ptys to the station's serial readers in this process.
 //
-//   build/bin/bench_imu_stream [--units 16] [--seconds 60] [--rate-hz 2460]
+//   build/bin/bench_imu_stream [--units 16] [--seconds 60] [--rate-hz 2460] [--load 0]
+//
+// The figures of issue 15 (say `uptime` with each; the machine may be shared):
+//   build/bin/bench_imu_stream --units 16 --rate-hz 2460 --seconds 60            # idle
+//   build/bin/bench_imu_stream --units 16 --rate-hz 2460 --seconds 60 --load 2   # + two busy loops
+//
+// --load N starts N CPU-bound processes beside it (busy loops at normal
+// priority: load about N + 2 on 2 cores). The simulator runs at high priority
+// (chrt --fifo 30 where permitted, else nice -n -15; the line "simulator
+// priority:" says which) so the frames counted as lost are the reader's, not a
+// starved simulator's. The readers raise their own priority (docs/imu-streams.md).
 //
 // Reports frames received and dropped per unit (goal: zero dropped) and the
 // CPU the reading side used (this process: readers, decoders, buffers, a
@@ -16,6 +26,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <vector>
@@ -33,6 +44,29 @@ double cpuSeconds()
     return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
+// Starts the simulator at real-time priority, else at nice -15, else as it is.
+const char *startHighPriority(QProcess &sim, const QString &exe, const QStringList &args)
+{
+    struct Try {
+        const char *how;
+        QString program;
+        QStringList prefix;
+    };
+    const Try tries[] = {{"SCHED_FIFO 30 (chrt)", QStringLiteral("chrt"), {"--fifo", "30", exe}},
+                         {"nice -15", QStringLiteral("nice"), {"-n", "-15", exe}}};
+    for (const Try &t : tries) {
+        // chrt/nice fail at once when not permitted; a started simulator prints its ports.
+        QProcess probe;
+        probe.start(t.program, t.prefix.mid(0, t.prefix.size() - 1) + QStringList{"true"});
+        if (!probe.waitForFinished(5000) || probe.exitStatus() != QProcess::NormalExit || probe.exitCode() != 0)
+            continue;
+        sim.start(t.program, t.prefix + args);
+        return t.how;
+    }
+    sim.start(exe, args);
+    return "normal (chrt and nice -15 were refused)";
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -40,6 +74,7 @@ int main(int argc, char **argv)
     QCoreApplication app(argc, argv);
     int units = 16;
     double seconds = 60, rate = 2460;
+    int load = 0;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--units"))
             units = std::atoi(argv[i + 1]);
@@ -47,6 +82,8 @@ int main(int argc, char **argv)
             seconds = std::atof(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--rate-hz"))
             rate = std::atof(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "--load"))
+            load = std::atoi(argv[i + 1]);
         else {
             std::fprintf(stderr, "bench_imu_stream: unknown option %s\n", argv[i]);
             return 2;
@@ -55,8 +92,15 @@ int main(int argc, char **argv)
     QTemporaryDir dir;
     QProcess sim;
     sim.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    sim.start(QDir(QCoreApplication::applicationDirPath()).filePath("imualign-sim"),
-              {"--imu-ports", dir.path(), "--units", QString::number(units), "--imu-rate-hz", QString::number(rate)});
+    const QString sim_exe = QDir(QCoreApplication::applicationDirPath()).filePath("imualign-sim");
+    const QStringList sim_args{"--imu-ports", dir.path(), "--units", QString::number(units), "--imu-rate-hz", QString::number(rate)};
+    const char *priority = startHighPriority(sim, sim_exe, sim_args);
+    std::printf("simulator priority: %s\n", priority);
+    std::vector<std::unique_ptr<QProcess>> hogs;
+    for (int k = 0; k < load; ++k) {
+        hogs.push_back(std::make_unique<QProcess>());
+        hogs.back()->start(QStringLiteral("/bin/sh"), {"-c", "while :; do :; done"});
+    }
     int announced = 0;
     QElapsedTimer wait;
     wait.start();
@@ -109,7 +153,15 @@ int main(int argc, char **argv)
     }
     sim.terminate();
     sim.waitForFinished(5000);
-    std::printf("bench_imu_stream: %d units at %.0f Hz for %.1f s over ptys\n", units, rate, wall_s);
+    for (auto &h : hogs) {
+        h->kill();
+        h->waitForFinished(2000);
+    }
+    double loadavg[3] = {};
+    getloadavg(loadavg, 3);
+    std::printf("bench_imu_stream: %d units at %.0f Hz for %.1f s over ptys, %d CPU-bound processes beside it, "
+                "load average %.2f %.2f %.2f\n",
+                units, rate, wall_s, load, loadavg[0], loadavg[1], loadavg[2]);
     std::printf("frames received %llu (%.0f per unit per s, expected %.0f), dropped or corrupt %llu, buffer overflow %llu\n",
                 (unsigned long long)frames, frames / wall_s / units, rate, (unsigned long long)dropped,
                 (unsigned long long)overflow);

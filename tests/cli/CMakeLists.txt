@@ -35,3 +35,10 @@ add_dependencies(tst_cli_report imualign imualign-sim)
 imualign_add_qtest(tst_cli_db_user SOURCES tst_cli_db_user.cpp LIBS imualign::db Qt6::Sql LABELS integration)
 target_compile_definitions(tst_cli_db_user PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_cli_db_user imualign)
+
+# A human-paced operator at a real station (issue 15): 120 s at a prompt, the
+# JSON prompt events, an early end's units, a text IMU off its declared rate.
+imualign_add_qtest(tst_cli_prompt SOURCES tst_cli_prompt.cpp LIBS imualign::devices LABELS integration TIMEOUT 600 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_cli_prompt PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>" IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
+  IMUALIGN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+add_dependencies(tst_cli_prompt imualign imualign-sim)

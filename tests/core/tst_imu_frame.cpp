@@ -257,6 +257,61 @@ private slots:
         QCOMPARE(out.size(), size_t(1));  // the held line completes
     }
 
+    void textColumns_countsAndOrderAsDeclared()
+    {
+        TextFormat f;
+        f.rate_hz = 1000;
+        f.gyro_unit = TextFormat::GyroUnit::Counts;
+        f.gyro_scale_dps = 0.01;
+        f.columns = {TextColumn::Skip, TextColumn::Gz, TextColumn::Gx, TextColumn::Gy, TextColumn::TempC};
+        TextLineDecoder d(f);
+        const std::string text = "12.5,300,100,-200,31.25\n"   // time stamp skipped, gyro z first
+                                 "12.6,1,2,3\n";               // four fields where five are declared
+        std::vector<ImuSample> out;
+        d.feed(std::span(reinterpret_cast<const std::uint8_t *>(text.data()), text.size()), 1, out);
+        QCOMPARE(out.size(), size_t(1));
+        QCOMPARE(out[0].gyro_dps, Eigen::Vector3d(1.0, -2.0, 3.0));
+        QCOMPARE(out[0].temperature_c, 31.25);
+        QCOMPARE(out[0].accel_g, Eigen::Vector3d::Zero().eval());
+        QCOMPARE(d.counters().malformed_lines, std::uint64_t(1));
+    }
+
+    void axisMap_parsesAppliesAndInverts_data()
+    {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<bool>("valid");
+        QTest::newRow("identity") << "x,y,z" << true;
+        QTest::newRow("swap negate") << "-y,x,z" << true;
+        QTest::newRow("signs spaces") << " +z, -x ,y" << true;
+        QTest::newRow("repeat") << "x,x,z" << false;
+        QTest::newRow("two") << "x,y" << false;
+        QTest::newRow("four") << "x,y,z,x" << false;
+        QTest::newRow("w") << "x,y,w" << false;
+        QTest::newRow("empty") << "" << false;
+        QTest::newRow("double sign") << "--x,y,z" << false;
+    }
+    void axisMap_parsesAppliesAndInverts()
+    {
+        QFETCH(QString, text);
+        QFETCH(bool, valid);
+        const std::optional<AxisMap> m = parseAxisMap(text.toStdString());
+        QCOMPARE(m.has_value(), valid);
+        if (!m)
+            return;
+        const Eigen::Vector3d unit(1, 2, 3);
+        QCOMPARE(m->toUnit(m->toStream(unit)), unit);
+        if (text == QLatin1String("-y,x,z")) {
+            QCOMPARE(m->toUnit(Eigen::Vector3d(10, 20, 30)), Eigen::Vector3d(-20, 10, 30));
+            ImuSample s;
+            s.gyro_dps = Eigen::Vector3d(10, 20, 30);
+            s.status = kStatusGyroSaturatedY;  // the stream's y saturated: the unit's x
+            std::vector<ImuSample> v{s};
+            applyAxisMap(*m, v);
+            QCOMPARE(v[0].gyro_dps, Eigen::Vector3d(-20, 10, 30));
+            QCOMPARE(v[0].status, kStatusGyroSaturatedX);
+        }
+    }
+
     void decoderFactory_knowsTheFormats()
     {
         QVERIFY(makeDecoder("binary"));

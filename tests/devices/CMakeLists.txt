@@ -17,3 +17,5 @@ imualign_add_qtest(tst_sim_app SOURCES tst_sim_app.cpp table_test_support.h
 target_compile_definitions(tst_sim_app PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>")
 add_dependencies(tst_sim_app imualign-sim)
 imualign_add_qtest(tst_sim_imus SOURCES tst_sim_imus.cpp LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+imualign_add_qtest(tst_slot_stream SOURCES tst_slot_stream.cpp LIBS imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_slot_stream PRIVATE ${res_def})

@@ -24,8 +24,10 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace imualign {
@@ -128,15 +130,39 @@ private:
     std::uint64_t time_base_us_ = 0;
 };
 
-// "gx,gy,gz[,ax,ay,az[,temp]]" per line at a declared rate; gyro in deg/s or
-// rad/s, accel in g or m/s^2, temperature in degC. Blank lines and lines
-// starting with '#' are skipped; other non-numeric lines count as malformed.
+// One text field's meaning (TextFormat::columns).
+enum class TextColumn { Skip, Gx, Gy, Gz, Ax, Ay, Az, TempC };
+
+// Text lines at a declared rate. Without columns: "gx,gy,gz[,ax,ay,az[,temp]]"
+// (3, 6 or 7 fields). With columns: exactly that many comma-separated fields,
+// each read as the column says (gx, gy and gz required, accel all or none).
+// Gyro in deg/s, rad/s, or raw counts times gyro_scale_dps; accel in g or m/s^2,
+// temperature in degC. Blank lines and lines starting with '#' are skipped;
+// other non-numeric lines, and lines with the wrong field count, count as malformed.
 struct TextFormat {
-    enum class GyroUnit { Dps, Rps } gyro_unit = GyroUnit::Dps;
+    enum class GyroUnit { Dps, Rps, Counts } gyro_unit = GyroUnit::Dps;
     enum class AccelUnit { G, Mps2 } accel_unit = AccelUnit::G;
+    double gyro_scale_dps = 1.0;         // deg/s per count (GyroUnit::Counts only)
     double rate_hz = 2460.0;             // device time = line index / rate
     double gyro_range_dps = 450.0;       // |value| at or above this counts as saturated
+    std::vector<TextColumn> columns;     // empty: the positional default above
 };
+
+// A signed permutation from the stream's axes to the unit's: unit axis i is
+// sign[i] * stream axis source[i]. Written as the unit's x, y, z in terms of the
+// stream's: "-y,x,z" means unit x = -stream y, unit y = stream x, unit z = stream z.
+struct AxisMap {
+    std::array<int, 3> source{0, 1, 2};
+    std::array<int, 3> sign{1, 1, 1};
+    bool identity() const { return source == std::array<int, 3>{0, 1, 2} && sign == std::array<int, 3>{1, 1, 1}; }
+    Eigen::Vector3d toUnit(const Eigen::Vector3d &stream) const;
+    Eigen::Vector3d toStream(const Eigen::Vector3d &unit) const;  // the inverse (what a device sends)
+};
+// "x,y,z", "-y,x,z", "+z,-x,y" ...: each of x, y, z exactly once, optional sign;
+// empty optional otherwise.
+std::optional<AxisMap> parseAxisMap(std::string_view text);
+// Gyro and accel of each sample into the unit frame.
+void applyAxisMap(const AxisMap &map, std::span<ImuSample> samples);
 
 class TextLineDecoder final : public FrameDecoder {
 public:
@@ -145,6 +171,7 @@ public:
 
 private:
     void decodeLine(std::string_view line, std::int64_t host_time_ns, std::vector<ImuSample> &out);
+    bool splitFields(std::string_view line, double *v, int &count);
     TextFormat format_;
     std::string pending_;
     std::uint64_t lines_ = 0;
@@ -152,6 +179,8 @@ private:
 
 // "binary" (with the default scale) or "text" (with the default format);
 // nullptr for an unknown name.
+inline constexpr int kMaxTextFields = 32;
+
 std::unique_ptr<FrameDecoder> makeDecoder(const std::string &name);
 
 }  // namespace imualign

@@ -67,8 +67,9 @@ struct EngineEvent {
     RunState state = RunState::Idle;
     std::string text;
     int slot = -1;
-    int window = -1;
+    int window = -1;              // Progress, Prompt: 0-based index into the expanded plan
     int windows = 0;
+    int step = -1;                // Prompt: 0-based index into Profile::steps (WindowStats::step)
     double time_left_s = 0;
     std::string fixture_axis_up;  // Prompt of a mount: the fixture axis to point up ("+x" ... "-z"), else empty
 };

@@ -76,6 +76,11 @@ public:
     // Appends every sample received from `unit` since the last call.
     virtual void take(int unit, std::vector<ImuSample> &out) = 0;
     virtual UnitHealth health(int unit) const = 0;
+    // While on (the run waits for the operator), what arrives is counted and
+    // dropped instead of held for take(): a prompt of any length fills no
+    // buffer and leaves nothing for the next window. The default holds
+    // nothing in the first place (a simulated source that waits with the run).
+    virtual void setDraining(bool on) { (void)on; }
 };
 
 class ClockPort {
@@ -100,5 +105,17 @@ public:
     // true: done, continue; false: the operator aborts the run.
     virtual bool prompt(const OperatorPrompt &prompt) = 0;
 };
+
+// Asks the operator while the sample port drains (setDraining), on every way
+// out of the prompt.
+inline bool promptDraining(OperatorPort &op, SamplePort &samples, const OperatorPrompt &prompt)
+{
+    struct Drain {
+        SamplePort &s;
+        explicit Drain(SamplePort &p) : s(p) { s.setDraining(true); }
+        ~Drain() { s.setDraining(false); }
+    } drain(samples);
+    return op.prompt(prompt);
+}
 
 }  // namespace imualign

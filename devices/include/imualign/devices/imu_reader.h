@@ -9,6 +9,7 @@
 // status() and buffer() are safe from any thread.
 
 #include "imualign/core/imu_frame.h"
+#include "imualign/devices/slot_stream.h"
 
 #include <QObject>
 #include <QString>
@@ -30,9 +31,21 @@ struct ImuPortSettings {
     QString decoder = QStringLiteral("binary");  // "binary" or "text"
     FrameScale scale;                  // binary frames
     TextFormat text;                   // text lines
+    AxisMap axes;                      // stream axes -> unit axes, applied to every sample
+    // Declared output rate; > 0: the first second of samples measures the
+    // stream's rate and is not passed on; a rate off by more than
+    // rate_tolerance closes the port with an error naming both rates.
+    double rate_hz = 0;
+    double rate_tolerance = 0.02;
     int silence_timeout_ms = 500;      // no bytes this long: silent
-    std::size_t buffer_capacity = 65536;  // samples held for the consumer
+    std::size_t buffer_capacity = 65536;  // samples held for the consumer (at least one second at rate_hz)
+    // Read at raised scheduling priority (SCHED_FIFO, else nice -10) where the
+    // system permits; a one-time warning says so where it does not.
+    bool raise_priority = true;
 };
+
+// A slot's declared stream (the station file) into a reader's settings.
+void applySlotStream(const SlotStream &stream, ImuPortSettings &settings);
 
 // Bounded queue of samples between the reader thread and one consumer.
 class SampleBuffer {
@@ -44,17 +57,27 @@ public:
     std::vector<ImuSample> take();
     std::size_t size() const;
     std::uint64_t overflowed() const;
+    // While draining (an operator prompt), pushed samples are counted in
+    // drained() and dropped instead of held: a prompt of any length never
+    // fills the buffer, and nothing from it reaches the next window.
+    void setDraining(bool on);
+    std::uint64_t drained() const;
 
 private:
     mutable std::mutex mutex_;
     std::vector<ImuSample> held_;
     std::size_t capacity_;
     std::uint64_t overflowed_ = 0;
+    std::uint64_t drained_ = 0;
+    bool draining_ = false;
 };
 
 struct ReaderStatus {
     DecodeCounters counters;
     std::uint64_t overflowed = 0;
+    std::uint64_t drained = 0;         // dropped while draining (prompts)
+    std::uint64_t rate_check_samples = 0;  // used to measure the rate at start, not passed on
+    double measured_rate_hz = 0;       // once the rate check has decided (0 before, or without one)
     bool open = false;
     bool silent = false;
     bool vanished = false;

@@ -56,6 +56,14 @@ struct SimImuOptions {
     // a simulator starved by a loaded machine from losing frames a real device
     // would not, while a reader that stops reading still loses them.
     double backlog_s = 0.5;
+    // What the units send: the binary frame, or text lines
+    // "gx,gy,gz,ax,ay,az,temp_c" (gyro in deg/s or rad/s, accel in g) like an
+    // IMU that prints its readings. Either way each unit's axes go out as
+    // stream_axes maps them: a station slot with "axes" set to the same string
+    // recovers the unit frame (docs/imu-streams.md).
+    enum class Format { Binary, Text } format = Format::Binary;
+    bool text_rad_s = false;
+    AxisMap stream_axes;
     // Faults (probabilities per frame; times from start()).
     double drop_frame_rate = 0;      // frames never sent (the reader sees a counter gap)
     double corrupt_frame_rate = 0;   // one byte of the frame flipped (the reader sees a bad CRC)

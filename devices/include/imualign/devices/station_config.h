@@ -7,6 +7,7 @@
 
 #include "imualign/devices/device_error.h"
 #include "imualign/devices/modbus_rate_table.h"
+#include "imualign/devices/slot_stream.h"
 
 #include <QByteArray>
 #include <QString>
@@ -22,6 +23,7 @@ struct FixtureSlot {
     QString port;                      // serial port path
     QString decoder = QStringLiteral("binary");  // "binary" or "text"
     qint32 baud = 921600;
+    SlotStream stream;                 // rate, units, axis map, text columns (docs/imu-streams.md)
     // Nominal rotation from the unit frame to the fixture frame (M is then
     // expressed in the unit's own frame); identity by default.
     Eigen::Matrix3d fixture_R_unit = Eigen::Matrix3d::Identity();

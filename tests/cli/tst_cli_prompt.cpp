@@ -1,0 +1,292 @@
+// A human-paced operator at a real (not simulated) station: imualign run
+// against imualign-sim over its real transports (Modbus TCP on loopback, one
+// pty per unit) with the CLI's own prompt on stdin, answered by this test after
+// it remounted the simulated fixture (the simulator's mount register) like a
+// person would. The run must pass after 120 s at the first prompt; the JSON
+// prompt events carry the axis and the step; a run that ends early lists every
+// unit with its reason; a text-line IMU off its declared rate is a stream fault.
+#include "imualign/devices/modbus_link.h"
+#include "imualign/devices/sim_registers.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <optional>
+
+using namespace imualign::devices;
+
+namespace {
+
+// imualign-sim as a child with its table on a free TCP port and its IMUs on ptys.
+struct SimChild {
+    QProcess proc;
+    int port = 0;
+    QStringList imus;
+
+    bool start(const QString &dir, int units, const QStringList &extra)
+    {
+        proc.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        proc.start(QStringLiteral(IMUALIGN_SIM), QStringList{"--modbus-tcp", "127.0.0.1:0", "--imu-ports", dir, "--units",
+                                                             QString::number(units), "--imu-seed", "5"} + extra);
+        QElapsedTimer t;
+        t.start();
+        while ((port == 0 || imus.size() < units) && t.elapsed() < 15000) {
+            if (!proc.canReadLine() && !proc.waitForReadyRead(500))
+                continue;
+            const QString line = QString::fromUtf8(proc.readLine()).trimmed();
+            if (line.startsWith(QLatin1String("listening on ")))
+                port = line.section(QLatin1Char(':'), -1).toInt();
+            else if (line.startsWith(QLatin1String("imu ")))
+                imus << line.section(QLatin1String(" on "), 1);
+        }
+        return port > 0 && imus.size() == units;
+    }
+    ~SimChild()
+    {
+        proc.terminate();
+        if (!proc.waitForFinished(5000))
+            proc.kill();
+        proc.waitForFinished(2000);
+    }
+    // The operator turns the fixture: the simulated IMUs sense the table about it.
+    bool mount(const QString &axis)
+    {
+        ModbusSettings s;
+        s.port = port;
+        ModbusLink link(s);
+        return link.open() && link.write(RegisterKind::Holding, sim::kSimMount, {sim::mountCode(axis.toStdString())}, "sim_mount");
+    }
+};
+
+QString writeStation(const QString &dir, int port, const QStringList &imus, const QJsonObject &slot_keys)
+{
+    QJsonArray slot_list;
+    for (const QString &p : imus) {
+        QJsonObject s = slot_keys;
+        s["port"] = p;
+        slot_list.append(s);
+    }
+    const QJsonObject station{
+        {"version", 1},
+        {"name", "prompt test station"},
+        {"table", QJsonObject{{"transport", "tcp"},
+                              {"tcp", QJsonObject{{"host", "127.0.0.1"}, {"port", port}}},
+                              {"register_map", QStringLiteral(IMUALIGN_RESOURCES "/maps/imualign-sim.json")}}},
+        {"limits", QJsonObject{{"max_rate_dps", 300}, {"max_accel_dps2", 200}, {"imu_range_dps", 450}}},
+        {"fixture", QJsonObject{{"id", "fx-prompt"}, {"slots", slot_list}}}};
+    const QString path = QDir(dir).filePath(QStringLiteral("station.json"));
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return {};
+    f.write(QJsonDocument(station).toJson());
+    return path;
+}
+
+// `imualign run --json` read event by event as it runs.
+struct CliRun {
+    QProcess proc;
+    QByteArray pending;
+    QList<QJsonObject> events;
+    QString err;
+
+    void start(const QStringList &args)
+    {
+        proc.start(QStringLiteral(IMUALIGN_CLI), args);
+    }
+    // The next JSON event, waiting for it until the deadline (ms from now).
+    std::optional<QJsonObject> next(int timeout_ms)
+    {
+        QElapsedTimer t;
+        t.start();
+        for (;;) {
+            const qsizetype nl = pending.indexOf('\n');
+            if (nl >= 0) {
+                const QByteArray line = pending.left(nl);
+                pending.remove(0, nl + 1);
+                const QJsonObject o = QJsonDocument::fromJson(line).object();
+                if (!o.isEmpty()) {
+                    events << o;
+                    return o;
+                }
+                continue;
+            }
+            if (t.elapsed() >= timeout_ms || proc.state() == QProcess::NotRunning) {
+                pending += proc.readAllStandardOutput();
+                if (pending.indexOf('\n') >= 0)
+                    continue;
+                return std::nullopt;
+            }
+            proc.waitForReadyRead(int(std::min<qint64>(500, timeout_ms - t.elapsed())));
+            pending += proc.readAllStandardOutput();
+            err += QString::fromUtf8(proc.readAllStandardError());
+        }
+    }
+    // Events until one of this kind.
+    std::optional<QJsonObject> until(const QString &kind, int timeout_ms)
+    {
+        QElapsedTimer t;
+        t.start();
+        while (t.elapsed() < timeout_ms) {
+            const std::optional<QJsonObject> e = next(int(timeout_ms - t.elapsed()));
+            if (!e)
+                return std::nullopt;
+            if (e->value("event").toString() == kind)
+                return e;
+        }
+        return std::nullopt;
+    }
+    int finish(int timeout_ms)
+    {
+        if (!proc.waitForFinished(timeout_ms)) {
+            proc.kill();
+            proc.waitForFinished();
+            return -1;
+        }
+        pending += proc.readAllStandardOutput();
+        err += QString::fromUtf8(proc.readAllStandardError());
+        while (next(0)) {
+        }
+        return proc.exitStatus() == QProcess::NormalExit ? proc.exitCode() : -1;
+    }
+};
+
+const QJsonObject kBinarySlot{{"decoder", "binary"}, {"rate_hz", 820}};
+
+}  // namespace
+
+class TstCliPrompt : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+
+private slots:
+    // The operator takes 120 s at the first mount prompt (longer than the
+    // readers' buffers hold at this rate: 65536 samples = 80 s at 820 Hz); the
+    // samples of the prompt are drained and counted, none is lost, the run passes.
+    void operatorWaits120sAtThePrompt_runPasses()
+    {
+        QTemporaryDir dir;
+        SimChild sim;
+        QVERIFY(sim.start(dir.path(), 2, {"--imu-rate-hz", "820"}));
+        const QString station = writeStation(dir.path(), sim.port, sim.imus, kBinarySlot);
+        CliRun run;
+        run.start({"run", "--station", station, "--profile", "short", "--units", "P1,P2", "--json", "--db",
+                   tmp_.filePath(QStringLiteral("wait.sqlite"))});
+        int prompts = 0;
+        QElapsedTimer waited;
+        for (;;) {
+            const std::optional<QJsonObject> e = run.next(120000);
+            QVERIFY2(e, qPrintable(run.err));
+            const QString kind = e->value("event").toString();
+            if (kind == QLatin1String("result"))
+                break;
+            if (kind != QLatin1String("prompt"))
+                continue;
+            ++prompts;
+            const QString axis = e->value("fixture_axis_up").toString();
+            QVERIFY2(sim.mount(axis), qPrintable(axis));
+            if (prompts == 1) {
+                QCOMPARE(axis, QStringLiteral("+z"));
+                QCOMPARE(e->value("step").toInt(), 1);
+                QCOMPARE(e->value("step_index").toInt(), 0);
+                // 120 s by the clock, the run still waiting (no event but none expected).
+                waited.start();
+                while (waited.elapsed() < 120000) {
+                    const std::optional<QJsonObject> more = run.next(int(120000 - waited.elapsed()));
+                    QVERIFY2(!more, more ? QJsonDocument(*more).toJson().constData() : "");
+                    QVERIFY(run.proc.state() == QProcess::Running);
+                }
+            }
+            run.proc.write("\n");
+        }
+        QCOMPARE(run.finish(60000), 0);
+        QCOMPARE(prompts, 3);
+        const QJsonObject result = run.events.last();
+        QCOMPARE(result.value("status").toString(), QStringLiteral("passed"));
+        const QJsonArray streams = result.value("streams").toArray();
+        QCOMPARE(streams.size(), 2);
+        for (const QJsonValue &s : streams) {
+            const double drained = s["samples_drained_in_prompts"].toDouble();
+            qInfo("slot %d: %.0f frames, %.0f samples drained during the prompts, %.0f lost in windows, %.0f dropped frames, "
+                  "measured %.1f Hz",
+                  s["slot"].toInt(), s["frames_ok"].toDouble(), drained, s["samples_lost"].toDouble(), s["dropped_frames"].toDouble(),
+                  s["measured_rate_hz"].toDouble());
+            QVERIFY2(drained > 0.95 * 120 * 820, qPrintable(QString::number(drained)));
+            QCOMPARE(s["samples_lost"].toDouble(), 0.0);
+            QVERIFY(std::abs(s["measured_rate_hz"].toDouble() - 820) < 0.02 * 820);
+        }
+        for (const QJsonValue &u : result.value("units").toArray())
+            QCOMPARE(u["verdict"].toString(), QStringLiteral("pass"));
+    }
+
+    // The prompt events name the axis and the step; aborting at the second
+    // prompt ends the run early, and its result still lists every unit with why.
+    void abortAtSecondPrompt_resultListsEveryUnitWithItsReason()
+    {
+        QTemporaryDir dir;
+        SimChild sim;
+        QVERIFY(sim.start(dir.path(), 2, {"--imu-rate-hz", "820"}));
+        const QString station = writeStation(dir.path(), sim.port, sim.imus, kBinarySlot);
+        CliRun run;
+        run.start({"run", "--station", station, "--profile", "short", "--units", "Q1,Q2", "--json", "--db",
+                   tmp_.filePath(QStringLiteral("abort.sqlite"))});
+        std::optional<QJsonObject> p = run.until(QStringLiteral("prompt"), 60000);
+        QVERIFY2(p, qPrintable(run.err));
+        QCOMPARE(p->value("fixture_axis_up").toString(), QStringLiteral("+z"));
+        QCOMPARE(p->value("window").toInt(), 1);
+        QVERIFY(sim.mount(QStringLiteral("+z")));
+        run.proc.write("\n");
+        p = run.until(QStringLiteral("prompt"), 120000);
+        QVERIFY2(p, qPrintable(run.err));
+        // Step 3 of the short profile (index 2) is the +x calibration; its
+        // first window is the 7th (4 + 2 windows about +z before it).
+        QCOMPARE(p->value("fixture_axis_up").toString(), QStringLiteral("+x"));
+        QCOMPARE(p->value("step").toInt(), 3);
+        QCOMPARE(p->value("step_index").toInt(), 2);
+        QCOMPARE(p->value("window").toInt(), 7);
+        QCOMPARE(p->value("windows").toInt(), 18);
+        QVERIFY(p->value("text").toString().contains(QLatin1String("+X")));
+        run.proc.write("abort\n");
+        QCOMPARE(run.finish(60000), 3);
+        const QJsonObject result = run.events.last();
+        QCOMPARE(result.value("event").toString(), QStringLiteral("result"));
+        QCOMPARE(result.value("status").toString(), QStringLiteral("aborted"));
+        const QJsonArray units = result.value("units").toArray();
+        QCOMPARE(units.size(), 2);
+        for (int k = 0; k < 2; ++k) {
+            QCOMPARE(units[k]["slot"].toInt(), k);
+            QCOMPARE(units[k]["serial"].toString(), QStringLiteral("Q%1").arg(k + 1));
+            QCOMPARE(units[k]["verdict"].toString(), QStringLiteral("not_judged"));
+            const QString why = units[k]["reasons"][0].toString();
+            QVERIFY2(why.contains(QLatin1String("aborted by the operator")), qPrintable(why));
+        }
+    }
+
+    // Text lines at 1030 Hz where the station declares 1000: the run faults in
+    // preflight naming the slot and both rates (exit 3), nothing calibrated.
+    void textLineRateOffByThreePercent_runFaultsNamingSlotAndRates()
+    {
+        QTemporaryDir dir;
+        SimChild sim;
+        QVERIFY(sim.start(dir.path(), 1, {"--imu-rate-hz", "1030", "--imu-format", "text"}));
+        const QString station = writeStation(dir.path(), sim.port, sim.imus, QJsonObject{{"decoder", "text"}, {"rate_hz", 1000}});
+        CliRun run;
+        run.start({"run", "--station", station, "--profile", "short", "--units", "R1", "--json", "--db",
+                   tmp_.filePath(QStringLiteral("rate.sqlite"))});
+        QCOMPARE(run.finish(60000), 3);
+        QVERIFY2(run.err.contains(QLatin1String("slot 0: IMU port")) && run.err.contains(QLatin1String("declares rate_hz 1000 Hz")),
+                 qPrintable(run.err));
+        const QJsonObject result = run.events.last();
+        QVERIFY(result.value("failure_codes").toArray().contains(QStringLiteral("unit_port")));
+        QVERIFY(result.value("message").toString().contains(QRegularExpression(QStringLiteral("runs at 10[23]\\d\\.\\d Hz"))));
+        QCOMPARE(result.value("units").toArray().size(), 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TstCliPrompt)
+#include "tst_cli_prompt.moc"
