@@ -97,6 +97,25 @@ QJsonArray streamsJson(const std::vector<devices::ReaderStatus> &status)
     return out;
 }
 
+// The text output's tail: each unit's reason when the run ended before judging
+// them, and every stream's accounting.
+QString unitsAndStreamsText(const RunReport &report, const ProfileLimits &limits, const std::vector<devices::ReaderStatus> &status)
+{
+    QString t;
+    if (report.units.size() < report.data.size())
+        for (const QJsonValue &u : unitsJson(report, limits))
+            if (!u[QStringLiteral("has_matrix")].toBool())
+                t += QStringLiteral("slot %1 (%2): %3\n").arg(u[QStringLiteral("slot")].toInt()).arg(u[QStringLiteral("serial")].toString(),
+                                                                  u[QStringLiteral("reasons")][0].toString());
+    for (const QJsonValue &st : streamsJson(status))
+        t += QStringLiteral("stream slot %1: %2 frames, %3 samples drained during prompts, %4 lost\n")
+                 .arg(st[QStringLiteral("slot")].toInt())
+                 .arg(qint64(st[QStringLiteral("frames_ok")].toDouble()))
+                 .arg(qint64(st[QStringLiteral("samples_drained_in_prompts")].toDouble()))
+                 .arg(qint64(st[QStringLiteral("samples_lost")].toDouble()));
+    return t;
+}
+
 // Prints the engine's events: progress lines, or a JSON event stream.
 class ConsoleObserver final : public RunObserver {
 public:
@@ -320,18 +339,7 @@ int runRun(const QStringList &args)
         t += QStringLiteral("\ndatabase %1; recordings %2\n\n").arg(db_path, session.recordingsDir());
         for (const UnitAnalysis &a : report.units)
             t += unitTable(a, profile.limits) + QLatin1Char('\n');
-        if (report.units.size() < report.data.size())  // the run ended early: every unit's reason
-            for (const QJsonValue &u : unitsJson(report, profile.limits))
-                if (u[QStringLiteral("verdict")].toString() != QLatin1String("pass") && !u[QStringLiteral("has_matrix")].toBool())
-                    t += QStringLiteral("slot %1 (%2): %3\n").arg(u[QStringLiteral("slot")].toInt()).arg(u[QStringLiteral("serial")].toString(),
-                                                                      u[QStringLiteral("reasons")][0].toString());
-        for (const QJsonValue &st : streamsJson(session.unitStatus()))
-            t += QStringLiteral("stream slot %1: %2 frames, %3 samples drained during prompts, %4 lost\n")
-                     .arg(st[QStringLiteral("slot")].toInt())
-                     .arg(qint64(st[QStringLiteral("frames_ok")].toDouble()))
-                     .arg(qint64(st[QStringLiteral("samples_drained_in_prompts")].toDouble()))
-                     .arg(qint64(st[QStringLiteral("samples_lost")].toDouble()));
-        printText(t);
+        printText(t + unitsAndStreamsText(report, profile.limits, session.unitStatus()));
     }
     if (!report.table_stopped) {
         std::fprintf(stderr, "imualign run: the table did not confirm the stop: %s\n", report.stop_error.c_str());

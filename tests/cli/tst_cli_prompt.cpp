@@ -204,9 +204,13 @@ private slots:
             }
             run.proc.write("\n");
         }
-        QCOMPARE(run.finish(60000), 0);
-        QCOMPARE(prompts, 3);
+        const int rc = run.finish(60000);
         const QJsonObject result = run.events.last();
+        for (const QJsonValue &u : result.value("units").toArray())
+            qInfo("slot %d: verdict %s, dropped fraction %g, reasons %s", u["slot"].toInt(), qPrintable(u["verdict"].toString()),
+                  u["dropped_fraction"].toDouble(), QJsonDocument(u["reasons"].toArray()).toJson(QJsonDocument::Compact).constData());
+        QVERIFY2(rc == 0, qPrintable(QStringLiteral("exit %1: %2").arg(rc).arg(result.value("message").toString())));
+        QCOMPARE(prompts, 3);
         QCOMPARE(result.value("status").toString(), QStringLiteral("passed"));
         const QJsonArray streams = result.value("streams").toArray();
         QCOMPARE(streams.size(), 2);
