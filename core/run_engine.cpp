@@ -208,13 +208,13 @@ void RunEngine::runWindow(std::size_t i)
     const double averaging_s = windowAveragingS(w, report_.averaging);
     reportProgress(i, w, averaging_s);
     if (w.axis != mounted_)
-        orient(w);
+        orient(i, w);
     if (w.rate_dps != commanded_rate_)
         rampTo(w.rate_dps, w.accel_dps2, w.settle);
     average(i, w, averaging_s);
 }
 
-void RunEngine::orient(const PlannedWindow &w)
+void RunEngine::orient(std::size_t i, const PlannedWindow &w)
 {
     enter(RunState::Orient);
     if (commanded_rate_ != 0) {
@@ -222,12 +222,12 @@ void RunEngine::orient(const PlannedWindow &w)
         commanded_rate_ = 0;
     }
     waitForRest(w.settle.timeout_s);  // at rest before anyone touches the fixture
-    promptMount(w);
+    promptMount(i, w);
 }
 
 // The operator mounts the fixture with w.axis up; the samples that arrived
 // meanwhile are dropped.
-void RunEngine::promptMount(const PlannedWindow &w)
+void RunEngine::promptMount(std::size_t i, const PlannedWindow &w)
 {
     OperatorPrompt p;
     p.id = "mount";
@@ -239,12 +239,15 @@ void RunEngine::promptMount(const PlannedWindow &w)
         e.state = state_.load();
         e.text = p.text;
         e.fixture_axis_up = p.fixture_axis_up;
+        e.window = int(i);
+        e.windows = int(plan_.size());
+        e.step = w.step;
         if (observer_)
             observer_->onEvent(e);
     }
     record([&] { sink_.event("prompt", p.text); });
     table_.setRunActive(true);
-    if (!op_.prompt(p))
+    if (!promptDraining(op_, imus_, p))  // the readers drop what arrives meanwhile
         throw Aborted{FailureCode::OperatorAbort, "aborted by the operator at the prompt: " + p.text};
     checkAbort();
     // The prompt may have lasted long: drop what arrived while the fixture was handled.

@@ -14,6 +14,7 @@ add_library(devices STATIC
   modbus_table_worker.h
   include/imualign/devices/modbus_rate_table.h
   station_config.cpp
+  slot_stream.cpp
   recording.cpp
   imu_reader.cpp
   include/imualign/devices/imu_reader.h

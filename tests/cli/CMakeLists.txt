@@ -44,3 +44,9 @@ imualign_add_qtest(tst_cli_records SOURCES tst_cli_records.cpp LIBS imualign::db
 target_compile_definitions(tst_cli_records PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
   IMUALIGN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(tst_cli_records imualign imualign-sim)
+# A human-paced operator at a real station (issue 15): 120 s at a prompt, the
+# JSON prompt events, an early end's units, a text IMU off its declared rate.
+imualign_add_qtest(tst_cli_prompt SOURCES tst_cli_prompt.cpp LIBS imualign::devices LABELS integration TIMEOUT 600 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_cli_prompt PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>" IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
+  IMUALIGN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+add_dependencies(tst_cli_prompt imualign imualign-sim)

@@ -27,3 +27,5 @@ imualign_add_qtest(tst_coil_table_peer SOURCES tst_coil_table_peer.cpp
 target_compile_definitions(tst_coil_table_peer PRIVATE ${res_def} IMUALIGN_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_coil_table_peer imualign)
+imualign_add_qtest(tst_slot_stream SOURCES tst_slot_stream.cpp LIBS imualign::devices_sim imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_slot_stream PRIVATE ${res_def})

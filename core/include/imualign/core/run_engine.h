@@ -70,8 +70,9 @@ struct EngineEvent {
     RunState state = RunState::Idle;
     std::string text;
     int slot = -1;
-    int window = -1;
+    int window = -1;              // Progress, Prompt: 0-based index into the expanded plan
     int windows = 0;
+    int step = -1;                // Prompt: 0-based index into Profile::steps (WindowStats::step)
     double time_left_s = 0;
     std::string fixture_axis_up;  // Prompt of a mount: the fixture axis to point up ("+x" ... "-z"), else empty
 };
@@ -157,7 +158,7 @@ private:
     void staticCapture();
     void sizeAveraging();
     void runWindow(std::size_t i);
-    void orient(const PlannedWindow &w);
+    void orient(std::size_t i, const PlannedWindow &w);
     void accelerate(double rate_dps, double accel_dps2);
     bool settle(double rate_dps, const SettleCriteria &criteria, double &last_rate_dps);
     void average(std::size_t i, const PlannedWindow &w, double averaging_s);
@@ -168,7 +169,7 @@ private:
     void store(RunState &final_state);
     // The phases' building blocks.
     void waitForStreams();
-    void promptMount(const PlannedWindow &w);
+    void promptMount(std::size_t i, const PlannedWindow &w);
     void waitForRest(double timeout_s);
     void waitForWindowEnd(std::size_t i, std::int64_t t1_ns);
     void reportProgress(std::size_t i, const PlannedWindow &w, double averaging_s);
