@@ -13,13 +13,13 @@ namespace imualign {
 std::string TableReading::alarm() const
 {
     if (estop)
-        return "emergency stop pressed";
+        return "emergency stop active";
     if (door_open)
         return "door open (interlock)";
+    if (fault)
+        return "drive fault code " + std::to_string(fault_code);
     if (watchdog)
         return "the controller's watchdog stopped the table";
-    if (fault)
-        return "table fault (code " + std::to_string(fault_code) + ")";
     return {};
 }
 

@@ -40,18 +40,7 @@ bool reached(Awaited what, const TableState &s, double rest_tolerance_dps)
 }
 
 // What makes a wait for enable or motion hopeless (a stop wait goes on: the drive brakes).
-std::string alarmOf(const TableState &s)
-{
-    if (s.estop)
-        return "emergency stop active";
-    if (s.door_open)
-        return "door open (interlock)";
-    if (s.fault)
-        return "drive fault code " + std::to_string(s.fault_code);
-    if (s.watchdog)
-        return "the controller's watchdog stopped the table";
-    return {};
-}
+std::string alarmOf(const TableState &s) { return s.alarm(); }
 
 }  // namespace
 

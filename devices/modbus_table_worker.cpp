@@ -180,15 +180,9 @@ Status ModbusRateTable::Worker::explainRefusal(int axis, const std::string &what
     if (!st)
         return e;
     const TableState &t = st.value();
-    std::string why = "it gave no reason";
-    if (t.estop)
-        why = "emergency stop active";
-    else if (t.door_open)
-        why = "door open (interlock)";
-    else if (t.fault)
-        why = "drive fault code " + std::to_string(t.fault_code);
-    else if (!t.enabled)
-        why = "servo not enabled";
+    std::string why = t.alarm();
+    if (why.empty())
+        why = t.enabled ? "it gave no reason" : "servo not enabled";
     return DeviceError{DeviceError::Code::DeviceFault,
                        "controller refused the " + what + " on axis " + std::to_string(axis) + ": " + why, e.context};
 }

@@ -51,15 +51,7 @@ PortStatus TablePortAdapter::read(TableReading &out)
     const TableState &t = s.value();
     if (live_)
         live_->addTableRate(monotonicNs(), t.measured_rate_dps);
-    out.measured_rate_dps = t.measured_rate_dps;
-    out.position_deg = t.position_deg;
-    out.enabled = t.enabled;
-    out.in_motion = t.in_motion;
-    out.fault = t.fault;
-    out.estop = t.estop;
-    out.door_open = t.door_open;
-    out.watchdog = t.watchdog;
-    out.fault_code = t.fault_code;
+    out = t;
     return PortStatus::success();
 }
 

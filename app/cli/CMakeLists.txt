@@ -14,7 +14,7 @@ add_executable(imualign
   cmd_record.cpp
   cmd_run.cpp
   cmd_analyze.cpp
-  run_table.cpp
+  unit_table.cpp
   cmd_report.cpp
 )
 # The built-in profiles and the simulated station come with imualign::station.

@@ -442,7 +442,7 @@ QString tableText(const AdevRequest &r, const AdevResult &res)
 
 }  // namespace
 
-int runAdev(const QStringList &args)
+int adevCommand(const QStringList &args)
 {
     const std::optional<AdevRequest> r = parseAdev(args);
     if (!r)

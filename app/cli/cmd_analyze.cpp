@@ -3,7 +3,7 @@
 // and prints the same per-unit table.
 #include "cli_common.h"
 #include "commands.h"
-#include "run_table.h"
+#include "unit_table.h"
 
 #include "imualign/core/run_analysis.h"
 #include "imualign/core/run_completeness.h"
@@ -18,7 +18,7 @@
 
 namespace imualign::cli {
 
-int runAnalyze(const QStringList &args)
+int analyzeCommand(const QStringList &args)
 {
     VerbParser p(QStringLiteral("analyze"),
                  QStringLiteral("Recompute a run from its raw recordings: RUN_DIR holds run.json and one slotK.imr per unit\n"

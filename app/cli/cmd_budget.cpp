@@ -8,7 +8,7 @@
 
 namespace imualign::cli {
 
-int runBudget(const QStringList &args)
+int budgetCommand(const QStringList &args)
 {
     VerbParser p(QStringLiteral("budget"),
                  QStringLiteral("Misalignment budget of an IMU on mounting ledges with screws through holes\n"

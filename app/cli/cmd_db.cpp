@@ -277,7 +277,7 @@ int runCheck(const QStringList &args)
 
 }  // namespace
 
-int runDb(const QStringList &args)
+int dbCommand(const QStringList &args)
 {
     static const QStringList kSub = {QStringLiteral("history"), QStringLiteral("export"), QStringLiteral("stats"),
                                      QStringLiteral("check"), QStringLiteral("sync"), QStringLiteral("user")};

@@ -15,7 +15,7 @@
 
 namespace imualign::cli {
 
-int runPlan(const QStringList &args)
+int planCommand(const QStringList &args)
 {
     VerbParser p(QStringLiteral("plan"),
                  QStringLiteral("Averaging time that keeps gyro noise k times below the alignment goal\n"

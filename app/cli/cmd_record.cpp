@@ -41,7 +41,7 @@ struct Slot {
 
 }  // namespace
 
-int runRecord(const QStringList &args)
+int recordCommand(const QStringList &args)
 {
     VerbParser p(QStringLiteral("record"),
                  QStringLiteral("Static capture of every fixture slot of a station into raw recordings\n"

@@ -173,7 +173,7 @@ int runRunReport(const QStringList &args)
 
 }  // namespace
 
-int runReport(const QStringList &args)
+int reportCommand(const QStringList &args)
 {
     const QString sub = args.value(1);
     if (sub.isEmpty())

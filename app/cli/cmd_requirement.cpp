@@ -41,7 +41,7 @@ QJsonValue optionalJson(const std::optional<double> &v) { return v ? QJsonValue(
 
 }  // namespace
 
-int runRequirement(const QStringList &args)
+int requirementCommand(const QStringList &args)
 {
     VerbParser p(QStringLiteral("requirement"),
                  QStringLiteral("Largest misalignment each gyro tolerates in a maneuver (article eq. 5-13,\n"

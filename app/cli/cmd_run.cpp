@@ -6,7 +6,7 @@
 // JSON events, prompts on stdin, SIGINT/SIGTERM, the per-unit table.
 #include "cli_common.h"
 #include "commands.h"
-#include "run_table.h"
+#include "unit_table.h"
 
 #include "imualign/core/id_text.h"
 #include "imualign/core/run_engine.h"
@@ -260,7 +260,7 @@ private:
 
 }  // namespace
 
-int runRun(const QStringList &args)
+int runCommand(const QStringList &args)
 {
     SignalWatcher signal_watcher;
     VerbParser p(QStringLiteral("run"),

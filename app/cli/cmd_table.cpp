@@ -116,14 +116,8 @@ QJsonObject stateJson(int axis, const TableState &s)
 // Anything that ends a jog early: the controller stopped or refuses to move.
 std::optional<QString> abnormal(const TableState &s)
 {
-    if (s.estop)
-        return QStringLiteral("emergency stop active");
-    if (s.door_open)
-        return QStringLiteral("door open (interlock)");
-    if (s.fault)
-        return QStringLiteral("drive fault code %1").arg(s.fault_code);
-    if (s.watchdog)
-        return QStringLiteral("the controller's watchdog stopped the table");
+    if (const std::string why = s.alarm(); !why.empty())
+        return QString::fromStdString(why);
     return std::nullopt;
 }
 
@@ -368,7 +362,7 @@ void runVerb(const Session &s, const QString &action)
 
 }  // namespace
 
-int runTable(const QStringList &args)
+int tableCommand(const QStringList &args)
 {
     Verb v;
     bool want_value = false;

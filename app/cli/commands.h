@@ -7,15 +7,15 @@
 
 namespace imualign::cli {
 
-int runBudget(const QStringList &args);
-int runRequirement(const QStringList &args);
-int runPlan(const QStringList &args);
-int runDb(const QStringList &args);
-int runAdev(const QStringList &args);
-int runTable(const QStringList &args);
-int runRecord(const QStringList &args);
-int runRun(const QStringList &args);
-int runAnalyze(const QStringList &args);
-int runReport(const QStringList &args);
+int budgetCommand(const QStringList &args);
+int requirementCommand(const QStringList &args);
+int planCommand(const QStringList &args);
+int dbCommand(const QStringList &args);
+int adevCommand(const QStringList &args);
+int tableCommand(const QStringList &args);
+int recordCommand(const QStringList &args);
+int runCommand(const QStringList &args);
+int analyzeCommand(const QStringList &args);
+int reportCommand(const QStringList &args);
 
 }  // namespace imualign::cli

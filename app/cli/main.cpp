@@ -28,17 +28,17 @@ struct Verb {
 };
 
 constexpr Verb kVerbs[] = {
-    {"run", "calibrate the fixture's units: the station's main job (--simulate for the simulator)", imualign::cli::runRun},
-    {"analyze", "recompute a run from its raw recordings and print its table", imualign::cli::runAnalyze},
-    {"budget", "misalignment budget of a mounting (article Example 1)", imualign::cli::runBudget},
+    {"run", "calibrate the fixture's units: the station's main job (--simulate for the simulator)", imualign::cli::runCommand},
+    {"analyze", "recompute a run from its raw recordings and print its table", imualign::cli::analyzeCommand},
+    {"budget", "misalignment budget of a mounting (article Example 1)", imualign::cli::budgetCommand},
     {"requirement", "allowable misalignment for a maneuver, or the error a given M causes (Example 2)",
-     imualign::cli::runRequirement},
-    {"plan", "averaging time for an alignment accuracy goal (Example 3)", imualign::cli::runPlan},
-    {"adev", "Allan deviation of a recording, confidence bounds and noise terms", imualign::cli::runAdev},
-    {"db", "results database: history, export, stats, check; sync to the central database; station users", imualign::cli::runDb},
-    {"table", "manual rate-table control: status, enable, disable, rate, position, stop", imualign::cli::runTable},
-    {"record", "static capture of every fixture slot into raw recordings", imualign::cli::runRecord},
-    {"report", "a unit's calibration certificate or a run's report as PDF", imualign::cli::runReport},
+     imualign::cli::requirementCommand},
+    {"plan", "averaging time for an alignment accuracy goal (Example 3)", imualign::cli::planCommand},
+    {"adev", "Allan deviation of a recording, confidence bounds and noise terms", imualign::cli::adevCommand},
+    {"db", "results database: history, export, stats, check; sync to the central database; station users", imualign::cli::dbCommand},
+    {"table", "manual rate-table control: status, enable, disable, rate, position, stop", imualign::cli::tableCommand},
+    {"record", "static capture of every fixture slot into raw recordings", imualign::cli::recordCommand},
+    {"report", "a unit's calibration certificate or a run's report as PDF", imualign::cli::reportCommand},
 };
 
 void printUsage(std::FILE *to)

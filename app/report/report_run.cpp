@@ -11,12 +11,11 @@ namespace {
 using namespace palette;
 using namespace pages;
 
-void runBody(PageLayout &l, const RunReportData &d)
+// The title, the run's status badge and its provenance.
+void runHeader(PageLayout &l, const RunReportData &d)
 {
     const db::RunDetails &run = d.run;
     const db::RunHeader &h = run.header;
-    const QFont note = l.font(7.5);
-
     l.text(QRectF(l.left(), l.y, l.width() - 130, 22), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("Calibration run report"),
            l.font(17, true), kInk);
     l.text(QRectF(l.left(), l.y + 22, l.width() - 130, 12), Qt::AlignLeft | Qt::AlignVCenter,
@@ -46,8 +45,14 @@ void runBody(PageLayout &l, const RunReportData &d)
                  {QStringLiteral("Message"), orDash(run.failure_message)},
                  {QStringLiteral("Chain hash"), orDash(run.chain_hash)}},
                 2, 58);
+}
 
-    // ---- units ----
+// Every unit's verdict and key figures, and the reasons of those that did not pass.
+void unitsSection(PageLayout &l, const RunReportData &d)
+{
+    const db::RunDetails &run = d.run;
+    const db::RunHeader &h = run.header;
+    const QFont note = l.font(7.5);
     l.heading(QStringLiteral("Units"));
     std::vector<TableRow> rows;
     for (std::size_t k = 0; k < run.units.size(); ++k) {
@@ -83,8 +88,13 @@ void runBody(PageLayout &l, const RunReportData &d)
                             .arg(run.units[k].slot)
                             .arg(h.units[k].serial, db::toString(run.units[k].verdict), run.units[k].failure_reason),
                         note, verdictColor(run.units[k].verdict));
+}
 
-    // ---- timeline ----
+// The steps in order, with the gaps between windows.
+void timelineSection(PageLayout &l, const RunReportData &d)
+{
+    const QFont note = l.font(7.5);
+    std::vector<TableRow> rows;
     l.heading(QStringLiteral("Step timeline"));
     if (d.profile.profile) {
         const Profile &p = *d.profile.profile;
@@ -97,7 +107,6 @@ void runBody(PageLayout &l, const RunReportData &d)
         l.paragraph(QStringLiteral("gap = time from the previous window's end (remount, ramp and settle). Profile settings: %1.").arg(d.profile.note),
                     note, kMuted);
     }
-    rows.clear();
     for (const TimelineRow &t : d.timeline)
         rows.push_back({{QString::number(t.seq)},
                         {db::toString(t.kind)},
@@ -124,10 +133,16 @@ void runBody(PageLayout &l, const RunReportData &d)
              {QStringLiteral("Corrupt"), 40, Qt::AlignRight},
              {QStringLiteral("Saturated"), 48, Qt::AlignRight}},
             rows, 7.5);
+}
 
-    // ---- frames ----
+// Frames per unit, in the windows and over the run.
+void framesSection(PageLayout &l, const RunReportData &d)
+{
+    const db::RunDetails &run = d.run;
+    const db::RunHeader &h = run.header;
+    const QFont note = l.font(7.5);
+    std::vector<TableRow> rows;
     l.heading(QStringLiteral("Frames per unit"));
-    rows.clear();
     for (std::size_t k = 0; k < d.frames.size(); ++k) {
         const UnitFrames &f = d.frames[k];
         auto o = [](const std::optional<quint64> &v) { return v ? QString::number(*v) : QStringLiteral("-"); };
@@ -154,12 +169,16 @@ void runBody(PageLayout &l, const RunReportData &d)
                     .arg(d.profile.note.contains(QLatin1String("run.json")) ? QStringLiteral("run.json beside the recordings")
                                                                             : QStringLiteral("not available")),
                 note, kMuted);
+}
 
-    // ---- events ----
+// Faults and operator events.
+void eventsSection(PageLayout &l, const RunReportData &d)
+{
+    const db::RunDetails &run = d.run;
+    std::vector<TableRow> rows;
     l.heading(QStringLiteral("Faults and operator events"));
     static const QStringList kFaultKinds = {QStringLiteral("fault"), QStringLiteral("unit_failed"), QStringLiteral("settle_retry"),
                                             QStringLiteral("recovered")};
-    rows.clear();
     for (const db::RunEvent &e : run.events) {
         const bool fault = kFaultKinds.contains(e.kind) ||
                            (e.kind == QLatin1String("run-end") && !e.message.startsWith(QLatin1String("passed")));
@@ -173,6 +192,16 @@ void runBody(PageLayout &l, const RunReportData &d)
              {QStringLiteral("Actor"), 48, Qt::AlignLeft},
              {QStringLiteral("Message"), 0, Qt::AlignLeft}},
             rows, 7.5);
+}
+
+void runBody(PageLayout &l, const RunReportData &d)
+{
+    runHeader(l, d);
+    unitsSection(l, d);
+    timelineSection(l, d);
+    framesSection(l, d);
+    eventsSection(l, d);
+}
 }
 
 

@@ -221,8 +221,8 @@ private slots:
         QTest::addColumn<QString>("sim_arg");
         QTest::addColumn<QString>("code");
         QTest::addColumn<QString>("message");
-        QTest::newRow("drive fault mid-run") << "--drive-fault-after-s=8" << "table_fault" << "table fault (code 3)";
-        QTest::newRow("e-stop mid-run") << "--estop-after-s=8" << "estop" << "emergency stop pressed";
+        QTest::newRow("drive fault mid-run") << "--drive-fault-after-s=8" << "table_fault" << "drive fault code 3";
+        QTest::newRow("e-stop mid-run") << "--estop-after-s=8" << "estop" << "emergency stop active";
     }
     void tableFaults_abortWithTheTableStopped()
     {

@@ -29,17 +29,25 @@ struct TableInfo {
     int axes = 1;
 };
 
+// One axis of the rate table as its controller reports it: the one vocabulary
+// of table state for the engine, the device layer (devices::TableState is
+// this type) and the CLI.
 struct TableReading {
     double measured_rate_dps = 0;  // encoder rate of the rotation axis
     double position_deg = 0;
     bool enabled = false;
     bool in_motion = false;
+    bool at_rate = false;
+    bool in_position = false;
     bool fault = false;
     bool estop = false;
     bool door_open = false;
     bool watchdog = false;
     int fault_code = 0;
-    // Anything that forbids motion, in words; empty when the table may move.
+    // Anything that forbids motion, in words ("emergency stop active",
+    // "door open (interlock)", "drive fault code 3", "the controller's watchdog
+    // stopped the table"); empty when the table may move. The one wording of
+    // these states, wherever they are reported.
     std::string alarm() const;
 };
 

@@ -4,6 +4,7 @@
 // its implementation's documented deadline, and reports failure as a value.
 // Rates in deg/s, accelerations in deg/s^2, angles in deg.
 
+#include "imualign/core/run_ports.h"
 #include "imualign/devices/device_error.h"
 
 #include <string>
@@ -17,19 +18,10 @@ struct TableIdentity {
     std::string map_name;
 };
 
-struct TableState {
-    double measured_rate_dps = 0;  // encoder rate
-    double position_deg = 0;
-    bool enabled = false;
-    bool in_motion = false;
-    bool at_rate = false;
-    bool in_position = false;
-    bool fault = false;
-    bool estop = false;
-    bool door_open = false;    // interlock open
-    bool watchdog = false;     // the controller stopped because the heartbeat went missing
-    int fault_code = 0;
-};
+// The state of one axis as the controller reports it: core's TableReading
+// (one vocabulary for the engine, the device layer and the CLI; its alarm()
+// is the one wording of e-stop, interlock, fault and watchdog).
+using TableState = TableReading;
 
 // What the station allows, from its configuration. A command outside these is
 // refused before anything is sent.

@@ -1,4 +1,4 @@
-#include "run_table.h"
+#include "unit_table.h"
 
 #include "cli_common.h"
 
