@@ -2,7 +2,6 @@
 
 #include "imualign/ui/device_panel.h"
 
-#include "imualign/db/sqlite_store.h"
 #include "imualign/ui/live_plot.h"
 #include "imualign/ui/operator_style.h"
 #include "imualign/ui/outbox_monitor.h"
@@ -54,10 +53,7 @@ OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidg
     outbox_ = new OutboxMonitor(this);
     connect(outbox_, &OutboxMonitor::reading, devices_, &DevicePanel::showBacklog);
     if (station_) {
-        const QString db = !options_.db_path.isEmpty()               ? options_.db_path
-                           : !station_->config.database_path.isEmpty() ? station_->config.database_path
-                                                                       : db::defaultDatabasePath();
-        outbox_->watch(db, options_.backlog_poll_ms);
+        outbox_->watch(station::resolveDatabasePath(options_.db_path, station_->config), options_.backlog_poll_ms);
     }
 }
 
