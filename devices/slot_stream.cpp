@@ -189,11 +189,20 @@ StreamRateCheck::State StreamRateCheck::add(const std::vector<ImuSample> &batch,
     const double block = window_s_ / 4;
     if (!first_.set || (t < block && m.offset_s < first_.offset_s))
         first_ = m;
-    if (t >= window_s_ - block && (!last_.set || m.offset_s < last_.offset_s))
+    // An apparent mismatch after one window is measured again over two (a
+    // batch held up on a busy machine weighs half as much) before it counts.
+    const double decide_at = extended_ ? 2 * window_s_ : window_s_;
+    if (t >= decide_at - block && (!last_.set || m.offset_s < last_.offset_s))
         last_ = m;
-    if (t >= window_s_ && first_.set && last_.set && last_.host_ns > first_.host_ns)
-        return decide(double(last_.count - first_.count) / (double(last_.host_ns - first_.host_ns) * 1e-9));
-    return state_;
+    if (t < decide_at || !first_.set || !last_.set || last_.host_ns <= first_.host_ns)
+        return state_;
+    const double hz = double(last_.count - first_.count) / (double(last_.host_ns - first_.host_ns) * 1e-9);
+    if (!extended_ && std::abs(hz / declared_hz_ - 1.0) > tolerance_) {
+        extended_ = true;
+        last_ = Mark{};
+        return state_;
+    }
+    return decide(hz);
 }
 
 }  // namespace imualign::devices

@@ -66,6 +66,7 @@ private:
     std::int64_t t0_ns_ = -1;
     std::uint64_t count_ = 0;
     Mark first_, last_;
+    bool extended_ = false;  // arrival timing: a second, longer look before a mismatch
     bool have_device_ = false;
     std::uint64_t seq0_ = 0;
     double dev0_s_ = 0;
