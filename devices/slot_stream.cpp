@@ -184,25 +184,25 @@ StreamRateCheck::State StreamRateCheck::add(const std::vector<ImuSample> &batch,
         return state_;
     }
     count_ += batch.size();
-    const double t = since_open - kSettleS;
+    const double t = since_open - kSettleS - window_begin_s_;  // within the current window
     const Mark m{t - double(count_) / declared_hz_, host_ns, count_, true};
     const double block = window_s_ / 4;
     if (!first_.set || (t < block && m.offset_s < first_.offset_s))
         first_ = m;
-    // An apparent mismatch after one window is measured again over two (a
-    // batch held up on a busy machine weighs half as much) before it counts.
-    const double decide_at = extended_ ? 2 * window_s_ : window_s_;
-    if (t >= decide_at - block && (!last_.set || m.offset_s < last_.offset_s))
+    if (t >= window_s_ - block && (!last_.set || m.offset_s < last_.offset_s))
         last_ = m;
-    if (t < decide_at || !first_.set || !last_.set || last_.host_ns <= first_.host_ns)
+    if (t < window_s_ || !last_.set || last_.host_ns <= first_.host_ns)
         return state_;
     const double hz = double(last_.count - first_.count) / (double(last_.host_ns - first_.host_ns) * 1e-9);
-    if (!extended_ && std::abs(hz / declared_hz_ - 1.0) > tolerance_) {
-        extended_ = true;
-        last_ = Mark{};
-        return state_;
-    }
-    return decide(hz);
+    // Within the tolerance: done. Off: only when the next window agrees within
+    // 1 % (a busy machine that holds batches up gives scattered figures, a
+    // stream at another rate the same figure twice); else measure again.
+    if (std::abs(hz / declared_hz_ - 1.0) <= tolerance_ || (previous_hz_ > 0 && std::abs(hz / previous_hz_ - 1.0) < 0.01))
+        return decide(hz);
+    previous_hz_ = hz;
+    window_begin_s_ += t;
+    first_ = last_ = Mark{};
+    return state_;
 }
 
 }  // namespace imualign::devices

@@ -66,7 +66,8 @@ private:
     std::int64_t t0_ns_ = -1;
     std::uint64_t count_ = 0;
     Mark first_, last_;
-    bool extended_ = false;  // arrival timing: a second, longer look before a mismatch
+    double window_begin_s_ = 0;  // arrival timing: the current window's start after the settle time
+    double previous_hz_ = 0;     // the last window's figure when it was off (0: none yet)
     bool have_device_ = false;
     std::uint64_t seq0_ = 0;
     double dev0_s_ = 0;
