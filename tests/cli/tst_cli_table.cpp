@@ -191,7 +191,7 @@ private slots:
         QVERIFY(sim.axis(0).enabled);
         // Longer than the watchdog timeout: the CLI's heartbeat keeps it turning.
         const Run r = run(args(sim, {QStringLiteral("rate"), QStringLiteral("-75.5"), QStringLiteral("--duration-s"), QStringLiteral("0.8")}));
-        QCOMPARE(r.code, 0);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains(QStringLiteral("rate -75.5000 deg/s")), qPrintable(r.out));
         QVERIFY(r.out.endsWith(QStringLiteral("disabled  fault code 0\n")));
         QCOMPARE(sim.axis(0).rate_dps, 0.0);
@@ -204,7 +204,7 @@ private slots:
         QVERIFY(sim.start().ok());
         QCOMPARE(run(args(sim, {QStringLiteral("enable")})).code, 0);
         const Run r = run(args(sim, {QStringLiteral("position"), QStringLiteral("30"), QStringLiteral("--move-rate-dps"), QStringLiteral("200")}));
-        QCOMPARE(r.code, 0);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
         QCOMPARE(sim.axis(0).position_deg, 30.0);
     }
     void driveFaultDuringRate_exitsThreeAndTableStops()
