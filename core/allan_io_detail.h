@@ -73,8 +73,12 @@ public:
     TextParser(const std::string &name, const SampleReadOptions &options, SampleColumns &out,
                std::int64_t expected_rows);
     void parse(const char *b, const char *e);
-    // End-of-input checks (the decimal-comma rule, no rows).
-    void finish();
+    // End-of-input checks (the decimal-comma rule, no rows). A part of a file
+    // read in parallel (strict = false) only reports whether the
+    // decimal-comma rule is undecided; the caller then reads sequentially.
+    bool finish(bool strict = true);
+    // This parser continues a file at a line start: no header row here.
+    void continuation() { started_ = true; }
 
 private:
     const char *line(const char *p, const char *e);

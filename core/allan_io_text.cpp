@@ -362,8 +362,10 @@ void TextParser::checkComma(const char *line_start, const char *e)
     }
 }
 
-void TextParser::finish()
+bool TextParser::finish(bool strict)
 {
+    if (!strict)
+        return !(check_commas_ && comma_line_seen_);
     if (check_commas_ && comma_line_seen_) {
         line_no_ = comma_line_;
         lineError("one comma between digits on each line and no decimal point in the whole input: decimal commas? "
@@ -372,6 +374,7 @@ void TextParser::finish()
     }
     if (out_.rows == 0)
         throw PreconditionError(name_ + ": no data rows (empty input, or only comments and a header)");
+    return true;
 }
 
 std::string TextParser::where() const { return name_ + ":" + std::to_string(line_no_) + ": "; }

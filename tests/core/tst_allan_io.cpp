@@ -127,6 +127,7 @@ private slots:
     void fifo_readWithoutHanging();
     void specialFiles_refused();
     void rowLimit_refused();
+    void bigFileOnThreads_sameAsOneThread();
 
 private:
     std::string write(const QString &name, const std::string &text)
@@ -471,6 +472,34 @@ void TstAllanIo::rowLimit_refused()
     QCOMPARE(errorOf("1\n2\n3\n4\n", o), QStringLiteral("in.txt:4: more than 3 rows, the reader's limit"));
     o.format = SampleFormat::Float64;
     QCOMPARE(errorOf(bytesOf({1, 2, 3, 4}), o), QStringLiteral("in.txt: more than 3 rows, the reader's limit"));
+}
+
+void TstAllanIo::bigFileOnThreads_sameAsOneThread()
+{
+    // >= 16 MiB: read in parts on threads; the result must not depend on it.
+    std::mt19937_64 rng(3);
+    std::string text = "# capture\ngx,gy\n";
+    for (int i = 0; text.size() < (std::size_t{20} << 20); ++i) {
+        text += std::to_string(double(rng() % 2000000) / 1e6 - 1) + "," + std::to_string(i) + (i % 5 ? "\n" : "\r\n");
+        if (i % 100000 == 7)
+            text += "# a comment in the middle\n\n";
+    }
+    const std::string path = write("big.csv", text);
+    SampleReadOptions one = cols({2, 1}), two = one;
+    two.threads = 2;
+    const SampleColumns a = readSamples(path, one), b = readSamples(path, two);
+    QVERIFY(a.had_header && b.had_header);
+    QCOMPARE(b.rows, a.rows);
+    QVERIFY(b.columns == a.columns);
+    QCOMPARE(b.columns[0].back(), double(a.rows - 1));
+    // A bad line far into the file: the message and line are those of the sequential read.
+    text += "0.5,oops\n";
+    const std::string bad = write("big-bad.csv", text);
+    QString m1, m2;
+    try { readSamples(bad, one); } catch (const PreconditionError &e) { m1 = QString::fromUtf8(e.what()); }
+    try { readSamples(bad, two); } catch (const PreconditionError &e) { m2 = QString::fromUtf8(e.what()); }
+    QVERIFY2(m1.contains(QStringLiteral("'oops' in column 2 is not a number")), qPrintable(m1));
+    QCOMPARE(m2, m1);
 }
 
 QTEST_APPLESS_MAIN(TstAllanIo)

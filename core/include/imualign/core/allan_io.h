@@ -39,6 +39,7 @@ struct SampleReadOptions {
     std::size_t spare_capacity = 1;  // extra reserved slots per column (phaseFromRate's one)
     std::int64_t max_rows = std::int64_t{1} << 30;  // refuse more rows than this (a bounded read)
     std::size_t buffer_bytes = std::size_t{1} << 20;  // text: read buffer, also the longest line
+    int threads = 1;  // text files of 16 MiB and more are parsed in parts on this many threads
 };
 
 // Reads the requested columns of `path` ("-" is stdin). Regular files, pipes
@@ -50,7 +51,7 @@ struct SampleReadOptions {
 // LF or CRLF. Throws PreconditionError "<name>:<line>: ..." (text) or
 // "<name>: ..." for bad input; messages never contain the input's bytes
 // except a short printable ASCII field, quoted. <name> is the path ("stdin" for "-").
-// Preconditions: columns non-empty, each >= 1; f64_columns >= 1.
+// Preconditions: columns non-empty, each >= 1 and given once; f64_columns >= 1.
 SampleColumns readSamples(const std::string &path, const SampleReadOptions &options);
 
 // The same reader over bytes in memory (the fuzz target and tests use it);
