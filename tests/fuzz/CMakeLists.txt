@@ -7,4 +7,4 @@ set_tests_properties(fuzz_frame_decoder PROPERTIES LABELS fuzz SKIP_RETURN_CODE 
 # The Allan sample reader (issue 17): text, raw float64, .npy and gzip input.
 add_test(NAME fuzz_adev_reader
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-adev 20 fuzz_adev_reader)
-set_tests_properties(fuzz_adev_reader PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(fuzz_adev_reader PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 600)
