@@ -329,8 +329,10 @@ void insertRows(PostgresStore::Impl &impl, const QString &what, const QString &t
     const QString row = QLatin1Char('(') + QStringList(columns.size(), QStringLiteral("?")).join(QStringLiteral(", ")) + QLatin1Char(')');
     QVariantList binds;
     for (const QSqlRecord &r : records) {
+        // A NULL from SQLite reads as a null QString, which the driver would
+        // send as '' (refused by numeric columns): send NULL.
         for (int i : fields)
-            binds << r.value(i);
+            binds << (r.isNull(i) ? QVariant() : r.value(i));
         for (const Extra &e : extras)
             binds << e.value;
     }
