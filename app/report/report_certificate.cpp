@@ -337,7 +337,6 @@ void recordSection(PageLayout &l, const CertificateData &c)
     l.text(QRectF(l.left() + half + 20, l.y + 14, half, 10), Qt::AlignLeft, QStringLiteral("Reviewed / approved (name, date)"), note, kMuted);
     l.y += 28;
 }
-}
 
 void certificateBody(PageLayout &l, const CertificateData &c)
 {
