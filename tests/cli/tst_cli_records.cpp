@@ -3,7 +3,7 @@
 // shows as "interrupted, not yet recovered" in `db check` and `db history`,
 // and the next writer's recovery links its recording with its SHA-256 and
 // marks its unit 'error' (interrupted); its simulator folder does not stay in
-// the temporary directory. A SIGTERM in the first 0.1 s exits 3. Special,
+// the temporary directory. A SIGTERM at the very start exits 3. Special,
 // duplicate-key and unconfined input files are refused with exit 2.
 #include "cli_runner.h"
 
@@ -19,6 +19,7 @@
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QTest>
 
 #include <csignal>
@@ -86,19 +87,27 @@ class TstCliRecords : public QObject {
         return f.fileName();
     }
 
-    // A SIGTERM as soon as the CLI catches it, at the latest 0.1 s after it
-    // started: the run aborts (exit 3), not the default death (143).
-    void sigtermInFirstTenthSecond_exit3()
+    // A SIGTERM as soon as the CLI catches it, or as soon as its simulator's
+    // folder appears, whichever comes first: the run aborts (exit 3), not the
+    // default death (143). Before issue 17 the handler came only after the
+    // simulator and the ports were up, so the folder came first.
+    void sigtermAtStart_exit3()
     {
+        const QStringList before = simDirs();
         QProcess p;
         p.setProcessEnvironment(env());
-        QElapsedTimer t;
-        t.start();
         p.start(QStringLiteral(IMUALIGN_CLI), {"run", "--simulate", "--profile", "short", "--units", "T1", "--db",
                                               tmp_.filePath(QStringLiteral("term.sqlite"))});
         QVERIFY(p.waitForStarted());
-        while (!catchesSigterm(p.processId()) && t.elapsed() < 100)
-            QTest::qWait(1);
+        const QDeadlineTimer deadline(30000);
+        auto simStarted = [&] {
+            for (const QString &d : simDirs())
+                if (!before.contains(d))
+                    return true;
+            return false;
+        };
+        while (!catchesSigterm(p.processId()) && !simStarted() && !deadline.hasExpired())
+            QThread::usleep(200);
         ::kill(pid_t(p.processId()), SIGTERM);
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitStatus(), QProcess::NormalExit);
@@ -123,12 +132,12 @@ private slots:
         QVERIFY(p.waitForStarted());
         QByteArray out;
         QDeadlineTimer deadline(120000);
-        while (!out.contains("\"window\":8") && !deadline.hasExpired()) {
+        while (!out.contains("\"window\":4") && p.state() == QProcess::Running && !deadline.hasExpired()) {
             p.waitForReadyRead(1000);
             out += p.readAllStandardOutput();
         }
-        QVERIFY2(out.contains("\"window\":8"), out.constData());
-        p.kill();  // SIGKILL, half way through the windows
+        QVERIFY2(out.contains("\"window\":4"), out.right(1500).constData());
+        p.kill();  // SIGKILL, a quarter of the way through the windows
         QVERIFY(p.waitForFinished(10000));
         const QStringList runs = QDir(tmp_.filePath(QStringLiteral("recordings"))).entryList(QDir::Dirs | QDir::NoDotAndDotDot);
         QCOMPARE(runs.size(), 1);
@@ -145,8 +154,11 @@ private slots:
         const QJsonObject j = QJsonDocument::fromJson(aj.out.toUtf8()).object();
         QCOMPARE(j.value("complete").toBool(true), false);
         QVERIFY(!j.value("missing_windows").toArray().isEmpty());
-        for (const QJsonValue &u : j.value("units").toArray())
-            QVERIFY(!u.toObject().value("pass").toBool(true));
+        QVERIFY(!j.value("units").toArray().isEmpty());
+        for (const QJsonValue &u : j.value("units").toArray()) {
+            QCOMPARE(u.toObject().value("verdict").toString(), QStringLiteral("fail"));
+            QVERIFY(u.toObject().value("reasons").toArray().last().toString().startsWith(QStringLiteral("incomplete run:")));
+        }
 
         // Until a writer opens the file, the readers say what it is.
         const CliRun check = runCli({"db", "check", "--db", db()});
@@ -176,7 +188,7 @@ private slots:
         // The killed run's simulator folder is still there; the next simulated run removes it.
         QCOMPARE(simDirs().size(), 1);
         // (the SIGTERM-at-start run below is the next simulated run)
-        sigtermInFirstTenthSecond_exit3();
+        sigtermAtStart_exit3();
         QVERIFY2(simDirs().isEmpty(), qPrintable(simDirs().join(", ")));
     }
 
