@@ -138,7 +138,10 @@ private slots:
     {
         QString error;
         QVERIFY(!readRecording(dir_.filePath("missing.imr"), &error));
-        QVERIFY(error.contains("cannot open"));
+        QVERIFY2(error.contains("cannot read: No such file"), qPrintable(error));
+        // A device is refused at once, never read (it was read until memory ran out).
+        QVERIFY(!readRecording(QStringLiteral("/dev/zero"), &error));
+        QVERIFY2(error.contains("is a character device, not a regular file"), qPrintable(error));
         const QString junk = dir_.filePath("junk.imr");
         QFile f(junk);
         QVERIFY(f.open(QIODevice::WriteOnly));
