@@ -178,7 +178,8 @@ private slots:
                     QVERIFY2(text.contains(printed), qPrintable(QStringLiteral("%1(%2,%3) = %4 not on the page").arg(key).arg(i).arg(j).arg(printed)));
                     // and exactly, in the canonical text the hash covers
                     const QString ck = QStringLiteral("%1%2%3=").arg(QLatin1String(key) == QLatin1String("M") ? "m" : QLatin1String(key) == QLatin1String("Minv") ? "minv" : "m_u").arg(i + 1).arg(j + 1);
-                    QVERIFY(canonical.contains(ck + QString::number(v, 'g', 17) + QLatin1Char('\n')));
+                    // (v2: every value a JSON string, docs/records.md)
+                    QVERIFY(canonical.contains(ck + QLatin1Char('"') + QString::number(v, 'g', 17) + QStringLiteral("\"\n")));
                 }
         }
         const QJsonObject angles = x.value("misalignment_deg").toObject();
