@@ -202,8 +202,6 @@ void runBody(PageLayout &l, const RunReportData &d)
     framesSection(l, d);
     eventsSection(l, d);
 }
-}
-
 
 }  // namespace
 
