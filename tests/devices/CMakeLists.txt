@@ -29,3 +29,10 @@ target_compile_definitions(tst_coil_table_peer PRIVATE ${res_def} IMUALIGN_TESTS
 add_dependencies(tst_coil_table_peer imualign)
 imualign_add_qtest(tst_slot_stream SOURCES tst_slot_stream.cpp LIBS imualign::devices_sim imualign::devices LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_slot_stream PRIVATE ${res_def})
+# Issue 15's "done when": `imualign run` (no --simulate) on the pymodbus coil peer with its four
+# text-line IMUs at 1000 Hz, a minute at the first prompt, SIGTERM mid-window (about 5 minutes).
+imualign_add_qtest(tst_coil_peer_run SOURCES tst_coil_peer_run.cpp LIBS imualign::devices LABELS integration TIMEOUT 900
+                   RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_coil_peer_run PRIVATE ${res_def} IMUALIGN_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  IMUALIGN_CLI="$<TARGET_FILE:imualign>")
+add_dependencies(tst_coil_peer_run imualign)

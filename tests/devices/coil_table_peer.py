@@ -11,10 +11,19 @@
 #            2-3 acceleration limit, u32, 0.01 deg/s^2 per count, high word first
 #            10  heartbeat (any write feeds the watchdog)
 #            100 test input: 1 = e-stop button pressed, 0 = released (not in the map)
+#            101 test input: how the operator mounted the fixture (the IMUs sense the
+#                table about it): 0 = as started (+z up), 1..6 = +x, -x, +y, -y, +z, -z up
+#            102 test input: any write clears the peak rate (input 8-9)
 #   input    0-1 measured rate, i32, 0.001 deg/s per count, low word first
 #            2-3 position, u32, 0.001 deg per count, high word first, [0, 360)
 #            4   status: bit 0 enabled, bit 3 fault, bit 5 e-stop
 #            5   fault code: 2 = watchdog (heartbeat missing while the set point or the rate is non-zero)
+#            (test outputs, not in the map:)
+#            6   how many times the drive became enabled
+#            7   how many of those enables had a non-zero set point to resume (stale set point)
+#            8-9 peak |measured rate| since start or the last write of holding 102,
+#                u32, 0.001 deg/s per count, low word first
+#            10  the mount in effect (as holding 101)
 #
 # Like many velocity-mode drives it has no command register: while enabled it
 # follows its rate set point, and it KEEPS that set point across a stop and a
@@ -22,8 +31,16 @@
 # No model id, no firmware register, no position set point, no in-motion or
 # at-rate bits, no e-stop command.
 #
-# argv: --port N (0: any free port), --enable-delay-ms MS (400), --watchdog-ms MS (500)
-# Prints "listening on 127.0.0.1:PORT" once it accepts connections; stops on SIGTERM/SIGINT.
+# With --imus N it also streams N text-line IMUs (coil_table_imus.py: one pty
+# per unit, lines at --imu-rate-hz, rad/s, axes and columns unlike imualign-sim's)
+# that sense THIS table's rotation about the mount of holding 101, and writes
+# their truth (true M, bias) to DIR/truth.json.
+#
+# argv: --port N (0: any free port), --enable-delay-ms MS (400), --watchdog-ms MS (500),
+#       --imus N (0), --imu-dir DIR, --imu-rate-hz HZ (1000), --imu-seed S (1),
+#       --imu-noise-dps SIGMA (0.05, white, per sample), --latitude DEG (none: no Earth rate)
+# Prints "listening on 127.0.0.1:PORT" once it accepts connections, then
+# "imu K on DIR/imuK" per unit; stops on SIGTERM/SIGINT.
 import argparse
 import asyncio
 import math
@@ -32,6 +49,7 @@ import struct
 import sys
 import time
 
+import coil_table_imus
 from pymodbus.datastore import ModbusSequentialDataBlock, ModbusServerContext, ModbusSlaveContext
 from pymodbus.server.async_io import ModbusTcpServer
 
@@ -55,6 +73,11 @@ class Drive:
         self.estop_latched = False
         self.estop_pressed = False
         self.last_heartbeat = time.monotonic()
+        self.enables = 0
+        self.stale_enables = 0
+        self.peak_rate = 0.0
+        self.mount = 0
+        self.history = None  # coil_table_imus.MotionHistory when IMUs stream
 
     # Writes from the station (coils / holding registers).
     def on_coil(self, address, value):
@@ -86,6 +109,8 @@ class Drive:
             if self.fault_code == 0 and not self.estop_latched:
                 self.enabled = True
                 self.stopped = False  # resumes the set point it kept
+                self.enables += 1
+                self.stale_enables += 1 if self.setpoint != 0 else 0
                 self.last_heartbeat = now
         if self.estop_pressed:
             self.estop_latched = True
@@ -103,12 +128,17 @@ class Drive:
         self.position = math.fmod(self.position + self.rate * dt, 360.0)
         if self.position < 0:
             self.position += 360.0
+        self.peak_rate = max(self.peak_rate, abs(self.rate))
+        if self.history is not None:
+            self.history.add(now, self.rate, self.position)
 
     def inputs(self):
         raw_rate = int(round(self.rate / 0.001)) & 0xFFFFFFFF
         raw_pos = int(round(self.position / 0.001)) % 360000
         status = (1 if self.enabled else 0) | (8 if self.fault_code else 0) | (32 if self.estop_latched else 0)
-        return [raw_rate & 0xFFFF, raw_rate >> 16, raw_pos >> 16, raw_pos & 0xFFFF, status, self.fault_code]
+        peak = min(int(round(self.peak_rate / 0.001)), 0xFFFFFFFF)
+        return [raw_rate & 0xFFFF, raw_rate >> 16, raw_pos >> 16, raw_pos & 0xFFFF, status, self.fault_code,
+                min(self.enables, 0xFFFF), min(self.stale_enables, 0xFFFF), peak & 0xFFFF, peak >> 16, self.mount]
 
 
 class Slave(ModbusSlaveContext):
@@ -133,6 +163,11 @@ class Slave(ModbusSlaveContext):
                 self.drive.heartbeat()
             if address <= 100 < end:
                 self.drive.estop_pressed = bool(self.getValues(3, 100, 1)[0])
+            if address <= 101 < end:
+                code = self.getValues(3, 101, 1)[0]
+                self.drive.mount = code if 0 <= code <= 6 else self.drive.mount
+            if address <= 102 < end:
+                self.drive.peak_rate = abs(self.drive.rate)
 
 
 async def physics(drive, slave):
@@ -151,10 +186,12 @@ async def main():
     ap.add_argument("--port", type=int, default=0)
     ap.add_argument("--enable-delay-ms", type=float, default=400)
     ap.add_argument("--watchdog-ms", type=float, default=500)
+    coil_table_imus.add_arguments(ap)
     args = ap.parse_args()
     drive = Drive(args.enable_delay_ms / 1000.0, args.watchdog_ms / 1000.0)
+    imus = coil_table_imus.ImuFarm(args, drive) if args.imus > 0 else None
     slave = Slave(drive, co=ModbusSequentialDataBlock(0, [False] * 8), di=ModbusSequentialDataBlock(0, [False] * 8),
-                  hr=ModbusSequentialDataBlock(0, [0] * 128), ir=ModbusSequentialDataBlock(0, drive.inputs() + [0] * 10),
+                  hr=ModbusSequentialDataBlock(0, [0] * 128), ir=ModbusSequentialDataBlock(0, drive.inputs() + [0] * 16),
                   zero_mode=True)
     context = ModbusServerContext(slaves={UNIT: slave}, single=False)
     server = ModbusTcpServer(context, address=("127.0.0.1", args.port), ignore_missing_slaves=True)
@@ -162,10 +199,15 @@ async def main():
     await server.serving
     print(f"listening on 127.0.0.1:{server.server.sockets[0].getsockname()[1]}", flush=True)
     tick = asyncio.ensure_future(physics(drive, slave))
+    if imus:
+        for line in imus.start():
+            print(line, flush=True)
     stop = asyncio.get_running_loop().create_future()
     for sig in (signal.SIGTERM, signal.SIGINT):
         asyncio.get_running_loop().add_signal_handler(sig, lambda: stop.done() or stop.set_result(True))
     await stop
+    if imus:
+        imus.stop()
     tick.cancel()
     await server.shutdown()
     serve.cancel()
