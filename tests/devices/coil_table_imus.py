@@ -141,6 +141,7 @@ class ImuFarm:
 
     def start(self):
         lines = []
+        os.makedirs(self.dir, exist_ok=True)
         for u in self.units:
             u.master, u.slave = os.openpty()
             tty.setraw(u.slave)

@@ -217,14 +217,14 @@ void TstCoilPeerRun::writeStation()
     table["register_map"] = QStringLiteral(IMUALIGN_RESOURCES_DIR "/maps/coil-table-example.json");
     s["table"] = table;
     QJsonObject fixture = s.value("fixture").toObject();
-    QJsonArray slots = fixture.value("slots").toArray();
-    QCOMPARE(slots.size(), kUnits);
+    QJsonArray slot_list = fixture.value("slots").toArray();
+    QCOMPARE(slot_list.size(), kUnits);
     for (int k = 0; k < kUnits; ++k) {
-        QJsonObject slot = slots[k].toObject();
+        QJsonObject slot = slot_list[k].toObject();
         slot["port"] = imus_[k];
-        slots[k] = slot;
+        slot_list[k] = slot;
     }
-    fixture["slots"] = slots;
+    fixture["slots"] = slot_list;
     s["fixture"] = fixture;
     station_ = dir_.filePath(QStringLiteral("station.json"));
     QFile out(station_);
@@ -319,12 +319,16 @@ void TstCoilPeerRun::operatorWaitsAMinute_runPassesWithTheTrueM()
         const double r = residualDeg(Mt, matrix(u.value("Minv")));
         worst = std::max(worst, r);
         int in = 0;
+        double worst_z = 0;  // the largest |M - M_true| in standard uncertainties
         for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
+            for (int j = 0; j < 3; ++j) {
                 in += std::abs(M(i, j) - Mt(i, j)) <= 1.96 * Mu(i, j) ? 1 : 0;
+                worst_z = std::max(worst_z, std::abs(M(i, j) - Mt(i, j)) / Mu(i, j));
+            }
         inside += in;
-        qInfo("unit %s: true residual misalignment %.5f deg, %d of 9 true M elements inside the 95 %% intervals",
-              qPrintable(u.value("serial").toString()), r, in);
+        qInfo("unit %s: true residual misalignment %.5f deg, %d of 9 true M elements inside the 95 %% intervals "
+              "(largest error %.2f u)",
+              qPrintable(u.value("serial").toString()), r, in, worst_z);
         QVERIFY2(r <= 0.01, qPrintable(QString::number(r)));
     }
     qInfo("worst true residual %.5f deg; %d of %d elements inside their 95 %% intervals", worst, inside, 9 * kUnits);
