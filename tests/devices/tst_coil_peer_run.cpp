@@ -344,9 +344,9 @@ void TstCoilPeerRun::operatorWaitsAMinute_runPassesWithTheTrueM()
     QCOMPARE(after->value("rate_command").toDouble(), 0.0);
 }
 
-// SIGTERM while the table turns for a window: exit 3, the table stopped. The
-// drive still holds a set point (the station's zero, or one left by another
-// tool: written here through the peer's front panel); `imualign table enable`
+// SIGTERM while the table turns for a window: exit 3, the table stopped and its
+// set point zeroed. Then the drive is given a stale 90 deg/s set point through
+// its front panel (the peer's own register write); `imualign table enable`
 // must not make it turn.
 void TstCoilPeerRun::sigtermMidWindow_stoppedAndEnableDoesNotTurn()
 {
@@ -372,17 +372,25 @@ void TstCoilPeerRun::sigtermMidWindow_stoppedAndEnableDoesNotTurn()
     QVERIFY(std::abs(stopped->value("measured_rate").toDouble()) <= 0.05);
     const double left = stopped->value("rate_command").toDouble();
     qInfo("after SIGTERM at %.1f deg/s the drive holds the set point %.4f deg/s", rate, left);
-    if (left == 0.0)  // the station zeroed it: leave the stale 90 deg/s of the issue on the drive's front panel
-        QVERIFY(peerIo({"rate_command"}, QJsonArray{QJsonArray{"rate_command", 90.0}}));
-    QCOMPARE(peerValue(QStringLiteral("rate_command")), left == 0.0 ? 90.0 : left);
+    QCOMPARE(left, 0.0);  // the signal's stop path zeroed it
+    // The stale 90 deg/s of issue 15 (left by another tool, or a station
+    // killed outright), put on the drive through its front panel.
+    // With an acceleration too: the drive recomputes it from holding 2-3 on
+    // every set point write, and a 0 there would make it creep (0.001 deg/s^2).
+    const std::optional<QJsonObject> stale =
+        peerIo({"rate_command", "accel_limit"}, QJsonArray{QJsonArray{"accel_limit", 100.0}, QJsonArray{"rate_command", 90.0}});
+    QVERIFY(stale);
+    QCOMPARE(stale->value("rate_command").toDouble(), 90.0);
+    QCOMPARE(stale->value("accel_limit").toDouble(), 100.0);
     QVERIFY(peerIo({"peak_rate"}, QJsonArray{QJsonArray{"peak_reset", 1}}));
 
     QProcess enable;
     enable.start(QStringLiteral(IMUALIGN_CLI), {"table", "--station", station_, "enable"});
     QVERIFY(enable.waitForFinished(30000));
     QVERIFY2(enable.exitCode() == 0, enable.readAllStandardError().constData());
-    // Enabled, and for the next 1.5 s (the drive would reach 90 deg/s at its
-    // acceleration limit well within it) the measured rate stays at rest.
+    // Enabled, and for the next 1.5 s the measured rate stays at rest (a drive
+    // that resumed the stale set point reaches 90 deg/s in 0.9 s at 100 deg/s^2;
+    // by hand: 90.0 deg/s peak 2 s after such an enable).
     t.restart();
     double peak = 0;
     int polls = 0;
