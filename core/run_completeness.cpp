@@ -61,7 +61,7 @@ void requireComplete(UnitAnalysis &a, const RunCompleteness &completeness)
 {
     if (completeness.complete())
         return;
-    a.run_problems.push_back(completeness.text());
+    a.incomplete = completeness.text();
     judgeUnit(a);  // the verdict and the reasons derive from the problems and checks
 }
 

@@ -198,6 +198,8 @@ void judgeUnit(UnitAnalysis &a)
             a.reasons.push_back(failureText(c));
     if (!a.fit_problem.empty())
         a.reasons.push_back(a.fit_problem);
+    if (!a.incomplete.empty())
+        a.reasons.push_back(a.incomplete);
     a.pass = a.reasons.empty();
 }
 

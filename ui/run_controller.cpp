@@ -76,12 +76,10 @@ public:
                 if (!pending_abort_.isEmpty())
                     session.requestAbort(pending_abort_.toStdString());
             }
-            out.error = session.open(this, &operator_);
-            if (out.error.isEmpty()) {
-                out.opened = true;
-                out.report = session.run();
-                out.recordings_dir = session.recordingsDir();
-            }
+            session.open(this, &operator_);  // throws what could not be opened
+            out.opened = true;
+            out.report = session.run();
+            out.recordings_dir = session.recordingsDir();
         } catch (const std::exception &e) {
             out.error = QString::fromUtf8(e.what());
         }

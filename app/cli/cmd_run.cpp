@@ -343,8 +343,10 @@ int runCommand(const QStringList &args)
         aborting = true;
         session.requestAbort(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)");
     });
-    if (const QString err = session.open(&observer, &console); !err.isEmpty()) {  // StoreError -> exit 3 (main)
-        std::fprintf(stderr, "imualign run: %s\n", qPrintable(err));
+    try {
+        session.open(&observer, &console);  // a StoreError -> exit 3 (main)
+    } catch (const station::StationError &e) {
+        std::fprintf(stderr, "imualign run: %s\n", e.what());
         return kExitStation;
     }
     observer.start();

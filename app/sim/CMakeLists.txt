@@ -1,3 +1,3 @@
 # imualign-sim: thin main around devices_sim's SimController; its options in sim_options.cpp.
 add_executable(imualign-sim main.cpp sim_options.cpp sim_options.h)
-target_link_libraries(imualign-sim PRIVATE imualign::devices_sim imualign::devices Qt6::Core)
+target_link_libraries(imualign-sim PRIVATE imualign::devices_sim imualign::devices imualign::core Qt6::Core)

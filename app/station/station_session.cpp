@@ -187,90 +187,129 @@ StationSession::~StationSession()
     }
 }
 
-QString StationSession::open(RunObserver *observer, OperatorPort *manual_operator)
+namespace {
+
+// The simulator's truth, keyed by the run's serials (slot order), from the
+// child's temporary file to the file asked for. Throws StationError.
+void writeSimTruth(const QString &from, const QString &to, const QStringList &serials)
+{
+    QFile tf(from);
+    QJsonObject truth = tf.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(tf.readAll()).object() : QJsonObject();
+    tf.close();
+    QFile::remove(from);
+    QJsonArray units = truth.value(QStringLiteral("units")).toArray();
+    for (qsizetype k = 0; k < units.size() && k < serials.size(); ++k) {
+        QJsonObject u = units[k].toObject();
+        u[QStringLiteral("serial")] = serials[k];
+        units[k] = u;
+    }
+    truth[QStringLiteral("units")] = units;
+    QSaveFile out(to);
+    const QByteArray bytes = QJsonDocument(truth).toJson();
+    if (units.isEmpty() || !out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
+        throw StationError(QStringLiteral("cannot write the simulator's truth file '%1'").arg(out.fileName()));
+}
+
+}  // namespace
+
+void StationSession::open(RunObserver *observer, OperatorPort *manual_operator)
 {
     auto p = std::make_unique<Parts>();
     StationConfig cfg = run_.station.config;
-    const QStringList &serials = run_.serials;
+    openStore(*p);
+    if (sim_.enabled)
+        startSimulator(*p, cfg);
+    p->table = std::make_unique<ModbusRateTable>(cfg.table);
+    const std::vector<ImuReader *> reader_ptrs = openReaders(*p, cfg);
+    buildRun(*p, cfg, reader_ptrs);
+    p->sim_operator = std::make_unique<SimOperatorPort>(cfg.table.link);
+    OperatorPort *op = sim_.enabled ? p->sim_operator.get() : manual_operator;
+    if (!op)
+        throw StationError(QStringLiteral("no operator to answer the prompts of a run on a real station"));
+    p->engine = std::make_unique<RunEngine>(*p->table_port, *p->samples, p->clock, *op, *p->sink, observer);
 
-    // ---- database, simulator, table, ports ----
+    std::lock_guard lock(mutex_);
+    parts_ = std::move(p);
+    if (!pending_abort_.empty())
+        parts_->engine->requestAbort(pending_abort_);
+}
+
+void StationSession::openStore(Parts &p)
+{
     if (!QDir().mkpath(QFileInfo(run_.db_path).absolutePath()))
-        return QStringLiteral("cannot create the database directory '%1'").arg(QFileInfo(run_.db_path).absolutePath());
+        throw StationError(QStringLiteral("cannot create the database directory '%1'").arg(QFileInfo(run_.db_path).absolutePath()));
     db::SqliteOptions so;
     so.path = run_.db_path;
     so.serial_pattern = run_.station.serial_pattern;
-    p->store = std::make_unique<db::SqliteStore>(so);
+    p.store = std::make_unique<db::SqliteStore>(so);
+}
 
-    if (sim_.enabled) {
-        SimChildOptions so2;
-        so2.units = int(serials.size());
-        so2.seed = sim_.seed;
-        so2.extra_args = sim_.extra_args;
-        so2.executable = sim_.executable;
-        const QString truth_tmp = QDir::temp().filePath(QStringLiteral("imualign-truth-%1.json").arg(QUuid::createUuid().toString(QUuid::Id128)));
-        if (!sim_.truth_path.isEmpty())
-            so2.truth_path = truth_tmp;
-        if (const QString err = p->sim.start(so2); !err.isEmpty()) {
-            QFile::remove(truth_tmp);
-            return err;
-        }
-        if (!sim_.truth_path.isEmpty()) {
-            // The simulator's truth, keyed by the run's serials (slot order).
-            QFile tf(truth_tmp);
-            QJsonObject truth = tf.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(tf.readAll()).object() : QJsonObject();
-            tf.close();
-            QFile::remove(truth_tmp);
-            QJsonArray units = truth.value(QStringLiteral("units")).toArray();
-            for (qsizetype k = 0; k < units.size() && k < serials.size(); ++k) {
-                QJsonObject u = units[k].toObject();
-                u[QStringLiteral("serial")] = serials[k];
-                units[k] = u;
-            }
-            truth[QStringLiteral("units")] = units;
-            QSaveFile out(sim_.truth_path);
-            const QByteArray bytes = QJsonDocument(truth).toJson();
-            if (units.isEmpty() || !out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
-                return QStringLiteral("--sim-truth: cannot write '%1'").arg(out.fileName());
-        }
-        cfg.table.link.transport = ModbusSettings::Transport::Tcp;
-        cfg.table.link.host = "127.0.0.1";
-        cfg.table.link.port = p->sim.modbusPort();
-        for (qsizetype k = 0; k < serials.size(); ++k) {
-            cfg.fixture_slots[std::size_t(k)].port = p->sim.imuPorts()[std::size_t(k)];
-            cfg.fixture_slots[std::size_t(k)].decoder = QStringLiteral("binary");
-            cfg.fixture_slots[std::size_t(k)].stream = SlotStream{};  // the simulator's binary frames
-        }
+// imualign-sim as a child; the table and every slot then point at it.
+void StationSession::startSimulator(Parts &p, StationConfig &cfg)
+{
+    const QStringList &serials = run_.serials;
+    SimChildOptions so2;
+    so2.units = int(serials.size());
+    so2.seed = sim_.seed;
+    so2.extra_args = sim_.extra_args;
+    so2.executable = sim_.executable;
+    const QString truth_tmp = QDir::temp().filePath(QStringLiteral("imualign-truth-%1.json").arg(QUuid::createUuid().toString(QUuid::Id128)));
+    if (!sim_.truth_path.isEmpty())
+        so2.truth_path = truth_tmp;
+    if (const QString err = p.sim.start(so2); !err.isEmpty()) {
+        QFile::remove(truth_tmp);
+        throw StationError(err);
     }
-    p->table = std::make_unique<ModbusRateTable>(cfg.table);
+    if (!sim_.truth_path.isEmpty())
+        writeSimTruth(truth_tmp, sim_.truth_path, serials);
+    cfg.table.link.transport = ModbusSettings::Transport::Tcp;
+    cfg.table.link.host = "127.0.0.1";
+    cfg.table.link.port = p.sim.modbusPort();
+    for (qsizetype k = 0; k < serials.size(); ++k) {
+        cfg.fixture_slots[std::size_t(k)].port = p.sim.imuPorts()[std::size_t(k)];
+        cfg.fixture_slots[std::size_t(k)].decoder = QStringLiteral("binary");
+        cfg.fixture_slots[std::size_t(k)].stream = SlotStream{};  // the simulator's binary frames
+    }
+}
+
+// Every slot's reader started; returns once all ports are open. Throws StationError.
+std::vector<ImuReader *> StationSession::openReaders(Parts &p, const StationConfig &cfg)
+{
+    const QStringList &serials = run_.serials;
     std::vector<ImuReader *> reader_ptrs;
     for (qsizetype k = 0; k < serials.size(); ++k) {
         ImuPortSettings s;
         s.port_path = cfg.fixture_slots[std::size_t(k)].port;
         applySlotStream(cfg.fixture_slots[std::size_t(k)].stream, s);  // decoder, rate, units, axes
         s.baud = cfg.fixture_slots[std::size_t(k)].baud;
-        p->readers.push_back(std::make_unique<ImuReader>(s));
-        reader_ptrs.push_back(p->readers.back().get());
-        p->readers.back()->start();
+        p.readers.push_back(std::make_unique<ImuReader>(s));
+        reader_ptrs.push_back(p.readers.back().get());
+        p.readers.back()->start();
     }
     // Ports open (or fail) on their threads; wait for all of them.
     for (qsizetype k = 0; k < serials.size(); ++k) {
         const std::int64_t deadline = monotonicNs() + 5'000'000'000;
         for (;;) {
-            const ReaderStatus st = p->readers[std::size_t(k)]->status();
+            const ReaderStatus st = p.readers[std::size_t(k)]->status();
             if (st.open)
                 break;
             if (!st.error.isEmpty() || monotonicNs() > deadline)
-                return QStringLiteral("slot %1: %2").arg(k).arg(
-                    st.error.isEmpty() ? QStringLiteral("port '%1' did not open within 5 s").arg(cfg.fixture_slots[std::size_t(k)].port) : st.error);
+                throw StationError(QStringLiteral("slot %1: %2").arg(k).arg(
+                    st.error.isEmpty() ? QStringLiteral("port '%1' did not open within 5 s").arg(cfg.fixture_slots[std::size_t(k)].port) : st.error));
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
     }
+    return reader_ptrs;
+}
 
-    // ---- the run's setup and record ----
-    p->setup.profile = run_.profile;
-    p->setup.station = run_.caps;
+// The engine's setup, the run's record (store sink, manifest, recordings) and the ports.
+void StationSession::buildRun(Parts &p, const StationConfig &cfg, const std::vector<ImuReader *> &reader_ptrs)
+{
+    const QStringList &serials = run_.serials;
+    p.setup.profile = run_.profile;
+    p.setup.station = run_.caps;
     for (qsizetype k = 0; k < serials.size(); ++k)
-        p->setup.units.push_back(UnitSetup{int(k), serials[k].toStdString(), cfg.fixture_slots[std::size_t(k)].fixture_R_unit});
+        p.setup.units.push_back(UnitSetup{int(k), serials[k].toStdString(), cfg.fixture_slots[std::size_t(k)].fixture_R_unit});
 
     db::RunHeader header;
     header.uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
@@ -283,11 +322,11 @@ QString StationSession::open(RunObserver *observer, OperatorPort *manual_operato
     header.station_config_sha256 = sha256Of(run_.station.bytes);
     if (sim_.enabled)
         header.sim_seed = qint64(sim_.seed);
-    p->station_id = header.station_id;
+    p.station_id = header.station_id;
     // The raw recordings' references reach the store from the station sink,
     // which closes the recordings (SHA-256) just before the outcome commits.
-    Parts *pp = p.get();
-    p->store_sink = std::make_unique<db::StoreRunSink>(*p->store, header, [pp] { return pp->raw_refs; });
+    Parts *pp = &p;
+    p.store_sink = std::make_unique<db::StoreRunSink>(*p.store, header, [pp] { return pp->raw_refs; });
 
     RunManifest manifest;
     manifest.run_uuid = header.uuid;
@@ -303,22 +342,11 @@ QString StationSession::open(RunObserver *observer, OperatorPort *manual_operato
                                      {"fixture_id", cfg.fixture_id},
                                      {"started_utc", manifest.started_utc},
                                      {"software", QStringLiteral("%1 (%2)").arg(provenance_.software_version, provenance_.source_revision)}};
-    p->live = std::make_shared<LiveTrace>(int(serials.size()));
-    p->samples = std::make_unique<ReaderSamplePort>(reader_ptrs, p->live.get());
-    p->sink = std::make_unique<StationSink>(*p->store_sink, p->raw_refs, *p->samples, QDir(run_.recordings_parent).filePath(header.uuid),
+    p.live = std::make_shared<LiveTrace>(int(serials.size()));
+    p.samples = std::make_unique<ReaderSamplePort>(reader_ptrs, p.live.get());
+    p.sink = std::make_unique<StationSink>(*p.store_sink, p.raw_refs, *p.samples, QDir(run_.recordings_parent).filePath(header.uuid),
                                             manifest, recording_meta);
-    p->table_port = std::make_unique<TablePortAdapter>(*p->table, p->live.get());
-    p->sim_operator = std::make_unique<SimOperatorPort>(cfg.table.link);
-    OperatorPort *op = sim_.enabled ? p->sim_operator.get() : manual_operator;
-    if (!op)
-        return QStringLiteral("no operator to answer the prompts of a run on a real station");
-    p->engine = std::make_unique<RunEngine>(*p->table_port, *p->samples, p->clock, *op, *p->sink, observer);
-
-    std::lock_guard lock(mutex_);
-    parts_ = std::move(p);
-    if (!pending_abort_.empty())
-        parts_->engine->requestAbort(pending_abort_);
-    return {};
+    p.table_port = std::make_unique<TablePortAdapter>(*p.table, p.live.get());
 }
 
 RunReport StationSession::run()

@@ -115,7 +115,8 @@ private slots:
         // A pattern that allows anything: the id rule still holds.
         const QString why = station::serialProblem({serial}, 0, QStringLiteral("(?s).*"));
         QVERIFY2(why.contains(message), qPrintable(why));
-        QVERIFY(why.startsWith(QStringLiteral("--units: serial '")));
+        // The station library names no CLI option: `imualign run` prefixes "--units: ".
+        QVERIFY2(why.startsWith(QStringLiteral("serial '")), qPrintable(why));
         QVERIFY(!why.contains(QLatin1Char('\n')) && !why.contains(QChar(0x1b)));
         QVERIFY2(why.size() < 200, qPrintable(why));
         QCOMPARE(station::serialProblem({QStringLiteral("Z */ ok")}, 0, QStringLiteral("(?s).*")), QString());

@@ -137,14 +137,16 @@ struct VerificationAxis {
 struct UnitAnalysis {
     int slot = 0;
     std::string serial;
-    // The verdict, derived from the three below (judgeUnit): pass when there is
-    // no run problem, no fit problem and every check passed; the reasons are the
-    // run problems, the failed checks' texts (in check order) and the fit problem.
+    // The verdict, derived from the four below (judgeUnit): pass when there is
+    // no run problem, no fit problem, the run is complete and every check
+    // passed; the reasons are the run problems, the failed checks' texts (in
+    // check order), the fit problem and the incompleteness.
     bool pass = false;
     std::vector<std::string> reasons;         // why it failed; empty when it passed
     std::vector<std::string> run_problems;    // the unit failed during the run; its averaging goal cannot be met
     std::vector<LimitCheck> checks;           // the typed measurements against the limits (limit_check.h)
     std::string fit_problem;                  // "no alignment matrix: ..." (no matrix checks follow)
+    std::string incomplete;                   // "incomplete run: ..." (run_completeness.h): the last reason
     bool has_matrix = false;
     ResponseFit fit;                          // M, M_u, bias, ...
     AlignmentMatrix alignment;                // A = M^-1

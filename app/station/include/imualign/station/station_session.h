@@ -44,6 +44,13 @@ private:
     RunInput input_;
 };
 
+// A station fault before the run starts: a device, port or file of the
+// station could not be opened (the CLI exits 3, the GUI shows a fault).
+class StationError : public std::runtime_error {
+public:
+    explicit StationError(const QString &message) : std::runtime_error(message.toStdString()) {}
+};
+
 inline const QString kBuiltinStation = QStringLiteral(":/imualign/stations/sim.json");
 
 struct StationFile {
@@ -128,8 +135,9 @@ public:
     // Opens the store (a failing store throws db::StoreError), the simulator,
     // the table and the readers, and builds the engine. manual_operator
     // answers prompts off simulation (simulated: the simulated operator does).
-    // Returns what went wrong for a person, empty when ready to run.
-    QString open(RunObserver *observer, OperatorPort *manual_operator);
+    // Throws StationError naming what could not be opened (nothing is left
+    // running: the parts are destroyed on the way out).
+    void open(RunObserver *observer, OperatorPort *manual_operator);
     // Blocks for the whole run; the readers are stopped when it returns.
     RunReport run();
 
@@ -149,6 +157,10 @@ public:
 
 private:
     struct Parts;
+    void openStore(Parts &p);
+    void startSimulator(Parts &p, devices::StationConfig &cfg);
+    std::vector<devices::ImuReader *> openReaders(Parts &p, const devices::StationConfig &cfg);
+    void buildRun(Parts &p, const devices::StationConfig &cfg, const std::vector<devices::ImuReader *> &readers);
     PreparedRun run_;
     SimulationOptions sim_;
     Provenance provenance_;
