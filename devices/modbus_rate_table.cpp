@@ -39,9 +39,6 @@ bool reached(Awaited what, const TableState &s, double rest_tolerance_dps)
     return false;
 }
 
-// What makes a wait for enable or motion hopeless (a stop wait goes on: the drive brakes).
-std::string alarmOf(const TableState &s) { return s.alarm(); }
-
 }  // namespace
 
 ModbusRateTable::ModbusRateTable(ModbusTableOptions options, QObject *parent)
@@ -155,7 +152,8 @@ Outcome<TableState> ModbusRateTable::awaitState(int axis, Awaited what, int time
         if (reached(what, t, options_.waits.rest_tolerance_dps) || (cancel && cancel()))
             return st;
         const std::string why = "waiting until " + std::string(awaitedName(what)) + " on axis " + std::to_string(axis);
-        if (const std::string alarm = alarmOf(t); alarms_matter && !alarm.empty())
+        // An alarm makes a wait for enable or motion hopeless (a stop wait goes on: the drive brakes).
+        if (const std::string alarm = t.alarm(); alarms_matter && !alarm.empty())
             return DeviceError{DeviceError::Code::DeviceFault, alarm + " while " + why, "last read: " + describeState(t)};
         if (std::chrono::steady_clock::now() >= deadline)
             return DeviceError{DeviceError::Code::Timeout,
