@@ -7,6 +7,7 @@
 // unit with its reason; a text-line IMU off its declared rate is a stream fault.
 #include "imualign/devices/modbus_link.h"
 #include "imualign/devices/sim_registers.h"
+#include "../devices/station_banner.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -45,18 +46,7 @@ struct SimChild {
             proc.start(QStringLiteral("chrt"), QStringList{"--fifo", "30"} + args);
         else
             proc.start(args.first(), args.mid(1));
-        QElapsedTimer t;
-        t.start();
-        while ((port == 0 || imus.size() < units) && t.elapsed() < 15000) {
-            if (!proc.canReadLine() && !proc.waitForReadyRead(500))
-                continue;
-            const QString line = QString::fromUtf8(proc.readLine()).trimmed();
-            if (line.startsWith(QLatin1String("listening on ")))
-                port = line.section(QLatin1Char(':'), -1).toInt();
-            else if (line.startsWith(QLatin1String("imu ")))
-                imus << line.section(QLatin1String(" on "), 1);
-        }
-        return port > 0 && imus.size() == units;
+        return imualign::test::readStationBanner(proc, units, 15000, port, imus);
     }
     ~SimChild()
     {

@@ -9,6 +9,7 @@
 // CLI's prompt on stdin, the first one after a minute. The peer's truth file
 // gives the true M of each unit; its test registers count the enables, the
 // enables that had a set point to resume, and the peak rate.
+#include "station_banner.h"
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -185,18 +186,8 @@ void TstCoilPeerRun::initTestCase()
                           "--imus", QString::number(kUnits), "--imu-dir", dir_.path(), "--imu-rate-hz", QString::number(kRateHz),
                           "--imu-seed", "15", "--latitude", "48.1"});
     QVERIFY(peer_.waitForStarted(10000));
-    QElapsedTimer t;
-    t.start();
-    while ((port_ == 0 || imus_.size() < kUnits) && t.elapsed() < 60000) {
-        if (!peer_.canReadLine() && !peer_.waitForReadyRead(500))
-            continue;
-        const QString line = QString::fromUtf8(peer_.readLine()).trimmed();
-        if (line.startsWith(QLatin1String("listening on ")))
-            port_ = line.section(QLatin1Char(':'), -1).toInt();
-        else if (line.startsWith(QLatin1String("imu ")))
-            imus_ << line.section(QLatin1String(" on "), 1);
-    }
-    QVERIFY2(port_ > 0 && imus_.size() == kUnits, qPrintable(QStringLiteral("port %1, %2 IMUs").arg(port_).arg(imus_.size())));
+    const bool banner = imualign::test::readStationBanner(peer_, kUnits, 60000, port_, imus_);
+    QVERIFY2(banner && port_ > 0 && imus_.size() == kUnits, qPrintable(QStringLiteral("port %1, %2 IMUs").arg(port_).arg(imus_.size())));
     QCOMPARE(truthUnits().size(), kUnits);
     writeStation();
     if (QTest::currentTestFailed())
