@@ -103,51 +103,127 @@ double secondDiff(const double *x, std::int64_t i, std::int64_t m)
 
 }  // namespace
 
+namespace {
+
+// sum_{i<n} (p[i] - c) with independent accumulators (vectorized).
+IMUALIGN_CLONES
+double plainSum(const double *p, std::int64_t n, double c)
+{
+    constexpr int kAcc = 16;
+    double a[kAcc] = {};
+    std::int64_t i = 0;
+    for (; i + kAcc <= n; i += kAcc)
+        for (int j = 0; j < kAcc; ++j)
+            a[j] += p[i + j] - c;
+    for (; i < n; ++i)
+        a[0] += p[i] - c;
+    double s = 0;
+    for (int j = 0; j < kAcc; ++j)
+        s += a[j];
+    return s;
+}
+
+bool allIntegral(const std::vector<double> &y)
+{
+    for (double v : y)  // stops at the first non-integer: float data costs one sample
+        if (!(v == std::nearbyint(v) && std::fabs(v) <= 9007199254740992.0))
+            return false;
+    return true;
+}
+
+// Raw counts: x_k = (n S_k - k total) / n / rate, exact numerator, one rounding.
+void integralPhase(std::vector<double> &buf, std::size_t n, double tau0, double &removed_mean)
+{
+    __int128 total = 0;
+    for (std::size_t k = 0; k < n; ++k)
+        total += static_cast<std::int64_t>(buf[k]);
+    const auto nn = static_cast<__int128>(n);
+    const double scale = tau0 / static_cast<double>(n);
+    __int128 sk = 0;
+    double prev = buf[0];
+    buf[0] = 0.0;
+    for (std::size_t k = 1; k <= n; ++k) {
+        const double cur = buf[k];
+        sk += static_cast<std::int64_t>(prev);
+        buf[k] = static_cast<double>(nn * sk - static_cast<__int128>(k) * total) * scale;
+        prev = cur;
+    }
+    removed_mean = static_cast<double>(total) / static_cast<double>(n);
+}
+
+// The running sum of y - mean, blocked: each block's offset is the
+// compensated (hi + lo) sum of the blocks before it, and within a block a
+// plain running sum of at most kPhaseBlock terms; kLanes blocks run side by
+// side so their add chains overlap. x[k+1] = (offset + local) * tau0 lands
+// where y[k+1] was: each block's first y is saved before any block writes.
+// Two passes over the data: block sums (about the first sample, so that an
+// offset as large as 1e6 does not cancel digits) and from them the mean, then
+// the running sums. Returns the mean.
+constexpr std::int64_t kPhaseBlock = 4096;
+constexpr int kLanes = 4;
+
+double floatPhase(std::vector<double> &buf, std::int64_t n, double tau0)
+{
+    double *y = buf.data();
+    const std::int64_t blocks = (n + kPhaseBlock - 1) / kPhaseBlock;
+    std::vector<double> hi(static_cast<std::size_t>(blocks)), lo(hi.size()), first(hi.size());
+    const double pivot = y[0];
+    CompensatedSum total;
+    for (std::int64_t b = 0; b < blocks; ++b) {
+        const std::int64_t s0 = b * kPhaseBlock;
+        first[b] = y[s0];
+        hi[b] = plainSum(y + s0, std::min(kPhaseBlock, n - s0), pivot);  // the block's sum, for now
+        total.add(hi[b]);
+    }
+    const double shift = total.value() / static_cast<double>(n);  // mean - pivot
+    const double mean = pivot + shift;
+    CompensatedSum offset;
+    for (std::int64_t b = 0; b < blocks; ++b) {
+        const double block = hi[b] - shift * static_cast<double>(std::min(kPhaseBlock, n - b * kPhaseBlock));
+        hi[b] = offset.sum;
+        lo[b] = offset.comp;
+        offset.add(block);
+    }
+    auto lane = [&](std::int64_t b, std::int64_t j, double &local, double &prev) {
+        const std::int64_t k = b * kPhaseBlock + j;
+        const double cur = y[k + 1];
+        local += prev - mean;
+        y[k + 1] = (hi[b] + (lo[b] + local)) * tau0;
+        prev = cur;
+    };
+    std::int64_t b = 0;
+    for (; b + kLanes <= n / kPhaseBlock; b += kLanes) {  // whole blocks, kLanes at a time
+        double local[kLanes] = {}, prev[kLanes];
+        for (int l = 0; l < kLanes; ++l)
+            prev[l] = first[b + l];
+        for (std::int64_t j = 0; j < kPhaseBlock; ++j)
+            for (int l = 0; l < kLanes; ++l)
+                lane(b + l, j, local[l], prev[l]);
+    }
+    for (; b < blocks; ++b) {
+        double local = 0, prev = first[b];
+        for (std::int64_t j = 0, len = std::min(kPhaseBlock, n - b * kPhaseBlock); j < len; ++j)
+            lane(b, j, local, prev);
+    }
+    y[0] = 0.0;
+    return mean;
+}
+
+}  // namespace
+
 PhaseSeries phaseFromRate(std::vector<double> &&buf, double rate_hz)
 {
     require(rate_hz > 0 && std::isfinite(rate_hz), "rate_hz", rate_hz, "must be > 0");
     require(!buf.empty(), "rate samples", 0, "need at least one");
     const std::size_t n = buf.size();
-    // Integer-valued samples (raw counts) take the exact integer path.
-    bool integral = true;
-    CompensatedSum mean_sum;
-    for (double v : buf) {
-        mean_sum.add(v);
-        integral = integral && v == std::nearbyint(v) && std::fabs(v) <= 9007199254740992.0;
-    }
     const double tau0 = 1.0 / rate_hz;
+    const bool integral = allIntegral(buf);  // integer-valued samples (raw counts): the exact path
     buf.push_back(0.0);  // uses spare capacity when the caller reserved it
     PhaseSeries s;
     if (integral) {
-        __int128 total = 0;
-        for (std::size_t k = 0; k < n; ++k)
-            total += static_cast<std::int64_t>(buf[k]);
-        const auto nn = static_cast<__int128>(n);
-        const double scale = tau0 / static_cast<double>(n);
-        // x_k = (n S_k - k total) / n / rate: exact numerator, one rounding.
-        __int128 sk = 0;
-        double prev = buf[0];
-        buf[0] = 0.0;
-        for (std::size_t k = 1; k <= n; ++k) {
-            const double cur = buf[k];
-            sk += static_cast<std::int64_t>(prev);
-            buf[k] = static_cast<double>(nn * sk - static_cast<__int128>(k) * total) * scale;
-            prev = cur;
-        }
-        s.removed_mean = static_cast<double>(total) / static_cast<double>(n);
+        integralPhase(buf, n, tau0, s.removed_mean);
     } else {
-        const double mean = mean_sum.value() / static_cast<double>(n);
-        // x_k goes where y_k was read from one step earlier: carry y forward.
-        CompensatedSum acc;
-        double prev = buf[0];
-        buf[0] = 0.0;
-        for (std::size_t k = 1; k <= n; ++k) {
-            const double cur = buf[k];
-            acc.add(prev - mean);
-            buf[k] = acc.value() * tau0;
-            prev = cur;
-        }
-        s.removed_mean = mean;
+        s.removed_mean = floatPhase(buf, static_cast<std::int64_t>(n), tau0);
     }
     s.x = std::move(buf);
     s.rate_hz = rate_hz;
