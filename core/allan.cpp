@@ -44,7 +44,8 @@ std::string noiseTypeName(int alpha)
     return "alpha " + std::to_string(alpha);
 }
 
-DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> &ms, const CurveOptions &options)
+DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> &ms, const CurveOptions &options,
+                      int threads)
 {
     require(!ms.empty(), "number of taus", 0, "must be >= 1");
     require(options.ci > 0 && options.ci < 1, "confidence level", options.ci, "must be in (0, 1)");
@@ -56,7 +57,7 @@ DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> 
     curve.ci = options.ci;
     std::vector<double> devs;
     if (options.kind == DevKind::OverlappingAllan) {
-        devs = overlappingAllanMany(phase.x, phase.rate_hz, ms);
+        devs = overlappingAllanMany(phase.x, phase.rate_hz, ms, threads);
     } else {
         devs.reserve(ms.size());
         for (auto m : ms)
@@ -114,10 +115,12 @@ std::vector<DevCurve> computeCurves(const std::vector<const PhaseSeries *> &chan
     std::vector<DevCurve> out(channels.size());
     std::vector<std::exception_ptr> errors(channels.size());
     std::atomic<std::size_t> next{0};
+    // Fewer channels than threads: the spare threads go into each curve's sweep.
+    const int per_curve = std::max<int>(1, threads / static_cast<int>(std::max<std::size_t>(channels.size(), 1)));
     auto worker = [&] {
         for (std::size_t k; (k = next.fetch_add(1)) < channels.size();) {
             try {
-                out[k] = computeCurve(*channels[k], ms, options);
+                out[k] = computeCurve(*channels[k], ms, options, per_curve);
             } catch (...) {
                 errors[k] = std::current_exception();  // rethrown on the calling thread
             }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define IMUALIGN_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), optimize("fp-contract=fast")))
@@ -414,26 +415,18 @@ double deviation(DevKind kind, const std::vector<double> &x, double rate_hz, std
     return kind == DevKind::TimeDev ? dev * tau_s / std::sqrt(3.0) : dev;
 }
 
-std::vector<double> overlappingAllanMany(const std::vector<double> &x, double rate_hz,
-                                         const std::vector<std::int64_t> &ms)
+namespace {
+
+// The blocked sweep over i for the taus `small` (2m <= kInnerBlock: each
+// inner block while it sits in L1/L2) and `large` (the outer block, whose
+// i+m and i+2m streams come from the last-level cache when 2m < kSweepBlock
+// and from memory only for the longest taus); sums[k] for ms[k].
+void oadevSweep(const double *p, std::int64_t n, const std::vector<std::int64_t> &ms, const std::vector<std::size_t> &small,
+                const std::vector<std::size_t> &large, std::vector<CompensatedSum> &sums)
 {
-    const auto n = static_cast<std::int64_t>(x.size());
-    require(rate_hz > 0, "rate_hz", rate_hz, "must be > 0");
-    for (auto m : ms)
-        require(m >= 1 && 2 * m < n, "averaging factor m", static_cast<double>(m),
-                "must be between 1 and (N-1)/2 = " + std::to_string((n - 1) / 2));
-    // One sweep over i in two levels of blocks. Taus with 2m <= kInnerBlock
-    // run over each inner block while it sits in L1/L2; the others run over
-    // the outer block, whose i+m and i+2m streams come from the last-level
-    // cache when 2m < kSweepBlock and from memory only for the longest taus.
-    std::vector<CompensatedSum> sums(ms.size());
-    std::vector<std::size_t> small, large;
-    for (std::size_t k = 0; k < ms.size(); ++k)
-        (2 * ms[k] <= kInnerBlock ? small : large).push_back(k);
-    const double *p = x.data();
     for (std::int64_t b = 0; b < n; b += kSweepBlock) {
         const std::int64_t b_end = std::min(n, b + kSweepBlock);
-        for (std::int64_t bi = b; bi < b_end; bi += kInnerBlock) {
+        for (std::int64_t bi = b; bi < b_end && !small.empty(); bi += kInnerBlock) {
             const std::int64_t bi_end = std::min(b_end, bi + kInnerBlock);
             for (std::size_t k : small) {
                 const std::int64_t m = ms[k];
@@ -448,6 +441,32 @@ std::vector<double> overlappingAllanMany(const std::vector<double> &x, double ra
             if (end > b)
                 sums[k].add(sumSecondDiffSq(p + b, p + b + m, p + b + 2 * m, end - b));
         }
+    }
+}
+
+}  // namespace
+
+std::vector<double> overlappingAllanMany(const std::vector<double> &x, double rate_hz, const std::vector<std::int64_t> &ms,
+                                         int threads)
+{
+    const auto n = static_cast<std::int64_t>(x.size());
+    require(rate_hz > 0, "rate_hz", rate_hz, "must be > 0");
+    require(threads >= 1, "threads", threads, "must be >= 1");
+    for (auto m : ms)
+        require(m >= 1 && 2 * m < n, "averaging factor m", static_cast<double>(m),
+                "must be between 1 and (N-1)/2 = " + std::to_string((n - 1) / 2));
+    std::vector<CompensatedSum> sums(ms.size());
+    std::vector<std::size_t> small, large;
+    for (std::size_t k = 0; k < ms.size(); ++k)
+        (2 * ms[k] <= kInnerBlock ? small : large).push_back(k);
+    // On two threads the short taus (bound by arithmetic, in cache) run beside
+    // the long ones (bound by memory): each sum is the same blocked sum either way.
+    if (threads > 1 && n >= kSweepBlock && !small.empty() && !large.empty()) {
+        std::thread other([&] { oadevSweep(x.data(), n, ms, {}, large, sums); });
+        oadevSweep(x.data(), n, ms, small, {}, sums);
+        other.join();
+    } else {
+        oadevSweep(x.data(), n, ms, small, large, sums);
     }
     std::vector<double> out(ms.size());
     for (std::size_t k = 0; k < ms.size(); ++k) {

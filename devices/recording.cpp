@@ -4,6 +4,8 @@
 
 #include <QJsonDocument>
 
+#include <cerrno>
+
 #include <array>
 #include <bit>
 #include <cstring>
@@ -98,7 +100,7 @@ RecordingWriter::RecordingWriter(const QString &path, const QJsonObject &metadat
         error_ = QStringLiteral("recording '%1' already exists; refusing to overwrite it").arg(path);
         return;
     }
-    if (!file_.open(QIODevice::WriteOnly | QIODevice::Append | QIODevice::NewOnly)) {
+    if (!file_.open(QIODevice::WriteOnly | QIODevice::Append | QIODevice::NewOnly | QIODevice::Unbuffered)) {  // unbuffered: each block is one write(), and a full disk says so (errno), not "Unknown error"
         error_ = QStringLiteral("cannot create recording '%1': %2").arg(path, file_.errorString());
         return;
     }
@@ -121,9 +123,20 @@ bool RecordingWriter::write(const QByteArray &bytes)
 {
     if (!ok())
         return false;
-    if (file_.write(bytes) != bytes.size() || !file_.flush()) {
-        error_ = QStringLiteral("writing recording '%1' failed: %2").arg(file_.fileName(), file_.errorString());
-        return false;
+    // write(2) itself: QFile reports a short write (a disk that fills in the
+    // middle of a block) as "Unknown error"; errno names it.
+    const char *p = bytes.constData();
+    for (qint64 left = bytes.size(); left > 0;) {
+        const ssize_t got = ::write(file_.handle(), p, std::size_t(left));
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got <= 0) {
+            error_ = QStringLiteral("writing recording '%1' failed: %2")
+                         .arg(file_.fileName(), QString::fromLocal8Bit(std::strerror(got < 0 ? errno : EIO)));
+            return false;
+        }
+        p += got;
+        left -= got;
     }
     sha_.addData(bytes);
     bytes_ += bytes.size();

@@ -38,6 +38,7 @@ std::string StationSink::begin(const RunSetup &setup)
 
 void StationSink::windowDone(const std::vector<std::pair<int, WindowStats>> &per_slot)
 {
+    checkRecordings();
     store_.windowDone(per_slot);
     if (per_slot.empty())
         return;
@@ -60,6 +61,11 @@ void StationSink::finish(const RunReport &report)
         const QString sha = writers_[k]->close();
         refs.push_back(db::RawDataRef{manifest_.units[k].slot, QDir(dir_).filePath(manifest_.units[k].recording), sha, bytes});
     }
+    // A verdict from samples that are not all on disk is no record: such a
+    // run stays unfinished (the next open recovers it as interrupted). An
+    // aborted run is stored as aborted, its recordings as far as they went.
+    if (report.status != RunStatus::Aborted)
+        checkRecordings();
     manifest_.status = report.status == RunStatus::Passed ? QStringLiteral("passed")
                        : report.status == RunStatus::Failed ? QStringLiteral("failed")
                                                             : QStringLiteral("aborted");
@@ -72,9 +78,26 @@ void StationSink::finish(const RunReport &report)
         manifest_.units[k].dropped_frames = report.data[k].dropped_frames;
         manifest_.units[k].corrupt_frames = report.data[k].corrupt_frames;
     }
-    writeManifest();
+    try {
+        writeManifest();
+    } catch (const std::exception &) {
+        // An aborted run (a full disk ended it, say) is still stored as
+        // aborted; run.json keeps its last whole version. A verdict without
+        // its manifest stays unfinished (recovered as interrupted).
+        if (report.status != RunStatus::Aborted)
+            throw;
+    }
     raw_out_ = refs;
     store_.finish(report);
+}
+
+// A recording that failed to write (a full disk) ends the run: its samples
+// are no longer all on disk, so `analyze` could not reproduce the verdict.
+void StationSink::checkRecordings() const
+{
+    for (const auto &w : writers_)
+        if (!w->ok())
+            throw std::runtime_error(w->error().toStdString());
 }
 
 void StationSink::writeManifest()

@@ -2,7 +2,8 @@
 // Reads a text file of rate samples (untimed), then times what
 // allantools.oadev(y, rate, 'freq', taus='octave') does: phase build (mean
 // removed, cumulative sum) and the overlapping Allan deviation at every
-// octave tau. Usage: bench_adev_compute FILE RATE_HZ [REPS=5]
+// octave tau. Usage: bench_adev_compute FILE RATE_HZ [REPS=5] [THREADS=1]
+// (THREADS 1 is like for like with AllanTools; 2 splits the sweep as the CLI does).
 // Prints one line: "compute_s <median> min_s <min> cpu_s <median thread CPU> read_s <s> n <samples>".
 #include "imualign/core/allan.h"
 #include "imualign/core/allan_io.h"
@@ -29,12 +30,13 @@ static double threadCpuS()
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: bench_adev_compute FILE RATE_HZ [REPS=5]\n");
+        std::fprintf(stderr, "usage: bench_adev_compute FILE RATE_HZ [REPS=5] [THREADS=1]\n");
         return 2;
     }
     try {
         const double rate_hz = std::atof(argv[2]);
         const int reps = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;
+        const int threads = argc > 4 ? std::max(1, std::atoi(argv[4])) : 1;
         const auto t0 = Clock::now();
         SampleColumns data = readSamples(argv[1], SampleReadOptions{});
         const double read_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -50,7 +52,7 @@ int main(int argc, char **argv)
             PhaseSeries ph = phaseFromRate(std::move(work), rate_hz);
             const auto ms = tauGridFactors(parseTauGrid("octave"), DevKind::OverlappingAllan,
                                            static_cast<std::int64_t>(ph.x.size()), rate_hz);
-            const std::vector<double> dev = overlappingAllanMany(ph.x, rate_hz, ms);
+            const std::vector<double> dev = overlappingAllanMany(ph.x, rate_hz, ms, threads);
             times.push_back(std::chrono::duration<double>(Clock::now() - a).count());
             cpu.push_back(threadCpuS() - c0);
             check += dev.front();

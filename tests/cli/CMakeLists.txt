@@ -50,3 +50,15 @@ imualign_add_qtest(tst_cli_prompt SOURCES tst_cli_prompt.cpp LIBS imualign::devi
 target_compile_definitions(tst_cli_prompt PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>" IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
   IMUALIGN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(tst_cli_prompt imualign imualign-sim)
+# A full disk (issue 17): the run manifest and a whole run's recordings on a
+# tmpfs that fills, in a private mount namespace (unshare -rm).
+imualign_add_qtest(tst_disk_full SOURCES tst_disk_full.cpp LIBS imualign::devices Qt6::Sql LABELS integration TIMEOUT 300 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_disk_full PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
+add_dependencies(tst_disk_full imualign imualign-sim)
+# Hostile text end to end (issue 17): one simulated run with hostile serials,
+# station id and operator; every export and report read back by python's json
+# and csv, gcc and pdftotext.
+imualign_add_qtest(tst_cli_hostile SOURCES tst_cli_hostile.cpp LIBS Qt6::Core LABELS integration TIMEOUT 600 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_cli_hostile PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
+  IMUALIGN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+add_dependencies(tst_cli_hostile imualign imualign-sim)

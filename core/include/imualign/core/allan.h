@@ -25,8 +25,10 @@ struct CurveOptions {
 
 // The deviation curve of phase at the averaging factors ms (each within
 // 1 .. maxAveragingFactor). For each m: tau_s, n, dev, ci bounds, edf, alpha.
-// Preconditions: ms non-empty, ascending; 0 < options.ci < 1.
-DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> &ms, const CurveOptions &options);
+// Preconditions: ms non-empty, ascending; 0 < options.ci < 1. threads: for
+// the overlapping Allan sweep (overlappingAllanMany).
+DevCurve computeCurve(const PhaseSeries &phase, const std::vector<std::int64_t> &ms, const CurveOptions &options,
+                      int threads = 1);
 
 // The curve as the planner's AdevPoint list (tau_s, dev), for planFromAdevCurve.
 std::vector<AdevPoint> toAdevPoints(const DevCurve &curve);

@@ -42,7 +42,8 @@ double deviation(DevKind kind, const std::vector<double> &x, double rate_hz, std
 // Overlapping Allan deviation at every m of `ms` (each 1 <= m <= (N-1)/2) in
 // one cache-blocked sweep over x: faster than calling deviation() per m
 // because the phase array is streamed from memory once per group of taus.
+// threads > 1: the short taus and the long ones on two threads (same sums).
 std::vector<double> overlappingAllanMany(const std::vector<double> &x, double rate_hz,
-                                         const std::vector<std::int64_t> &ms);
+                                         const std::vector<std::int64_t> &ms, int threads = 1);
 
 }  // namespace imualign

@@ -31,6 +31,7 @@ public:
 
 private:
     void writeManifest();
+    void checkRecordings() const;
     db::StoreRunSink &store_;
     std::vector<db::RawDataRef> &raw_out_;
     devices::ReaderSamplePort &samples_;
