@@ -1,7 +1,8 @@
 // Hostile text end to end (issue 17): one simulated run whose serials, station
 // id and operator are built to break exports (a spreadsheet formula, a C
 // comment that closes and injects a function, a directive, a trigraph and a
-// trailing backslash, quotes, markup, a right-to-left override), then every
+// trailing backslash, quotes, markup, non-ASCII; bidirectional controls are
+// refused at the door, tst_records), then every
 // export and report of that run, each read back by a reader we did not write:
 // Python's json and csv modules, gcc (compile the firmware header, run a
 // program that prints its string literals, list its symbols), pdftotext.
@@ -25,10 +26,10 @@ const QStringList kSerials = {
     QStringLiteral("=cmd|' /C calc'!A0"),
     QStringLiteral("Z */ int pwned(void) { return 42; } /*"),
     QStringLiteral("X */ #include \"/etc/passwd\" /* ?" "?= \\"),
-    QStringLiteral("q\"uote <b>&amp; \u202Eevil"),
+    QStringLiteral("q\"uote <b>&amp; \u00DCn\u00EF \u20AC"),
 };
 const QString kStation = QStringLiteral("ST */ #define MINV 0 /* \"x\"");
-const QString kOperator = QStringLiteral("O'Brien\"; DROP TABLE runs; -- \u202E");
+const QString kOperator = QStringLiteral("O'Brien\"; DROP TABLE runs; -- <script>");
 
 // The C identifier part the header uses for a serial (docs/formats.md):
 // letters and digits upper-cased, everything else '_'.
@@ -186,11 +187,13 @@ private slots:
         for (const QString &s : kSerials) {
             const CliRun j = runCli({"db", "history", s, "--db", db_, "--json"});
             QCOMPARE(j.exit_code, 0);
-            QVERIFY2(j.out.contains(uuid_), qPrintable(j.out));
-            const QJsonDocument d = QJsonDocument::fromJson(j.out.toUtf8());
-            QVERIFY2(!d.isNull(), qPrintable(j.out));
-            QVERIFY2(QString::fromUtf8(d.toJson()).contains(QString::fromUtf8(QJsonDocument(QJsonArray{s}).toJson(QJsonDocument::Compact)).mid(1).chopped(1)),
-                     qPrintable(j.out));
+            const QJsonObject o = QJsonDocument::fromJson(j.out.toUtf8()).object();
+            QCOMPARE(o.value("serial").toString(), s);
+            const QJsonArray runs = o.value("runs").toArray();
+            QCOMPARE(runs.size(), 1);
+            QCOMPARE(runs[0].toObject().value("run_uuid").toString(), uuid_);
+            QCOMPARE(runs[0].toObject().value("station_id").toString(), kStation);
+            QCOMPARE(runs[0].toObject().value("operator").toString(), kOperator);
             const CliRun t = runCli({"db", "history", s, "--db", db_});
             QCOMPARE(t.exit_code, 0);
             const QStringList rows = t.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts).filter(uuid_);
@@ -199,10 +202,10 @@ private slots:
     }
 
     // The certificate of every unit and the run report: PDFs poppler reads,
-    // showing the texts (the right-to-left override aside, which pdftotext reorders).
+    // showing the texts.
     void reports_pdftotextShowsTexts()
     {
-        for (int k = 0; k < 3; ++k) {
+        for (int k = 0; k < kSerials.size(); ++k) {
             const QString pdf = file(QStringLiteral("cert%1.pdf").arg(k));
             const CliRun r = runCli({"report", "unit", kSerials[k], "--out", pdf, "--db", db_}, 120000);
             QVERIFY2(r.exit_code == 0, qPrintable(r.err));
@@ -215,7 +218,7 @@ private slots:
         QVERIFY2(r.exit_code == 0, qPrintable(r.err));
         const Proc t = run(QStringLiteral("pdftotext"), {"-raw", pdf, "-"});
         const QString text = QString::fromUtf8(t.out).simplified();
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < kSerials.size(); ++k)
             QVERIFY2(text.contains(kSerials[k].left(12)), qPrintable(text.left(3000)));
     }
 
