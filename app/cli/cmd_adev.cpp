@@ -140,7 +140,7 @@ void addAdevOptions(VerbParser &p)
     p.addValueOption(QStringLiteral("taus"), QStringLiteral("octave (default), decade, all, per-decade:N or list:T1,T2,..."), QStringLiteral("grid"));
     p.addValueOption(QStringLiteral("ci"), QStringLiteral("Confidence level of the bounds (default 0.683 = 1 sigma)."), QStringLiteral("level"));
     p.addValueOption(QStringLiteral("alpha"), QStringLiteral("Force the noise type for the bounds (2 .. -2) instead of identifying it."), QStringLiteral("alpha"));
-    p.addValueOption(QStringLiteral("threads"), QStringLiteral("Threads for several columns and for parsing big text files (default: one per core)."), QStringLiteral("N"));
+    p.addValueOption(QStringLiteral("threads"), QStringLiteral("Threads for parsing big text files, for several columns, and for the overlapping Allan sweep of one column (default: one per core)."), QStringLiteral("N"));
     p.addFlag(QStringLiteral("csv"), QStringLiteral("Write CSV: tau_s,m,n,dev,ci_lo,ci_hi,edf,alpha,column (17 significant digits)."));
     p.addValueOption(QStringLiteral("plot"), QStringLiteral("Write a log-log PNG with confidence bars and fitted noise lines."), QStringLiteral("out.png"));
 }
