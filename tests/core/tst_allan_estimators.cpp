@@ -74,6 +74,7 @@ private slots:
     void nbs1000_identifiesWhiteFm();
     void phaseInput_sameAsRateInput();
     void oadevMany_equalsPerTau();
+    void oadevMany_twoThreadsSameSums();
     void countsInput_matchesRateInput();
     void integerValuedRate_takesExactPath();
     void mTooLarge_throws();
@@ -182,6 +183,26 @@ void TstAllanEstimators::oadevMany_equalsPerTau()
     const auto many = overlappingAllanMany(p.x, 100.0, ms);
     for (std::size_t k = 0; k < ms.size(); ++k)
         QVERIFY(rel(many[k], deviation(DevKind::OverlappingAllan, p.x, 100.0, ms[k])) < 1e-12);
+}
+
+// Two threads (short taus beside long ones) give the very same sums: more
+// than one outer block, taus on both sides of the inner block.
+void TstAllanEstimators::oadevMany_twoThreadsSameSums()
+{
+    std::mt19937_64 rng(43);
+    std::normal_distribution<double> g(0.5, 1.0);
+    std::vector<double> y(400000);
+    for (double &v : y)
+        v = g(rng);
+    const PhaseSeries p = phaseFromRate(std::move(y), 100.0);
+    const std::vector<std::int64_t> ms = {1, 2, 16, 2048, 2049, 4096, 65536, 131072, 199999};
+    const auto one = overlappingAllanMany(p.x, 100.0, ms, 1);
+    const auto two = overlappingAllanMany(p.x, 100.0, ms, 2);
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+        QCOMPARE(two[k], one[k]);
+        QVERIFY(rel(one[k], deviation(DevKind::OverlappingAllan, p.x, 100.0, ms[k])) < 1e-12);
+    }
+    QVERIFY_THROWS_EXCEPTION(PreconditionError, overlappingAllanMany(p.x, 100.0, ms, 0));
 }
 
 void TstAllanEstimators::countsInput_matchesRateInput()
