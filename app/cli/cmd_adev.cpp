@@ -311,6 +311,8 @@ struct AdevResult {
     std::vector<std::optional<NoiseTerms>> terms;
 };
 
+QString channelName(const AdevRequest &r, std::size_t k);
+
 AdevResult computeAdev(const AdevRequest &r)
 {
     AdevResult res;
@@ -330,6 +332,11 @@ AdevResult computeAdev(const AdevRequest &r)
     res.curves = computeCurves(ptrs, ms, r.options, r.threads);
     const bool allan_type = r.kind == DevKind::OverlappingAllan || r.kind == DevKind::Allan || r.kind == DevKind::TotalDev;
     res.terms.resize(res.curves.size());
+    for (std::size_t k = 0; k < res.curves.size(); ++k)
+        if (std::all_of(res.curves[k].points.begin(), res.curves[k].points.end(), [](const DevPoint &p) { return p.dev == 0; }))
+            throw PreconditionError(name.toStdString() + ": " + channelName(r, k).toStdString() +
+                                    " is constant: its deviation is 0 at every tau, there is no noise to read "
+                                    "(a stuck sensor, or the wrong column?)");
     if (allan_type && r.input == QLatin1String("rate"))
         for (std::size_t k = 0; k < res.curves.size(); ++k)
             if (res.curves[k].points.size() >= 2)

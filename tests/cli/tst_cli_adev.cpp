@@ -255,6 +255,8 @@ void TstCliAdev::badInput_exit2OneLineNoStdout_data()
                                 << "--format: 'xls' must be auto, text, f64 or npy";
     QTest::newRow("axis on text") << QByteArray("1\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--axis"), QStringLiteral("x")}
                                   << "--axis is for station recordings";
+    QTest::newRow("constant input") << QByteArray(QByteArray("0.5\n").repeated(500)) << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("100")}
+                                    << "bad.txt: column 1 is constant: its deviation is 0 at every tau";
     QTest::newRow("unknown kind") << QByteArray("1\n2\n3\n") << QStringList{QStringLiteral("--rate-hz"), QStringLiteral("1"), QStringLiteral("--kind"), QStringLiteral("xdev")} << "--kind: 'xdev'";
 }
 
