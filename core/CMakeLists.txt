@@ -6,6 +6,7 @@ add_library(core STATIC
   failure_code.cpp
   id_text.cpp
   input_file.cpp
+  data_dir.cpp
   budget.cpp
   maneuver.cpp
   response_fit.cpp

@@ -2,6 +2,7 @@
 #include "cli_common.h"
 #include "commands.h"
 
+#include "imualign/core/data_dir.h"
 #include "imualign/core/errors.h"
 #include "imualign/db/results_store.h"
 
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <string>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -47,7 +49,7 @@ void printUsage(std::FILE *to)
                      "Commands:\n");
     for (const auto &v : kVerbs)
         std::fprintf(to, "  %-12s %s\n", v.name, v.summary);
-    std::fprintf(to, "\nOptions:\n  --help       this text\n  --version    version and source revision\n");
+    std::fprintf(to, "\nOptions:\n  --help       this text\n  --version    version, source revision and data directory\n");
 }
 
 void printError(const char *verb, const char *message)
@@ -103,6 +105,9 @@ int main(int argc, char *argv[])
     }
     if (first == QLatin1String("--version")) {
         std::printf("imualign %s (source %s)\n", IMUALIGN_VERSION, IMUALIGN_SOURCE_REVISION);
+        // Which data directory this program reads (core/data_dir.h): the package's test checks it.
+        const std::string data = imualign::dataDirectory();
+        std::printf("data: %s\n", data.empty() ? "none on disk (the compiled-in copies only)" : data.c_str());
         return kExitOk;
     }
     for (const auto &v : kVerbs) {

@@ -1,5 +1,6 @@
 #include "imualign/station/station_session.h"
 
+#include "imualign/core/data_dir.h"
 #include "imualign/core/id_text.h"
 #include "imualign/core/input_file.h"
 #include "imualign/db/run_sink.h"
@@ -65,8 +66,9 @@ StationFile loadStation(const QString &path_arg)
 std::pair<Profile, QString> loadProfileArg(const QString &arg)
 {
     QString path = arg;
+    // A bare name: the installed profile (share/imualign/profiles), else the compiled-in one.
     if (!QFileInfo::exists(path) && !arg.contains(QLatin1Char('/')))
-        path = QStringLiteral(":/imualign/profiles/%1.json").arg(arg);
+        path = QString::fromStdString(dataFile("profiles/" + arg.toStdString() + ".json"));
     if (!QFileInfo::exists(path))
         throw InputError(RunInput::Profile, QStringLiteral("'%1' is neither a file nor a built-in profile (default, short)").arg(arg));
     const QByteArray bytes = readAllOf(path, RunInput::Profile);
