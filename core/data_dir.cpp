@@ -24,7 +24,7 @@ std::string dataFile(std::string_view relative)
             return on_disk.toStdString();
     }
     const QString builtin = QStringLiteral(":/imualign/") + rel;
-    return QFileInfo::exists(builtin) ? builtin.toStdString() : std::string();
+    return QFileInfo(builtin).isFile() ? builtin.toStdString() : std::string();
 }
 
 }  // namespace imualign

@@ -40,6 +40,10 @@ endforeach()
 add_custom_target(imualign_data ALL ${stage_commands}
                   COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/translations
                   COMMENT "Staging resources/ into share/imualign" VERBATIM)
+# Building a program restages them: a stale copy would win over the fresh compiled-in one.
+foreach(prog imualign imualign-gui imualign-sim)
+  add_dependencies(${prog} imualign_data)
+endforeach()
 
 # Man pages from the programs' --help texts (help2man), compressed as Debian
 # wants them (gzip -9n: no name, no time stamp).

@@ -26,3 +26,13 @@ imualign_add_qtest(tst_id_text SOURCES tst_id_text.cpp LIBS imualign::core Qt6::
 imualign_add_qtest(tst_input_file SOURCES tst_input_file.cpp LIBS imualign::core Qt6::Core LABELS unit)
 imualign_add_qtest(tst_run_completeness SOURCES tst_run_completeness.cpp LIBS imualign::core Qt6::Core LABELS unit)
 target_compile_definitions(tst_run_completeness PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+
+# The data directory rule (core/data_dir.h) in the build tree: the staged
+# share/imualign (packaging/), and a compiled-in copy of its own.
+imualign_add_qtest(tst_data_dir SOURCES tst_data_dir.cpp LIBS imualign::core Qt6::Core LABELS unit)
+target_compile_definitions(tst_data_dir PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+set_source_files_properties(data/data_dir/builtin-short.json PROPERTIES QT_RESOURCE_ALIAS profiles/short.json)
+set_source_files_properties(data/data_dir/builtin-only.txt PROPERTIES QT_RESOURCE_ALIAS tests/builtin-only.txt)
+qt_add_resources(tst_data_dir tst_data_dir_files PREFIX /imualign
+  FILES data/data_dir/builtin-short.json data/data_dir/builtin-only.txt)
+add_dependencies(tst_data_dir imualign_data)

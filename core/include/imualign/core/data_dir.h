@@ -22,7 +22,7 @@ std::string dataDirectory();
 
 // `relative` (e.g. "profiles/short.json") in dataDirectory() when that file
 // exists, else the compiled-in copy ":/imualign/<relative>" when it exists,
-// else empty.
+// else empty (also for a directory).
 std::string dataFile(std::string_view relative);
 
 }  // namespace imualign
