@@ -83,7 +83,9 @@ install(TARGETS imualign imualign-gui imualign-sim RUNTIME DESTINATION ${CMAKE_I
 foreach(d IN LISTS data_dirs)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/${d} DESTINATION ${data_dest})
 endforeach()
-install(DIRECTORY DESTINATION ${data_dest}/translations)
+# The translations: whatever the build puts into <build>/share/imualign/translations
+# (imualign-gui_<locale>.qm from lrelease), the directory itself when there is none yet.
+install(DIRECTORY ${stage}/translations DESTINATION ${data_dest})
 install(FILES imualign-gui.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES imualign-gui.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES ${man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
