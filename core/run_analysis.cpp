@@ -1,4 +1,5 @@
 #include "imualign/core/run_analysis.h"
+#include "imualign/core/numbering.h"
 
 #include "imualign/core/allan.h"
 #include "imualign/core/errors.h"
@@ -144,7 +145,7 @@ double autoAveragingNeedS(const AveragingSpec &a, double rate, const std::vector
             }
             if (tg > need) {
                 need = tg;
-                governing = "slot " + std::to_string(u) + " gyro " + kGyro[g];
+                governing = slotText(int(u)) + " gyro " + kGyro[g];
             }
         }
     }

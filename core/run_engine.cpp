@@ -1,6 +1,7 @@
 // The run engine's sequence: RunEngine::run() and its phases, from Connect to
 // Done (the phases' building blocks are in run_engine_steps.cpp).
 #include "run_engine_private.h"
+#include "imualign/core/numbering.h"
 
 #include "imualign/core/errors.h"
 #include "imualign/core/run_completeness.h"
@@ -117,7 +118,7 @@ void RunEngine::preflight()
     std::set<std::string> seen;
     for (const UnitSetup &u : setup_->units) {
         if (u.serial.empty())
-            throw Fault{FailureCode::Config, "slot " + std::to_string(u.slot) + " has no serial number"};
+            throw Fault{FailureCode::Config, slotText(u.slot) + " has no serial number"};
         if (!seen.insert(u.serial).second)
             throw Fault{FailureCode::Config, "serial '" + u.serial + "' is entered twice"};
     }
@@ -189,7 +190,7 @@ void RunEngine::sizeAveraging()
     for (std::size_t u = 0; u < n; ++u) {
         if (!report_.averaging.unit_failure[u].empty() && report_.data[u].failure.empty()) {
             report_.data[u].averaging_failure = report_.averaging.unit_failure[u];
-            notify(EngineEvent::Kind::Warning, "slot " + std::to_string(report_.data[u].slot) + ": " +
+            notify(EngineEvent::Kind::Warning, slotText(report_.data[u].slot) + ": " +
                                                  report_.averaging.unit_failure[u], report_.data[u].slot);
         }
     }
@@ -335,7 +336,7 @@ void RunEngine::judge()
         const UnitAnalysis &a = report_.units.back();
         all_pass = all_pass && a.pass;
         if (!a.pass)
-            notify(EngineEvent::Kind::UnitFailed, "slot " + std::to_string(a.slot) + " (" + a.serial + ") FAIL: " + a.reasonText(), a.slot);
+            notify(EngineEvent::Kind::UnitFailed, slotText(a.slot) + " (" + a.serial + ") FAIL: " + a.reasonText(), a.slot);
     }
     report_.status = all_pass ? RunStatus::Passed : RunStatus::Failed;
     if (!all_pass) {

@@ -2,6 +2,7 @@
 // the sample pump, the waits (streams, rest, window end), ramping and
 // settling, and the physical minimum of a plan.
 #include "run_engine_private.h"
+#include "imualign/core/numbering.h"
 
 #include "imualign/core/errors.h"
 
@@ -131,9 +132,9 @@ void RunEngine::failUnit(std::size_t u, const std::string &why)
     d.failure = why;
     window_acc_[u].reset();
     collecting_static_[u] = false;
-    notify(EngineEvent::Kind::UnitFailed, "slot " + std::to_string(d.slot) + " (" + d.serial + "): " + why, d.slot);
+    notify(EngineEvent::Kind::UnitFailed, slotText(d.slot) + " (" + d.serial + "): " + why, d.slot);
     if (sink_begun_)
-        record([&] { sink_.event("unit_failed", "slot " + std::to_string(d.slot) + " (" + d.serial + "): " + why); });
+        record([&] { sink_.event("unit_failed", slotText(d.slot) + " (" + d.serial + "): " + why); });
     if (aliveUnits() == 0)
         throw Aborted{FailureCode::UnitFailed, "no unit left: every unit on the fixture failed"};
 }
@@ -206,7 +207,7 @@ void RunEngine::waitForStreams()
             imus_.take(int(u), batch);
             const UnitHealth h = imus_.health(int(u));
             if (h.vanished || (!h.open && !h.error.empty()))
-                throw Fault{FailureCode::UnitPort, "slot " + std::to_string(setup_->units[u].slot) + ": " +
+                throw Fault{FailureCode::UnitPort, slotText(setup_->units[u].slot) + ": " +
                                                        (h.error.empty() ? std::string("the port is not open") : h.error)};
             if (!batch.empty()) {
                 streaming[u] = true;
@@ -221,7 +222,7 @@ void RunEngine::waitForStreams()
             std::string silent;
             for (std::size_t u = 0; u < n; ++u)
                 if (!streaming[u])
-                    silent += (silent.empty() ? "" : ", ") + std::to_string(setup_->units[u].slot);
+                    silent += (silent.empty() ? "" : ", ") + std::to_string(slotNumber(setup_->units[u].slot));
             throw Fault{FailureCode::UnitPort, "no samples within " + formatFixed(setup_->stream_timeout_s, 1) + " s from slot(s) " + silent};
         }
         clock_.sleepUntilNs(now + std::int64_t(setup_->table_poll_s * 1e9));

@@ -44,6 +44,10 @@ QByteArray cHeader(const UnitAlignment &a, const QString &ended)
              .arg(cCommentText(a.run_uuid), cCommentText(a.station_id), cCommentText(ended), cCommentText(a.profile_name),
                   cCommentText(a.profile_version), cCommentText(a.limits_version));
     h += QStringLiteral(" * Record hash %1.\n").arg(cCommentText(a.chain_hash));
+    if (a.sim_seed)
+        h += QStringLiteral(" * SIMULATED STATION (seed %1): not a calibration of physical hardware; IMUALIGN_%2_SIMULATED is 1.\n")
+                 .arg(*a.sim_seed)
+                 .arg(id);
     h += QStringLiteral(" * The texts above keep only letters, digits and . _ : + - = , ( ); the exact serial, run and\n"
                         " * station are the string literals IMUALIGN_%1_SERIAL, _RUN_UUID and _STATION below.\n").arg(id);
     h += QStringLiteral(" * Apply on the host: w_dps = IMUALIGN_%1_MINV * (g_dps - IMUALIGN_%1_BIAS_DPS),\n"
@@ -52,7 +56,8 @@ QByteArray cHeader(const UnitAlignment &a, const QString &ended)
     h += QStringLiteral("#ifndef IMUALIGN_ALIGNMENT_%1_H\n#define IMUALIGN_ALIGNMENT_%1_H\n\n").arg(id);
     h += QStringLiteral("#define IMUALIGN_%1_SERIAL %2\n").arg(id, cStringLiteral(a.serial));
     h += QStringLiteral("#define IMUALIGN_%1_RUN_UUID %2\n").arg(id, cStringLiteral(a.run_uuid));
-    h += QStringLiteral("#define IMUALIGN_%1_STATION %2\n\n").arg(id, cStringLiteral(a.station_id));
+    h += QStringLiteral("#define IMUALIGN_%1_STATION %2\n").arg(id, cStringLiteral(a.station_id));
+    h += QStringLiteral("#define IMUALIGN_%1_SIMULATED %2\n\n").arg(id).arg(a.sim_seed ? 1 : 0);
     h += QStringLiteral("static const double IMUALIGN_%1_MINV[3][3] = {\n%2\n};\n\n").arg(id, cMatrix(a.M_inv));
     h += QStringLiteral("static const double IMUALIGN_%1_BIAS_DPS[3] = {%2, %3, %4};\n\n")
              .arg(id, num(a.bias_dps[0]), num(a.bias_dps[1]), num(a.bias_dps[2]));
@@ -88,6 +93,9 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format)
         o[QStringLiteral("profile")] = a.profile_name + QLatin1Char(' ') + a.profile_version;
         o[QStringLiteral("limits_version")] = a.limits_version;
         o[QStringLiteral("chain_hash")] = a.chain_hash;
+        o[QStringLiteral("simulated")] = a.sim_seed.has_value();
+        if (a.sim_seed)
+            o[QStringLiteral("sim_seed")] = double(*a.sim_seed);
         o[QStringLiteral("convention")] =
             QStringLiteral("g_dps = M * w_dps + bias_dps (w in the table/reference frame, g the unit's outputs); "
                            "corrected rate w_dps = Minv * (g_dps - bias_dps); matrices row-major");
@@ -123,6 +131,9 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format)
             row << num(a.bias_dps[i]);
         }
         detail::appendChecksCsv(a.checks, header, row);
+        // Last, so the columns before keep their places: 1 for a simulated run.
+        header << QStringLiteral("simulated");
+        row << (a.sim_seed ? QStringLiteral("1") : QStringLiteral("0"));
         // Text cells quoted and neutralised (csvTextCell): a serial is whatever the station's pattern allowed.
         return (csvRecord(header) + csvRecord(row)).toUtf8();
     }
@@ -149,6 +160,7 @@ std::optional<UnitAlignment> alignmentOf(const RunDetails &run, int slot)
     a.profile_version = run.header.profile_version;
     a.limits_version = run.header.limits_version;
     a.chain_hash = run.chain_hash;
+    a.sim_seed = run.header.sim_seed;
     a.M = result->M;
     a.M_inv = result->M_inv;
     a.M_u = result->M_u;

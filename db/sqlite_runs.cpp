@@ -97,7 +97,10 @@ RunPage SqliteStore::listRuns(const RunFilter &filter, int limit, int offset) co
                                      "(SELECT COUNT(*) FROM run_units u WHERE u.run_id = r.id AND u.verdict = 'error'), "
                                      "(SELECT COUNT(*) FROM run_units u WHERE u.run_id = r.id AND u.verdict = 'pending'), "
                                      "(SELECT group_concat(serial, char(10)) FROM "
-                                     "  (SELECT serial FROM run_units u WHERE u.run_id = r.id ORDER BY slot)) "
+                                     "  (SELECT serial FROM run_units u WHERE u.run_id = r.id ORDER BY slot)), "
+                                     "(SELECT group_concat(verdict, char(10)) FROM "
+                                     "  (SELECT verdict FROM run_units u WHERE u.run_id = r.id ORDER BY slot)), "
+                                     "r.sim_seed "
                                      "FROM runs r") +
                           w.sql + QStringLiteral(" ORDER BY r.started_utc DESC, r.id DESC LIMIT ? OFFSET ?"),
                       values);
@@ -121,6 +124,11 @@ RunPage SqliteStore::listRuns(const RunFilter &filter, int limit, int offset) co
         const QString serials = q.value(14).toString();
         if (!serials.isEmpty())
             s.serials = serials.split(QLatin1Char('\n'));
+        const QString verdicts = q.value(15).toString();
+        for (const QString &v : verdicts.isEmpty() ? QStringList{} : verdicts.split(QLatin1Char('\n')))
+            s.verdicts.push_back(verdictFromString(v).value_or(Verdict::Pending));
+        if (!q.value(16).isNull())
+            s.sim_seed = q.value(16).toLongLong();
         page.runs.push_back(std::move(s));
     }
     return page;

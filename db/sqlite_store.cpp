@@ -1,4 +1,5 @@
 #include "imualign/db/sqlite_store.h"
+#include "imualign/core/numbering.h"
 
 #include "sqlite_impl.h"
 #include "unit_checks.h"
@@ -345,15 +346,15 @@ QString SqliteStore::beginRun(const RunHeader &h)
     std::set<QString> serials;
     for (const RunUnit &u : h.units) {
         if (const std::string why = idProblem(u.serial.toStdString(), "serial"); !why.empty())
-            throw StoreError(QString::fromStdString(why) + QStringLiteral(" (slot %1)").arg(u.slot));
+            throw StoreError(QString::fromStdString(why) + QStringLiteral(" (slot %1)").arg(slotNumber(u.slot)));
         if (!serial_re.match(u.serial).hasMatch())
             throw StoreError(QStringLiteral("serial '%1' (slot %2) does not match the pattern %3")
-                                 .arg(u.serial.left(80)).arg(u.slot).arg(options_.serial_pattern));
+                                 .arg(u.serial.left(80)).arg(slotNumber(u.slot)).arg(options_.serial_pattern));
         if (u.slot < 0 || u.slot >= h.fixture_slots)
-            throw StoreError(QStringLiteral("slot %1 of serial '%2' outside the fixture's 0..%3")
-                                 .arg(u.slot).arg(u.serial).arg(h.fixture_slots - 1));
+            throw StoreError(QStringLiteral("slot %1 of serial '%2' outside the fixture's slots 1..%3")
+                                 .arg(slotNumber(u.slot)).arg(u.serial).arg(h.fixture_slots));
         if (!used_slots.insert(u.slot).second)
-            throw StoreError(QStringLiteral("slot %1 given twice").arg(u.slot));
+            throw StoreError(QStringLiteral("slot %1 given twice").arg(slotNumber(u.slot)));
         if (!serials.insert(u.serial).second)
             throw StoreError(QStringLiteral("serial '%1' given twice in one run").arg(u.serial));
         checkText(QStringLiteral("part number of %1").arg(u.serial), u.part_number, kMaxIdChars, false);
@@ -460,12 +461,12 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
         if (c.contains(QLatin1Char(',')) || c.trimmed().isEmpty() || c.size() > 64)
             throw StoreError(QStringLiteral("%1: failure code '%2' must be 1..64 characters without commas").arg(what, c.left(80)));
     for (const UnitResult &u : o.units) {
-        checkText(QStringLiteral("failure reason of slot %1").arg(u.slot), u.failure_reason, kMaxMessageChars, false);
+        checkText(QStringLiteral("failure reason of slot %1").arg(slotNumber(u.slot)), u.failure_reason, kMaxMessageChars, false);
         if (u.verdict == Verdict::Pending)
-            throw StoreError(QStringLiteral("%1: slot %2 has no verdict").arg(what).arg(u.slot));
+            throw StoreError(QStringLiteral("%1: slot %2 has no verdict").arg(what).arg(slotNumber(u.slot)));
         if (u.has_matrix && !(u.M.allFinite() && u.M_inv.allFinite() && u.M_u.allFinite() && u.bias_dps.allFinite() &&
                               u.phi_deg.allFinite() && u.scale_error_ppm.allFinite()))
-            throw StoreError(QStringLiteral("%1: slot %2 result has non-finite values").arg(what).arg(u.slot));
+            throw StoreError(QStringLiteral("%1: slot %2 result has non-finite values").arg(what).arg(slotNumber(u.slot)));
     }
     for (const RawDataRef &r : o.raw_data) {
         checkText(QStringLiteral("raw data path"), r.path, 4096, true);
@@ -483,7 +484,7 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
         QSqlQuery upd = run(db, what, QStringLiteral("UPDATE run_units SET verdict = ?, failure_reason = ? WHERE run_id = ? AND slot = ?"),
                             {toString(u.verdict), u.failure_reason, run_id, u.slot});
         if (upd.numRowsAffected() != 1)
-            throw StoreError(QStringLiteral("%1: slot %2 is not a unit of this run").arg(what).arg(u.slot));
+            throw StoreError(QStringLiteral("%1: slot %2 is not a unit of this run").arg(what).arg(slotNumber(u.slot)));
         detail::insertUnitChecks(db, run_id, u, what);
         if (!u.has_matrix)
             continue;
@@ -506,7 +507,7 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
         for (const QVariant &x : v)
             q.addBindValue(x);
         if (!q.exec())
-            throw StoreError(QStringLiteral("%1: storing slot %2 result: %3").arg(what).arg(u.slot).arg(q.lastError().text()));
+            throw StoreError(QStringLiteral("%1: storing slot %2 result: %3").arg(what).arg(slotNumber(u.slot)).arg(q.lastError().text()));
     }
     for (const RawDataRef &r : o.raw_data)
         run(db, what, QStringLiteral("INSERT INTO raw_data (run_id, slot, path, sha256, bytes) VALUES (?, ?, ?, ?, ?)"),

@@ -42,7 +42,7 @@ std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, cons
 {
     QSqlQuery q = run(db, QStringLiteral("latest alignment of '%1'").arg(serial.left(80)),
                       QStringLiteral("SELECT r.uuid, r.station_id, r.ended_utc, r.software_version, r.source_revision, "
-                                     "r.profile_name, r.profile_version, r.limits_version, r.chain_hash, res.* "
+                                     "r.profile_name, r.profile_version, r.limits_version, r.chain_hash, r.sim_seed, res.* "
                                      "FROM run_units u JOIN runs r ON r.id = u.run_id "
                                      "JOIN results res ON res.run_id = u.run_id AND res.slot = u.slot "
                                      "WHERE u.serial = ? AND u.verdict = 'pass' AND r.status <> 'running' "
@@ -63,6 +63,8 @@ std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, cons
     a.profile_version = q.value(6).toString();
     a.limits_version = q.value(7).toString();
     a.chain_hash = q.value(8).toString();
+    if (!q.value(9).isNull())
+        a.sim_seed = q.value(9).toLongLong();
     const QSqlRecord rec = q.record();
     auto val = [&](const QString &name) { return rec.value(name).toDouble(); };
     for (int i = 0; i < 3; ++i)

@@ -193,43 +193,48 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
                 throw ConfigError("'fixture.slots' must be a list of 1 to 16 slots");
             const QJsonArray arr = sv.toArray();
             for (int k = 0; k < arr.size(); ++k) {
-                const std::string where = "fixture.slots[" + std::to_string(k) + "]";
-                if (!arr[k].isObject())
-                    throw ConfigError("'" + where + "' must be an object");
-                std::set<QString> slot_keys{"port", "baud", "fixture_R_unit", "comment"};
-                slot_keys.insert(slotStreamKeys().begin(), slotStreamKeys().end());
-                const Reader sr(arr[k].toObject(), where, slot_keys);
-                FixtureSlot slot;
-                slot.port = QString::fromStdString(sr.nonEmpty("port"));
-                SlotStreamResult stream = parseSlotStream(arr[k].toObject(), where);  // decoder, rate, units, axes, columns
-                if (!stream.error.empty())
-                    throw ConfigError(stream.error);
-                slot.stream = stream.stream;
-                slot.decoder = slot.stream.decoder;
-                slot.baud = int(sr.number("baud", 921600, 50, 20000000, false, true));
-                const QJsonValue rv = arr[k].toObject().value(QLatin1String("fixture_R_unit"));
-                if (!rv.isUndefined()) {
-                    const QJsonArray rows = rv.toArray();
-                    bool shape = rv.isArray() && rows.size() == 3;
-                    for (int i = 0; shape && i < 3; ++i) {
-                        const QJsonArray row = rows[i].toArray();
-                        shape = rows[i].isArray() && row.size() == 3;
-                        for (int j = 0; shape && j < 3; ++j) {
-                            shape = row[j].isDouble();
-                            slot.fixture_R_unit(i, j) = row[j].toDouble();
+                // Slot k + 1 for the person, fixture.slots[k] to find the entry (core/numbering.h).
+                try {
+                    const std::string where = "fixture.slots[" + std::to_string(k) + "]";
+                    if (!arr[k].isObject())
+                        throw ConfigError("'" + where + "' must be an object");
+                    std::set<QString> slot_keys{"port", "baud", "fixture_R_unit", "comment"};
+                    slot_keys.insert(slotStreamKeys().begin(), slotStreamKeys().end());
+                    const Reader sr(arr[k].toObject(), where, slot_keys);
+                    FixtureSlot slot;
+                    slot.port = QString::fromStdString(sr.nonEmpty("port"));
+                    SlotStreamResult stream = parseSlotStream(arr[k].toObject(), where);  // decoder, rate, units, axes, columns
+                    if (!stream.error.empty())
+                        throw ConfigError(stream.error);
+                    slot.stream = stream.stream;
+                    slot.decoder = slot.stream.decoder;
+                    slot.baud = int(sr.number("baud", 921600, 50, 20000000, false, true));
+                    const QJsonValue rv = arr[k].toObject().value(QLatin1String("fixture_R_unit"));
+                    if (!rv.isUndefined()) {
+                        const QJsonArray rows = rv.toArray();
+                        bool shape = rv.isArray() && rows.size() == 3;
+                        for (int i = 0; shape && i < 3; ++i) {
+                            const QJsonArray row = rows[i].toArray();
+                            shape = rows[i].isArray() && row.size() == 3;
+                            for (int j = 0; shape && j < 3; ++j) {
+                                shape = row[j].isDouble();
+                                slot.fixture_R_unit(i, j) = row[j].toDouble();
+                            }
                         }
+                        if (!shape)
+                            throw ConfigError("'" + where + ".fixture_R_unit' must be a 3x3 list of numbers (row-major)");
+                        const Eigen::Matrix3d r = slot.fixture_R_unit;
+                        if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+                            std::abs(r.determinant() - 1) > 1e-6)
+                            throw ConfigError("'" + where + ".fixture_R_unit' is not a rotation (orthonormal, determinant +1)");
                     }
-                    if (!shape)
-                        throw ConfigError("'" + where + ".fixture_R_unit' must be a 3x3 list of numbers (row-major)");
-                    const Eigen::Matrix3d r = slot.fixture_R_unit;
-                    if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
-                        std::abs(r.determinant() - 1) > 1e-6)
-                        throw ConfigError("'" + where + ".fixture_R_unit' is not a rotation (orthonormal, determinant +1)");
+                    for (const FixtureSlot &other : c.fixture_slots)
+                        if (other.port == slot.port)
+                            throw ConfigError("'" + where + ".port' " + slot.port.toStdString() + " is used by another slot");
+                    c.fixture_slots.push_back(slot);
+                } catch (const ConfigError &e) {
+                    throw ConfigError(slotText(k) + ": " + e.what());
                 }
-                for (const FixtureSlot &other : c.fixture_slots)
-                    if (other.port == slot.port)
-                        throw ConfigError("'" + where + ".port' " + slot.port.toStdString() + " is used by another slot");
-                c.fixture_slots.push_back(slot);
             }
         }
     } catch (const ConfigError &e) {

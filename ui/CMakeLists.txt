@@ -36,6 +36,8 @@ add_library(ui STATIC
   run_list_model.cpp
   run_details_panel.cpp
   run_list_loader.cpp
+  step_text.cpp
+  input_text.cpp
   include/imualign/ui/run_controller.h
   include/imualign/ui/operator_view.h
   include/imualign/ui/device_panel.h
@@ -57,6 +59,8 @@ add_library(ui STATIC
   include/imualign/ui/run_list_model.h
   include/imualign/ui/run_details_panel.h
   include/imualign/ui/run_list_loader.h
+  include/imualign/ui/step_text.h
+  include/imualign/ui/input_text.h
 )
 # The prompt banner's mount pictures (drawn by tests/ui/render_orientation_pictures).
 qt_add_resources(ui ui_orientation

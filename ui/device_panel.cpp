@@ -136,7 +136,9 @@ void DevicePanel::showBacklog(const BacklogReading &r)
 {
     QString text;
     bool warning = false;
-    if (!r.available) {
+    if (!r.central_configured) {
+        text = tr("<span style='color:#9fb3c8'>●</span> Central database: not configured");
+    } else if (!r.available) {
         text = tr("<span style='color:#9fb3c8'>●</span> Central database: %1").arg(r.problem.toHtmlEscaped());
     } else if (r.backlog.pending == 0) {
         text = tr("<span style='color:#9fb3c8'>●</span> Central database: all runs sent");

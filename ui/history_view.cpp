@@ -408,6 +408,7 @@ void HistoryView::onLoaded(quint64 generation, const db::RunPage &loaded, const 
     const qint64 shown = qint64(page.runs.size());
     {
         const QSignalBlocker block(table_->selectionModel());
+        model_->setUnitFilter(serial_->text());
         model_->setRuns(std::move(page.runs));
     }
     showing_->setText(shown == total_ ? tr("%n run(s)", nullptr, int(total_)) : tr("Showing %1 of %2 runs").arg(shown).arg(total_));
@@ -445,7 +446,7 @@ void HistoryView::onSelectionChanged()
         return;
     selected_uuid_ = uuid;
     if (const auto run = loadRun(uuid, tr("Show run")))
-        details_->showRun(*run);
+        details_->showRun(*run, filteredSlot(*run));
     else
         details_->clear(tr("The run could not be read."));
     updateActions();
@@ -465,11 +466,39 @@ bool HistoryView::selectUnit(int slot) { return details_->selectUnit(slot); }
 
 int HistoryView::selectedSlot() const { return details_->selectedSlot(); }
 
+// The slot of the run's first unit the serial filter names (-1: none, or no filter).
+int HistoryView::filteredSlot(const db::RunDetails &run) const
+{
+    QStringList serials;
+    for (const db::RunUnit &u : run.header.units)
+        serials << u.serial;
+    const int k = RunListModel::filteredSlot(serials, serial_->text());
+    return k < 0 ? -1 : run.header.units[std::size_t(k)].slot;
+}
+
 void HistoryView::updateActions()
 {
     const bool run = !selected_uuid_.isEmpty() && details_->hasRun();
     const bool unit = run && details_->selectedSlot() >= 0;
-    export_->setEnabled(unit);
+    // As `imualign db export`: only a passing unit's M⁻¹ goes to a host, so
+    // the button says why before any file dialog, not after.
+    QString refusal;
+    if (unit) {
+        const db::RunDetails &r = *details_->run();
+        const int slot = details_->selectedSlot();
+        const auto ru = std::find_if(r.header.units.begin(), r.header.units.end(), [&](const db::RunUnit &u) { return u.slot == slot; });
+        const auto res = std::find_if(r.units.begin(), r.units.end(), [&](const db::UnitResult &u) { return u.slot == slot; });
+        const db::Verdict v = res == r.units.end() ? db::Verdict::Pending : res->verdict;
+        const QString serial = ru == r.header.units.end() ? QString() : ru->serial;
+        if (v != db::Verdict::Pass)
+            refusal = tr("%1 did not pass (%2): only a passing unit's M⁻¹ is exported.").arg(serial, verdictText(v)) +
+                      (res != r.units.end() && !res->failure_reason.isEmpty() ? tr(" Reason: %1").arg(res->failure_reason) : QString());
+        else if (!res->has_matrix)
+            refusal = tr("%1 has no matrix in this run.").arg(serial);
+    }
+    export_->setEnabled(unit && refusal.isEmpty());
+    export_->setToolTip(refusal.isEmpty() ? tr("The selected unit's M⁻¹ as JSON, CSV or a C header, as `imualign db export` writes it")
+                                          : refusal);
     certificate_->setEnabled(unit);
     run_report_->setEnabled(run);
 }

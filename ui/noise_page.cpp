@@ -1,4 +1,5 @@
 #include "imualign/ui/noise_page.h"
+#include "imualign/core/numbering.h"
 
 #include "calc_field.h"
 
@@ -159,12 +160,12 @@ void NoisePage::showRun(const RunReport &report)
     for (std::size_t k = 0; k < report.data.size(); ++k) {
         const UnitRunData &d = report.data[k];
         Entry e;
-        e.label = tr("slot %1 \u00b7 %2").arg(d.slot).arg(QString::fromStdString(d.serial));
+        e.label = tr("slot %1 \u00b7 %2").arg(slotNumber(d.slot)).arg(QString::fromStdString(d.serial));
         e.noise = d.noise;
         if (d.noise)
             e.source = tr("Static capture of %1, slot %2 (%3): %4")
                            .arg(run)
-                           .arg(d.slot)
+                           .arg(slotNumber(d.slot))
                            .arg(QString::fromStdString(d.serial), captureText(*d.noise));
         else
             e.missing = d.failure.empty() ? tr("No static capture for %1 in %2").arg(QString::fromStdString(d.serial), run)

@@ -1,4 +1,5 @@
 #include "imualign/ui/operator_view.h"
+#include "imualign/ui/input_text.h"
 
 #include "imualign/ui/device_panel.h"
 
@@ -67,7 +68,7 @@ void OperatorView::loadStation()
         station_ = station::loadStation(options_.station_path);
         profile_ = station::loadProfileArg(options_.profile).first;
     } catch (const std::exception &e) {
-        load_error_ = QString::fromUtf8(e.what());
+        load_error_ = refusalText(e);
     }
 }
 
@@ -333,13 +334,7 @@ bool OperatorView::checkSlot(int k)
         QStringList upto;  // the slots before this one, as the run will see them
         for (int j = 0; j <= k; ++j)
             upto << serials_[std::size_t(j)]->text().trimmed();
-        const station::SerialIssue issue = station::checkSerial(upto, k, station_->serial_pattern);
-        if (issue.kind == station::SerialIssue::Kind::NotAnId)
-            why = tr("Refused: a serial number holds no control characters and at most 256 characters");
-        else if (issue.kind == station::SerialIssue::Kind::Pattern)
-            why = tr("Refused: not a serial number of this station (pattern %1)").arg(station_->serial_pattern);
-        else if (issue.kind == station::SerialIssue::Kind::Duplicate)
-            why = tr("Refused: already in slot %1").arg(issue.earlier_slot + 1);
+        why = serialRefusal(station::checkSerial(upto, k, station_->serial_pattern));  // input_text.h
     }
     err->setText(why);
     err->setVisible(!why.isEmpty());
@@ -398,7 +393,7 @@ void OperatorView::onStart()
     try {
         prepared = station::prepareRun(rq);
     } catch (const std::exception &e) {
-        showFault(tr("CANNOT START"), QString::fromUtf8(e.what()));
+        showFault(tr("CANNOT START"), refusalText(e));
         return;
     }
     station::SimulationOptions sim;

@@ -1,5 +1,6 @@
 #include "imualign/ui/outbox_monitor.h"
 
+#include "imualign/db/central_config.h"
 #include "imualign/db/results_store.h"
 
 #include <QCoreApplication>
@@ -21,6 +22,12 @@ QString humanAge(double age_s)
     if (s < 86400)
         return QCoreApplication::translate("OutboxMonitor", "%1 h %2 min").arg(s / 3600).arg(s % 3600 / 60);
     return QCoreApplication::translate("OutboxMonitor", "%1 d %2 h").arg(s / 86400).arg(s % 86400 / 3600);
+}
+
+bool centralConfigured(const db::OutboxBacklog &b)
+{
+    return b.sent > 0 || b.failed_attempts > 0 || b.last_attempt_utc.isValid() ||
+           !qEnvironmentVariableIsEmpty("IMUALIGN_CENTRAL_HOST") || QFileInfo::exists(db::defaultCentralConfigPath());
 }
 
 QString describeBacklog(const db::OutboxBacklog &b, const QDateTime &now)
@@ -61,6 +68,7 @@ private:
     {
         BacklogReading r;
         r.read_utc = QDateTime::currentDateTimeUtc();
+        r.central_configured = centralConfigured(r.backlog);  // before any read: from the configuration alone
         if (path_.isEmpty() || !QFileInfo::exists(path_)) {
             r.problem = tr("no station database yet");
         } else {
@@ -68,6 +76,7 @@ private:
                 db::Outbox outbox(path_, /*read_only=*/true);
                 r.backlog = outbox.backlog();
                 r.available = true;
+                r.central_configured = centralConfigured(r.backlog);
             } catch (const std::exception &e) {
                 r.problem = QString::fromUtf8(e.what());
             }

@@ -1,4 +1,5 @@
 #include "imualign/ui/run_controller.h"
+#include "imualign/ui/input_text.h"
 
 #include <condition_variable>
 
@@ -81,7 +82,7 @@ public:
             out.report = session.run();
             out.recordings_dir = session.recordingsDir();
         } catch (const std::exception &e) {
-            out.error = QString::fromUtf8(e.what());
+            out.error = refusalText(e);  // input_text.h: the station's codes worded for the operator
         }
         emit finished(out);
     }

@@ -1,6 +1,8 @@
 #include "imualign/ui/run_details_panel.h"
 
 #include "imualign/ui/run_list_model.h"
+#include "imualign/ui/step_text.h"
+#include "imualign/core/numbering.h"
 
 #include "imualign/report/report_data.h"
 
@@ -11,6 +13,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -39,6 +42,29 @@ QTableWidget *grid(int rows, const QStringList &columns, const QStringList &row_
     t->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     t->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     return t;
+}
+
+// Every column at least as wide as its header wants (no "esidual (deg"),
+// and the table asks for that room. `even`: the columns stay equal
+// (stretched, each as wide as the widest header); otherwise each fits its
+// own header and cells, the last one takes what is left.
+void fitColumns(QTableWidget *t, bool even)
+{
+    QHeaderView *h = t->horizontalHeader();
+    h->ensurePolished();
+    int widest = 0, sum = 0;
+    for (int c = 0; c < t->columnCount(); ++c) {
+        widest = std::max(widest, h->sectionSizeHint(c));
+        sum += h->sectionSizeHint(c);
+    }
+    if (even) {
+        h->setMinimumSectionSize(std::max(widest, 20));
+    } else {
+        h->setSectionResizeMode(QHeaderView::ResizeToContents);
+        h->setStretchLastSection(true);
+    }
+    const int rows = t->verticalHeader()->isHidden() ? 0 : t->verticalHeader()->sizeHint().width();
+    t->setMinimumWidth((even ? widest * t->columnCount() : sum) + rows + 2 * t->frameWidth() + 2);
 }
 
 // A grid of a fixed number of rows shows them all without scrolling.
@@ -74,9 +100,9 @@ QLabel *sectionTitle(const QString &text, QWidget *parent)
 QString stepName(const report::TimelineRow &r)
 {
     switch (r.kind) {
-    case db::StepKind::Static: return RunDetailsPanel::tr("Static capture");
-    case db::StepKind::Rotation: return RunDetailsPanel::tr("Rotation about %1 at %2 deg/s").arg(r.axis).arg(r.commanded_rate_dps, 0, 'f', 1);
-    case db::StepKind::Verification: return RunDetailsPanel::tr("Verification about %1 at %2 deg/s").arg(r.axis).arg(r.commanded_rate_dps, 0, 'f', 1);
+    case db::StepKind::Static: return staticStepName();
+    case db::StepKind::Rotation: return stepName(true, r.axis, r.commanded_rate_dps);
+    case db::StepKind::Verification: return stepName(false, r.axis, r.commanded_rate_dps);
     }
     return {};
 }
@@ -122,6 +148,11 @@ RunDetailsPanel::RunDetailsPanel(QWidget *parent) : QWidget(parent)
     run_failure_->setObjectName(QStringLiteral("runFailure"));
     run_failure_->setWordWrap(true);
     v->addWidget(run_failure_);
+    simulated_ = new QLabel(page);
+    simulated_->setObjectName(QStringLiteral("simulatedRun"));
+    simulated_->setWordWrap(true);
+    simulated_->setStyleSheet(QStringLiteral("color: #b44d00; font-weight: 700;"));
+    v->addWidget(simulated_);
     chips_ = new QHBoxLayout;
     chips_->setSpacing(8);
     v->addLayout(chips_);
@@ -135,7 +166,7 @@ RunDetailsPanel::RunDetailsPanel(QWidget *parent) : QWidget(parent)
     v->addWidget(tabs_, 1);
 
     // ---- the unit ----
-    auto *scroll = new QScrollArea(tabs_);
+    auto *scroll = unit_scroll_ = new QScrollArea(tabs_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     auto *unit = new QWidget(scroll);
@@ -249,6 +280,14 @@ void RunDetailsPanel::showRun(const db::RunDetails &run, int slot)
     const QString failure = run.failure_message.isEmpty() ? run.failure_codes.join(QStringLiteral(", ")) : run.failure_message;
     run_failure_->setText(failure);
     run_failure_->setVisible(!failure.isEmpty());
+    simulated_->setText(h.sim_seed ? tr("SIMULATED STATION (seed %1): this run comes from the simulator; it is not a calibration "
+                                        "of physical hardware.")
+                                         .arg(*h.sim_seed)
+                                   : QString());
+    simulated_->setVisible(h.sim_seed.has_value());
+    for (QTableWidget *t : {m_, m_inv_, angles_})
+        fitColumns(t, true);
+    fitColumns(verification_, false);
 
     const report::ProfileSource profile = report::profileAsRun(run);
     limits_known_ = profile.profile.has_value();
@@ -305,6 +344,7 @@ void RunDetailsPanel::showUnit(int slot)
     if (QAbstractButton *b = chip_group_->button(slot))
         b->setChecked(true);
     const db::UnitResult result = r == run.units.end() ? db::UnitResult{} : *r;
+    unit_scroll_->verticalScrollBar()->setValue(0);  // another unit: its verdict first, at the top
     unit_title_->setText(tr("%1  ·  slot %2").arg(ru->serial).arg(slot + 1));
     verdict_->setText(verdictText(result.verdict));
     verdict_->setStyleSheet(QStringLiteral("background: %1;").arg(verdictColor(result.verdict).name()));
@@ -381,7 +421,7 @@ void RunDetailsPanel::fillSteps()
     const QColor muted(0x62, 0x7d, 0x98);
     for (int k = 0; k < int(data.timeline.size()); ++k) {
         const report::TimelineRow &t = data.timeline[std::size_t(k)];
-        setCell(steps_, k, 0, QString::number(t.seq));
+        setCell(steps_, k, 0, QString::number(stepNumber(t.seq)));
         setCell(steps_, k, 1, stepName(t), Qt::AlignLeft | Qt::AlignVCenter);
         setCell(steps_, k, 2, tr("done"), Qt::AlignLeft | Qt::AlignVCenter, verdictColor(db::Verdict::Pass));
         setCell(steps_, k, 3, QString::number(t.start_s, 'f', 1));

@@ -65,6 +65,24 @@ void RunListModel::setRuns(std::vector<db::RunSummary> runs)
     endResetModel();
 }
 
+void RunListModel::setUnitFilter(const QString &serial_contains)
+{
+    beginResetModel();
+    unit_filter_ = serial_contains.trimmed();
+    endResetModel();
+}
+
+int RunListModel::filteredSlot(const QStringList &serials, const QString &serial_contains)
+{
+    const QString f = serial_contains.trimmed();
+    if (f.isEmpty())
+        return -1;
+    for (qsizetype k = 0; k < serials.size(); ++k)
+        if (serials[k].contains(f, Qt::CaseInsensitive))
+            return int(k);
+    return -1;
+}
+
 int RunListModel::rowOf(const QString &uuid) const
 {
     for (std::size_t i = 0; i < runs_.size(); ++i)
@@ -84,6 +102,9 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
     const db::RunSummary &r = runs_[std::size_t(index.row())];
     if (role == RunUuidRole)
         return r.run_uuid;
+    // The unit the serial filter names (its position in slot order), if any.
+    const int unit = filteredSlot(r.serials, unit_filter_);
+    const bool one_unit = unit >= 0 && std::size_t(unit) < r.verdicts.size();
     if (role == Qt::DisplayRole) {
         switch (index.column()) {
         case Started: return r.started_utc.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm"));
@@ -93,6 +114,8 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
         case Operator: return r.operator_name;
         case Units: return r.units;
         case Verdicts: {
+            if (one_unit)
+                return tr("%1: %2").arg(r.serials[unit], verdictText(r.verdicts[std::size_t(unit)]));
             QStringList parts;
             if (r.passed)
                 parts << tr("%1 pass").arg(r.passed);
@@ -104,7 +127,7 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
                 parts << tr("%1 pending").arg(r.pending);
             return parts.join(QStringLiteral(" · "));
         }
-        case Status: return statusText(r.status);
+        case Status: return r.sim_seed ? tr("%1 · simulated").arg(statusText(r.status)) : statusText(r.status);
         }
     }
     if (role == Qt::ToolTipRole) {
@@ -114,10 +137,17 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
             return r.run_uuid;
         if (index.column() == Units)
             return r.serials.join(QStringLiteral(", "));
+        if (index.column() == Status && r.sim_seed)
+            return tr("Simulated station (seed %1): not a calibration of physical hardware").arg(*r.sim_seed);
+        if (index.column() == Verdicts && one_unit)
+            return tr("The unit the serial filter names; the run: %1 pass, %2 fail, %3 error, %4 pending")
+                .arg(r.passed).arg(r.failed).arg(r.errors).arg(r.pending);
     }
     if (role == Qt::ForegroundRole) {
         if (index.column() == Status)
             return statusColor(r.status);
+        if (index.column() == Verdicts && one_unit)
+            return verdictColor(r.verdicts[std::size_t(unit)]);
         if (index.column() == Verdicts)
             return r.failed ? verdictColor(db::Verdict::Fail)
                    : r.errors ? verdictColor(db::Verdict::Error)

@@ -5,10 +5,13 @@
 #include <QApplication>
 #include <QDialogButtonBox>
 #include <QFormLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace imualign::ui {
 
@@ -60,8 +63,11 @@ SignInDialog::SignInDialog(EngineerSession *session, QWidget *parent) : QDialog(
     root->addWidget(buttons);
     connect(sign_in_, &QPushButton::clicked, this, &SignInDialog::attempt);
     connect(cancel, &QPushButton::clicked, this, &QDialog::reject);
-    connect(name_, &QLineEdit::returnPressed, password_, qOverload<>(&QWidget::setFocus));
-    connect(password_, &QLineEdit::returnPressed, this, &SignInDialog::attempt);
+    // One Enter is one attempt: Enter in the password field reaches the
+    // default button (Sign in) alone; Enter in the name field only moves on
+    // to the password (the filter eats it before the default button sees it).
+    name_->installEventFilter(this);
+    cancel->setAutoDefault(false);
     setMinimumWidth(420);
     name_->setFocus();
 }
@@ -81,7 +87,32 @@ void SignInDialog::attempt()
     }
     error_->setText(a.message);
     error_->show();
+    growToFit();
     password_->setFocus();
+}
+
+// The error takes room of its own: the dialog grows to its layout's height
+// for the current width instead of squashing the fields.
+void SignInDialog::growToFit()
+{
+    layout()->activate();
+    const int need = layout()->hasHeightForWidth() ? layout()->totalHeightForWidth(width()) : layout()->totalSizeHint().height();
+    const int min = std::max(need, layout()->totalMinimumSize().height());
+    setMinimumHeight(min);
+    if (height() < min)
+        resize(width(), min);
+}
+
+bool SignInDialog::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == name_ && event->type() == QEvent::KeyPress) {
+        const int key = static_cast<QKeyEvent *>(event)->key();
+        if (key == Qt::Key_Return || key == Qt::Key_Enter) {
+            password_->setFocus();
+            return true;
+        }
+    }
+    return QDialog::eventFilter(watched, event);
 }
 
 }  // namespace imualign::ui

@@ -1,4 +1,5 @@
 #include "imualign/ui/step_list.h"
+#include "imualign/ui/step_text.h"
 
 #include <QRegularExpression>
 
@@ -22,9 +23,7 @@ void StepList::reset(const Profile *profile)
         return;
     addItem(tr("Static capture (%1 s)").arg(profile->static_capture_s, 0, 'f', 0));
     for (const PlannedWindow &w : expandProfile(*profile)) {
-        addItem((w.phase == StepPhase::Calibration ? tr("Calibrate about %1 at %2 °/s") : tr("Verify about %1 at %2 °/s"))
-                    .arg(QString::fromStdString(w.axis).toUpper())
-                    .arg(w.rate_dps, 0, 'f', 0));
+        addItem(stepName(w.phase == StepPhase::Calibration, QString::fromStdString(w.axis), w.rate_dps));  // step_text.h
         ++windows_;
     }
     addItem(tr("Compute M and M⁻¹, verify, judge"));

@@ -1,6 +1,7 @@
 // imualign db: the results store from the command line (history, export,
 // statistics, integrity and hash-chain check; the station's users in cmd_db_user.cpp).
 #include "cli_common.h"
+#include "imualign/core/numbering.h"
 #include "cmd_db_central.h"
 #include "cmd_db_user.h"
 #include "commands.h"
@@ -109,7 +110,7 @@ int runHistory(const QStringList &args)
                        .arg(QStringLiteral("profile"));
         for (const HistoryRow &h : rows)
             out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7%8\n")
-                       .arg(timeText(h.started_utc), -20).arg(h.run_uuid, -37).arg(h.station_id, -12).arg(h.slot, 4)
+                       .arg(timeText(h.started_utc), -20).arg(h.run_uuid, -37).arg(h.station_id, -12).arg(slotNumber(h.slot), 4)
                        .arg(toString(h.status), -8).arg(toString(h.verdict), -8)
                        .arg(h.profile_name + QLatin1Char(' ') + h.profile_version,
                             h.interrupted ? QStringLiteral("  (interrupted, not yet recovered)")
@@ -215,17 +216,24 @@ int runStats(const QStringList &args)
         return kExitOk;
     }
     QString out;
-    auto yieldTable = [&](const QString &title, const std::vector<YieldRow> &rows) {
+    // A fixture slot's group is "FX-1/0" in the data (JSON), "FX-1 slot 1" for a person.
+    auto groupText = [](const QString &group, bool slot) {
+        const qsizetype cut = group.lastIndexOf(QLatin1Char('/'));
+        bool ok = false;
+        const int index = slot && cut >= 0 ? group.mid(cut + 1).toInt(&ok) : 0;
+        return ok ? QStringLiteral("%1 slot %2").arg(group.left(cut)).arg(slotNumber(index)) : group;
+    };
+    auto yieldTable = [&](const QString &title, const std::vector<YieldRow> &rows, bool slots = false) {
         out += title + QLatin1Char('\n');
         for (const YieldRow &y : rows)
             out += QStringLiteral("  %1 %2 tested %3 passed %4 %\n")
-                       .arg(y.group, -20).arg(y.units_tested, 8).arg(y.units_passed, 8).arg(fixed(100 * y.yield(), 1), 6);
+                       .arg(groupText(y.group, slots), -20).arg(y.units_tested, 8).arg(y.units_passed, 8).arg(fixed(100 * y.yield(), 1), 6);
         if (rows.empty())
             out += QStringLiteral("  (no finished units)\n");
     };
     yieldTable(QStringLiteral("Yield by day"), r.yield_by_day);
     yieldTable(QStringLiteral("Yield by station"), r.yield_by_station);
-    yieldTable(QStringLiteral("Yield by fixture/slot"), r.yield_by_slot);
+    yieldTable(QStringLiteral("Yield by fixture slot"), r.yield_by_slot, true);
     out += QStringLiteral("Distributions over passing units\n");
     for (const Distribution &d : r.distributions)
         out += QStringLiteral("  %1 n %2  mean %3  std %4  min %5  max %6\n")

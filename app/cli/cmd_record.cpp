@@ -1,6 +1,7 @@
 // imualign record: a static capture of every unit on the fixture into raw
 // recordings (one .imr file per slot), for the Allan engine and re-analysis.
 #include "cli_common.h"
+#include "imualign/core/numbering.h"
 #include "commands.h"
 
 #include "imualign/devices/imu_reader.h"
@@ -96,10 +97,10 @@ int recordCommand(const QStringList &args)
             if (++opened == int(units.size()))
                 loop.quit();
         });
-        QObject::connect(r, &ImuReader::failed, &loop, [&, k](const QString &e) { fail(QStringLiteral("slot %1: %2").arg(k).arg(e)); });
-        QObject::connect(r, &ImuReader::vanished, &loop, [&, k](const QString &e) { fail(QStringLiteral("slot %1: %2").arg(k).arg(e)); });
+        QObject::connect(r, &ImuReader::failed, &loop, [&, k](const QString &e) { fail(QStringLiteral("slot %1: %2").arg(slotNumber(int(k))).arg(e)); });
+        QObject::connect(r, &ImuReader::vanished, &loop, [&, k](const QString &e) { fail(QStringLiteral("slot %1: %2").arg(slotNumber(int(k))).arg(e)); });
         QObject::connect(r, &ImuReader::silent, &loop, [&, k](int ms) {
-            fail(QStringLiteral("slot %1: port '%2' silent for %3 ms").arg(k).arg(slots_cfg[k].port).arg(ms));
+            fail(QStringLiteral("slot %1: port '%2' silent for %3 ms").arg(slotNumber(int(k))).arg(slots_cfg[k].port).arg(ms));
         });
         r->start();
     }
@@ -169,7 +170,7 @@ int recordCommand(const QStringList &args)
                                   {"crc_errors", qint64(st.counters.crc_errors)},
                                   {"saturated_samples", qint64(st.counters.saturated_samples)}});
         table += QStringLiteral("  slot %1  %2 samples  dropped %3  crc errors %4  saturated %5  %6  sha256 %7\n")
-                     .arg(k)
+                     .arg(slotNumber(int(k)))
                      .arg(units[k].writer->samplesWritten(), 9)
                      .arg(st.counters.dropped_frames)
                      .arg(st.counters.crc_errors)

@@ -5,6 +5,7 @@
 // recordings, run manifest); this verb adds the console: progress lines or
 // JSON events, prompts on stdin, SIGINT/SIGTERM, the per-unit table.
 #include "cli_common.h"
+#include "imualign/core/numbering.h"
 #include "commands.h"
 #include "unit_table.h"
 
@@ -119,11 +120,11 @@ QString unitsAndStreamsText(const RunReport &report, const ProfileLimits &limits
     if (report.units.size() < report.data.size())
         for (const QJsonValue &u : unitsJson(report, limits))
             if (!u[QStringLiteral("has_matrix")].toBool())
-                t += QStringLiteral("slot %1 (%2): %3\n").arg(u[QStringLiteral("slot")].toInt()).arg(u[QStringLiteral("serial")].toString(),
+                t += QStringLiteral("slot %1 (%2): %3\n").arg(slotNumber(u[QStringLiteral("slot")].toInt())).arg(u[QStringLiteral("serial")].toString(),
                                                                   u[QStringLiteral("reasons")][0].toString());
     for (const QJsonValue &st : streamsJson(status))
         t += QStringLiteral("stream slot %1: %2 frames, %3 samples drained during prompts, %4 lost\n")
-                 .arg(st[QStringLiteral("slot")].toInt())
+                 .arg(slotNumber(st[QStringLiteral("slot")].toInt()))
                  .arg(qint64(st[QStringLiteral("frames_ok")].toDouble()))
                  .arg(qint64(st[QStringLiteral("samples_drained_in_prompts")].toDouble()))
                  .arg(qint64(st[QStringLiteral("samples_lost")].toDouble()));

@@ -1,4 +1,5 @@
 #include "unit_table.h"
+#include "imualign/core/numbering.h"
 
 #include "cli_common.h"
 
@@ -91,7 +92,7 @@ QJsonObject unitToJson(const UnitAnalysis &a, const ProfileLimits &limits)
 
 QString unitTable(const UnitAnalysis &a, const ProfileLimits &limits)
 {
-    QString t = QStringLiteral("slot %1  %2  %3\n").arg(a.slot).arg(QString::fromStdString(a.serial), -16).arg(a.pass ? "PASS" : "FAIL");
+    QString t = QStringLiteral("slot %1  %2  %3\n").arg(slotNumber(a.slot)).arg(QString::fromStdString(a.serial), -16).arg(a.pass ? "PASS" : "FAIL");
     for (const std::string &r : a.reasons)
         t += QStringLiteral("  reason: %1\n").arg(QString::fromStdString(r));
     if (!a.has_matrix)

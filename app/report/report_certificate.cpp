@@ -122,13 +122,13 @@ void identificationSection(PageLayout &l, const CertificateData &c)
                  {QStringLiteral("Part number"), c.unit.part_number.isEmpty() ? QStringLiteral("not recorded") : c.unit.part_number},
                  {QStringLiteral("Model"), c.unit.model.isEmpty() ? QStringLiteral("not recorded") : c.unit.model},
                  {QStringLiteral("Station"), h.station_id},
-                 {QStringLiteral("Fixture, slot"), QStringLiteral("%1, slot %2 (slots 0-%3)").arg(h.fixture_id).arg(c.unit.slot).arg(h.fixture_slots - 1)},
+                 {QStringLiteral("Fixture, slot"), QStringLiteral("%1, slot %2 of %3").arg(h.fixture_id).arg(c.unit.slot + 1).arg(h.fixture_slots)},
                  {QStringLiteral("Rate table"), c.table_identity.isEmpty() ? QStringLiteral("not recorded for this run") : c.table_identity},
                  {QStringLiteral("Operator"), h.operator_name},
                  {QStringLiteral("Run"), h.uuid},
                  {QStringLiteral("Started"), utcText(h.started_utc)},
                  {QStringLiteral("Ended"), ended},
-                 {QStringLiteral("Run status"), db::toString(c.run.status)},
+                 {QStringLiteral("Unit verdict"), db::toString(r.verdict).toUpper()},
                  {QStringLiteral("Software"), versionText(h)},
                  {QStringLiteral("Profile"), QStringLiteral("%1, version %2").arg(h.profile_name, h.profile_version)},
                  {QStringLiteral("Limits"), QStringLiteral("version %1").arg(h.limits_version)}},
@@ -289,11 +289,12 @@ void allanSection(PageLayout &l, const CertificateData &c)
         l.allanPlot(*c.allan.noise, r.averaging_time_s, 190);
         QString s = QStringLiteral("Recomputed from the unit's raw recording: %1 samples at %2 Hz").arg(c.allan.samples)
                         .arg(c.allan.noise->sample_rate_hz, 0, 'f', 1);
-        if (c.allan.samples_db >= 0)
-            s += c.allan.samples_db == c.allan.samples ? QStringLiteral(" (as stored for the static step)")
-                                                       : QStringLiteral(" (the stored static step has %1: differs)").arg(c.allan.samples_db);
+        // A rebuilt capture whose count differs from the stored static step is
+        // an engineering matter: the run report says so, the customer's page does not.
+        if (c.allan.samples_db == c.allan.samples)
+            s += QStringLiteral(" (as stored for the static step)");
         s += QStringLiteral("; %1; %2").arg(c.allan.note, c.raw.text());
-        l.paragraph(s, note, c.allan.samples_db == c.allan.samples ? kMuted : kWarn);
+        l.paragraph(s, note, kMuted);
     } else {
         l.paragraph(c.allan.note, l.font(8.5, true), kWarn);
     }
@@ -302,6 +303,16 @@ void allanSection(PageLayout &l, const CertificateData &c)
                               r.bias_instability_dph ? fx(*r.bias_instability_dph, 3) : QStringLiteral("-"),
                               r.averaging_time_s ? QString::number(*r.averaging_time_s, 'g', 6) : QStringLiteral("-"));
     l.paragraph(stored, note, kInk);
+}
+
+// "Calibrated by: alice (operator)"; the name once when it is the role itself.
+QString calibratedBy(const QString &name)
+{
+    const QString role = QStringLiteral("operator");
+    if (name.trimmed().isEmpty())
+        return QStringLiteral("Calibrated by: (not recorded)");
+    return name.trimmed().compare(role, Qt::CaseInsensitive) == 0 ? QStringLiteral("Calibrated by: %1").arg(name.trimmed())
+                                                                 : QStringLiteral("Calibrated by: %1 (%2)").arg(name, role);
 }
 
 // 7: the record's hashes and the signature lines.
@@ -333,7 +344,7 @@ void recordSection(PageLayout &l, const CertificateData &c)
     const double half = l.width() / 2 - 10;
     l.line(QPointF(l.left(), l.y + 12), QPointF(l.left() + half, l.y + 12), 0.5, kInk);
     l.line(QPointF(l.left() + half + 20, l.y + 12), QPointF(l.right(), l.y + 12), 0.5, kInk);
-    l.text(QRectF(l.left(), l.y + 14, half, 10), Qt::AlignLeft, QStringLiteral("Calibrated by: %1 (operator)").arg(h.operator_name), note, kMuted);
+    l.text(QRectF(l.left(), l.y + 14, half, 10), Qt::AlignLeft, calibratedBy(h.operator_name), note, kMuted);
     l.text(QRectF(l.left() + half + 20, l.y + 14, half, 10), Qt::AlignLeft, QStringLiteral("Reviewed / approved (name, date)"), note, kMuted);
     l.y += 28;
 }
@@ -352,7 +363,7 @@ void certificateBody(PageLayout &l, const CertificateData &c)
 
 int writeCertificatePdf(QIODevice &out, const CertificateData &c, PaperSize paper)
 {
-    const QString number = QStringLiteral("No. %1-S%2").arg(c.run.header.uuid.left(8).toUpper()).arg(c.unit.slot);
+    const QString number = QStringLiteral("No. %1-S%2").arg(c.run.header.uuid.left(8).toUpper()).arg(c.unit.slot + 1);
     const QString footer_left = QStringLiteral("Certificate %1, serial %2").arg(number, c.unit.serial);
     const QString footer_mid = QStringLiteral("content SHA-256 %1").arg(c.content_sha256);  // full: the page matches the record
     return render(

@@ -93,22 +93,23 @@ RawDataCheck checkRaw(const db::RunDetails &run, int slot)
     return c;
 }
 
-StaticAllan staticAllan(const db::RunDetails &run, int slot, const RawDataCheck &raw,
-                        const std::optional<devices::RunManifest> &manifest)
+// The static capture rebuilt from the unit's verified raw recording (empty
+// with the reason in `a.note` when it cannot be); sets a.samples_db and a.note.
+std::vector<ImuSample> staticCapture(const db::RunDetails &run, int slot, const RawDataCheck &raw,
+                                     const std::optional<devices::RunManifest> &manifest, StaticAllan &a)
 {
-    StaticAllan a;
     for (const db::StepRecord &s : run.steps)
         if (s.slot == slot && s.kind == db::StepKind::Static)
             a.samples_db = s.sample_count;
     if (raw.state != RawDataCheck::State::Verified) {
         a.note = QStringLiteral("No Allan deviation plot: ") + raw.text();
-        return a;
+        return {};
     }
     QString error;
     const auto rec = devices::readRecording(raw.path, &error);
     if (!rec) {
         a.note = QStringLiteral("No Allan deviation plot: %1").arg(error);
-        return a;
+        return {};
     }
     // As the live run and `imualign analyze`: every sample at its measurement
     // time (SampleClock over the whole recording, in order).
@@ -136,6 +137,16 @@ StaticAllan staticAllan(const db::RunDetails &run, int slot, const RawDataCheck 
         a.note = QStringLiteral("static capture: the first %1 s of the verified raw recording (no run manifest)").arg(window_s);
     }
     a.samples = qint64(capture.size());
+    return capture;
+}
+
+StaticAllan staticAllan(const db::RunDetails &run, int slot, const RawDataCheck &raw,
+                        const std::optional<devices::RunManifest> &manifest)
+{
+    StaticAllan a;
+    const std::vector<ImuSample> capture = staticCapture(run, slot, raw, manifest, a);
+    if (a.note.startsWith(QLatin1String("No Allan")))
+        return a;
     if (capture.size() < 64) {
         a.note = QStringLiteral("No Allan deviation plot: only %1 samples in the static capture").arg(capture.size());
         return a;
@@ -399,6 +410,12 @@ RunReportData buildRunReport(const db::RunDetails &run)
                     f.run_dropped = mu.dropped_frames;
                     f.run_corrupt = mu.corrupt_frames;
                 }
+        // The static capture as the certificate rebuilds it, against the stored step.
+        StaticAllan a;
+        if (!staticCapture(run, u.slot, checkRaw(run, u.slot), manifest, a).empty()) {
+            f.static_samples_raw = a.samples;
+            f.static_samples_db = a.samples_db;
+        }
         d.frames.push_back(f);
     }
     return d;

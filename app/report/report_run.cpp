@@ -27,7 +27,10 @@ void runHeader(PageLayout &l, const RunReportData &d)
           QStringLiteral("%1 of %2 units passed").arg(passed).arg(run.units.size()));
     l.y += 46;
     if (h.sim_seed)
-        l.paragraph(QStringLiteral("SIMULATED STATION (seed %1).").arg(*h.sim_seed), l.font(7.5, true), kWarn);
+        l.paragraph(QStringLiteral("SIMULATED STATION (seed %1): every unit of this run comes from the simulator; it is not a "
+                                   "calibration of physical hardware.")
+                        .arg(*h.sim_seed),
+                    l.font(7.5, true), kWarn);
 
     l.heading(QStringLiteral("Run"));
     const qint64 duration_s = run.ended_utc.isValid() ? h.started_utc.secsTo(run.ended_utc) : -1;
@@ -60,7 +63,7 @@ void unitsSection(PageLayout &l, const RunReportData &d)
         const db::RunUnit &ru = h.units[k];
         const UnitFrames &f = d.frames[k];
         auto opt = [](const std::optional<double> &v, int dec) { return v ? fx(*v, dec) : QStringLiteral("-"); };
-        rows.push_back({{QString::number(u.slot)},
+        rows.push_back({{QString::number(u.slot + 1)},
                         {ru.serial, kInk, true},
                         {db::toString(u.verdict).toUpper(), verdictColor(u.verdict), true},
                         {u.has_matrix ? fx(u.phi_deg.cwiseAbs().maxCoeff(), 4) : QStringLiteral("-")},
@@ -85,7 +88,7 @@ void unitsSection(PageLayout &l, const RunReportData &d)
     for (std::size_t k = 0; k < run.units.size(); ++k)
         if (!run.units[k].failure_reason.isEmpty())
             l.paragraph(QStringLiteral("Slot %1 (%2), %3: %4")
-                            .arg(run.units[k].slot)
+                            .arg(run.units[k].slot + 1)
                             .arg(h.units[k].serial, db::toString(run.units[k].verdict), run.units[k].failure_reason),
                         note, verdictColor(run.units[k].verdict));
 }
@@ -108,7 +111,7 @@ void timelineSection(PageLayout &l, const RunReportData &d)
                     note, kMuted);
     }
     for (const TimelineRow &t : d.timeline)
-        rows.push_back({{QString::number(t.seq)},
+        rows.push_back({{QString::number(t.seq + 1)},
                         {db::toString(t.kind)},
                         {t.kind == db::StepKind::Static ? QStringLiteral("-") : t.axis},
                         {fx(t.commanded_rate_dps, 1)},
@@ -120,7 +123,7 @@ void timelineSection(PageLayout &l, const RunReportData &d)
                         {QString::number(t.dropped), t.dropped ? kFail : kInk},
                         {QString::number(t.corrupt), t.corrupt ? kFail : kInk},
                         {QString::number(t.saturated), t.saturated ? kFail : kInk}});
-    l.table({{QStringLiteral("Seq"), 22, Qt::AlignRight},
+    l.table({{QStringLiteral("Step"), 22, Qt::AlignRight},
              {QStringLiteral("Kind"), 0, Qt::AlignLeft},
              {QStringLiteral("Axis"), 26, Qt::AlignLeft},
              {QStringLiteral("Commanded (deg/s)"), 56, Qt::AlignRight},
@@ -151,7 +154,7 @@ void framesSection(PageLayout &l, const RunReportData &d)
             const double all = double(*f.run_frames_ok + *f.run_dropped + *f.run_corrupt);
             fraction = all > 0 ? QString::number(double(*f.run_dropped + *f.run_corrupt) / all, 'g', 3) : QStringLiteral("0");
         }
-        rows.push_back({{QString::number(f.slot)}, {h.units[k].serial, kInk, true}, {QString::number(f.samples)},
+        rows.push_back({{QString::number(f.slot + 1)}, {h.units[k].serial, kInk, true}, {QString::number(f.samples)},
                         {QString::number(f.dropped), f.dropped ? kFail : kInk}, {QString::number(f.corrupt), f.corrupt ? kFail : kInk},
                         {o(f.run_frames_ok)}, {o(f.run_dropped)}, {o(f.run_corrupt)}, {fraction}});
     }
@@ -169,6 +172,17 @@ void framesSection(PageLayout &l, const RunReportData &d)
                     .arg(d.profile.note.contains(QLatin1String("run.json")) ? QStringLiteral("run.json beside the recordings")
                                                                             : QStringLiteral("not available")),
                 note, kMuted);
+    // The certificate's Allan plot rebuilds the static capture from the raw
+    // recording; a count that differs from the stored step is said here, for
+    // the engineer, and not on the customer's certificate.
+    for (std::size_t k = 0; k < d.frames.size(); ++k) {
+        const UnitFrames &f = d.frames[k];
+        if (f.static_samples_raw >= 0 && f.static_samples_db >= 0 && f.static_samples_raw != f.static_samples_db)
+            l.paragraph(QStringLiteral("Slot %1 (%2): the static capture rebuilt from the raw recording has %3 samples, the stored "
+                                       "static step %4; the certificate's Allan plot uses the rebuilt capture.")
+                            .arg(f.slot + 1).arg(h.units[k].serial).arg(f.static_samples_raw).arg(f.static_samples_db),
+                        note, kWarn);
+    }
 }
 
 // Faults and operator events.

@@ -1,4 +1,5 @@
 #include "imualign/station/station_session.h"
+#include "imualign/core/numbering.h"
 
 #include "imualign/core/id_text.h"
 #include "imualign/core/input_file.h"
@@ -36,7 +37,8 @@ QByteArray readAllOf(const QString &path, RunInput input)
     try {
         return QByteArray::fromStdString(readInputFile(path.toStdString()));
     } catch (const InputFileError &e) {
-        throw InputError(input, QStringLiteral("'%1' %2").arg(path, QString::fromStdString(e.what())));
+        throw InputError(input, QStringLiteral("'%1' %2").arg(path, QString::fromStdString(e.what())), InputError::Problem::FileUnreadable,
+                         -1, path);
     }
 }
 
@@ -52,11 +54,11 @@ StationFile loadStation(const QString &path_arg)
     StationFile f;
     f.path = path_arg.isEmpty() ? kBuiltinStation : path_arg;
     if (!QFileInfo::exists(f.path))
-        throw InputError(RunInput::Station, QStringLiteral("cannot read '%1'").arg(f.path));
+        throw InputError(RunInput::Station, QStringLiteral("cannot read '%1'").arg(f.path), InputError::Problem::FileUnreadable, -1, f.path);
     f.bytes = readAllOf(f.path, RunInput::Station);
     Outcome<StationConfig> cfg_or = parseStationConfig(f.bytes, f.path, QFileInfo(f.path).absolutePath());
     if (!cfg_or)
-        throw InputError(RunInput::Station, QString::fromStdString(cfg_or.error().message()));
+        throw InputError(RunInput::Station, QString::fromStdString(cfg_or.error().message()), InputError::Problem::StationInvalid);
     f.config = cfg_or.value();
     f.serial_pattern = f.config.serial_pattern.isEmpty() ? db::SqliteOptions().serial_pattern : f.config.serial_pattern;
     return f;
@@ -68,7 +70,8 @@ std::pair<Profile, QString> loadProfileArg(const QString &arg)
     if (!QFileInfo::exists(path) && !arg.contains(QLatin1Char('/')))
         path = QStringLiteral(":/imualign/profiles/%1.json").arg(arg);
     if (!QFileInfo::exists(path))
-        throw InputError(RunInput::Profile, QStringLiteral("'%1' is neither a file nor a built-in profile (default, short)").arg(arg));
+        throw InputError(RunInput::Profile, QStringLiteral("'%1' is neither a file nor a built-in profile (default, short)").arg(arg),
+                         InputError::Problem::ProfileUnknown, -1, arg);
     const QByteArray bytes = readAllOf(path, RunInput::Profile);
     return {parseProfile(bytes.toStdString(), arg.toStdString()), QString::fromUtf8(bytes)};
 }
@@ -103,9 +106,9 @@ QString serialProblem(const QStringList &serials, qsizetype i, const QString &pa
     const QString shown = QString::fromStdString(quotedForMessage(serial));
     switch (checkSerial(serials, i, pattern).kind) {
     case SerialIssue::Kind::NotAnId:
-        return QString::fromStdString(idProblem(serial, "serial")) + QStringLiteral(" (slot %1)").arg(i);
+        return QString::fromStdString(idProblem(serial, "serial")) + QStringLiteral(" (slot %1)").arg(slotNumber(int(i)));
     case SerialIssue::Kind::Pattern:
-        return QStringLiteral("serial '%1' (slot %2) does not match the station's pattern %3").arg(shown).arg(i).arg(pattern);
+        return QStringLiteral("serial '%1' (slot %2) does not match the station's pattern %3").arg(shown).arg(slotNumber(int(i))).arg(pattern);
     case SerialIssue::Kind::Duplicate:
         return QStringLiteral("serial '%1' is given twice").arg(shown);
     case SerialIssue::Kind::None:
@@ -131,22 +134,29 @@ PreparedRun prepareRun(const RunRequest &rq)
         throw InputError(RunInput::Profile, QStringLiteral("'%1' cannot run on station '%2': %3")
                              .arg(QString::fromStdString(r.profile.name), QString::fromStdString(cfg.name),
                                   QString::fromStdString(problems.front())) +
-                         (problems.size() > 1 ? QStringLiteral(" (and %1 more)").arg(problems.size() - 1) : QString()));
+                             (problems.size() > 1 ? QStringLiteral(" (and %1 more)").arg(problems.size() - 1) : QString()),
+                         InputError::Problem::ProfileNotForStation, -1, QString::fromStdString(r.profile.name));
     for (const auto &[what, id] : {std::pair{"station_id", cfg.station_id}, std::pair{"fixture id", cfg.fixture_id}})
         if (!id.isEmpty())
             if (const std::string why = idProblem(id.toStdString(), what); !why.empty())
-                throw InputError(RunInput::Station, QString::fromStdString(why));
+                throw InputError(RunInput::Station, QString::fromStdString(why), InputError::Problem::IdInvalid);
     r.serials = rq.serials;
     for (QString &s : r.serials)
         s = s.trimmed();
     for (qsizetype i = 0; i < r.serials.size(); ++i)
-        if (const QString why = serialProblem(r.serials, i, r.station.serial_pattern); !why.isEmpty())
-            throw InputError(RunInput::Units, why);
+        if (const SerialIssue issue = checkSerial(r.serials, i, r.station.serial_pattern))
+            throw InputError(RunInput::Units, serialProblem(r.serials, i, r.station.serial_pattern),
+                             issue.kind == SerialIssue::Kind::NotAnId ? InputError::Problem::SerialNotAnId
+                             : issue.kind == SerialIssue::Kind::Pattern ? InputError::Problem::SerialPattern
+                                                                        : InputError::Problem::SerialDuplicate,
+                             int(i), r.serials[i], int(issue.earlier_slot));
     if (cfg.fixture_slots.empty())
-        throw InputError(RunInput::Station, QStringLiteral("'%1' has no fixture section: no ports to read").arg(r.station.path));
+        throw InputError(RunInput::Station, QStringLiteral("'%1' has no fixture section: no ports to read").arg(r.station.path),
+                         InputError::Problem::NoFixture);
     if (r.serials.size() > qsizetype(cfg.fixture_slots.size()))
         throw InputError(RunInput::Units, QStringLiteral("%1 serials but the fixture '%2' has %3 slots")
-                             .arg(r.serials.size()).arg(cfg.fixture_id).arg(cfg.fixture_slots.size()));
+                             .arg(r.serials.size()).arg(cfg.fixture_id).arg(cfg.fixture_slots.size()),
+                         InputError::Problem::TooManySerials, -1, QString::number(r.serials.size()), int(cfg.fixture_slots.size()));
     r.db_path = resolveDatabasePath(rq.db_path, cfg);
     r.recordings_parent = !rq.recordings_parent.isEmpty() ? rq.recordings_parent
                                                           : QFileInfo(r.db_path).absoluteDir().filePath(QStringLiteral("recordings"));
@@ -207,7 +217,7 @@ void writeSimTruth(const QString &from, const QString &to, const QStringList &se
     QSaveFile out(to);
     const QByteArray bytes = QJsonDocument(truth).toJson();
     if (units.isEmpty() || !out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
-        throw StationError(QStringLiteral("cannot write the simulator's truth file '%1'").arg(out.fileName()));
+        throw StationError(QStringLiteral("cannot write the simulator's truth file '%1'").arg(out.fileName()), StationError::Problem::TruthFile);
 }
 
 }  // namespace
@@ -225,7 +235,7 @@ void StationSession::open(RunObserver *observer, OperatorPort *manual_operator)
     p->sim_operator = std::make_unique<SimOperatorPort>(cfg.table.link);
     OperatorPort *op = sim_.enabled ? p->sim_operator.get() : manual_operator;
     if (!op)
-        throw StationError(QStringLiteral("no operator to answer the prompts of a run on a real station"));
+        throw StationError(QStringLiteral("no operator to answer the prompts of a run on a real station"), StationError::Problem::NoOperator);
     p->engine = std::make_unique<RunEngine>(*p->table_port, *p->samples, p->clock, *op, *p->sink, observer);
 
     std::lock_guard lock(mutex_);
@@ -237,7 +247,8 @@ void StationSession::open(RunObserver *observer, OperatorPort *manual_operator)
 void StationSession::openStore(Parts &p)
 {
     if (!QDir().mkpath(QFileInfo(run_.db_path).absolutePath()))
-        throw StationError(QStringLiteral("cannot create the database directory '%1'").arg(QFileInfo(run_.db_path).absolutePath()));
+        throw StationError(QStringLiteral("cannot create the database directory '%1'").arg(QFileInfo(run_.db_path).absolutePath()),
+                           StationError::Problem::DatabaseDirectory, -1, QFileInfo(run_.db_path).absolutePath());
     db::SqliteOptions so;
     so.path = run_.db_path;
     so.serial_pattern = run_.station.serial_pattern;
@@ -258,7 +269,7 @@ void StationSession::startSimulator(Parts &p, StationConfig &cfg)
         so2.truth_path = truth_tmp;
     if (const QString err = p.sim.start(so2); !err.isEmpty()) {
         QFile::remove(truth_tmp);
-        throw StationError(err);
+        throw StationError(err, StationError::Problem::Simulator, -1, err);
     }
     if (!sim_.truth_path.isEmpty())
         writeSimTruth(truth_tmp, sim_.truth_path, serials);
@@ -293,9 +304,13 @@ std::vector<ImuReader *> StationSession::openReaders(Parts &p, const StationConf
             const ReaderStatus st = p.readers[std::size_t(k)]->status();
             if (st.open)
                 break;
-            if (!st.error.isEmpty() || monotonicNs() > deadline)
-                throw StationError(QStringLiteral("slot %1: %2").arg(k).arg(
-                    st.error.isEmpty() ? QStringLiteral("port '%1' did not open within 5 s").arg(cfg.fixture_slots[std::size_t(k)].port) : st.error));
+            if (!st.error.isEmpty() || monotonicNs() > deadline) {
+                const QString why = st.error.isEmpty()
+                                        ? QStringLiteral("port '%1' did not open within 5 s").arg(cfg.fixture_slots[std::size_t(k)].port)
+                                        : st.error;
+                throw StationError(QStringLiteral("slot %1: %2").arg(slotNumber(int(k))).arg(why), StationError::Problem::PortNotOpened,
+                                   int(k), why);
+            }
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
     }

@@ -290,11 +290,11 @@ private slots:
         run.start({"run", "--station", station, "--profile", "short", "--units", "R1", "--json", "--db",
                    tmp_.filePath(QStringLiteral("rate.sqlite"))});
         QCOMPARE(run.finish(60000), 3);
-        QVERIFY2(run.err.contains(QLatin1String("slot 0: IMU port")) && run.err.contains(QLatin1String("declares rate_hz 1000 Hz")),
+        QVERIFY2(run.err.contains(QLatin1String("slot 1: IMU port")) && run.err.contains(QLatin1String("declares rate_hz 1000 Hz")),
                  qPrintable(run.err));
         const QJsonObject result = run.events.last();
         QVERIFY(result.value("failure_codes").toArray().contains(QStringLiteral("unit_port")));
-        QVERIFY(result.value("message").toString().contains(QRegularExpression(QStringLiteral("slot 0: IMU port .*: the stream runs at \\d+\\.\\d Hz, the station file declares rate_hz 1000 Hz"))));
+        QVERIFY(result.value("message").toString().contains(QRegularExpression(QStringLiteral("slot 1: IMU port .*: the stream runs at \\d+\\.\\d Hz, the station file declares rate_hz 1000 Hz"))));
         QCOMPARE(result.value("units").toArray().size(), 1);
     }
 };

@@ -94,7 +94,7 @@ private slots:
         sim.terminate();
         sim.waitForFinished(5000);
         QCOMPARE(r.exit_code, 3);
-        QVERIFY2(r.err.contains("slot 1") && r.err.contains("vanished"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("slot 2") && r.err.contains("vanished"), qPrintable(r.err));  // unit index 1, the second slot
         QCOMPARE(r.err.count('\n'), 1);
         // What was captured up to the fault is readable.
         const QStringList dirs = QDir(dir.path()).entryList({"record-*"}, QDir::Dirs);

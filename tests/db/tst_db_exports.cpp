@@ -124,6 +124,29 @@ private slots:
         QCOMPARE(row[header.indexOf("bias_y_dps")].toDouble(), a.bias_dps[1]);
     }
 
+    // A simulated run's matrix says so in every format (a field, a column, a
+    // comment and a macro a firmware build can test); a real run's says not.
+    void simulatedRun_markedInJsonCsvAndCHeader()
+    {
+        UnitAlignment a = sample();
+        for (const bool simulated : {false, true}) {
+            a.sim_seed = simulated ? std::optional<qint64>(7) : std::nullopt;
+            const QJsonObject o = QJsonDocument::fromJson(exportAlignment(a, ExportFormat::Json)).object();
+            QCOMPARE(o["simulated"].toBool(true), simulated);
+            QCOMPARE(o.contains("sim_seed"), simulated);
+            if (simulated)
+                QCOMPARE(o["sim_seed"].toInt(), 7);
+            const QStringList lines = QString::fromUtf8(exportAlignment(a, ExportFormat::Csv)).split('\n', Qt::SkipEmptyParts);
+            const QStringList header = lines[0].split(','), row = lines[1].split(',');
+            QVERIFY(header.indexOf("simulated") >= 0);
+            QCOMPARE(row[header.indexOf("simulated")], simulated ? QStringLiteral("1") : QStringLiteral("0"));
+            const QString h = QString::fromUtf8(exportAlignment(a, ExportFormat::CHeader));
+            const QString id = cIdentifierPart(a.serial);
+            QVERIFY2(h.contains(QStringLiteral("#define IMUALIGN_%1_SIMULATED %2\n").arg(id).arg(simulated ? 1 : 0)), qPrintable(h));
+            QCOMPARE(h.contains(QStringLiteral("SIMULATED STATION (seed 7)")), simulated);
+        }
+    }
+
     void limitChecks_inJsonAndCsv_readBackExactly()
     {
         const UnitAlignment a = sample();

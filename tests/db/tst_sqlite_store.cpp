@@ -269,7 +269,7 @@ private slots:
         QTest::addColumn<QString>("mention");
         QTest::newRow("serial with a quote") << 0 << "does not match the pattern";
         QTest::newRow("empty serial") << 1 << "serial is empty";
-        QTest::newRow("duplicate slot") << 2 << "slot 1 given twice";
+        QTest::newRow("duplicate slot") << 2 << "slot 2 given twice";  // index 1: the person's slot 2
         QTest::newRow("duplicate serial") << 3 << "given twice in one run";
         QTest::newRow("empty operator") << 4 << "operator is empty";
         QTest::newRow("huge operator") << 5 << "longer than 256 characters";

@@ -18,6 +18,7 @@
 #include "imualign/ui/sign_in_dialog.h"
 #include "imualign/ui/station_page.h"
 
+#include <QApplication>
 #include <QComboBox>
 #include <QFile>
 #include <QJsonArray>
@@ -172,6 +173,39 @@ private slots:
         QCOMPARE(refused.size(), 1);
         QVERIFY2(refused[0].startsWith(QStringLiteral("alice|")) && refused[0].contains("wrong password"), qPrintable(refused[0]));
         QVERIFY(!refused[0].contains(QStringLiteral("correct horse")));
+    }
+
+    // The keyboard path: a name + Enter only moves to the password field (no
+    // attempt); a wrong password + Enter is exactly one refusal in the audit
+    // log. The refusal takes room of its own: the fields keep their height and
+    // the error sits below them, whole.
+    void enterKeys_oneAttemptPerEnter_fieldsNotSquashed()
+    {
+        auto *d = window_->findChild<SignInDialog *>();
+        QVERIFY(d && d->isVisible());
+        auto *name = d->findChild<QLineEdit *>(QStringLiteral("signInName"));
+        auto *password = d->findChild<QLineEdit *>(QStringLiteral("signInPassword"));
+        auto *error = d->findChild<QLabel *>(QStringLiteral("signInError"));
+        const int before = auditCount(db_, QStringLiteral("sign-in-refused"));
+        QCOMPARE(before, 1);  // the wrong password above
+        typeInto(name, QStringLiteral("alice"));
+        QTest::keyClick(name, Qt::Key_Return);
+        QCOMPARE(QApplication::focusWidget(), password);
+        QCOMPARE(auditCount(db_, QStringLiteral("sign-in-refused")), before);
+        QTest::keyClicks(password, QStringLiteral("correct horse 40"));
+        QTest::keyClick(password, Qt::Key_Return);
+        QCOMPARE(auditCount(db_, QStringLiteral("sign-in-refused")), before + 1);
+        QCoreApplication::processEvents();
+        QCOMPARE(auditCount(db_, QStringLiteral("sign-in-refused")), before + 1);
+        QVERIFY2(error->text().contains(QStringLiteral("3 attempt")), qPrintable(error->text()));
+        QVERIFY(d->isVisible() && error->isVisible());
+        QCOMPARE(QApplication::focusWidget(), password);
+        for (QLineEdit *e : {name, password})
+            QVERIFY2(e->height() >= e->sizeHint().height(), qPrintable(QStringLiteral("%1: %2 px of %3").arg(e->objectName()).arg(e->height()).arg(e->sizeHint().height())));
+        QVERIFY(password->mapTo(d, QPoint(0, password->height())).y() <= error->y());
+        QVERIFY2(error->height() >= error->heightForWidth(error->width()),
+                 qPrintable(QStringLiteral("error %1 px, needs %2").arg(error->height()).arg(error->heightForWidth(error->width()))));
+        QVERIFY(error->geometry().bottom() < d->height());
     }
 
     void rightPassword_unlocksTheEngineeringTab()

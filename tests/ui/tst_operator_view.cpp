@@ -8,6 +8,7 @@
 // devices panel shows the station's replication backlog (a real outbox).
 #include "db_test_support.h"
 
+#include "imualign/db/central_config.h"
 #include "imualign/db/outbox.h"
 #include "imualign/db/sqlite_store.h"
 #include "imualign/devices/modbus_link.h"
@@ -18,6 +19,7 @@
 #include "imualign/ui/operator_view.h"
 
 #include <QCheckBox>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -27,6 +29,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSqlError>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -194,7 +197,10 @@ private slots:
 
         scan(v, 2, QStringLiteral("bad serial!"));
         QVERIFY(e2->isVisible());
-        QVERIFY2(e2->text().contains(QStringLiteral("pattern")), qPrintable(e2->text()));
+        // Worded for the operator (ui/input_text.h): what to do, no regular expression.
+        QVERIFY2(e2->text().contains(QStringLiteral("not a serial number of the units this station calibrates")), qPrintable(e2->text()));
+        QVERIFY2(!e2->text().contains(QRegularExpression(QStringLiteral("[\\[\\]\\\\^$*+{}|]"))) && !e2->text().contains(QStringLiteral("pattern")),
+                 qPrintable(e2->text()));
 
         // Start refuses too while a serial is refused: nothing runs.
         QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
@@ -459,6 +465,9 @@ private slots:
         }
         QSqlDatabase::removeDatabase(QStringLiteral("backdate"));
 
+        // A central database is configured (as by the environment of `db sync`).
+        qputenv("IMUALIGN_CENTRAL_HOST", "central.line1");
+        const auto unset = qScopeGuard([] { qunsetenv("IMUALIGN_CENTRAL_HOST"); });
         OperatorViewOptions o = options(QStringLiteral("backlog.sqlite"));
         o.backlog_poll_ms = 200;
         OperatorView v(o);
@@ -481,6 +490,41 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(label->property("pending").toLongLong() == 0, 5000);
         QVERIFY2(label->text().contains(QStringLiteral("all runs sent")), qPrintable(label->text()));
         QVERIFY(!label->property("warning").toBool());
+    }
+
+    // A station with no central database (no configuration file, no
+    // IMUALIGN_CENTRAL_HOST, nothing ever sent or tried): its finished runs
+    // are not a backlog; the panel says "not configured", no count, no amber.
+    void backlog_noCentralDatabase_saysNotConfigured()
+    {
+        namespace dbt = imualign::db::test;
+        QVERIFY(qEnvironmentVariableIsEmpty("IMUALIGN_CENTRAL_HOST"));
+        QVERIFY(!QFileInfo::exists(imualign::db::defaultCentralConfigPath()));  // test mode: not the user's own
+        const QString db = tmp_.filePath(QStringLiteral("no-central.sqlite"));
+        {
+            imualign::db::SqliteOptions so;
+            so.path = db;
+            imualign::db::SqliteStore store(so);
+            for (int i = 0; i < 2; ++i) {
+                const QString uuid = store.beginRun(dbt::headerFor(i));
+                store.addStep(uuid, dbt::stepFor(i, 0, 0));
+                store.finishRun(uuid, dbt::outcomeFor(i));
+            }
+        }
+        OperatorViewOptions o = options(QStringLiteral("no-central.sqlite"));
+        o.backlog_poll_ms = 200;
+        o.backlog_warn_age_s = 0;  // any waiting run would be amber at once
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        auto *label = v.findChild<QLabel *>(QStringLiteral("backlog"));
+        QVERIFY(label);
+        QTRY_VERIFY_WITH_TIMEOUT(label->text().contains(QStringLiteral("Central database: not configured")), 10000);
+        QVERIFY2(!label->text().contains(QStringLiteral("waiting")) && !label->text().contains(QStringLiteral("sent")),
+                 qPrintable(label->text()));
+        QVERIFY(!label->property("warning").toBool());
+        QCOMPARE(label->property("pending").toLongLong(), 2);  // the runs are there, only not a backlog
     }
 
     // Off simulation the operator answers: the engine waits on the banner's

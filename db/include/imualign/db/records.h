@@ -142,6 +142,7 @@ struct UnitAlignment {
     QString profile_version;
     QString limits_version;
     QString chain_hash;
+    std::optional<qint64> sim_seed;        // the run was simulated (its seed); every export says so
     Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
     Eigen::Matrix3d M_inv = Eigen::Matrix3d::Identity();
     Eigen::Matrix3d M_u = Eigen::Matrix3d::Zero();
@@ -225,6 +226,8 @@ struct RunSummary {
     int errors = 0;
     int pending = 0;
     QStringList serials;               // slot order
+    std::vector<Verdict> verdicts;     // slot order, with serials
+    std::optional<qint64> sim_seed;    // set when the run was simulated
 };
 
 struct RunFilter {

@@ -98,6 +98,7 @@ private:
     void onSelectionChanged();
     void showMore();
     void updateActions();
+    int filteredSlot(const db::RunDetails &run) const;
     void showMessage(const QString &text, bool error);
     db::RunFilter filter() const;
     // The selected run re-read from the database; shows the problem and

@@ -14,10 +14,17 @@ namespace imualign::ui {
 
 struct BacklogReading {
     bool available = false;      // the database could be read
+    // A central database is set up for this station: the default central
+    // configuration file exists, IMUALIGN_CENTRAL_HOST is set, or the outbox
+    // shows a send (sent or tried). Otherwise there is no backlog to speak of.
+    bool central_configured = false;
     QString problem;             // why not (missing file, busy, newer schema), for a person
     db::OutboxBacklog backlog;
     QDateTime read_utc;
 };
+
+// Whether a central database is configured for a station whose outbox shows `backlog`.
+bool centralConfigured(const db::OutboxBacklog &backlog);
 
 // Human text: "3 runs waiting, oldest 2 h 14 min" (seconds, minutes, hours, days).
 QString describeBacklog(const db::OutboxBacklog &backlog, const QDateTime &now);

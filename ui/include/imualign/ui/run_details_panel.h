@@ -17,6 +17,7 @@
 class QButtonGroup;
 class QHBoxLayout;
 class QLabel;
+class QScrollArea;
 class QStackedWidget;
 class QTabWidget;
 class QTableWidget;
@@ -62,6 +63,8 @@ private:
     QLabel *status_ = nullptr;
     QLabel *meta_ = nullptr;
     QLabel *run_failure_ = nullptr;
+    QLabel *simulated_ = nullptr;
+    QScrollArea *unit_scroll_ = nullptr;
     QHBoxLayout *chips_ = nullptr;
     QButtonGroup *chip_group_ = nullptr;
     QTabWidget *tabs_ = nullptr;

@@ -2,7 +2,9 @@
 // The history view's table: one row per run of a page of the results
 // database (db::RunSummary), newest first as the store lists them. Display
 // texts are formatted here; the run's uuid is under RunUuidRole in every
-// column. Units shows the count; its tooltip lists the serials.
+// column. Units shows the count; its tooltip lists the serials. Verdicts is
+// the run's tally, or, with a serial filter, the verdict of the unit the
+// filter names; a simulated run says so in Status.
 
 #include "imualign/db/records.h"
 
@@ -21,6 +23,11 @@ public:
     using QAbstractTableModel::QAbstractTableModel;
 
     void setRuns(std::vector<db::RunSummary> runs);
+    // The serial filter of the rows (a substring, ASCII case-insensitive, as
+    // the store matches it); empty: the Verdicts column shows the tally.
+    void setUnitFilter(const QString &serial_contains);
+    // The slot index of the run's first unit the filter names; -1: none (or no filter).
+    static int filteredSlot(const QStringList &serials, const QString &serial_contains);
     const std::vector<db::RunSummary> &runs() const { return runs_; }
     // The row of the run, -1 when it is not on this page.
     int rowOf(const QString &uuid) const;
@@ -32,6 +39,7 @@ public:
 
 private:
     std::vector<db::RunSummary> runs_;
+    QString unit_filter_;
 };
 
 // Display helpers shared by the history view's parts.

@@ -121,6 +121,10 @@ struct UnitFrames {
     std::optional<quint64> run_frames_ok;   // over the whole run, from the manifest when present
     std::optional<quint64> run_dropped;
     std::optional<quint64> run_corrupt;
+    // The static capture rebuilt from the verified raw recording (as on the
+    // certificate) and the stored static step's sample count; -1: not available.
+    qint64 static_samples_raw = -1;
+    qint64 static_samples_db = -1;
 };
 
 struct RunReportData {

@@ -24,6 +24,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace imualign::station {
@@ -34,21 +35,64 @@ namespace imualign::station {
 enum class RunInput { Station, Profile, Units };
 
 // Bad input (station file, profile, serials): the message names the value
-// and what is wrong with it; input() says which input it is.
+// and what is wrong with it, for an engineer (the CLI prints it); input()
+// says which input it is; problem(), slot() and value() say the same as a
+// code with parameters, for the GUI to word for an operator (ui/input_text.h).
 class InputError : public std::runtime_error {
 public:
-    InputError(RunInput input, const QString &message) : std::runtime_error(message.toStdString()), input_(input) {}
+    enum class Problem {
+        Other,               // the message is all there is
+        FileUnreadable,      // value: the path
+        StationInvalid,      // the station file's content (the message names the key)
+        ProfileUnknown,      // value: the profile as given
+        ProfileInvalid,      // the profile's content
+        ProfileNotForStation,
+        IdInvalid,           // the station's or fixture's id
+        SerialNotAnId,       // slot, value: the serial
+        SerialPattern,       // slot, value: the serial (the pattern stays in the message)
+        SerialDuplicate,     // slot, earlier: the slot that holds it first
+        NoFixture,
+        TooManySerials,      // value: the count; earlier: the fixture's slots
+    };
+    InputError(RunInput input, const QString &message, Problem problem = Problem::Other, int slot = -1, QString value = {},
+               int earlier = -1)
+        : std::runtime_error(message.toStdString()), input_(input), problem_(problem), slot_(slot), value_(std::move(value)),
+          earlier_(earlier)
+    {
+    }
     RunInput input() const { return input_; }
+    Problem problem() const { return problem_; }
+    int slot() const { return slot_; }        // 0-based; -1: none
+    QString value() const { return value_; }
+    int earlier() const { return earlier_; }  // see Problem
 
 private:
     RunInput input_;
+    Problem problem_;
+    int slot_;
+    QString value_;
+    int earlier_;
 };
 
 // A station fault before the run starts: a device, port or file of the
 // station could not be opened (the CLI exits 3, the GUI shows a fault).
+// problem() and slot() say which, for the GUI's wording; the message is the
+// engineer's.
 class StationError : public std::runtime_error {
 public:
-    explicit StationError(const QString &message) : std::runtime_error(message.toStdString()) {}
+    enum class Problem { Other, Simulator, TruthFile, NoOperator, DatabaseDirectory, PortNotOpened };
+    explicit StationError(const QString &message, Problem problem = Problem::Other, int slot = -1, QString detail = {})
+        : std::runtime_error(message.toStdString()), problem_(problem), slot_(slot), detail_(std::move(detail))
+    {
+    }
+    Problem problem() const { return problem_; }
+    int slot() const { return slot_; }          // 0-based; -1: none
+    QString detail() const { return detail_; }  // the device's own words (a port's error), if any
+
+private:
+    Problem problem_;
+    int slot_;
+    QString detail_;
 };
 
 inline const QString kBuiltinStation = QStringLiteral(":/imualign/stations/sim.json");

@@ -1,0 +1,17 @@
+#include "imualign/ui/step_text.h"
+
+#include <QCoreApplication>
+
+namespace imualign::ui {
+
+QString staticStepName() { return QCoreApplication::translate("StepText", "Static capture"); }
+
+QString stepName(bool calibration, const QString &axis, double rate_dps)
+{
+    const QString a = axis.trimmed().toUpper();
+    const QString rate = QString::number(rate_dps, 'g', 6);  // "10", "-10", "2.5": as the profile gives it
+    return calibration ? QCoreApplication::translate("StepText", "Calibrate about %1 at %2 °/s").arg(a, rate)
+                       : QCoreApplication::translate("StepText", "Verify about %1 at %2 °/s").arg(a, rate);
+}
+
+}  // namespace imualign::ui
