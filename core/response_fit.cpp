@@ -224,7 +224,7 @@ ResponseFit fitResponse(std::span<const RateStep> steps, const FitOptions &optio
         for (int i = 0; i < 3; ++i)
             require(std::isfinite(s.table_rate_dps[i]) && std::isfinite(s.gyro_mean_dps[i]) &&
                         std::isfinite(s.gyro_mean_u_dps[i]) && s.gyro_mean_u_dps[i] >= 0,
-                    "step " + std::to_string(k) + " value on " + kAxis[i], s.gyro_mean_dps[i],
+                    "step " + std::to_string(k + 1) + " value on " + kAxis[i], s.gyro_mean_dps[i],
                     "rates, means and uncertainties must be finite, uncertainties >= 0");
         int c = 0;
         design.block<1, 3>(k, 0) = s.table_rate_dps.transpose();

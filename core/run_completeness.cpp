@@ -10,7 +10,8 @@ std::string describe(std::size_t i, const PlannedWindow &w)
 {
     char rate[32];
     std::snprintf(rate, sizeof rate, "%+g", w.rate_dps);
-    return "window " + std::to_string(i) + " (" + toString(w.phase) + " about " + w.axis + " at " + rate + " deg/s)";
+    // Counted from 1 for a person (core/numbering.h).
+    return "window " + std::to_string(i + 1) + " (" + toString(w.phase) + " about " + w.axis + " at " + rate + " deg/s)";
 }
 
 bool matches(const WindowStats &r, const PlannedWindow &p)

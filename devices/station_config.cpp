@@ -1,6 +1,7 @@
 #include "imualign/devices/station_config.h"
 
 #include "imualign/core/input_file.h"
+#include "imualign/core/numbering.h"
 
 #include <QDir>
 #include <QFile>

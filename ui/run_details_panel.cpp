@@ -97,7 +97,7 @@ QLabel *sectionTitle(const QString &text, QWidget *parent)
     return l;
 }
 
-QString stepName(const report::TimelineRow &r)
+QString timelineStepName(const report::TimelineRow &r)
 {
     switch (r.kind) {
     case db::StepKind::Static: return staticStepName();
@@ -422,7 +422,7 @@ void RunDetailsPanel::fillSteps()
     for (int k = 0; k < int(data.timeline.size()); ++k) {
         const report::TimelineRow &t = data.timeline[std::size_t(k)];
         setCell(steps_, k, 0, QString::number(stepNumber(t.seq)));
-        setCell(steps_, k, 1, stepName(t), Qt::AlignLeft | Qt::AlignVCenter);
+        setCell(steps_, k, 1, timelineStepName(t), Qt::AlignLeft | Qt::AlignVCenter);
         setCell(steps_, k, 2, tr("done"), Qt::AlignLeft | Qt::AlignVCenter, verdictColor(db::Verdict::Pass));
         setCell(steps_, k, 3, QString::number(t.start_s, 'f', 1));
         setCell(steps_, k, 4, k == 0 ? QStringLiteral("—") : QString::number(t.gap_s, 'f', 1));

@@ -217,17 +217,17 @@ int runStats(const QStringList &args)
     }
     QString out;
     // A fixture slot's group is "FX-1/0" in the data (JSON), "FX-1 slot 1" for a person.
-    auto groupText = [](const QString &group, bool slot) {
+    auto groupText = [](const QString &group, bool by_slot) {
         const qsizetype cut = group.lastIndexOf(QLatin1Char('/'));
         bool ok = false;
-        const int index = slot && cut >= 0 ? group.mid(cut + 1).toInt(&ok) : 0;
+        const int index = by_slot && cut >= 0 ? group.mid(cut + 1).toInt(&ok) : 0;
         return ok ? QStringLiteral("%1 slot %2").arg(group.left(cut)).arg(slotNumber(index)) : group;
     };
-    auto yieldTable = [&](const QString &title, const std::vector<YieldRow> &rows, bool slots = false) {
+    auto yieldTable = [&](const QString &title, const std::vector<YieldRow> &rows, bool by_slot = false) {
         out += title + QLatin1Char('\n');
         for (const YieldRow &y : rows)
             out += QStringLiteral("  %1 %2 tested %3 passed %4 %\n")
-                       .arg(groupText(y.group, slots), -20).arg(y.units_tested, 8).arg(y.units_passed, 8).arg(fixed(100 * y.yield(), 1), 6);
+                       .arg(groupText(y.group, by_slot), -20).arg(y.units_tested, 8).arg(y.units_passed, 8).arg(fixed(100 * y.yield(), 1), 6);
         if (rows.empty())
             out += QStringLiteral("  (no finished units)\n");
     };

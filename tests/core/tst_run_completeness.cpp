@@ -65,7 +65,7 @@ private slots:
         QCOMPARE(c.missing.size(), p.size() - 13);
         const QString text = QString::fromStdString(c.text());
         QVERIFY2(text.contains(QStringLiteral("%1 of %2 windows missing").arg(p.size() - 13).arg(p.size())), qPrintable(text));
-        QVERIFY2(text.contains(QStringLiteral("window 13 (")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("window 14 (")), qPrintable(text));  // the 14th, index 13
         QVERIFY2(text.contains(QString::fromStdString(p.back().axis)), qPrintable(text));
         UnitAnalysis a;
         a.pass = true;
@@ -91,7 +91,7 @@ private slots:
         w[6] = w[5];                                         // window 5 twice, 6 never
         const RunCompleteness c = checkCompleteness(p, w, true);
         QCOMPARE(c.missing.size(), std::size_t(4));  // 2, 4, 5 (twice) and 6
-        QVERIFY(QString::fromStdString(c.missing[0]).startsWith(QStringLiteral("window 2 (")));
+        QVERIFY(QString::fromStdString(c.missing[0]).startsWith(QStringLiteral("window 3 (")));  // index 2, counted from 1
     }
 };
 

@@ -58,6 +58,14 @@ imualign_add_qtest(tst_engineering_view SOURCES tst_engineering_view.cpp
 target_compile_definitions(tst_engineering_view PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_engineering_view imualign)
 
+# The numbering rule for people: one real simulated run (the CLI), then its
+# texts (CLI output, certificates and run report by pdftotext, History, the
+# noise page) walked for 0-based slot or step numbers.
+imualign_add_qtest(tst_numbering SOURCES tst_numbering.cpp
+  LIBS imualign::ui Qt6::Sql LABELS integration TIMEOUT 300 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_numbering PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
+add_dependencies(tst_numbering imualign imualign-sim)
+
 # Not a test: renders the engineering view's pages into PNGs
 # (scripts/screenshots writes docs/screenshots/engineering-*.png).
 add_executable(render_engineering_screenshots render_engineering_screenshots.cpp)

@@ -33,6 +33,7 @@ struct RunSpec {
     int misalign_slot = -1;            // this unit 4 deg out of spec: it fails
     int abort_at_window = -1;          // the operator aborts when this window starts
     bool finish = true;                // false: left running (only begun, one step)
+    bool simulated = true;             // false: recorded as a real station's run (no sim_seed)
 };
 
 // Aborts the engine when a given window's progress is first reported.
@@ -64,7 +65,8 @@ inline db::RunHeader headerOf(const RunSpec &s, const Profile &profile)
     h.profile_sha256 = QString::fromStdString(profile.sha256);
     h.limits_version = QString::fromStdString(profile.limits.version);
     h.station_config_sha256 = QString(64, QLatin1Char('c'));
-    h.sim_seed = qint64(s.seed);
+    if (s.simulated)
+        h.sim_seed = qint64(s.seed);
     h.started_utc = s.started_utc;
     return h;
 }

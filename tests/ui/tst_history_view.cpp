@@ -21,6 +21,8 @@
 #include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSqlDatabase>
 #include <QSettings>
 #include <QSqlQuery>
@@ -150,6 +152,7 @@ private slots:
         a.started_utc = utc(2026, 11, 2, 9);
         a.serials = {QStringLiteral("SN-A001"), QStringLiteral("SN-A002")};
         a.seed = 11;
+        a.simulated = false;  // as a real station records it: no seed
         uuid_[QStringLiteral("A")] = test::addRun(db_, a);
         RunSpec b;
         b.started_utc = utc(2026, 11, 15, 14);
@@ -210,7 +213,11 @@ private slots:
         QCOMPARE(m->index(row, RunListModel::Units).data().toInt(), 3);
         QCOMPARE(m->index(row, RunListModel::Units).data(Qt::ToolTipRole).toString(), QStringLiteral("SN-B001, SN-B002, SN-B003"));
         QCOMPARE(m->index(row, RunListModel::Verdicts).data().toString(), QStringLiteral("2 pass · 1 fail"));
-        QCOMPARE(m->index(row, RunListModel::Status).data().toString(), QStringLiteral("failed"));
+        QCOMPARE(m->index(row, RunListModel::Status).data().toString(), QStringLiteral("failed · simulated"));
+        QVERIFY(m->index(row, RunListModel::Status).data(Qt::ToolTipRole).toString().contains(QStringLiteral("Simulated station (seed 12)")));
+        const int real = v->runModel()->rowOf(uuid_["A"]);
+        QCOMPARE(m->index(real, RunListModel::Status).data().toString(), QStringLiteral("passed"));
+        QVERIFY(m->index(real, RunListModel::Status).data(Qt::ToolTipRole).isNull());
         QCOMPARE(v->findChild<QLabel *>(QStringLiteral("showing"))->text(), QStringLiteral("5 run(s)"));
     }
 
@@ -311,7 +318,85 @@ private slots:
                  sql.value(QStringLiteral("SELECT COUNT(DISTINCT seq) FROM steps s JOIN runs ON runs.id = s.run_id WHERE runs.uuid = ?"),
                            {uuid_["B"]}).toLongLong());
         QCOMPARE(steps->item(0, 1)->text(), QStringLiteral("Static capture"));
+        QCOMPARE(steps->item(0, 0)->text(), QStringLiteral("1"));  // steps count from 1 for a person (seq 0 in the data)
+        // The operator view's step names (ui/step_text.h), not a vocabulary of its own.
+        QVERIFY2(steps->item(1, 1)->text().startsWith(QStringLiteral("Calibrate about +")), qPrintable(steps->item(1, 1)->text()));
+        QVERIFY2(steps->item(steps->rowCount() - 1, 1)->text().startsWith(QStringLiteral("Verify about +")),
+                 qPrintable(steps->item(steps->rowCount() - 1, 1)->text()));
         QCOMPARE(steps->item(0, 2)->text(), QStringLiteral("done"));
+    }
+
+    // Filtered by a serial, a run opens on that unit (not slot 1) and the
+    // Verdicts column gives that unit's verdict, not the run's tally.
+    void serialFilter_opensThatUnitAndShowsItsVerdict()
+    {
+        const auto v = view();
+        QTest::keyClicks(v->findChild<QLineEdit *>(QStringLiteral("serialFilter")), QStringLiteral("sn-b002"));
+        QTRY_COMPARE_WITH_TIMEOUT(uuidsShown(*v), runs({"B"}), 5000);
+        const QAbstractItemModel *m = v->runModel();
+        QCOMPARE(m->index(0, RunListModel::Verdicts).data().toString(), QStringLiteral("SN-B002: FAIL"));
+        QCOMPARE(m->index(0, RunListModel::Verdicts).data(Qt::ForegroundRole).value<QColor>(), verdictColor(db::Verdict::Fail));
+        QVERIFY(v->selectRun(uuid_["B"]));
+        QCOMPARE(v->selectedSlot(), 1);
+        QCOMPARE(v->findChild<QLabel *>(QStringLiteral("unitTitle"))->text(), QStringLiteral("SN-B002  ·  slot 2"));
+        QCOMPARE(v->findChild<QLabel *>(QStringLiteral("verdictBadge"))->text(), QStringLiteral("FAIL"));
+        // A passing unit of the same run by its serial: its own PASS.
+        auto *serial = v->findChild<QLineEdit *>(QStringLiteral("serialFilter"));
+        serial->clear();
+        QTest::keyClicks(serial, QStringLiteral("SN-B003"));
+        QTRY_COMPARE_WITH_TIMEOUT(m->index(0, RunListModel::Verdicts).data().toString(), QStringLiteral("SN-B003: PASS"), 5000);
+    }
+
+    // Another unit's chip: the unit page scrolls back to its verdict; the
+    // grids' headers are never cut; a simulated run says so in the details.
+    void switchingUnits_scrollsToTheVerdict_headersWhole()
+    {
+        const auto v = view();
+        v->resize(1280, 560);  // short: the unit page scrolls
+        QVERIFY(v->selectRun(uuid_["B"]));
+        QVERIFY(v->selectUnit(0));
+        auto *scroll = v->findChild<QLabel *>(QStringLiteral("verdictBadge"))->parentWidget()->parentWidget()->parentWidget();
+        auto *area = qobject_cast<QScrollArea *>(scroll);
+        QVERIFY(area);
+        QTRY_VERIFY(area->verticalScrollBar()->maximum() > 0);
+        area->verticalScrollBar()->setValue(area->verticalScrollBar()->maximum());
+        QList<QPushButton *> chips = v->findChildren<QPushButton *>(QStringLiteral("unitChip"));
+        QCOMPARE(chips.size(), 3);
+        QTest::mouseClick(chips[1], Qt::LeftButton);
+        QCOMPARE(v->selectedSlot(), 1);
+        QCOMPARE(area->verticalScrollBar()->value(), 0);
+        QVERIFY(!v->findChild<QLabel *>(QStringLiteral("verdictBadge"))->visibleRegion().isEmpty());
+        for (const char *name : {"matrixM", "matrixMinv", "angles", "verification"}) {
+            const auto *t = v->findChild<QTableWidget *>(QLatin1String(name));
+            QVERIFY(t);
+            for (int c = 0; c < t->columnCount(); ++c)
+                QVERIFY2(t->horizontalHeader()->sectionSize(c) >= t->horizontalHeader()->sectionSizeHint(c),
+                         qPrintable(QStringLiteral("%1 column '%2': %3 px of %4").arg(QLatin1String(name), t->horizontalHeaderItem(c)->text())
+                                        .arg(t->horizontalHeader()->sectionSize(c)).arg(t->horizontalHeader()->sectionSizeHint(c))));
+        }
+        auto *simulated = v->findChild<QLabel *>(QStringLiteral("simulatedRun"));
+        QVERIFY(simulated->isVisible());
+        QVERIFY(simulated->text().contains(QStringLiteral("SIMULATED STATION (seed 12)")));
+        QVERIFY(v->selectRun(uuid_["A"]));
+        QVERIFY(!simulated->isVisible());
+    }
+
+    // Export matrix is disabled for a unit that did not pass, with the
+    // reason as its tooltip, before any file dialog; enabled for a passing one.
+    void exportButton_disabledForAFailedUnitWithTheReason()
+    {
+        const auto v = view();
+        auto *button = v->findChild<QPushButton *>(QStringLiteral("exportMatrix"));
+        QVERIFY(v->selectRun(uuid_["B"]));
+        QVERIFY(v->selectUnit(1));
+        QVERIFY(!button->isEnabled());
+        const Sql sql(db_);
+        const QString reason = sql.value(QStringLiteral("SELECT failure_reason FROM run_units WHERE serial = 'SN-B002'")).toString();
+        QVERIFY2(button->toolTip().contains(QStringLiteral("SN-B002 did not pass (FAIL)")) && button->toolTip().contains(reason),
+                 qPrintable(button->toolTip()));
+        QVERIFY(v->selectUnit(0));
+        QVERIFY(button->isEnabled());
+        QVERIFY(!button->toolTip().contains(QStringLiteral("did not pass")));
     }
 
     void exportUnit_writesTheStoredMatrix()
