@@ -220,8 +220,9 @@ RunDetailsPanel::RunDetailsPanel(QWidget *parent) : QWidget(parent)
     fitRows(angles_);
     mg->addWidget(angles_, 3, 0, 1, 2);
     mg->addWidget(sectionTitle(tr("Verification with M⁻¹ applied"), matrices_), 4, 0, 1, 2);
-    verification_ = grid(0, {tr("Rotation"), tr("Rate (deg/s)"), tr("Residual (deg)"), tr("Limit (deg)"), tr("Scale (ppm)"),
-                             tr("Limit (ppm)"), tr("Result")},
+    // Two-line headers: the seven columns fit the panel whole (fitColumns).
+    verification_ = grid(0, {tr("Rotation"), tr("Rate\n(deg/s)"), tr("Residual\n(deg)"), tr("Limit\n(deg)"), tr("Scale\n(ppm)"),
+                             tr("Limit\n(ppm)"), tr("Result")},
                          {}, matrices_);
     verification_->setObjectName(QStringLiteral("verification"));
     mg->addWidget(verification_, 5, 0, 1, 2);

@@ -228,7 +228,7 @@ private slots:
             h.close();
             const QString name = QStringLiteral("IMUALIGN_") + cIdentifierPart(id);
             int code = 0;
-            // Macros: those of an empty file plus exactly our four.
+            // Macros: those of an empty file plus exactly our five.
             const QStringList base = run(cc, {"-std=c99", "-dM", "-E", "-x", "c", "/dev/null"}).split('\n');
             QStringList mine;
             for (const QString &line : run(cc, {"-std=c99", "-trigraphs", "-dM", "-E", h.fileName()}, {}, &code).split('\n'))
@@ -238,7 +238,7 @@ private slots:
             mine.sort();
             QCOMPARE(mine, QStringList({QStringLiteral("IMUALIGN_ALIGNMENT_") + cIdentifierPart(id) + QStringLiteral("_H"),
                                         name + QStringLiteral("_RUN_UUID"), name + QStringLiteral("_SERIAL"),
-                                        name + QStringLiteral("_STATION")}));
+                                        name + QStringLiteral("_SIMULATED"), name + QStringLiteral("_STATION")}));
             // No function and no other object: only the two arrays (nm of the header alone).
             const QString obj = dir.filePath("h.o");
             QCOMPARE((run(cc, {"-std=c99", "-trigraphs", "-c", "-x", "c", h.fileName(), "-o", obj}, {}, &code), code), 0);

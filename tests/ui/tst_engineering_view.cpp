@@ -190,7 +190,7 @@ private slots:
         QCOMPARE(before, 1);  // the wrong password above
         typeInto(name, QStringLiteral("alice"));
         QTest::keyClick(name, Qt::Key_Return);
-        QCOMPARE(QApplication::focusWidget(), password);
+        QCOMPARE(d->focusWidget(), password);
         QCOMPARE(auditCount(db_, QStringLiteral("sign-in-refused")), before);
         QTest::keyClicks(password, QStringLiteral("correct horse 40"));
         QTest::keyClick(password, Qt::Key_Return);
@@ -199,7 +199,7 @@ private slots:
         QCOMPARE(auditCount(db_, QStringLiteral("sign-in-refused")), before + 1);
         QVERIFY2(error->text().contains(QStringLiteral("3 attempt")), qPrintable(error->text()));
         QVERIFY(d->isVisible() && error->isVisible());
-        QCOMPARE(QApplication::focusWidget(), password);
+        QCOMPARE(d->focusWidget(), password);
         for (QLineEdit *e : {name, password})
             QVERIFY2(e->height() >= e->sizeHint().height(), qPrintable(QStringLiteral("%1: %2 px of %3").arg(e->objectName()).arg(e->height()).arg(e->sizeHint().height())));
         QVERIFY(password->mapTo(d, QPoint(0, password->height())).y() <= error->y());

@@ -21,6 +21,7 @@
 #include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QHeaderView>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSqlDatabase>
@@ -335,7 +336,7 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(uuidsShown(*v), runs({"B"}), 5000);
         const QAbstractItemModel *m = v->runModel();
         QCOMPARE(m->index(0, RunListModel::Verdicts).data().toString(), QStringLiteral("SN-B002: FAIL"));
-        QCOMPARE(m->index(0, RunListModel::Verdicts).data(Qt::ForegroundRole).value<QColor>(), verdictColor(db::Verdict::Fail));
+        QCOMPARE(m->index(0, RunListModel::Verdicts).data(Qt::ForegroundRole).value<QColor>(), imualign::ui::verdictColor(db::Verdict::Fail));
         QVERIFY(v->selectRun(uuid_["B"]));
         QCOMPARE(v->selectedSlot(), 1);
         QCOMPARE(v->findChild<QLabel *>(QStringLiteral("unitTitle"))->text(), QStringLiteral("SN-B002  ·  slot 2"));
@@ -352,7 +353,7 @@ private slots:
     void switchingUnits_scrollsToTheVerdict_headersWhole()
     {
         const auto v = view();
-        v->resize(1280, 560);  // short: the unit page scrolls
+        v->resize(1440, 640);  // the 1440 px wide, short enough that the unit page scrolls
         QVERIFY(v->selectRun(uuid_["B"]));
         QVERIFY(v->selectUnit(0));
         auto *scroll = v->findChild<QLabel *>(QStringLiteral("verdictBadge"))->parentWidget()->parentWidget()->parentWidget();
@@ -365,7 +366,10 @@ private slots:
         QTest::mouseClick(chips[1], Qt::LeftButton);
         QCOMPARE(v->selectedSlot(), 1);
         QCOMPARE(area->verticalScrollBar()->value(), 0);
-        QVERIFY(!v->findChild<QLabel *>(QStringLiteral("verdictBadge"))->visibleRegion().isEmpty());
+        QCOMPARE(area->horizontalScrollBar()->maximum(), 0);  // whole headers, and still no sideways scrolling
+        const QLabel *badge = v->findChild<QLabel *>(QStringLiteral("verdictBadge"));
+        const QRect at(badge->mapTo(area->viewport(), QPoint(0, 0)), badge->size());
+        QVERIFY2(area->viewport()->rect().contains(at), qPrintable(QStringLiteral("badge at %1,%2 %3x%4 in a viewport of %5x%6, scroll %7").arg(at.x()).arg(at.y()).arg(at.width()).arg(at.height()).arg(area->viewport()->width()).arg(area->viewport()->height()).arg(area->verticalScrollBar()->value())));
         for (const char *name : {"matrixM", "matrixMinv", "angles", "verification"}) {
             const auto *t = v->findChild<QTableWidget *>(QLatin1String(name));
             QVERIFY(t);
