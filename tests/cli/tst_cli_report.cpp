@@ -165,6 +165,13 @@ private slots:
         QVERIFY(text.contains(x.value("chain_hash").toString()));
         QVERIFY(text.contains(QStringLiteral("k = 2")));
         QVERIFY(text.contains(QStringLiteral("inspector")));
+        // The unit's own verdict, not the run's (R-002 failed, so the run did):
+        // the other units are not the customer's business.
+        QVERIFY2(!text.contains(QStringLiteral("Run status")) && !text.contains(QStringLiteral("failed")), qPrintable(text.left(3000)));
+        QVERIFY(text.contains(QRegularExpression(QStringLiteral("Unit verdict\\s+PASS"))));
+        QVERIFY(text.contains(QStringLiteral("Calibrated by: inspector (operator)")));  // a name apart from the role: both, once
+        QVERIFY(!text.contains(QStringLiteral("differs")));  // the engineering note belongs in the run report
+        QVERIFY(text.contains(QStringLiteral("slot 1 of")));
         QVERIFY(text.contains(QStringLiteral("model 0x")));  // the rate table's identity event
         QVERIFY(text.contains(QStringLiteral("Page 1 of")));
         for (const char *key : {"M", "Minv", "M_u"}) {
@@ -228,6 +235,7 @@ private slots:
         QVERIFY(!text.contains(QRegularExpression(QStringLiteral("[\\x{FB00}-\\x{FB06}]"))));
         QVERIFY(text.contains(QStringLiteral("Profile settle criterion")));
         QVERIFY(text.contains(QStringLiteral("Step timeline")));
+        QVERIFY(text.contains(QStringLiteral("SIMULATED STATION (seed 7): every unit of this run comes from the simulator")));
         QVERIFY(text.contains(QStringLiteral("verification")));
         QVERIFY(text.contains(QStringLiteral("prompt")));
         QVERIFY(text.contains(QStringLiteral("mounted")));

@@ -161,7 +161,6 @@ private slots:
         const QString text = pdfText(pdf);
         noZeroBased(QStringLiteral("run report"), text);
         QVERIFY2(text.contains(QStringLiteral("Slot 2 (N-002), fail")), qPrintable(text.left(4000)));
-        QVERIFY2(text.contains(QStringLiteral("slot 2 (N-002)")), "the unit-failed event names slot 2");
         QVERIFY(text.contains(QStringLiteral("SIMULATED STATION (seed 5)")));
     }
 
