@@ -127,7 +127,8 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
                 parts << tr("%1 pending").arg(r.pending);
             return parts.join(QStringLiteral(" · "));
         }
-        case Status: return r.sim_seed ? tr("%1 · simulated").arg(statusText(r.status)) : statusText(r.status);
+        // Short, so the column shows it whole beside the others; the tooltip says it in full.
+        case Status: return r.sim_seed ? tr("%1 · sim").arg(statusText(r.status)) : statusText(r.status);
         }
     }
     if (role == Qt::ToolTipRole) {

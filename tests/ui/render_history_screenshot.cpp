@@ -54,8 +54,12 @@ int main(int argc, char **argv)
     const QDateTime now = QDateTime::currentDateTimeUtc();
     QString selected;
     std::uint64_t seed = 40;
+    int index = 0;
     for (const Plan &p : plans) {
         RunSpec s;
+        // A station's history: its runs recorded as real hardware records them
+        // (no seed), but for one try-out with Simulate, which History marks.
+        s.simulated = index++ == 8;
         s.station = QString::fromLatin1(p.station);
         s.fixture = s.station.endsWith(QLatin1Char('1')) ? QStringLiteral("fx-4a") : QStringLiteral("fx-4b");
         s.operator_name = QString::fromLatin1(p.op);
@@ -71,7 +75,7 @@ int main(int argc, char **argv)
     imualign::ui::HistoryViewOptions o;
     o.db_path = db;
     imualign::ui::HistoryView v(o);
-    v.resize(1280, 800);
+    v.resize(1440, 900);  // the station's screen (issue 16 was tried at 1440x900)
     v.show();
     if (!waitFor([&] { return !v.loading(); }, 10000) || !v.selectRun(selected) || !v.selectUnit(1)) {
         std::fprintf(stderr, "render_history_screenshot: cannot select the run: %s\n", qPrintable(v.message()));

@@ -214,7 +214,7 @@ private slots:
         QCOMPARE(m->index(row, RunListModel::Units).data().toInt(), 3);
         QCOMPARE(m->index(row, RunListModel::Units).data(Qt::ToolTipRole).toString(), QStringLiteral("SN-B001, SN-B002, SN-B003"));
         QCOMPARE(m->index(row, RunListModel::Verdicts).data().toString(), QStringLiteral("2 pass · 1 fail"));
-        QCOMPARE(m->index(row, RunListModel::Status).data().toString(), QStringLiteral("failed · simulated"));
+        QCOMPARE(m->index(row, RunListModel::Status).data().toString(), QStringLiteral("failed · sim"));
         QVERIFY(m->index(row, RunListModel::Status).data(Qt::ToolTipRole).toString().contains(QStringLiteral("Simulated station (seed 12)")));
         const int real = v->runModel()->rowOf(uuid_["A"]);
         QCOMPARE(m->index(real, RunListModel::Status).data().toString(), QStringLiteral("passed"));
