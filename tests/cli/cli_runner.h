@@ -41,6 +41,16 @@ inline CliRun runCli(const QStringList &args, int timeout_ms = 30000, const std:
     return r;
 }
 
+// A PDF's text (pdftotext -layout), or a null string when it cannot be run.
+inline QString pdfText(const QString &pdf)
+{
+    QProcess p;
+    p.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
+        return {};
+    return QString::fromUtf8(p.readAllStandardOutput());
+}
+
 // The simulated IMUs stream at a third of their 2460 Hz in the run tests: on a
 // loaded 2-core CI machine a starved reader thread loses frames at the pty,
 // which a run rightly fails on (dropped-frame limit); throughput at the full

@@ -24,20 +24,12 @@
 using imualign::test::CliRun;
 using imualign::test::resultEvent;
 using imualign::test::runCli;
+using imualign::test::pdfText;
 
 namespace {
 
 const QString kSimRate = imualign::test::simRateArg();
 
-// The PDF's text (pdftotext -layout), or a null string when it cannot be run.
-QString pdfText(const QString &pdf)
-{
-    QProcess p;
-    p.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-    if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
-        return {};
-    return QString::fromUtf8(p.readAllStandardOutput());
-}
 
 int pdfPages(const QString &pdf)
 {

@@ -29,6 +29,7 @@
 
 using imualign::test::CliRun;
 using imualign::test::runCli;
+using imualign::test::pdfText;
 
 namespace {
 
@@ -45,14 +46,6 @@ QString zeroBasedIn(const QString &text)
     return text.mid(from, 140);
 }
 
-QString pdfText(const QString &pdf)
-{
-    QProcess p;
-    p.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-    if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
-        return {};
-    return QString::fromUtf8(p.readAllStandardOutput());
-}
 
 // Every text a person sees in `root`: labels, buttons, combo items, table cells and headers.
 QStringList visibleTexts(QWidget *root)
