@@ -26,6 +26,8 @@ set_target_properties(render_orientation_pictures PROPERTIES RUNTIME_OUTPUT_DIRE
 
 # Every text of every view goes through tr() (a pseudo-translation walks the window).
 imualign_add_qtest(tst_gui_texts SOURCES tst_gui_texts.cpp LIBS imualign::ui)
+# The station's refusals as codes, worded for the operator (ui/input_text).
+imualign_add_qtest(tst_input_text SOURCES tst_input_text.cpp LIBS imualign::ui)
 
 # The engineering view's design calculators with the article's examples, and
 # the noise page (Allan plot of a seeded synthetic static capture); offscreen,
