@@ -124,6 +124,29 @@ private slots:
         QCOMPARE(row[header.indexOf("bias_y_dps")].toDouble(), a.bias_dps[1]);
     }
 
+    // A simulated run's matrix says so in every format (a field, a column, a
+    // comment and a macro a firmware build can test); a real run's says not.
+    void simulatedRun_markedInJsonCsvAndCHeader()
+    {
+        UnitAlignment a = sample();
+        for (const bool simulated : {false, true}) {
+            a.sim_seed = simulated ? std::optional<qint64>(7) : std::nullopt;
+            const QJsonObject o = QJsonDocument::fromJson(exportAlignment(a, ExportFormat::Json)).object();
+            QCOMPARE(o["simulated"].toBool(true), simulated);
+            QCOMPARE(o.contains("sim_seed"), simulated);
+            if (simulated)
+                QCOMPARE(o["sim_seed"].toInt(), 7);
+            const QStringList lines = QString::fromUtf8(exportAlignment(a, ExportFormat::Csv)).split('\n', Qt::SkipEmptyParts);
+            const QStringList header = lines[0].split(','), row = lines[1].split(',');
+            QVERIFY(header.indexOf("simulated") >= 0);
+            QCOMPARE(row[header.indexOf("simulated")], simulated ? QStringLiteral("1") : QStringLiteral("0"));
+            const QString h = QString::fromUtf8(exportAlignment(a, ExportFormat::CHeader));
+            const QString id = cIdentifierPart(a.serial);
+            QVERIFY2(h.contains(QStringLiteral("#define IMUALIGN_%1_SIMULATED %2\n").arg(id).arg(simulated ? 1 : 0)), qPrintable(h));
+            QCOMPARE(h.contains(QStringLiteral("SIMULATED STATION (seed 7)")), simulated);
+        }
+    }
+
     void limitChecks_inJsonAndCsv_readBackExactly()
     {
         const UnitAlignment a = sample();
@@ -205,7 +228,7 @@ private slots:
             h.close();
             const QString name = QStringLiteral("IMUALIGN_") + cIdentifierPart(id);
             int code = 0;
-            // Macros: those of an empty file plus exactly our four.
+            // Macros: those of an empty file plus exactly our five.
             const QStringList base = run(cc, {"-std=c99", "-dM", "-E", "-x", "c", "/dev/null"}).split('\n');
             QStringList mine;
             for (const QString &line : run(cc, {"-std=c99", "-trigraphs", "-dM", "-E", h.fileName()}, {}, &code).split('\n'))
@@ -215,7 +238,7 @@ private slots:
             mine.sort();
             QCOMPARE(mine, QStringList({QStringLiteral("IMUALIGN_ALIGNMENT_") + cIdentifierPart(id) + QStringLiteral("_H"),
                                         name + QStringLiteral("_RUN_UUID"), name + QStringLiteral("_SERIAL"),
-                                        name + QStringLiteral("_STATION")}));
+                                        name + QStringLiteral("_SIMULATED"), name + QStringLiteral("_STATION")}));
             // No function and no other object: only the two arrays (nm of the header alone).
             const QString obj = dir.filePath("h.o");
             QCOMPARE((run(cc, {"-std=c99", "-trigraphs", "-c", "-x", "c", h.fileName(), "-o", obj}, {}, &code), code), 0);

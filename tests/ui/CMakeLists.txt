@@ -26,6 +26,8 @@ set_target_properties(render_orientation_pictures PROPERTIES RUNTIME_OUTPUT_DIRE
 
 # Every text of every view goes through tr() (a pseudo-translation walks the window).
 imualign_add_qtest(tst_gui_texts SOURCES tst_gui_texts.cpp LIBS imualign::ui)
+# The station's refusals as codes, worded for the operator (ui/input_text).
+imualign_add_qtest(tst_input_text SOURCES tst_input_text.cpp LIBS imualign::ui)
 
 # The engineering view's design calculators with the article's examples, and
 # the noise page (Allan plot of a seeded synthetic static capture); offscreen,
@@ -57,6 +59,14 @@ imualign_add_qtest(tst_engineering_view SOURCES tst_engineering_view.cpp
   LIBS imualign::ui Qt6::Sql LABELS integration TIMEOUT 300)
 target_compile_definitions(tst_engineering_view PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
 add_dependencies(tst_engineering_view imualign)
+
+# The numbering rule for people: one real simulated run (the CLI), then its
+# texts (CLI output, certificates and run report by pdftotext, History, the
+# noise page) walked for 0-based slot or step numbers.
+imualign_add_qtest(tst_numbering SOURCES tst_numbering.cpp
+  LIBS imualign::ui Qt6::Sql LABELS integration TIMEOUT 300 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_numbering PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>")
+add_dependencies(tst_numbering imualign imualign-sim)
 
 # Not a test: renders the engineering view's pages into PNGs
 # (scripts/screenshots writes docs/screenshots/engineering-*.png).
