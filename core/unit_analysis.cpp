@@ -220,6 +220,11 @@ UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits)
         a.alignment = alignmentFromResponse(a.fit.M, a.fit.M_u);
         a.decomposition = decomposeResponse(a.fit.M, a.fit.M_u);
         a.has_matrix = true;
+    } catch (const IllConditionedError &e) {
+        a.fit_condition = e.condition();  // the operator view says to check the remount
+        a.fit_problem = std::string("no alignment matrix: ") + e.what();
+        judgeUnit(a);
+        return a;
     } catch (const std::exception &e) {
         a.fit_problem = std::string("no alignment matrix: ") + e.what();
         judgeUnit(a);

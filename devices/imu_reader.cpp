@@ -30,6 +30,8 @@ void SampleBuffer::push(std::vector<ImuSample> &batch)
     std::lock_guard lock(mutex_);
     if (draining_) {
         drained_ += batch.size();
+        if (drain_tap_)
+            drain_tap_(batch);
         batch.clear();
         return;
     }
@@ -61,10 +63,11 @@ std::uint64_t SampleBuffer::overflowed() const
     return overflowed_;
 }
 
-void SampleBuffer::setDraining(bool on)
+void SampleBuffer::setDraining(bool on, std::function<void(const std::vector<ImuSample> &)> tap)
 {
     std::lock_guard lock(mutex_);
     draining_ = on;
+    drain_tap_ = on ? std::move(tap) : nullptr;
 }
 
 std::uint64_t SampleBuffer::drained() const

@@ -96,8 +96,13 @@ UnitHealth ReaderSamplePort::health(int unit) const
 
 void ReaderSamplePort::setDraining(bool on)
 {
-    for (ImuReader *r : readers_)
-        r->buffer().setDraining(on);
+    // The live trace still gets what is dropped: the plots keep running at a prompt.
+    for (std::size_t u = 0; u < readers_.size(); ++u) {
+        std::function<void(const std::vector<ImuSample> &)> tap;
+        if (live_)
+            tap = [live = live_, unit = int(u)](const std::vector<ImuSample> &batch) { live->addSamples(unit, batch); };
+        readers_[u]->buffer().setDraining(on, std::move(tap));
+    }
 }
 
 void ReaderSamplePort::record(int unit, RecordingWriter *writer)

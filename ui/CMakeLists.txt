@@ -6,6 +6,9 @@ add_library(ui STATIC
   device_panel.cpp
   step_list.cpp
   result_tile.cpp
+  operator_text.cpp
+  instruction_band.cpp
+  serial_fields.cpp
   operator_style.cpp
   main_window.cpp
   live_plot.cpp
@@ -41,6 +44,9 @@ add_library(ui STATIC
   include/imualign/ui/device_panel.h
   include/imualign/ui/step_list.h
   include/imualign/ui/result_tile.h
+  include/imualign/ui/operator_text.h
+  include/imualign/ui/instruction_band.h
+  include/imualign/ui/serial_fields.h
   include/imualign/ui/main_window.h
   include/imualign/ui/live_plot.h
   include/imualign/ui/outbox_monitor.h

@@ -37,7 +37,9 @@ DevicePanel::DevicePanel(int slot_count, double backlog_warn_age_s, QWidget *par
     for (int k = 0; k < slot_count; ++k) {
         auto *l = new QLabel(this);
         l->setObjectName(QStringLiteral("device"));
-        l->setWordWrap(true);
+        l->setWordWrap(false);  // one line per unit; a long error is cut here and whole in the tooltip
+        l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+        l->setMinimumHeight(l->sizeHint().height());
         body->addWidget(l);
         unit_status_.push_back(l);
     }
@@ -102,10 +104,11 @@ void DevicePanel::refresh(bool running, const std::vector<devices::ReaderStatus>
             if (k < last_frames_.size())
                 last_frames_[k] = frames;
             const bool streaming = s.open && !s.silent && !s.vanished;
-            text = streaming ? tr("<span style='color:#1b873f'>●</span> Slot %1: streaming  %2 frames/s, %3 dropped").arg(k + 1).arg(std::lround(hz)).arg(s.counters.dropped_frames)
+            text = streaming ? tr("<span style='color:#1b873f'>●</span> Slot %1: streaming %2/s, %3 dropped").arg(k + 1).arg(std::lround(hz)).arg(s.counters.dropped_frames)
                              : tr("<span style='color:#c62828'>●</span> Slot %1: %2").arg(k + 1).arg(s.vanished ? tr("port vanished") : s.silent ? tr("silent") : s.error.isEmpty() ? tr("not open") : s.error.toHtmlEscaped());
         }
         unit_status_[k]->setText(text);
+        unit_status_[k]->setToolTip(text);
     }
     if (dt_s > 0.2)
         last_ms_ = now_ms;

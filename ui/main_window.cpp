@@ -50,6 +50,14 @@ MainWindow::MainWindow(OperatorViewOptions options, QWidget *parent) : QMainWind
     tabs_ = new QTabWidget(this);
     tabs_->setObjectName(QStringLiteral("views"));
     tabs_->setDocumentMode(true);
+    // Touch-sized tabs; every drop-down's highlighted item readable (dark on
+    // light blue), whatever the platform's palette.
+    setStyleSheet(QStringLiteral("QTabBar::tab { font-size: 13pt; min-height: 40px; padding: 2px 22px; } "
+                                 "QComboBox QAbstractItemView { color: #1f2933; background: white; "
+                                 "selection-background-color: #d6eaf8; selection-color: #102a43; } "
+                                 "QComboBox QAbstractItemView::item { min-height: 28px; } "
+                                 "QComboBox QAbstractItemView::item:selected, QComboBox QAbstractItemView::item:hover "
+                                 "{ background: #d6eaf8; color: #102a43; }"));
     session_ = new EngineerSession(auditDatabase(options), this);
     const QString station_path = options.station_path, profile = options.profile;
     auto *history = new HistoryView(HistoryViewOptions{options.db_path, options.station_path}, tabs_);
@@ -73,7 +81,7 @@ MainWindow::MainWindow(OperatorViewOptions options, QWidget *parent) : QMainWind
     sign_in_ = new QPushButton(tabs_);
     sign_in_->setObjectName(QStringLiteral("signIn"));
     sign_in_->setCursor(Qt::PointingHandCursor);
-    sign_in_->setStyleSheet(QStringLiteral("QPushButton { font-size: 10pt; padding: 1px 12px; margin: 1px 6px; border: 1px solid #bcccdc; "
+    sign_in_->setStyleSheet(QStringLiteral("QPushButton { font-size: 13pt; min-height: 40px; padding: 0 16px; margin: 1px 6px; border: 1px solid #bcccdc; "
                                            "border-radius: 5px; background: white; color: #243b53; } "
                                            "QPushButton:hover { background: #f0f4f8; }"));
     tabs_->setCornerWidget(sign_in_, Qt::TopRightCorner);
@@ -112,6 +120,7 @@ void MainWindow::updateRole()
     if (!engineer)
         tabs_->setCurrentWidget(view_);
     sign_in_->setText(engineer ? tr("%1 (engineer)  ·  Sign out").arg(session_->engineer()) : tr("Engineer sign-in"));
+    view_->setEngineer(engineer);  // Simulate on a real station file is the engineer's
 }
 
 void MainWindow::showEvent(QShowEvent *event)
@@ -126,15 +135,27 @@ void MainWindow::showEvent(QShowEvent *event)
     QMainWindow::showEvent(event);
 }
 
+bool MainWindow::confirmCloseDuringRun()
+{
+    // Large and plain: the operator reads it standing at the station.
+    QMessageBox box(QMessageBox::Warning, tr("A run is in progress"), tr("A run is in progress"), QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("closeDuringRun"));
+    box.setInformativeText(tr("Closing aborts the run: the table is stopped and the run is recorded as aborted."));
+    QPushButton *keep = box.addButton(tr("Keep running"), QMessageBox::RejectRole);
+    QPushButton *close = box.addButton(tr("Abort the run and close"), QMessageBox::AcceptRole);
+    close->setObjectName(QStringLiteral("abortAndClose"));
+    box.setDefaultButton(keep);
+    box.setStyleSheet(QStringLiteral("QLabel { font-size: 16pt; min-width: 520px; } QPushButton { font-size: 16pt; font-weight: 700; "
+                                     "min-height: 56px; min-width: 220px; padding: 0 16px; }"));
+    box.exec();
+    return box.clickedButton() == close;
+}
+
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    if (view_->running()) {
-        const auto answer = QMessageBox::question(this, tr("A run is in progress"),
-                                                  tr("Abort the run and close? The table will be stopped and the run recorded as aborted."));
-        if (answer != QMessageBox::Yes) {
-            event->ignore();
-            return;
-        }
+    if (view_->running() && !confirmCloseDuringRun()) {
+        event->ignore();
+        return;
     }
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());

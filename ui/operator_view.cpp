@@ -1,21 +1,24 @@
 #include "imualign/ui/operator_view.h"
 
 #include "imualign/ui/device_panel.h"
-
+#include "imualign/ui/instruction_band.h"
 #include "imualign/ui/live_plot.h"
+#include "imualign/ui/operator_text.h"
 #include "imualign/ui/operator_style.h"
 #include "imualign/ui/outbox_monitor.h"
 #include "imualign/ui/result_tile.h"
+#include "imualign/ui/serial_fields.h"
 #include "imualign/ui/step_list.h"
 
 #include <QCheckBox>
+#include <QDateTime>
+#include <QElapsedTimer>
+#include <QKeyEvent>
 #include <QFrame>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QListWidget>
-#include <QPixmap>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTimer>
@@ -34,6 +37,19 @@ QString orientationPicture(const std::string &axis)
     return QStringLiteral(":/imualign/orientation/%1-%2.png").arg(axis[0] == '+' ? QLatin1String("plus") : QLatin1String("minus")).arg(QLatin1Char(axis[1]));
 }
 
+bool builtinStation(const QString &path) { return path.isEmpty() || path == station::kBuiltinStation; }
+
+// The view's default clock: monotonic, in ms.
+qint64 monotonicMs()
+{
+    static QElapsedTimer t = [] {
+        QElapsedTimer e;
+        e.start();
+        return e;
+    }();
+    return t.elapsed();
+}
+
 }  // namespace
 
 OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidget(parent), options_(std::move(options))
@@ -48,7 +64,10 @@ OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidg
     device_timer_ = new QTimer(this);
     device_timer_->setInterval(500);
     connect(device_timer_, &QTimer::timeout, this, &OperatorView::refreshDevices);
-    setRunning(false);
+    band_timer_ = new QTimer(this);
+    band_timer_->setInterval(250);  // the wait at a prompt and the time left count on the band
+    connect(band_timer_, &QTimer::timeout, this, &OperatorView::updateBand);
+    setBatch(Batch::Load);
     // The replication backlog of the station's database, read on its own thread.
     outbox_ = new OutboxMonitor(this);
     connect(outbox_, &OutboxMonitor::reading, devices_, &DevicePanel::showBacklog);
@@ -60,6 +79,27 @@ OperatorView::OperatorView(OperatorViewOptions options, QWidget *parent) : QWidg
 OperatorView::~OperatorView() = default;
 
 bool OperatorView::running() const { return controller_.running(); }
+
+qint64 OperatorView::nowMs() const { return options_.clock_ms ? options_.clock_ms() : monotonicMs(); }
+
+bool OperatorView::simulateAllowed() const { return builtinStation(options_.station_path) || engineer_; }
+
+void OperatorView::setEngineer(bool engineer)
+{
+    engineer_ = engineer;
+    updateSimulate();
+}
+
+void OperatorView::updateSimulate()
+{
+    const bool allowed = simulateAllowed();
+    if (!allowed)
+        simulate_->setChecked(false);
+    simulate_->setEnabled(allowed && batch_ != Batch::Running);
+    simulate_->setText(allowed ? tr("Simulate") : tr("Simulate: engineer only"));
+    simulate_->setToolTip(allowed ? tr("Run against imualign-sim (simulated table and IMUs) instead of the station's devices")
+                                  : tr("This station file drives real devices: only a signed-in engineer may run it simulated"));
+}
 
 void OperatorView::loadStation()
 {
@@ -93,7 +133,7 @@ QString OperatorView::setProfile(const QString &profile)
     options_.profile = profile;
     updateSubtitle();
     resetSteps();
-    setRunning(false);
+    setBatch(batch_);
     return {};
 }
 
@@ -108,17 +148,24 @@ QString OperatorView::setStationPath(const QString &path)
     }
     options_.station_path = path;
     updateSubtitle();
-    setRunning(false);
+    simulate_->setChecked(builtinStation(path));
+    setBatch(batch_);
     return {};
 }
 
 void OperatorView::buildUi()
 {
     auto *root = new QVBoxLayout(this);
-    root->setContentsMargins(20, 16, 20, 16);
-    root->setSpacing(12);
+    root->setContentsMargins(20, 12, 20, 12);
+    root->setSpacing(10);
     root->addLayout(buildHeader());
-    buildBanners(root);
+    band_ = new InstructionBand(this);
+    connect(band_, &InstructionBand::continueClicked, this, [this] { controller_.answerPrompt(true); });
+    connect(band_, &InstructionBand::abortClicked, this, [this] {
+        controller_.answerPrompt(false);
+        controller_.abort(tr("aborted by the operator"));
+    });
+    root->addWidget(band_);
 
     // ---- units | steps | devices ----
     auto *middle = new QHBoxLayout;
@@ -134,9 +181,8 @@ void OperatorView::buildUi()
     resetSteps();
     refreshDevices();
     if (!load_error_.isEmpty())
-        showFault(tr("STATION NOT READY"), load_error_);
-    if (!serials_.empty())
-        serials_.front()->setFocus();
+        band_->showFault(tr("STATION NOT READY"), load_error_);
+    serials_->focusFirst();
 }
 
 QLayout *OperatorView::buildHeader()
@@ -153,111 +199,35 @@ QLayout *OperatorView::buildHeader()
     header->addLayout(titles, 1);
     simulate_ = new QCheckBox(tr("Simulate"), this);
     simulate_->setObjectName(QStringLiteral("simulate"));
-    simulate_->setStyleSheet(QStringLiteral("QCheckBox { font-size: 15pt; font-weight: 600; spacing: 10px; } QCheckBox::indicator { width: 24px; height: 24px; }"));
-    simulate_->setToolTip(tr("Run against imualign-sim (simulated table and IMUs) instead of the station's devices"));
-    simulate_->setChecked(options_.station_path.isEmpty() || options_.station_path == station::kBuiltinStation);
+    simulate_->setChecked(builtinStation(options_.station_path));
     header->addWidget(simulate_, 0, Qt::AlignTop);
+    updateSimulate();
     return header;
-}
-
-void OperatorView::buildBanners(QVBoxLayout *root)
-{
-    prompt_banner_ = new QFrame(this);
-    prompt_banner_->setObjectName(QStringLiteral("promptBanner"));
-    {
-        auto *l = new QHBoxLayout(prompt_banner_);
-        l->setContentsMargins(12, 10, 18, 10);
-        l->setSpacing(16);
-        prompt_picture_ = new QLabel(prompt_banner_);
-        prompt_picture_->setObjectName(QStringLiteral("promptPicture"));
-        prompt_picture_->hide();
-        l->addWidget(prompt_picture_);
-        auto *texts = new QVBoxLayout;
-        prompt_text_ = new QLabel(prompt_banner_);
-        prompt_text_->setObjectName(QStringLiteral("promptText"));
-        prompt_text_->setWordWrap(true);
-        prompt_note_ = new QLabel(prompt_banner_);
-        prompt_note_->setObjectName(QStringLiteral("promptNote"));
-        texts->addWidget(prompt_text_);
-        texts->addWidget(prompt_note_);
-        l->addLayout(texts, 1);
-        prompt_continue_ = new QPushButton(tr("Continue"), prompt_banner_);
-        prompt_continue_->setObjectName(QStringLiteral("promptContinue"));
-        prompt_abort_ = new QPushButton(tr("Abort"), prompt_banner_);
-        prompt_abort_->setObjectName(QStringLiteral("promptAbort"));
-        l->addWidget(prompt_continue_);
-        l->addWidget(prompt_abort_);
-        connect(prompt_continue_, &QPushButton::clicked, this, [this] {
-            prompt_continue_->setEnabled(false);
-            prompt_note_->setText(tr("Continuing…"));
-            controller_.answerPrompt(true);
-        });
-        connect(prompt_abort_, &QPushButton::clicked, this, [this] {
-            controller_.answerPrompt(false);
-            controller_.abort(tr("aborted by the operator"));
-        });
-    }
-    prompt_banner_->hide();
-    root->addWidget(prompt_banner_);
-
-    fault_banner_ = new QFrame(this);
-    fault_banner_->setObjectName(QStringLiteral("faultBanner"));
-    {
-        auto *l = new QVBoxLayout(fault_banner_);
-        l->setContentsMargins(18, 12, 18, 12);
-        fault_headline_ = new QLabel(fault_banner_);
-        fault_headline_->setObjectName(QStringLiteral("faultHeadline"));
-        fault_text_ = new QLabel(fault_banner_);
-        fault_text_->setObjectName(QStringLiteral("faultText"));
-        fault_text_->setWordWrap(true);
-        l->addWidget(fault_headline_);
-        l->addWidget(fault_text_);
-    }
-    fault_banner_->hide();
-    root->addWidget(fault_banner_);
 }
 
 QFrame *OperatorView::buildUnitsPanel(int n_slots)
 {
     QVBoxLayout *units_body = nullptr;
     QFrame *units = operatorPanel(tr("Units on the fixture"), units_body, this);
-    auto *grid = new QGridLayout;
-    grid->setHorizontalSpacing(10);
-    grid->setVerticalSpacing(2);
-    for (int k = 0; k < n_slots; ++k) {
-        auto *label = new QLabel(tr("Slot %1").arg(k + 1), units);
-        label->setObjectName(QStringLiteral("slotLabel"));
-        auto *edit = new QLineEdit(units);
-        edit->setObjectName(QStringLiteral("serial%1").arg(k));
-        edit->setPlaceholderText(tr("scan serial number"));
-        edit->setMinimumWidth(260);
-        auto *err = new QLabel(units);
-        err->setObjectName(QStringLiteral("serialError%1").arg(k));
-        err->setWordWrap(true);
-        err->hide();
-        grid->addWidget(label, 2 * k, 0);
-        grid->addWidget(edit, 2 * k, 1);
-        grid->addWidget(err, 2 * k + 1, 1);
-        connect(edit, &QLineEdit::returnPressed, this, [this, k] { onReturn(k); });
-        connect(edit, &QLineEdit::textEdited, this, [this, k] {
-            serial_errors_[std::size_t(k)]->hide();
-            serials_[std::size_t(k)]->setProperty("refused", false);
-            serials_[std::size_t(k)]->style()->polish(serials_[std::size_t(k)]);
-        });
-        serials_.push_back(edit);
-        serial_errors_.push_back(err);
-    }
-    units_body->addLayout(grid);
+    serials_ = new SerialFields(n_slots, units);
+    connect(serials_, &SerialFields::returnPressed, this, &OperatorView::onReturn);
+    connect(serials_, &SerialFields::edited, this, &OperatorView::onEdited);
+    units_body->addWidget(serials_);
     units_body->addStretch(1);
     auto *buttons = new QHBoxLayout;
     start_ = new QPushButton(tr("START"), units);
     start_->setObjectName(QStringLiteral("start"));
+    start_->installEventFilter(this);  // Enter starts, as Space does
+    next_batch_ = new QPushButton(tr("Unload – scan next batch"), units);
+    next_batch_->setObjectName(QStringLiteral("nextBatch"));
     abort_ = new QPushButton(tr("ABORT"), units);
     abort_->setObjectName(QStringLiteral("abort"));
     buttons->addWidget(start_, 3);
+    buttons->addWidget(next_batch_, 3);
     buttons->addWidget(abort_, 2);
     units_body->addLayout(buttons);
     connect(start_, &QPushButton::clicked, this, &OperatorView::onStart);
+    connect(next_batch_, &QPushButton::clicked, this, [this] { nextBatch(-1); });
     connect(abort_, &QPushButton::clicked, this, [this] { controller_.abort(tr("aborted by the operator")); });
     return units;
 }
@@ -308,9 +278,9 @@ void OperatorView::buildLiveAndResults(QVBoxLayout *root)
     rl->addWidget(summary_);
     tiles_ = new QHBoxLayout;
     tiles_->setSpacing(12);
-    rl->addLayout(tiles_);
+    rl->addLayout(tiles_, 1);
     results_->hide();
-    root->addWidget(results_);
+    root->addWidget(results_, 1);
 }
 
 void OperatorView::resetSteps()
@@ -325,15 +295,17 @@ void OperatorView::resetSteps()
 
 bool OperatorView::checkSlot(int k)
 {
-    QLineEdit *e = serials_[std::size_t(k)];
-    QLabel *err = serial_errors_[std::size_t(k)];
-    const QString s = e->text().trimmed();
+    const QString s = serials_->serial(k);
     QString why;
     if (!s.isEmpty() && station_) {
         QStringList upto;  // the slots before this one, as the run will see them
         for (int j = 0; j <= k; ++j)
-            upto << serials_[std::size_t(j)]->text().trimmed();
-        const station::SerialIssue issue = station::checkSerial(upto, k, station_->serial_pattern);
+            upto << serials_->serial(j);
+        // One unit, however its label was typed: "imu0009" is IMU0009.
+        for (int j = 0; j < k && why.isEmpty(); ++j)
+            if (upto[j].compare(s, Qt::CaseInsensitive) == 0)
+                why = tr("Refused: already in slot %1").arg(j + 1);
+        const station::SerialIssue issue = why.isEmpty() ? station::checkSerial(upto, k, station_->serial_pattern) : station::SerialIssue{};
         if (issue.kind == station::SerialIssue::Kind::NotAnId)
             why = tr("Refused: a serial number holds no control characters and at most 256 characters");
         else if (issue.kind == station::SerialIssue::Kind::Pattern)
@@ -341,49 +313,75 @@ bool OperatorView::checkSlot(int k)
         else if (issue.kind == station::SerialIssue::Kind::Duplicate)
             why = tr("Refused: already in slot %1").arg(issue.earlier_slot + 1);
     }
-    err->setText(why);
-    err->setVisible(!why.isEmpty());
-    e->setProperty("refused", !why.isEmpty());
-    e->style()->polish(e);
+    serials_->setRefusal(k, why);
     return why.isEmpty();
 }
 
 void OperatorView::onReturn(int k)
 {
+    if (batch_ == Batch::Result)
+        return;  // the last batch's serial: nothing to start (a new scan begins the next batch)
     if (!checkSlot(k)) {
-        serials_[std::size_t(k)]->selectAll();
+        serials_->field(k)->selectAll();
         return;
     }
-    if (std::size_t(k + 1) < serials_.size())
-        serials_[std::size_t(k + 1)]->setFocus();
+    if (k + 1 < serials_->count())
+        serials_->field(k + 1)->setFocus(Qt::TabFocusReason);
     else
-        start_->setFocus();
+        start_->setFocus(Qt::TabFocusReason);  // with its focus ring: Enter starts
+    updateBand();
+}
+
+void OperatorView::onEdited(int k)
+{
+    if (batch_ == Batch::Result)
+        nextBatch(k);  // a scan over the result: that batch is over
+    updateBand();
+}
+
+void OperatorView::nextBatch(int keep)
+{
+    serials_->clear(keep);
+    band_->clearBanners();
+    if (keep < 0) {
+        while (QLayoutItem *it = tiles_->takeAt(0)) {
+            delete it->widget();
+            delete it;
+        }
+        results_->hide();
+        resetSteps();
+    } else {
+        for (ResultTile *t : results_->findChildren<ResultTile *>())
+            t->setStale(true);
+        summary_->setText(tr("Previous batch (%1): its results are no longer the units on the fixture").arg(run_serials_.join(QStringLiteral(", "))));
+    }
+    setBatch(Batch::Load);
+    if (keep < 0)
+        serials_->focusFirst();
 }
 
 void OperatorView::onStart()
 {
-    if (controller_.running() || !station_ || !profile_)
+    if (controller_.running() || batch_ != Batch::Load || !station_ || !profile_)
         return;
     QStringList serials;
     bool ok = true;
     bool gap = false;
-    for (std::size_t k = 0; k < serials_.size(); ++k) {
-        ok = checkSlot(int(k)) && ok;
-        const QString s = serials_[k]->text().trimmed();
+    for (int k = 0; k < serials_->count(); ++k) {
+        ok = checkSlot(k) && ok;
+        const QString s = serials_->serial(k);
         if (s.isEmpty()) {
             gap = true;
         } else if (gap) {
-            serial_errors_[k]->setText(tr("Refused: fill the slots in order (slot %1 is empty)").arg(serials.size() + 1));
-            serial_errors_[k]->show();
+            serials_->setRefusal(k, tr("Refused: fill the slots in order (slot %1 is empty)").arg(serials.size() + 1));
             ok = false;
         } else {
             serials << s;
         }
     }
-    if (serials.isEmpty() && !serial_errors_.empty()) {
-        serial_errors_.front()->setText(tr("Scan the serial number of each unit on the fixture first"));
-        serial_errors_.front()->show();
-        serials_.front()->setFocus();
+    if (serials.isEmpty() && serials_->count() > 0) {
+        serials_->setRefusal(0, tr("Scan the serial number of each unit on the fixture first"));
+        serials_->focusFirst();
         ok = false;
     }
     if (!ok)
@@ -398,11 +396,11 @@ void OperatorView::onStart()
     try {
         prepared = station::prepareRun(rq);
     } catch (const std::exception &e) {
-        showFault(tr("CANNOT START"), QString::fromUtf8(e.what()));
+        band_->showFault(tr("CANNOT START"), QString::fromUtf8(e.what()));
         return;
     }
     station::SimulationOptions sim;
-    sim.enabled = simulate_->isChecked();
+    sim.enabled = simulate_->isChecked() && simulateAllowed();
     sim.seed = options_.sim_seed;
     sim.extra_args = options_.sim_args;
     sim.executable = options_.sim_executable;
@@ -410,76 +408,118 @@ void OperatorView::onStart()
                              options_.software_version, options_.source_revision};
     simulated_run_ = sim.enabled;
     resetSteps();
-    fault_banner_->hide();
-    prompt_banner_->hide();
+    band_->clearBanners();
+    while (QLayoutItem *it = tiles_->takeAt(0)) {  // the last batch's tiles go for good
+        delete it->widget();
+        delete it;
+    }
     results_->hide();
     run_units_ = int(serials.size());
+    run_serials_ = serials;
+    prompt_since_ms_ = time_left_at_ms_ = -1;
+    state_now_ = RunState::Connect;
     live_->setTrace(nullptr, serials);
     live_attached_ = false;
     live_frame_->show();
     devices_->startRun(run_units_);
     state_->setText(tr("Starting…"));
     controller_.start(std::move(prepared), sim, prov);
-    setRunning(true);
+    setBatch(Batch::Running);
 }
 
-void OperatorView::setRunning(bool running)
+void OperatorView::setBatch(Batch batch)
 {
+    batch_ = batch;
+    const bool running = batch == Batch::Running;
     const bool ready = station_.has_value() && profile_.has_value();
-    for (QLineEdit *e : serials_)
-        e->setEnabled(!running && ready);
-    start_->setEnabled(!running && ready);
+    setProperty("batch", batch == Batch::Load ? QStringLiteral("load") : running ? QStringLiteral("running") : QStringLiteral("result"));
+    serials_->setFieldsEnabled(!running && ready);
+    start_->setVisible(batch != Batch::Result);
+    start_->setEnabled(batch == Batch::Load && ready);
+    next_batch_->setVisible(batch == Batch::Result);
     abort_->setEnabled(running);
-    simulate_->setEnabled(!running);
-    if (running)
+    updateSimulate();
+    if (running) {
         device_timer_->start();
-    else
+        band_timer_->start();
+    } else {
         device_timer_->stop();
+        band_timer_->stop();
+    }
+    updateBand();
+}
+
+QString OperatorView::loadInstruction() const
+{
+    if (!station_ || !profile_)
+        return tr("The station is not ready: call the engineer");
+    int filled = 0;
+    for (const QString &s : serials_->serials())
+        filled += !s.isEmpty();
+    const int n = serials_->count();
+    if (filled == 0)
+        return tr("Scan %1 serials, then START").arg(n);
+    if (filled < n)
+        return tr("Scan the next serial (slot %1), or START to test %2 units").arg(filled + 1).arg(filled);
+    return tr("Press START (or Enter) to test %1 units").arg(filled);
+}
+
+// The band's instruction for the batch's phase; while running, the hands-off
+// state with the time left and, at a prompt, the wait so far.
+void OperatorView::updateBand()
+{
+    const qint64 now = nowMs();
+    if (batch_ == Batch::Load) {
+        band_->setInstruction(loadInstruction(), serials_->count() > 0 ? tr("Slot 1 first; a scan replaces the field's text.") : QString());
+        return;
+    }
+    if (batch_ == Batch::Result) {
+        band_->setInstruction(result_instruction_, tr("Then press “Unload – scan next batch”, or scan the next batch's slot 1."));
+        return;
+    }
+    if (prompt_since_ms_ >= 0) {
+        const QString wait = OperatorText::minutesSeconds(double(now - prompt_since_ms_) / 1000.0);
+        band_->setPromptNote(simulated_run_ ? tr("Simulation: the simulated operator remounts the fixture and continues.")
+                                            : tr("Remount the fixture, then press Continue  ·  waiting for operator %1").arg(wait));
+        band_->setProperty("waitS", double(now - prompt_since_ms_) / 1000.0);
+    }
+    QString text;
+    switch (state_now_) {
+    case RunState::Connect:
+    case RunState::Preflight: text = tr("Hands off – starting: checking the table and the units"); break;
+    case RunState::StaticCapture:
+    case RunState::SizeAveraging: text = tr("Hands off – measuring at rest"); break;
+    case RunState::Orient: text = tr("Hands off – table coming to rest"); break;
+    case RunState::ComputeM:
+    case RunState::Verify:
+    case RunState::Judge:
+    case RunState::Store: text = tr("Computing the results – hands off"); break;
+    case RunState::SafeStop: text = tr("Hands off – stopping the table"); break;
+    default: text = tr("Hands off – table turning"); break;
+    }
+    const double left = time_left_at_ms_ < 0 ? -1 : time_left_s_ - double(now - time_left_at_ms_) / 1000.0;
+    if (left >= 0 && state_now_ != RunState::SafeStop)
+        text += tr(" – %1 s").arg(std::lround(std::max(0.0, left)));
+    band_->setInstruction(text, tr("ABORT stops the table at once."));
 }
 
 void OperatorView::onEvent(const EngineEvent &e)
 {
     switch (e.kind) {
-    case EngineEvent::Kind::State:
-        state_->setText(tr("State: %1").arg(QString::fromStdString(toString(e.state))));
-        // Off simulation the banner goes once the answer moved the run on; a
-        // simulated answer takes milliseconds, so there it stays up (with its
-        // note) until the next window starts, for the person watching.
-        if (!simulated_run_ && e.state != RunState::Orient && e.state != RunState::Connect && e.state != RunState::Preflight)
-            prompt_banner_->hide();
-        steps_->apply(e);
-        switch (e.state) {
-        case RunState::Preflight: devices_->setTableText(tr("<span style='color:#1b873f'>●</span> Rate table: connected")); break;
-        case RunState::ComputeM: time_left_->setText(tr("Computing…")); break;
-        case RunState::SafeStop: devices_->setTableText(tr("<span style='color:#ffb020'>●</span> Rate table: stopping")); break;
-        default: break;
-        }
-        break;
+    case EngineEvent::Kind::State: onStateEvent(e); break;
     case EngineEvent::Kind::Progress:
-        prompt_banner_->hide();
+        if (band_->promptUp())
+            band_->clearBanners();  // answered (also by the simulated operator)
+        prompt_since_ms_ = -1;
         steps_->apply(e);
+        time_left_s_ = e.time_left_s;
+        time_left_at_ms_ = nowMs();
         time_left_->setText(tr("About %1 s of table time left").arg(std::lround(e.time_left_s)));
+        updateBand();
         break;
-    case EngineEvent::Kind::Prompt:
-        prompt_text_->setText(QString::fromStdString(e.text));
-        if (const QString picture = orientationPicture(e.fixture_axis_up); !picture.isEmpty()) {
-            QPixmap pm(picture);
-            pm.setDevicePixelRatio(pm.height() / 128.0);  // drawn large: 128 px high on the banner
-            prompt_picture_->setPixmap(pm);
-            prompt_picture_->setProperty("picture", picture);
-            prompt_picture_->show();
-        } else {
-            prompt_picture_->setProperty("picture", QString());
-            prompt_picture_->hide();
-        }
-        prompt_note_->setText(simulated_run_ ? tr("Simulation: the simulated operator remounted the fixture and continued.")
-                                             : tr("Remount the fixture, then press Continue."));
-        prompt_continue_->setEnabled(!simulated_run_);
-        prompt_banner_->show();
-        emit promptShown(prompt_text_->text());
-        break;
+    case EngineEvent::Kind::Prompt: onPrompt(e); break;
     case EngineEvent::Kind::Fault:
-        showFault(tr("RUN STOPPED"), QString::fromStdString(e.text));
+        band_->showFault(tr("RUN STOPPED"), QString::fromStdString(e.text));
         refreshDevices();  // a table that stopped answering shows now, not at the next tick
         break;
     case EngineEvent::Kind::UnitFailed:  // its tile says why; the stream's health shows in the devices panel
@@ -488,43 +528,71 @@ void OperatorView::onEvent(const EngineEvent &e)
     }
 }
 
-void OperatorView::showFault(const QString &headline, const QString &text)
+void OperatorView::onStateEvent(const EngineEvent &e)
 {
-    fault_headline_->setText(headline);
-    fault_text_->setText(text);
-    fault_banner_->show();
+    state_now_ = e.state;
+    state_->setText(OperatorText::stateText(e.state));
+    state_->setProperty("state", QString::fromStdString(toString(e.state)));
+    // The prompt goes once the answer moved the run on (in simulation too).
+    if (band_->promptUp() && e.state != RunState::Orient && e.state != RunState::Connect && e.state != RunState::Preflight) {
+        band_->clearBanners();
+        prompt_since_ms_ = -1;
+    }
+    steps_->apply(e);
+    switch (e.state) {
+    case RunState::Preflight: devices_->setTableText(tr("<span style='color:#1b873f'>●</span> Rate table: connected")); break;
+    case RunState::ComputeM: time_left_->setText(tr("Computing…")); break;
+    case RunState::SafeStop: devices_->setTableText(tr("<span style='color:#ffb020'>●</span> Rate table: stopping")); break;
+    default: break;
+    }
+    updateBand();
+}
+
+void OperatorView::onPrompt(const EngineEvent &e)
+{
+    // Worded here from the axis; the engine's text where a prompt has none.
+    const QString axis = QString::fromStdString(e.fixture_axis_up).toUpper();
+    const QString text = axis.isEmpty() ? QString::fromStdString(e.text)
+                                        : tr("Mount the fixture with %1 along the table axis (pointing up), then press Continue").arg(axis);
+    band_->showPrompt(text, orientationPicture(e.fixture_axis_up), !simulated_run_);
+    prompt_since_ms_ = nowMs();
+    time_left_at_ms_ = -1;  // the table time left resumes at the next window
+    state_->setText(tr("Waiting for the operator"));
+    updateBand();
+    emit promptShown(text);
 }
 
 void OperatorView::onFinished(const RunOutcome &o)
 {
-    setRunning(false);
-    prompt_banner_->hide();
+    prompt_since_ms_ = -1;
+    band_->clearBanners();
+    const RunReport &r = o.report;
     if (!o.opened) {
-        showFault(tr("STATION FAULT"), o.error);
+        band_->showFault(tr("STATION FAULT"), o.error);
         devices_->finishRun(false, false, false, {});
-        state_->clear();
     } else {
-        const RunReport &r = o.report;
         // The run's last table poll failed: the table is lost, say so (the live trace outlives the session).
         const std::shared_ptr<const devices::LiveTrace> trace = live_->trace();
         const devices::LiveTableLink link = trace ? trace->tableLink() : devices::LiveTableLink{};
         const bool lost = link.last_failed_ns > link.last_ok_ns;
         devices_->finishRun(true, r.table_stopped, lost, QString::fromStdString(r.stop_error));
         if (r.status == RunStatus::Aborted) {
-            const auto has = [&](FailureCode c) { return std::find(r.failure_codes.begin(), r.failure_codes.end(), c) != r.failure_codes.end(); };
-            const QString headline = has(FailureCode::Estop)           ? tr("EMERGENCY STOP")
-                                     : has(FailureCode::Interlock)     ? tr("INTERLOCK OPEN")
-                                     : has(FailureCode::OperatorAbort) ? tr("RUN ABORTED")
-                                                                       : tr("STATION FAULT");
-            showFault(headline, QString::fromStdString(r.message) + (r.table_stopped ? tr("  —  the table is stopped.") : QString()));
-        } else {
-            fault_banner_->hide();
+            QStringList what;
+            for (FailureCode c : r.failure_codes)
+                if (!what.contains(OperatorText::failureCodeText(c)))
+                    what << OperatorText::failureCodeText(c);
+            band_->showFault(OperatorText::faultHeadline(r.failure_codes),
+                             what.join(QLatin1Char(' ')) + (r.table_stopped ? tr("  The table is stopped.") : QString()));
+            band_->setToolTip(QString::fromStdString(r.message));  // the engine's own words, for the engineer
         }
         steps_->finish(r.table_stopped);  // the stop step: the table stopped, the outcome recorded
-        time_left_->clear();
-        state_->setText(tr("State: %1").arg(QString::fromStdString(toString(r.final_state))));
     }
+    time_left_->clear();
+    state_->setText(OperatorText::runHeadline(r, o.opened));  // one wording: the state agrees with the header
+    state_->setProperty("state", QString::fromStdString(toString(r.final_state)));
     showTiles(o);
+    setBatch(Batch::Result);
+    serials_->focusFirst();  // a scan goes to slot 1 and replaces its serial: the next batch
     emit runFinished(o);
 }
 
@@ -535,20 +603,33 @@ void OperatorView::showTiles(const RunOutcome &o)
         delete it;
     }
     const RunReport &r = o.report;
-    const QString status = !o.opened ? tr("NOT RUN") : r.status == RunStatus::Passed ? tr("PASSED") : r.status == RunStatus::Failed ? tr("FAILED") : tr("ABORTED");
-    const auto passed = std::count_if(r.units.begin(), r.units.end(), [](const UnitAnalysis &u) { return u.pass; });
-    summary_->setText((r.units.empty() ? tr("Run %1  ·  no unit was judged").arg(status)
-                                       : tr("Run %1  ·  %2 of %3 units passed").arg(status).arg(passed).arg(o.serials.size())) +
-                      QStringLiteral("<br><span style='font-size:11pt; font-weight:400; color:#52606d'>%1</span>")
-                          .arg(o.opened && !r.run_id.empty() ? tr("run %1, recorded in %2").arg(QString::fromStdString(r.run_id), o.db_path).toHtmlEscaped()
-                                                             : tr("not recorded")));
+    const QString finished = QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss"));
+    int passed = 0;
+    QStringList rejects, retests;
     for (qsizetype k = 0; k < o.serials.size(); ++k) {
         const UnitAnalysis *a = nullptr;
         for (const UnitAnalysis &u : r.units)
             if (u.slot == int(k))
                 a = &u;
-        tiles_->addWidget(new ResultTile(int(k), o.serials[k], a, r.message.empty() ? o.error : QString::fromStdString(r.message), results_), 1);
+        const UnitRunData *d = std::size_t(k) < r.data.size() ? &r.data[std::size_t(k)] : nullptr;
+        passed += a && a->pass;
+        if (!a)
+            retests << o.serials[k];
+        else if (!a->pass)
+            rejects << o.serials[k];
+        tiles_->addWidget(new ResultTile(int(k), o.serials[k], a, OperatorText::unitReasons(a, d, r, o.opened), tr("Finished %1").arg(finished), results_), 1);
     }
+    const QString headline = OperatorText::runHeadline(r, o.opened);
+    summary_->setText(QStringLiteral("%1  ·  %2  ·  %3").arg(headline, tr("%1 of %2 units passed").arg(passed).arg(o.serials.size()), tr("finished %1").arg(finished)) +
+                      QStringLiteral("<br><span style='font-size:11pt; font-weight:400; color:#52606d'>%1</span>")
+                          .arg(o.opened && !r.run_id.empty() ? tr("run %1, recorded in %2").arg(QString::fromStdString(r.run_id), o.db_path).toHtmlEscaped()
+                                                             : tr("not recorded")));
+    QStringList todo;
+    if (!rejects.isEmpty())
+        todo << OperatorText::rejectInstruction(rejects);
+    if (!retests.isEmpty())
+        todo << tr("Test %1 again").arg(retests.join(QStringLiteral(", ")));
+    result_instruction_ = todo.isEmpty() ? tr("All %1 passed – unload the fixture").arg(passed) : todo.join(QStringLiteral(" · "));
     live_frame_->hide();  // the tiles take its place; the next start shows it again
     results_->show();
 }
@@ -557,13 +638,22 @@ void OperatorView::refreshDevices()
 {
     std::shared_ptr<const devices::LiveTrace> trace = controller_.running() ? controller_.liveTrace() : nullptr;
     if (!live_attached_ && trace) {
-        QStringList serials;
-        for (int k = 0; k < run_units_; ++k)
-            serials << serials_[std::size_t(k)]->text().trimmed();
-        live_->setTrace(trace, serials);
+        live_->setTrace(trace, run_serials_);
         live_attached_ = true;
     }
     devices_->refresh(controller_.running(), controller_.unitStatus(), trace.get());
+}
+
+bool OperatorView::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == start_ && event->type() == QEvent::KeyPress) {
+        const int key = static_cast<QKeyEvent *>(event)->key();
+        if (key == Qt::Key_Return || key == Qt::Key_Enter) {
+            start_->click();
+            return true;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 }  // namespace imualign::ui

@@ -1,53 +1,113 @@
 #include "imualign/ui/result_tile.h"
 
+#include "imualign/ui/operator_text.h"
+
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStyle>
 #include <QVBoxLayout>
 
 namespace imualign::ui {
+namespace {
 
-ResultTile::ResultTile(int slot, const QString &serial, const UnitAnalysis *a, const QString &why_not, QWidget *parent) : QFrame(parent)
+QString anglesText(const UnitAnalysis &a)
+{
+    static const char *ax = "xyz";
+    QString angles = ResultTile::tr("Misalignment (deg)") + QLatin1Char('\n');
+    int n = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            if (i == j)
+                continue;
+            angles += QStringLiteral("φ%1%2 %3").arg(QLatin1Char(ax[i])).arg(QLatin1Char(ax[j])).arg(a.decomposition.phi_deg(i, j), 8, 'f', 4);
+            angles += (++n % 2 == 0) ? QStringLiteral("\n") : QStringLiteral("   ");
+        }
+    return angles.trimmed();
+}
+
+}  // namespace
+
+ResultTile::ResultTile(int slot, const QString &serial, const UnitAnalysis *a, const QStringList &reasons, const QString &finished_at,
+                       QWidget *parent)
+    : QFrame(parent), slot_(slot), serial_(serial), reasons_(reasons)
 {
     setObjectName(!a ? QStringLiteral("tileNone") : a->pass ? QStringLiteral("tilePass") : QStringLiteral("tileFail"));
     setProperty("slot", slot);
     setProperty("verdict", !a ? QStringLiteral("none") : a->pass ? QStringLiteral("pass") : QStringLiteral("fail"));
+    setProperty("stale", false);
     auto *l = new QVBoxLayout(this);
     l->setContentsMargins(16, 10, 16, 12);
     l->setSpacing(2);
-    auto *title = new QLabel(tr("Slot %1  ·  %2").arg(slot + 1).arg(serial), this);
-    title->setObjectName(QStringLiteral("tileSerial"));
+    title_ = new QLabel(this);
+    title_->setObjectName(QStringLiteral("tileSerial"));
+    title_->setToolTip(serial);
+    title_->setMinimumWidth(40);
     auto *verdict = new QLabel(!a ? tr("NO RESULT") : a->pass ? tr("PASS") : tr("FAIL"), this);
     verdict->setObjectName(QStringLiteral("tileVerdict"));
     if (!a)
         verdict->setStyleSheet(QStringLiteral("font-size: 30pt;"));
-    QString reason = why_not;
-    if (a && a->pass)
-        reason = tr("All limits met");
-    else if (a && !a->reasons.empty())
-        reason = QString::fromStdString(a->reasons.front()) +
-                 (a->reasons.size() > 1 ? tr(" (+%1 more)").arg(a->reasons.size() - 1) : QString());
-    auto *why = new QLabel(reason, this);
+    l->addWidget(title_);
+    l->addWidget(verdict);
+    if (!a || !a->pass) {
+        auto *todo = new QLabel(!a ? tr("Test %1 again").arg(serial) : OperatorText::rejectInstruction({serial}), this);
+        todo->setObjectName(QStringLiteral("tileInstruction"));
+        todo->setWordWrap(true);
+        l->addWidget(todo);
+    }
+    auto *why = new QLabel(reasons.value(0), this);
     why->setObjectName(QStringLiteral("tileReason"));
     why->setWordWrap(true);
-    why->setToolTip(a ? QString::fromStdString(a->reasonText()) : reason);
-    l->addWidget(title);
-    l->addWidget(verdict);
     l->addWidget(why);
+    if (reasons.size() > 1) {
+        auto *more = new QPushButton(tr("All %1 reasons…").arg(reasons.size()), this);
+        more->setObjectName(QStringLiteral("tileMore"));
+        more->setCursor(Qt::PointingHandCursor);
+        connect(more, &QPushButton::clicked, this, &ResultTile::showAllReasons);
+        auto *row = new QHBoxLayout;
+        row->addWidget(more);
+        row->addStretch(1);
+        l->addLayout(row);
+    }
     if (a && a->has_matrix) {
-        static const char *ax = "xyz";
-        QString angles = tr("Misalignment (deg)") + QLatin1Char('\n');
-        int n = 0;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                if (i == j)
-                    continue;
-                angles += QStringLiteral("φ%1%2 %3").arg(QLatin1Char(ax[i])).arg(QLatin1Char(ax[j])).arg(a->decomposition.phi_deg(i, j), 8, 'f', 4);
-                angles += (++n % 2 == 0) ? QStringLiteral("\n") : QStringLiteral("   ");
-            }
-        auto *al = new QLabel(angles.trimmed(), this);
+        auto *al = new QLabel(anglesText(*a), this);
         al->setObjectName(QStringLiteral("tileAngles"));
         l->addWidget(al);
     }
     l->addStretch(1);
+    auto *when = new QLabel(finished_at, this);
+    when->setObjectName(QStringLiteral("tileTime"));
+    l->addWidget(when);
+}
+
+void ResultTile::setStale(bool stale)
+{
+    setProperty("stale", stale);
+    style()->unpolish(this);
+    style()->polish(this);
+    setToolTip(stale ? tr("From the previous batch: the serials changed") : QString());
+}
+
+void ResultTile::showAllReasons()
+{
+    auto *box = new QMessageBox(QMessageBox::Information, tr("Slot %1 · %2").arg(slot_ + 1).arg(serial_),
+                                tr("Why %1 (slot %2) did not pass:").arg(serial_).arg(slot_ + 1), QMessageBox::Close, this);
+    box->setObjectName(QStringLiteral("tileReasons"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setInformativeText(QStringLiteral("• ") + reasons_.join(QStringLiteral("\n• ")));
+    box->setStyleSheet(QStringLiteral("QLabel { font-size: 14pt; color: #1f2933; } QPushButton { font-size: 14pt; min-height: 44px; min-width: 120px; }"));
+    box->open();
+}
+
+void ResultTile::resizeEvent(QResizeEvent *event)
+{
+    QFrame::resizeEvent(event);
+    // The serial elided in the middle to the tile's width: its head and tail both show.
+    const QString prefix = tr("Slot %1  ·  ").arg(slot_ + 1);
+    const QFontMetrics fm(title_->font());
+    const int room = std::max(40, contentsRect().width() - 32 - fm.horizontalAdvance(prefix));
+    title_->setText(prefix + fm.elidedText(serial_, Qt::ElideMiddle, room));
 }
 
 }  // namespace imualign::ui

@@ -15,7 +15,9 @@
 #include "imualign/station/sim_child.h"
 #include "imualign/ui/live_plot.h"
 #include "imualign/ui/main_window.h"
+#include "imualign/ui/operator_text.h"
 #include "imualign/ui/operator_view.h"
+#include "imualign/ui/result_tile.h"
 
 #include <QCheckBox>
 #include <QJsonArray>
@@ -23,6 +25,7 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QListWidget>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -192,9 +195,33 @@ private slots:
         QVERIFY(!e1->isVisible());
         QTRY_VERIFY(s2->hasFocus());
 
-        scan(v, 2, QStringLiteral("bad serial!"));
+        // The same unit in another case is the same unit.
+        scan(v, 2, QStringLiteral("a2"));
+        QVERIFY(e2->isVisible());
+        QVERIFY2(e2->text().contains(QStringLiteral("already in slot 2")), qPrintable(e2->text()));
+        // A click into a field that holds a serial, then a scan: the scan replaces it.
+        QTest::mouseClick(s1, Qt::LeftButton, {}, QPoint(s1->width() - 8, s1->height() / 2));
+        QTRY_VERIFY(s1->hasFocus());
+        QTRY_COMPARE(s1->selectedText(), QStringLiteral("A2"));
+        QTest::keyClicks(s1, QStringLiteral("A3"));
+        QCOMPARE(s1->text(), QStringLiteral("A3"));
+
+        s2->setFocus();
+        QTRY_COMPARE(s2->selectedText(), QStringLiteral("a2"));
+        QTest::keyClicks(s2, QStringLiteral("bad serial!"));
+        QTest::keyClick(s2, Qt::Key_Return);
         QVERIFY(e2->isVisible());
         QVERIFY2(e2->text().contains(QStringLiteral("pattern")), qPrintable(e2->text()));
+
+        // A 64-character serial shows whole below its field (head and tail), not only its tail.
+        auto *s3 = v.findChild<QLineEdit *>(QStringLiteral("serial3"));
+        const QString long_serial = QStringLiteral("HEAD") + QString(56, QLatin1Char('7')) + QStringLiteral("TAIL");
+        s3->setFocus();
+        QTest::keyClicks(s3, long_serial);
+        auto *whole = v.findChild<QLabel *>(QStringLiteral("serialWhole3"));
+        QVERIFY(whole->isVisible());
+        QCOMPARE(whole->property("serial").toString(), long_serial);
+        QCOMPARE(whole->text().remove(QChar(0x200B)), long_serial);
 
         // Start refuses too while a serial is refused: nothing runs.
         QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
@@ -301,6 +328,109 @@ private slots:
         QVERIFY(QFile::exists(QDir(o.recordings_dir).filePath(QStringLiteral("run.json"))));
     }
 
+    // Two batches back to back, as an operator runs them: batch 1 scanned
+    // (Enter on START starts), its run ended early (unit 1 stops streaming,
+    // then the simulated e-stop) with each unit's own reason on its tile and
+    // header and state agreeing; batch 2 scanned over batch 1's result: the
+    // scan replaces slot 1's serial, every old tile greys at once, the other
+    // slots empty, so batch 2 runs with its own serials only; then "Unload -
+    // scan next batch" clears serials and tiles and focuses slot 1.
+    void batchCycle_twoBatches_secondScannedOverFirstResult()
+    {
+        OperatorViewOptions o = options(QStringLiteral("cycle.sqlite"));
+        o.sim_args = {kSimRate, QStringLiteral("--imu-stop=0:1"), QStringLiteral("--estop-after-s=6")};
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        auto *start = v.findChild<QPushButton *>(QStringLiteral("start"));
+        auto *next = v.findChild<QPushButton *>(QStringLiteral("nextBatch"));
+        auto *band = v.findChild<QLabel *>(QStringLiteral("instruction"));
+        auto *s0 = v.findChild<QLineEdit *>(QStringLiteral("serial0"));
+        QTRY_VERIFY(s0->hasFocus());  // slot 1 first
+        QCOMPARE(band->text(), QStringLiteral("Scan 4 serials, then START"));
+        const QStringList first{"IMU0001", "IMU0002", "IMU0003", "IMU0004"};
+        for (int k = 0; k < 4; ++k)
+            scan(v, k, first[k]);
+        QTRY_VERIFY(start->hasFocus());
+        QVERIFY(band->text().contains(QStringLiteral("Press START")));
+        QTest::keyClick(start, Qt::Key_Return);
+        QVERIFY(v.running());
+        QCOMPARE(v.batch(), OperatorView::Batch::Running);
+        QTRY_VERIFY_WITH_TIMEOUT(band->text().startsWith(QStringLiteral("Hands off")) || finished.count() > 0, 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        const RunOutcome o1 = finished.takeFirst().at(0).value<RunOutcome>();
+        QVERIFY2(o1.opened, qPrintable(o1.error));
+
+        // Result: one tile per unit, each with its own reason; header and state agree.
+        QCOMPARE(v.batch(), OperatorView::Batch::Result);
+        QList<imualign::ui::ResultTile *> tiles = v.findChildren<imualign::ui::ResultTile *>();
+        QCOMPARE(tiles.size(), 4);
+        QStringList firsts;
+        for (auto *t : tiles) {
+            QVERIFY(t->isVisible());
+            QVERIFY(!t->property("stale").toBool());
+            QVERIFY2(!t->reasons().join(QLatin1Char(' ')).contains(QStringLiteral("no unit left")), qPrintable(t->reasons().join(QLatin1Char('|'))));
+            firsts << t->reasons().value(0);
+        }
+        QVERIFY2(firsts[0].startsWith(QStringLiteral("Failed during the run")), qPrintable(firsts.join(QLatin1Char('|'))));
+        QVERIFY2(firsts[1] != firsts[0], qPrintable(firsts.join(QLatin1Char('|'))));  // its own reason, not the run's
+        auto *state = v.findChild<QLabel *>(QStringLiteral("stateLabel"));
+        const QString summary = v.findChild<QLabel *>(QStringLiteral("summary"))->text();
+        QVERIFY2(summary.startsWith(state->text()), qPrintable(state->text() + QStringLiteral(" / ") + summary));
+        QVERIFY2(summary.contains(QStringLiteral("finished ")), qPrintable(summary));
+        QVERIFY(!start->isVisible() && next->isVisible());  // nothing to start with the last batch's serials
+        QTRY_VERIFY(s0->hasFocus());
+        QTRY_COMPARE(s0->selectedText(), first[0]);
+
+        // Batch 2, scanned straight over the result.
+        QTest::keyClicks(s0, QStringLiteral("IMU0005"));
+        QCOMPARE(s0->text(), QStringLiteral("IMU0005"));  // replaced, not "IMU0001IMU0005"
+        QCOMPARE(v.batch(), OperatorView::Batch::Load);
+        for (auto *t : v.findChildren<imualign::ui::ResultTile *>())
+            QVERIFY(t->property("stale").toBool());  // every old tile at once
+        for (int k = 1; k < 4; ++k)
+            QVERIFY(v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k))->text().isEmpty());
+        QVERIFY(!v.findChild<QFrame *>(QStringLiteral("faultBanner"))->isVisible());  // the old banner is gone
+        QTest::keyClick(s0, Qt::Key_Return);
+        const QStringList second{"IMU0005", "IMU0006", "IMU0007", "IMU0008"};
+        for (int k = 1; k < 4; ++k)
+            scan(v, k, second[k]);
+        QTRY_VERIFY(start->hasFocus());
+        QTest::keyClick(start, Qt::Key_Return);
+        QVERIFY(v.running());
+        QVERIFY(v.findChildren<imualign::ui::ResultTile *>().isEmpty());  // batch 1's tiles are gone
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        const RunOutcome o2 = finished.takeFirst().at(0).value<RunOutcome>();
+        QVERIFY2(o2.opened, qPrintable(o2.error));
+        QCOMPARE(o2.serials, second);
+        {
+            QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("cycle"));
+            d.setDatabaseName(tmp_.filePath(QStringLiteral("cycle.sqlite")));
+            QVERIFY(d.open());
+            QSqlQuery q(d);
+            q.prepare(QStringLiteral("SELECT ru.serial FROM run_units ru JOIN runs ON runs.id = ru.run_id WHERE runs.uuid = ? ORDER BY ru.slot"));
+            q.addBindValue(QString::fromStdString(o2.report.run_id));
+            QVERIFY(q.exec());
+            QStringList stored;
+            while (q.next())
+                stored << q.value(0).toString();
+            QCOMPARE(stored, second);
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("cycle"));
+
+        // Unload: serials and tiles cleared, slot 1 focused, the band asks for the next scans.
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(v.batch(), OperatorView::Batch::Load);
+        QVERIFY(v.findChildren<imualign::ui::ResultTile *>().isEmpty());
+        for (int k = 0; k < 4; ++k)
+            QVERIFY(v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k))->text().isEmpty());
+        QTRY_VERIFY(s0->hasFocus());
+        QCOMPARE(band->text(), QStringLiteral("Scan 4 serials, then START"));
+        QVERIFY(start->isVisible() && !next->isVisible());
+    }
+
     void abortMidRun_tableStopped_recordedAborted()
     {
         OperatorView v(options(QStringLiteral("abort.sqlite")));
@@ -325,6 +455,13 @@ private slots:
         QVERIFY(std::find(o.report.failure_codes.begin(), o.report.failure_codes.end(), imualign::FailureCode::OperatorAbort) != o.report.failure_codes.end());
         QVERIFY(v.findChild<QFrame *>(QStringLiteral("faultBanner"))->isVisible());
         QCOMPARE(v.findChild<QLabel *>(QStringLiteral("faultHeadline"))->text(), QStringLiteral("RUN ABORTED"));
+        // Header and state say the same, in words: not "FAILED", not "aborted: aborted by the operator".
+        auto *state = v.findChild<QLabel *>(QStringLiteral("stateLabel"));
+        QCOMPARE(state->text(), QStringLiteral("Run aborted by the operator"));
+        QVERIFY2(v.findChild<QLabel *>(QStringLiteral("summary"))->text().startsWith(state->text()),
+                 qPrintable(v.findChild<QLabel *>(QStringLiteral("summary"))->text()));
+        for (auto *t : v.findChildren<imualign::ui::ResultTile *>())
+            QVERIFY2(t->reasons().value(0).contains(QStringLiteral("Aborted by the operator")), qPrintable(t->reasons().join(QLatin1Char('|'))));
         QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("abort.sqlite")), QString::fromStdString(o.report.run_id)), QStringLiteral("aborted"));
     }
 
@@ -486,8 +623,11 @@ private slots:
     // Off simulation the operator answers: the engine waits on the banner's
     // Continue. The station file points at an imualign-sim started here (no
     // simulated operator: the fixture is never remounted, so the run is only
-    // taken past the first prompt, then aborted).
-    void realStation_promptWaitsForContinue_thenAbort()
+    // taken past the first prompt, then aborted). The operator waits 60 s at
+    // the prompt on the view's clock (the test's: it jumps the minute, no
+    // sleep): the band counts the wait, and the live plots keep getting the
+    // units' data meanwhile (the readers drain into the live trace).
+    void realStation_promptWait60s_bandCountsPlotsRun_thenContinue()
     {
         imualign::station::SimChild sim;
         imualign::station::SimChildOptions so;
@@ -500,6 +640,10 @@ private slots:
 
         OperatorViewOptions o = options(QStringLiteral("real.sqlite"));
         o.station_path = station_path;
+        QElapsedTimer real;
+        real.start();
+        qint64 jumped_ms = 0;  // the operator's wait, added to the view's clock
+        o.clock_ms = [&] { return real.elapsed() + jumped_ms; };
         OperatorView v(o);
         v.resize(1280, 800);
         v.show();
@@ -513,12 +657,27 @@ private slots:
         QCOMPARE(finished.count(), 0);
         auto *banner = v.findChild<QFrame *>(QStringLiteral("promptBanner"));
         auto *go_on = v.findChild<QPushButton *>(QStringLiteral("promptContinue"));
+        auto *note = v.findChild<QLabel *>(QStringLiteral("promptNote"));
         auto *state = v.findChild<QLabel *>(QStringLiteral("stateLabel"));
+        auto *live = v.findChild<imualign::ui::LivePlotPanel *>(QStringLiteral("livePlots"));
         QVERIFY(banner->isVisible());
         QVERIFY(go_on->isEnabled());
-        QCOMPARE(state->text(), QStringLiteral("State: orient"));  // the engine waits for the answer
+        QCOMPARE(state->property("state").toString(), QStringLiteral("orient"));  // the engine waits for the answer
+
+        // The minute passes on the view's clock: the band says so.
+        jumped_ms += 60000;
+        QTRY_VERIFY2(note->text().contains(QStringLiteral("waiting for operator 1:0")), qPrintable(note->text()));
+        // Meanwhile the plots keep running: new samples and repaints while the engine waits.
+        const std::uint64_t samples_at_prompt = live->lastSnapshot().samples_total;
+        const int redraws_at_prompt = live->redrawCount();
+        const std::int64_t end_at_prompt = live->lastSnapshot().end_ns;
+        QTRY_VERIFY_WITH_TIMEOUT(live->lastSnapshot().samples_total > samples_at_prompt + 820 && live->redrawCount() > redraws_at_prompt + 5, 20000);
+        QVERIFY(live->lastSnapshot().end_ns > end_at_prompt);
+        QCOMPARE(state->property("state").toString(), QStringLiteral("orient"));  // still waiting: the data came during the prompt
+        QVERIFY(banner->isVisible());
+
         QTest::mouseClick(go_on, Qt::LeftButton);
-        QTRY_VERIFY_WITH_TIMEOUT(state->text() != QStringLiteral("State: orient") || finished.count() > 0, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(state->property("state").toString() != QStringLiteral("orient") || finished.count() > 0, 30000);
         QCOMPARE(finished.count(), 0);
         QVERIFY(!banner->isVisible());
         QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("abort")), Qt::LeftButton);
@@ -528,6 +687,89 @@ private slots:
         QVERIFY(out.report.status == imualign::RunStatus::Aborted);
         QVERIFY(out.report.table_stopped);
         QCOMPARE(runStatusInDb(tmp_.filePath(QStringLiteral("real.sqlite")), QString::fromStdString(out.report.run_id)), QStringLiteral("aborted"));
+    }
+
+    // Simulate is the engineer's on a real station file: the operator sees it
+    // refused (unticked, disabled, saying why); an engineer may tick it; the
+    // built-in station offers it to everyone.
+    void simulate_realStationFile_refusedForOperator()
+    {
+        imualign::station::SimChild sim;
+        imualign::station::SimChildOptions so;
+        so.units = 1;
+        so.executable = QStringLiteral(IMUALIGN_SIM);
+        const QString err = sim.start(so);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        OperatorViewOptions o = options(QStringLiteral("simulate.sqlite"));
+        o.station_path = writeStation(sim, QStringLiteral("simulate.json"));
+        OperatorView v(o);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        auto *simulate = v.findChild<QCheckBox *>(QStringLiteral("simulate"));
+        QVERIFY(!v.simulateAllowed());
+        QVERIFY(!simulate->isEnabled());
+        QVERIFY(!simulate->isChecked());
+        QVERIFY2(simulate->text().contains(QStringLiteral("engineer only")), qPrintable(simulate->text()));
+        QVERIFY(!simulate->toolTip().isEmpty());
+        QTest::mouseClick(simulate, Qt::LeftButton, {}, QPoint(12, simulate->height() / 2));
+        QVERIFY(!simulate->isChecked());
+        v.setEngineer(true);
+        QVERIFY(simulate->isEnabled());
+        QTest::mouseClick(simulate, Qt::LeftButton, {}, QPoint(12, simulate->height() / 2));  // on its box
+        QVERIFY(simulate->isChecked());
+        v.setEngineer(false);  // signed out: refused again, and unticked
+        QVERIFY(!simulate->isEnabled() && !simulate->isChecked());
+        QVERIFY(v.setStationPath(QString()).isEmpty());  // the built-in station: everyone's
+        QVERIFY(simulate->isEnabled() && simulate->isChecked());
+    }
+
+    // A unit with several reasons: the tile shows the first in the operator's
+    // words (an ill-conditioned M says to check the remount), the reject
+    // instruction, and the whole list one click away.
+    void resultTile_manyReasons_wordedAndAllOneClickAway()
+    {
+        imualign::UnitAnalysis a;
+        a.slot = 2;
+        a.serial = "IMU0023";
+        a.checks.push_back(imualign::limitCheck("dropped_fraction", 0.02, 0, 0.001, "fraction", false));
+        a.checks.push_back(imualign::limitCheck("misalignment_xy_deg", -3.6912, 0, 2.0, "deg", true));
+        a.fit_condition = 79023.646;
+        a.fit_problem = "no alignment matrix: response matrix M is ill-conditioned (condition number 79023.64620894742, limit 10)";
+        imualign::judgeUnit(a);
+        QVERIFY(!a.pass);
+        const QStringList reasons = imualign::ui::OperatorText::unitReasons(&a, nullptr, imualign::RunReport{}, true);
+        QCOMPARE(reasons.size(), 3);
+        QVERIFY2(reasons[0].contains(QStringLiteral("frames lost")), qPrintable(reasons[0]));
+        QVERIFY2(reasons[1].contains(QStringLiteral("φxy")) && reasons[1].contains(QStringLiteral("±2")), qPrintable(reasons[1]));
+        QVERIFY2(reasons[2].contains(QStringLiteral("remounted")) && !reasons[2].contains(QStringLiteral("79023.646")), qPrintable(reasons[2]));
+        for (const QString &r : reasons)
+            QVERIFY2(!r.contains(QStringLiteral("phi_")) && !r.contains(QStringLiteral("(+")), qPrintable(r));
+
+        QWidget host;
+        auto *tile = new imualign::ui::ResultTile(2, QStringLiteral("IMU0023"), &a, reasons, QStringLiteral("Finished 10:42:07"), &host);
+        host.resize(400, 500);
+        host.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&host));
+        QCOMPARE(tile->findChild<QLabel *>(QStringLiteral("tileInstruction"))->text(), QStringLiteral("Put IMU0023 in the reject bin"));
+        QCOMPARE(tile->findChild<QLabel *>(QStringLiteral("tileReason"))->text(), reasons[0]);
+        QVERIFY(tile->findChild<QLabel *>(QStringLiteral("tileSerial"))->text().contains(QStringLiteral("Slot 3")));
+        auto *more = tile->findChild<QPushButton *>(QStringLiteral("tileMore"));
+        QVERIFY(more);
+        QTest::mouseClick(more, Qt::LeftButton);
+        QMessageBox *box = nullptr;
+        QTRY_VERIFY((box = tile->findChild<QMessageBox *>(QStringLiteral("tileReasons"))) && box->isVisible());
+        for (const QString &r : reasons)
+            QVERIFY2(box->informativeText().contains(r), qPrintable(box->informativeText()));
+        box->close();
+
+        // A long serial: head and tail both show in the title (elided in the middle).
+        const QString long_serial = QStringLiteral("HEAD") + QString(56, QLatin1Char('7')) + QStringLiteral("TAIL");
+        auto *long_tile = new imualign::ui::ResultTile(0, long_serial, &a, reasons, QString(), &host);
+        long_tile->resize(300, 400);
+        long_tile->show();
+        const QString title = long_tile->findChild<QLabel *>(QStringLiteral("tileSerial"))->text();
+        QVERIFY2(title.contains(QStringLiteral("HEAD")) && title.endsWith(QStringLiteral("TAIL")) && title.contains(QChar(0x2026)), qPrintable(title));
     }
 };
 

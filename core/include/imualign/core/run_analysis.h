@@ -146,6 +146,7 @@ struct UnitAnalysis {
     std::vector<std::string> run_problems;    // the unit failed during the run; its averaging goal cannot be met
     std::vector<LimitCheck> checks;           // the typed measurements against the limits (limit_check.h)
     std::string fit_problem;                  // "no alignment matrix: ..." (no matrix checks follow)
+    double fit_condition = 0;                 // cond(M) when M was refused as ill-conditioned (IllConditionedError), else 0
     std::string incomplete;                   // "incomplete run: ..." (run_completeness.h): the last reason
     bool has_matrix = false;
     ResponseFit fit;                          // M, M_u, bias, ...

@@ -16,6 +16,7 @@
 
 #include <deque>
 #include <memory>
+#include <functional>
 #include <mutex>
 
 class QThread;
@@ -60,7 +61,9 @@ public:
     // While draining (an operator prompt), pushed samples are counted in
     // drained() and dropped instead of held: a prompt of any length never
     // fills the buffer, and nothing from it reaches the next window.
-    void setDraining(bool on);
+    // `tap`, when given, still sees each dropped batch (a live display keeps
+    // moving while the run waits); it is called on the pushing thread.
+    void setDraining(bool on, std::function<void(const std::vector<ImuSample> &)> tap = {});
     std::uint64_t drained() const;
 
 private:
@@ -70,6 +73,7 @@ private:
     std::uint64_t overflowed_ = 0;
     std::uint64_t drained_ = 0;
     bool draining_ = false;
+    std::function<void(const std::vector<ImuSample> &)> drain_tap_;
 };
 
 struct ReaderStatus {

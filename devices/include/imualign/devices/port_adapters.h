@@ -46,7 +46,8 @@ public:
     int units() const override { return int(readers_.size()); }
     void take(int unit, std::vector<ImuSample> &out) override;
     UnitHealth health(int unit) const override;
-    // Every reader's buffer drops (and counts) what arrives while on.
+    // Every reader's buffer drops (and counts) what arrives while on; the
+    // live trace still gets it (the plots keep running at a prompt).
     void setDraining(bool on) override;
 
     // Attaches a recording to a unit from now on (nullptr detaches).

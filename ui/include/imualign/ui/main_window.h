@@ -40,6 +40,7 @@ protected:
 
 private:
     void updateRole();
+    bool confirmCloseDuringRun();
 
     OperatorView *view_ = nullptr;
     QTabWidget *tabs_ = nullptr;

@@ -1,14 +1,20 @@
 #pragma once
-// The operator view: serial numbers per fixture slot, Start / Abort, the
-// prompt and fault banners, the step list with progress and time left, the
-// devices' status, and one PASS / FAIL tile per unit at the end. It shows
-// what the run engine reports (through RunController) and computes nothing.
+// The operator view: one batch cycle, Load (scan the serials, slot 1
+// focused) -> Run -> Result (one PASS / FAIL tile per unit with its own
+// reasons, the reject instruction, the finish time) -> "Unload - scan next
+// batch" (serials and tiles cleared, slot 1 focused); a scan over a result
+// starts the next batch at once (the old tiles grey, the other slots empty).
+// One instruction band (InstructionBand) always says the next action, the
+// hands-off time left, the prompt with its wait, or the fault. Also the step
+// list with progress, the devices' status and the live plots. It shows what
+// the run engine reports (through RunController), worded by OperatorText.
 
 #include "imualign/station/station_session.h"
 #include "imualign/ui/run_controller.h"
 
 #include <QWidget>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -26,8 +32,10 @@ class QVBoxLayout;
 
 namespace imualign::ui {
 
+class InstructionBand;
 class LivePlotPanel;
 class DevicePanel;
+class SerialFields;
 class OutboxMonitor;
 class StepList;
 
@@ -44,6 +52,9 @@ struct OperatorViewOptions {
     QString source_revision;
     int backlog_poll_ms = 3000;                    // the outbox backlog's polling period
     double backlog_warn_age_s = 3600;              // the backlog shows as a warning past this age
+    // The clock of the waits the view shows (the prompt's wait, the time
+    // left), in ms; empty: a monotonic clock. Tests set their own.
+    std::function<qint64()> clock_ms;
 };
 
 class OperatorView : public QWidget {
@@ -63,6 +74,13 @@ public:
     QString setStationPath(const QString &path);
     QString profile() const { return options_.profile; }
     QString stationPath() const { return options_.station_path; }
+    // The engineer role (MainWindow's session): Simulate is offered on a real
+    // station file only to an engineer; on the built-in station to everyone.
+    void setEngineer(bool engineer);
+    bool simulateAllowed() const;
+
+    enum class Batch { Load, Running, Result };
+    Batch batch() const { return batch_; }
 
 signals:
     void runFinished(const imualign::ui::RunOutcome &outcome);
@@ -72,23 +90,31 @@ signals:
 private:
     void buildUi();
     QLayout *buildHeader();
-    void buildBanners(QVBoxLayout *root);
     QFrame *buildUnitsPanel(int n_slots);
     QFrame *buildStepsPanel();
     void buildLiveAndResults(QVBoxLayout *root);
     void loadStation();
     void updateSubtitle();
+    void updateSimulate();
     void resetSteps();
     // Checks slot k's serial; shows the reason inline. true when usable (or empty).
     bool checkSlot(int k);
     void onReturn(int k);
+    void onEdited(int k);
+    // The next batch: every slot but `keep` emptied (-1: all, the tiles go too;
+    // else the tiles grey, they are the last batch's), banners cleared.
+    void nextBatch(int keep);
     void onStart();
     void onEvent(const EngineEvent &event);
+    void onStateEvent(const EngineEvent &event);
+    void onPrompt(const EngineEvent &event);
     void onFinished(const RunOutcome &outcome);
-    void showFault(const QString &headline, const QString &text);
     void showTiles(const RunOutcome &outcome);
     void refreshDevices();
-    void setRunning(bool running);
+    void setBatch(Batch batch);
+    void updateBand();
+    QString loadInstruction() const;
+    qint64 nowMs() const;
 
     OperatorViewOptions options_;
     std::optional<station::StationFile> station_;
@@ -96,21 +122,15 @@ private:
     QString load_error_;
     RunController controller_;
     bool simulated_run_ = false;
+    bool engineer_ = false;
+    Batch batch_ = Batch::Load;
 
     QLabel *subtitle_ = nullptr;
     QCheckBox *simulate_ = nullptr;
-    QFrame *prompt_banner_ = nullptr;
-    QLabel *prompt_text_ = nullptr;
-    QLabel *prompt_note_ = nullptr;
-    QLabel *prompt_picture_ = nullptr;
-    QPushButton *prompt_continue_ = nullptr;
-    QPushButton *prompt_abort_ = nullptr;
-    QFrame *fault_banner_ = nullptr;
-    QLabel *fault_headline_ = nullptr;
-    QLabel *fault_text_ = nullptr;
-    std::vector<QLineEdit *> serials_;
-    std::vector<QLabel *> serial_errors_;
+    InstructionBand *band_ = nullptr;
+    SerialFields *serials_ = nullptr;
     QPushButton *start_ = nullptr;
+    QPushButton *next_batch_ = nullptr;
     QPushButton *abort_ = nullptr;
     StepList *steps_ = nullptr;
     QProgressBar *progress_ = nullptr;
@@ -125,8 +145,18 @@ private:
     QLabel *summary_ = nullptr;
     QHBoxLayout *tiles_ = nullptr;
     QTimer *device_timer_ = nullptr;
+    QTimer *band_timer_ = nullptr;
 
     int run_units_ = 0;
+    QStringList run_serials_;
+    RunState state_now_ = RunState::Idle;
+    qint64 prompt_since_ms_ = -1;   // the prompt the engine waits on, since (view clock)
+    double time_left_s_ = -1;       // the engine's estimate at the last window start
+    qint64 time_left_at_ms_ = -1;
+    QString result_instruction_;
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
 };
 
 }  // namespace imualign::ui

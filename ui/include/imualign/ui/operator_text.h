@@ -1,0 +1,42 @@
+#pragma once
+// What the operator reads about a run, worded here (translatable, tr()) from
+// the engine's codes and numbers: the run's FailureCodes, each unit's typed
+// LimitChecks, its fit's condition number, the run state. Nothing here parses
+// an English sentence; the few texts the engine gives only as text (a unit's
+// failure during the run, an incomplete run) are shown as they come.
+// Slots are 1-based here, as everywhere a person reads them.
+
+#include "imualign/core/run_engine.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+
+#include <vector>
+
+namespace imualign::ui {
+
+class OperatorText {
+    Q_DECLARE_TR_FUNCTIONS(OperatorText)
+public:
+    // The run's headline, one wording for header and state: "Run passed",
+    // "Run failed", "Run aborted by the operator", "Run stopped: emergency stop".
+    static QString runHeadline(const RunReport &report, bool opened);
+    // The fault banner's headline for a run that stopped ("EMERGENCY STOP" ...).
+    static QString faultHeadline(const std::vector<FailureCode> &codes);
+    // What a run-level code means and what to do.
+    static QString failureCodeText(FailureCode code);
+    // One failed check in plain words ("Misalignment φxy −3.69° is beyond ±2°").
+    static QString checkText(const LimitCheck &check);
+    // Every reason a unit failed or was not judged, most important first:
+    // unit is the engine's analysis (null when the run ended before it), data
+    // the unit's run data (null when the station did not open).
+    static QStringList unitReasons(const UnitAnalysis *unit, const UnitRunData *data, const RunReport &report, bool opened);
+    // "Put IMU0023 in the reject bin" (one or more serials).
+    static QString rejectInstruction(const QStringList &serials);
+    // The engine's state as the operator reads it ("Table turning", "Waiting for the operator").
+    static QString stateText(RunState state);
+    // 0:27, 1:05 (minutes:seconds) of a duration in seconds.
+    static QString minutesSeconds(double seconds);
+};
+
+}  // namespace imualign::ui

@@ -1,0 +1,171 @@
+#include "imualign/ui/operator_text.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace imualign::ui {
+namespace {
+
+bool hasCode(const std::vector<FailureCode> &codes, FailureCode c) { return std::find(codes.begin(), codes.end(), c) != codes.end(); }
+
+// The code that says most about why a run stopped: a safety stop before a
+// comms fault before the operator's abort before the rest.
+std::optional<FailureCode> leadingCode(const std::vector<FailureCode> &codes)
+{
+    for (FailureCode c : {FailureCode::Estop, FailureCode::Interlock, FailureCode::Watchdog, FailureCode::TableFault, FailureCode::TableComms,
+                          FailureCode::SettleTimeout, FailureCode::UnitPort, FailureCode::OperatorAbort, FailureCode::Database,
+                          FailureCode::Config, FailureCode::Internal, FailureCode::UnitFailed})
+        if (hasCode(codes, c))
+            return c;
+    return std::nullopt;
+}
+
+QString number(double v, int decimals) { return QString::number(v, 'f', decimals).replace(QLatin1Char('-'), QChar(0x2212)); }
+
+// Decimals that show a value next to its limit without noise.
+int decimalsFor(double limit) { return limit >= 100 ? 0 : limit >= 1 ? 2 : 3; }
+
+}  // namespace
+
+QString OperatorText::minutesSeconds(double seconds)
+{
+    const long s = std::max(0L, std::lround(seconds));
+    return QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
+QString OperatorText::runHeadline(const RunReport &r, bool opened)
+{
+    if (!opened)
+        return tr("Run not started: the station could not start");
+    if (r.status == RunStatus::Passed)
+        return tr("Run passed");
+    if (r.status == RunStatus::Failed)
+        return tr("Run failed");
+    switch (leadingCode(r.failure_codes).value_or(FailureCode::Internal)) {
+    case FailureCode::OperatorAbort: return tr("Run aborted by the operator");
+    case FailureCode::Estop: return tr("Run stopped: emergency stop");
+    case FailureCode::Interlock: return tr("Run stopped: the door was opened");
+    case FailureCode::TableComms: return tr("Run stopped: the rate table stopped answering");
+    case FailureCode::Database: return tr("Run stopped: the results could not be stored");
+    default: return tr("Run stopped by a station fault");
+    }
+}
+
+QString OperatorText::faultHeadline(const std::vector<FailureCode> &codes)
+{
+    switch (leadingCode(codes).value_or(FailureCode::Internal)) {
+    case FailureCode::Estop: return tr("EMERGENCY STOP");
+    case FailureCode::Interlock: return tr("DOOR OPEN");
+    case FailureCode::OperatorAbort: return tr("RUN ABORTED");
+    case FailureCode::UnitFailed: return tr("EVERY UNIT FAILED");
+    default: return tr("STATION FAULT");
+    }
+}
+
+QString OperatorText::failureCodeText(FailureCode code)
+{
+    switch (code) {
+    case FailureCode::Config: return tr("The run's setup does not fit this station: call the engineer.");
+    case FailureCode::TableComms: return tr("The rate table does not answer: call the engineer.");
+    case FailureCode::TableFault: return tr("The rate table reported a drive fault: call the engineer.");
+    case FailureCode::Estop: return tr("The emergency stop was pressed. Release it when it is safe.");
+    case FailureCode::Interlock: return tr("The door was opened. Close it before the next run.");
+    case FailureCode::Watchdog: return tr("The table's watchdog stopped it: call the engineer.");
+    case FailureCode::SettleTimeout: return tr("The table did not settle: call the engineer.");
+    case FailureCode::UnitPort: return tr("A unit's cable or port failed: check the cables.");
+    case FailureCode::OperatorAbort: return tr("Aborted by the operator.");
+    case FailureCode::UnitFailed: return tr("Every unit on the fixture failed during the run.");
+    case FailureCode::Database: return tr("The results could not be stored: call the engineer.");
+    case FailureCode::Internal: return tr("An internal error stopped the run: call the engineer.");
+    }
+    return tr("The run stopped: call the engineer.");
+}
+
+QString OperatorText::checkText(const LimitCheck &c)
+{
+    const QString id = QString::fromStdString(c.id);
+    const int d = decimalsFor(c.limit);
+    if (id == QLatin1String("dropped_fraction"))
+        return tr("Too many frames lost: %1 % (at most %2 %). Check the unit's cable.").arg(number(100 * c.value, 2), number(100 * c.limit, 2));
+    if (id == QLatin1String("saturated_samples"))
+        return tr("The gyro saturated (%1 samples beyond its range).").arg(std::llround(c.value));
+    if (id.startsWith(QLatin1String("misalignment_")) && id.endsWith(QLatin1String("_deg")) && id.size() == int(sizeof("misalignment_xy_deg")) - 1)
+        return tr("Misalignment φ%1 %2° is beyond ±%3°.").arg(id.mid(13, 2), number(c.value, std::max(d, 3)), number(c.limit, d));
+    if (id.startsWith(QLatin1String("scale_error_")) && id.endsWith(QLatin1String("_ppm")))
+        return tr("Scale error of gyro %1: %2 ppm is beyond ±%3 ppm.").arg(id.mid(12, 1), number(c.value, 0), number(c.limit, 0));
+    if (id == QLatin1String("misalignment_uncertainty_deg"))
+        return tr("The measurement is too uncertain (±%1°, at most %2°): keep the station still and test again.").arg(number(c.value, 4), number(c.limit, 4));
+    if (id == QLatin1String("residual_misalignment_deg"))
+        return tr("Verification: %1° left after correction, more than %2°.").arg(number(c.value, 4), number(c.limit, 4));
+    if (id == QLatin1String("residual_scale_error_ppm"))
+        return tr("Verification: scale error %1 ppm left after correction, beyond ±%2 ppm.").arg(number(c.value, 0), number(c.limit, 0));
+    return tr("Check %1: %2 %3 is beyond %4 %3.").arg(id, number(c.value, 4), QString::fromStdString(c.unit), number(c.limit, 4));
+}
+
+QStringList OperatorText::unitReasons(const UnitAnalysis *a, const UnitRunData *data, const RunReport &r, bool opened)
+{
+    QStringList out;
+    if (!a) {
+        if (!opened)
+            out << tr("Not tested: the station could not start.");
+        else if (data && !data->failure.empty())
+            out << tr("Failed during the run: %1").arg(QString::fromStdString(data->failure));
+        else if (const auto code = leadingCode(r.failure_codes); code && *code != FailureCode::UnitFailed)
+            out << tr("Not judged: the run ended first. %1").arg(failureCodeText(*code));
+        else
+            out << tr("Not judged: the run ended before the results.");
+        return out;
+    }
+    if (a->pass)
+        return {tr("All limits met")};
+    for (const std::string &p : a->run_problems)
+        out << tr("Failed during the run: %1").arg(QString::fromStdString(p));
+    for (const LimitCheck &c : a->checks)
+        if (!c.passed)
+            out << checkText(c);
+    if (a->fit_condition > 0)
+        out << tr("The unit did not turn as the steps expect (M ill-conditioned, condition %1): check that the fixture was remounted "
+                  "at every prompt, then test again.")
+                   .arg(std::isfinite(a->fit_condition) ? QString::number(a->fit_condition, 'f', 0) : tr("infinite"));
+    else if (!a->fit_problem.empty())
+        out << tr("No alignment matrix could be computed: call the engineer.");
+    if (!a->incomplete.empty())
+        out << tr("Not every step was measured: test again.");
+    if (out.isEmpty())  // a verdict whose reason this view has no words for yet: the engine's own
+        for (const std::string &s : a->reasons)
+            out << QString::fromStdString(s);
+    return out;
+}
+
+QString OperatorText::rejectInstruction(const QStringList &serials)
+{
+    if (serials.size() == 1)
+        return tr("Put %1 in the reject bin").arg(serials.front());
+    return tr("Put %1 and %2 in the reject bin").arg(QStringList(serials.mid(0, serials.size() - 1)).join(QStringLiteral(", ")), serials.back());
+}
+
+QString OperatorText::stateText(RunState s)
+{
+    switch (s) {
+    case RunState::Idle: return tr("Ready");
+    case RunState::Connect: return tr("Connecting");
+    case RunState::Preflight: return tr("Checking the table and units");
+    case RunState::StaticCapture:
+    case RunState::SizeAveraging: return tr("Measuring at rest");
+    case RunState::Orient: return tr("Table to rest, mount prompt");
+    case RunState::Accelerate:
+    case RunState::Settle:
+    case RunState::Average: return tr("Table turning");
+    case RunState::ComputeM:
+    case RunState::Verify:
+    case RunState::Judge: return tr("Computing the results");
+    case RunState::Store: return tr("Storing the results");
+    case RunState::SafeStop: return tr("Stopping the table");
+    case RunState::Done: return tr("Done");
+    case RunState::Aborted: return tr("Stopped");
+    case RunState::Faulted: return tr("Stopped by a fault");
+    }
+    return {};
+}
+
+}  // namespace imualign::ui
