@@ -1,26 +1,66 @@
-// Renders the operator view (offscreen QWidget::grab) before, during and
-// after a simulated run of the short profile into PNGs, and a run ended by
-// the simulated e-stop:
+// Renders the operator view (offscreen QWidget::grab) through two batches,
+// as an operator runs them, into PNGs:
 //   render_operator_screenshots OUT_DIR
-// One unit is simulated out of spec (--imu-misalign) so the result shows
-// both verdicts. Used by scripts/screenshots for docs/screenshots/.
+// operator-ready (batch 1 scanned, START focused), operator-running (hands
+// off, time left), operator-result (one unit simulated out of spec with
+// --imu-misalign: the reject instruction), operator-reasons (that unit's
+// reasons, one click away), operator-next-batch (batch 2 scanned over the
+// result: the old tiles greyed), operator-unloaded (after "Unload - scan next
+// batch"), and operator-estop: a run that ends early (one unit stops
+// streaming, then the simulated e-stop), each unit with its own reason.
+// Used by scripts/screenshots for docs/screenshots/.
 #include "imualign/ui/operator_view.h"
+#include "imualign/ui/result_tile.h"
 
 #include "render_support.h"
 
 #include <QApplication>
-#include <QDeadlineTimer>
 #include <QDir>
-#include <QFrame>
+#include <QKeyEvent>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QTemporaryDir>
 
 #include <cstdio>
-#include <functional>
 
 using imualign::test::waitFor;
+
+namespace {
+
+// As a barcode scanner types: key events into the focused field, then Enter.
+void scan(QLineEdit *e, const QString &serial)
+{
+    e->setFocus();
+    QCoreApplication::processEvents();
+    for (QChar c : serial) {
+        QKeyEvent press(QEvent::KeyPress, 0, Qt::NoModifier, QString(c));
+        QCoreApplication::sendEvent(e, &press);
+    }
+    QKeyEvent enter(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);
+    QCoreApplication::sendEvent(e, &enter);
+    QCoreApplication::processEvents();
+}
+
+QLineEdit *field(imualign::ui::OperatorView &v, int k) { return v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k)); }
+
+bool runToEnd(imualign::ui::OperatorView &v, const char *what)
+{
+    bool finished = false;
+    auto c = QObject::connect(&v, &imualign::ui::OperatorView::runFinished, [&] { finished = true; });
+    QKeyEvent enter(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);  // Enter on the focused START
+    QCoreApplication::sendEvent(v.findChild<QPushButton *>(QStringLiteral("start")), &enter);
+    const bool ok = waitFor([&] { return finished; }, 240000);
+    QObject::disconnect(c);
+    if (!ok)
+        std::fprintf(stderr, "the %s run did not finish\n", what);
+    waitFor([] { return false; }, 200);  // the result laid out and painted
+    return ok;
+}
+
+}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -45,49 +85,64 @@ int main(int argc, char **argv)
     v.show();
     const QStringList serials{"IMU-24-0117", "IMU-24-0118", "IMU-24-0119", "IMU-24-0120"};
     for (int k = 0; k < 4; ++k)
-        v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k))->setText(serials[k]);
-    QCoreApplication::processEvents();
+        scan(field(v, k), serials[k]);
     v.grab().save(out.filePath(QStringLiteral("operator-ready.png")));
 
     bool finished = false;
     QObject::connect(&v, &imualign::ui::OperatorView::runFinished, [&] { finished = true; });
-    v.findChild<QPushButton *>(QStringLiteral("start"))->click();
     auto *steps = v.findChild<QListWidget *>(QStringLiteral("steps"));
-    auto *prompt = v.findChild<QFrame *>(QStringLiteral("promptBanner"));
-    // During: a mount prompt after the first axis (the banner is up), else mid-run.
     const auto doneSteps = [&] {
         int n = 0;
         for (int i = 0; i < steps->count(); ++i)
             n += steps->item(i)->data(Qt::UserRole).toInt() == 2;
         return n;
     };
-    if (!waitFor([&] { return finished || (doneSteps() >= 5 && prompt->isVisible()); }, 120000))
-        waitFor([&] { return finished || doneSteps() >= 7; }, 60000);
+    QKeyEvent enter(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);
+    QCoreApplication::sendEvent(v.findChild<QPushButton *>(QStringLiteral("start")), &enter);
+    waitFor([&] { return finished || doneSteps() >= 7; }, 120000);
     v.grab().save(out.filePath(QStringLiteral("operator-running.png")));
     if (!waitFor([&] { return finished; }, 240000)) {
         std::fprintf(stderr, "the run did not finish\n");
         return 1;
     }
-    QCoreApplication::processEvents();
+    waitFor([] { return false; }, 200);
     v.grab().save(out.filePath(QStringLiteral("operator-result.png")));
 
-    // A run the simulated controller's e-stop ends (8 s into the run).
+    // The failed unit's reasons, one click away.
+    for (imualign::ui::ResultTile *t : v.findChildren<imualign::ui::ResultTile *>())
+        if (auto *more = t->findChild<QPushButton *>(QStringLiteral("tileMore"))) {
+            more->click();
+            QMessageBox *box = nullptr;
+            waitFor([&] { return (box = t->findChild<QMessageBox *>(QStringLiteral("tileReasons"))) && box->isVisible(); }, 5000);
+            if (box) {
+                box->grab().save(out.filePath(QStringLiteral("operator-reasons.png")));
+                box->close();
+            }
+            break;
+        }
+
+    // Batch 2 scanned over batch 1's result: slot 1 has the focus, the scan replaces it.
+    for (QChar c : QStringLiteral("IMU-24-0121")) {
+        QKeyEvent press(QEvent::KeyPress, 0, Qt::NoModifier, QString(c));
+        QCoreApplication::sendEvent(field(v, 0), &press);
+    }
+    QCoreApplication::processEvents();
+    v.grab().save(out.filePath(QStringLiteral("operator-next-batch.png")));
+
+    // A run that ends early: unit 1 stops streaming, then the simulated e-stop (8 s after the first motion).
     imualign::ui::OperatorViewOptions o2 = o;
-    o2.sim_args = {QStringLiteral("--imu-rate-hz=820"), QStringLiteral("--estop-after-s=8")};
+    o2.sim_args = {QStringLiteral("--imu-rate-hz=820"), QStringLiteral("--imu-stop=0:1"), QStringLiteral("--estop-after-s=8")};
     imualign::ui::OperatorView v2(o2);
     v2.resize(1440, 900);
     v2.show();
     for (int k = 0; k < 4; ++k)
-        v2.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k))->setText(QStringLiteral("IMU-24-%1").arg(121 + k, 4, 10, QLatin1Char('0')));
-    bool finished2 = false;
-    QObject::connect(&v2, &imualign::ui::OperatorView::runFinished, [&] { finished2 = true; });
-    v2.findChild<QPushButton *>(QStringLiteral("start"))->click();
-    if (!waitFor([&] { return finished2; }, 120000)) {
-        std::fprintf(stderr, "the e-stop run did not finish\n");
+        scan(field(v2, k), QStringLiteral("IMU-24-%1").arg(121 + k, 4, 10, QLatin1Char('0')));
+    if (!runToEnd(v2, "e-stop"))
         return 1;
-    }
-    QCoreApplication::processEvents();
     v2.grab().save(out.filePath(QStringLiteral("operator-estop.png")));
-    std::printf("wrote %s/operator-{ready,running,result,estop}.png\n", qPrintable(out.path()));
+    v2.findChild<QPushButton *>(QStringLiteral("nextBatch"))->click();
+    QCoreApplication::processEvents();
+    v2.grab().save(out.filePath(QStringLiteral("operator-unloaded.png")));
+    std::printf("wrote %s/operator-{ready,running,result,reasons,next-batch,estop,unloaded}.png\n", qPrintable(out.path()));
     return 0;
 }
