@@ -124,7 +124,7 @@ void DevicePanel::finishRun(bool opened, bool table_stopped, bool table_lost, co
         if (int(k) >= run_units_)
             t.clear();
         else if (t.contains(QLatin1String("streaming")))
-            t = tr("<span style='color:#9fb3c8'>●</span> Slot %1: port closed after the run, %2").arg(k + 1).arg(t.section(QLatin1String(", "), -1));
+            t = tr("<span style='color:#9fb3c8'>●</span> Slot %1: closed after the run, %2").arg(k + 1).arg(t.section(QLatin1String(", "), -1));
         unit_status_[k]->setText(t.isEmpty() ? tr("<span style='color:#9fb3c8'>●</span> Slot %1: idle").arg(k + 1) : t);
     }
     if (!opened)

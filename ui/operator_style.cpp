@@ -58,14 +58,14 @@ QFrame#tileFail { background: #c62828; border-radius: 12px; }
 QFrame#tileNone { background: #7b8794; border-radius: 12px; }
 QFrame#tilePass QLabel, QFrame#tileFail QLabel, QFrame#tileNone QLabel { color: white; }
 QLabel#tileSerial { font-size: 16pt; font-weight: 700; }
-QLabel#tileVerdict { font-size: 46pt; font-weight: 900; }
-QLabel#tileReason { font-size: 13pt; }
+QLabel#tileVerdict { font-size: 40pt; font-weight: 900; }
+QLabel#tileReason { font-size: 12pt; }
 QLabel#tileInstruction { font-size: 14pt; font-weight: 800; }
 QLabel#tileTime { font-size: 11pt; }
 QPushButton#tileMore { font-size: 12pt; font-weight: 700; min-height: 40px; padding: 0 14px; border-radius: 6px; background: white; color: #7f1d1d; }
 QFrame#tilePass[stale="true"], QFrame#tileFail[stale="true"], QFrame#tileNone[stale="true"] { background: #c3cbd4; }
 QFrame[stale="true"] QLabel { color: #52606d; }
-QLabel#tileAngles { font-size: 12pt; font-family: "DejaVu Sans Mono", monospace; }
+QLabel#tileAngles { font-size: 11pt; font-family: "DejaVu Sans Mono", monospace; }
 )";
     return QString::fromUtf8(kStyle);
 }

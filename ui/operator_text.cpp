@@ -137,11 +137,14 @@ QStringList OperatorText::unitReasons(const UnitAnalysis *a, const UnitRunData *
     return out;
 }
 
-QString OperatorText::rejectInstruction(const QStringList &serials)
+QString OperatorText::rejectInstruction(const QStringList &serials, const QList<int> &slot_list)
 {
     if (serials.size() == 1)
         return tr("Put %1 in the reject bin").arg(serials.front());
-    return tr("Put %1 and %2 in the reject bin").arg(QStringList(serials.mid(0, serials.size() - 1)).join(QStringLiteral(", ")), serials.back());
+    QStringList numbers;
+    for (int k : slot_list)
+        numbers << QString::number(k + 1);
+    return tr("Put the %1 FAIL units in the reject bin (slots %2)").arg(serials.size()).arg(numbers.join(QStringLiteral(", ")));
 }
 
 QString OperatorText::stateText(RunState s)

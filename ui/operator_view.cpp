@@ -168,14 +168,23 @@ void OperatorView::buildUi()
     root->addWidget(band_);
 
     // ---- units | steps | devices ----
-    auto *middle = new QHBoxLayout;
+    auto *row = new QWidget(this);
+    auto *middle = new QHBoxLayout(row);
+    middle->setContentsMargins(0, 0, 0, 0);
     middle->setSpacing(12);
     const int n_slots = station_ ? int(station_->config.fixture_slots.size()) : 0;
-    middle->addWidget(buildUnitsPanel(n_slots), 4);
-    middle->addWidget(buildStepsPanel(), 5);
     devices_ = new DevicePanel(n_slots, options_.backlog_warn_age_s, this);
-    middle->addWidget(devices_, 4);
-    root->addLayout(middle, 0);  // its natural height while the live plots show; all the room otherwise
+    // Widths by the stretch factors alone: no panel widens when its texts change.
+    QFrame *units = buildUnitsPanel(n_slots);
+    for (auto [panel, stretch] : {std::pair<QWidget *, int>{units, 4}, {buildStepsPanel(), 5}, {devices_, 4}}) {
+        panel->setSizePolicy(QSizePolicy::Ignored, panel->sizePolicy().verticalPolicy());
+        middle->addWidget(panel, stretch);
+    }
+    // The row never gives way to the results or the plots below it (an
+    // explicit minimum: the layout's height-for-width would squeeze it).
+    units->ensurePolished();
+    row->setMinimumHeight(units->sizeHint().height());
+    root->addWidget(row, 0);  // its natural height while the live plots show; all the room otherwise
     buildLiveAndResults(root);
 
     resetSteps();
@@ -218,7 +227,7 @@ QFrame *OperatorView::buildUnitsPanel(int n_slots)
     start_ = new QPushButton(tr("START"), units);
     start_->setObjectName(QStringLiteral("start"));
     start_->installEventFilter(this);  // Enter starts, as Space does
-    next_batch_ = new QPushButton(tr("Unload – scan next batch"), units);
+    next_batch_ = new QPushButton(tr("Unload –\nscan next batch"), units);
     next_batch_->setObjectName(QStringLiteral("nextBatch"));
     abort_ = new QPushButton(tr("ABORT"), units);
     abort_->setObjectName(QStringLiteral("abort"));
@@ -353,7 +362,7 @@ void OperatorView::nextBatch(int keep)
     } else {
         for (ResultTile *t : results_->findChildren<ResultTile *>())
             t->setStale(true);
-        summary_->setText(tr("Previous batch (%1): its results are no longer the units on the fixture").arg(run_serials_.join(QStringLiteral(", "))));
+        summary_->setText(tr("Previous batch: no longer on the fixture"));
     }
     setBatch(Batch::Load);
     if (keep < 0)
@@ -437,6 +446,7 @@ void OperatorView::setBatch(Batch batch)
     start_->setVisible(batch != Batch::Result);
     start_->setEnabled(batch == Batch::Load && ready);
     next_batch_->setVisible(batch == Batch::Result);
+    abort_->setVisible(batch != Batch::Result);  // the whole row is the next batch's
     abort_->setEnabled(running);
     updateSimulate();
     if (running) {
@@ -458,10 +468,11 @@ QString OperatorView::loadInstruction() const
         filled += !s.isEmpty();
     const int n = serials_->count();
     if (filled == 0)
-        return tr("Scan %1 serials, then START").arg(n);
+        return n == 1 ? tr("Scan the serial, then START") : tr("Scan %1 serials, then START").arg(n);
     if (filled < n)
-        return tr("Scan the next serial (slot %1), or START to test %2 units").arg(filled + 1).arg(filled);
-    return tr("Press START (or Enter) to test %1 units").arg(filled);
+        return filled == 1 ? tr("Scan the next serial (slot %1), or START to test 1 unit").arg(filled + 1)
+                           : tr("Scan the next serial (slot %1), or START to test %2 units").arg(filled + 1).arg(filled);
+    return filled == 1 ? tr("Press START (or Enter) to test the unit") : tr("Press START (or Enter) to test %1 units").arg(filled);
 }
 
 // The band's instruction for the batch's phase; while running, the hands-off
@@ -606,6 +617,7 @@ void OperatorView::showTiles(const RunOutcome &o)
     const QString finished = QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss"));
     int passed = 0;
     QStringList rejects, retests;
+    QList<int> reject_slots;
     for (qsizetype k = 0; k < o.serials.size(); ++k) {
         const UnitAnalysis *a = nullptr;
         for (const UnitAnalysis &u : r.units)
@@ -615,8 +627,10 @@ void OperatorView::showTiles(const RunOutcome &o)
         passed += a && a->pass;
         if (!a)
             retests << o.serials[k];
-        else if (!a->pass)
+        else if (!a->pass) {
             rejects << o.serials[k];
+            reject_slots << int(k);
+        }
         tiles_->addWidget(new ResultTile(int(k), o.serials[k], a, OperatorText::unitReasons(a, d, r, o.opened), tr("Finished %1").arg(finished), results_), 1);
     }
     const QString headline = OperatorText::runHeadline(r, o.opened);
@@ -626,10 +640,13 @@ void OperatorView::showTiles(const RunOutcome &o)
                                                              : tr("not recorded")));
     QStringList todo;
     if (!rejects.isEmpty())
-        todo << OperatorText::rejectInstruction(rejects);
-    if (!retests.isEmpty())
-        todo << tr("Test %1 again").arg(retests.join(QStringLiteral(", ")));
-    result_instruction_ = todo.isEmpty() ? tr("All %1 passed – unload the fixture").arg(passed) : todo.join(QStringLiteral(" · "));
+        todo << OperatorText::rejectInstruction(rejects, reject_slots);
+    if (retests.size() == 1)
+        todo << tr("Test %1 again").arg(retests.front());
+    else if (!retests.isEmpty())
+        todo << tr("Test the %1 units again").arg(retests.size());
+    result_instruction_ = !todo.isEmpty() ? todo.join(QStringLiteral(" · ")) : passed == 1 ? tr("Passed – unload the fixture")
+                                                                                          : tr("All %1 passed – unload the fixture").arg(passed);
     live_frame_->hide();  // the tiles take its place; the next start shows it again
     results_->show();
 }

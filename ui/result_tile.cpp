@@ -1,7 +1,5 @@
 #include "imualign/ui/result_tile.h"
 
-#include "imualign/ui/operator_text.h"
-
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
@@ -37,6 +35,8 @@ ResultTile::ResultTile(int slot, const QString &serial, const UnitAnalysis *a, c
     setProperty("slot", slot);
     setProperty("verdict", !a ? QStringLiteral("none") : a->pass ? QStringLiteral("pass") : QStringLiteral("fail"));
     setProperty("stale", false);
+    // Never taller than the room the view gives it: the window keeps its size.
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
     auto *l = new QVBoxLayout(this);
     l->setContentsMargins(16, 10, 16, 12);
     l->setSpacing(2);
@@ -51,7 +51,7 @@ ResultTile::ResultTile(int slot, const QString &serial, const UnitAnalysis *a, c
     l->addWidget(title_);
     l->addWidget(verdict);
     if (!a || !a->pass) {
-        auto *todo = new QLabel(!a ? tr("Test %1 again").arg(serial) : OperatorText::rejectInstruction({serial}), this);
+        auto *todo = new QLabel(!a ? tr("→ Test again") : tr("→ Reject bin"), this);
         todo->setObjectName(QStringLiteral("tileInstruction"));
         todo->setWordWrap(true);
         l->addWidget(todo);

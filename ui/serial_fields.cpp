@@ -34,8 +34,10 @@ SerialFields::SerialFields(int n_slots, QWidget *parent) : QWidget(parent)
         auto *edit = new QLineEdit(this);
         edit->setObjectName(QStringLiteral("serial%1").arg(k));
         edit->setPlaceholderText(tr("scan serial number"));
-        edit->setMinimumWidth(260);
+        edit->setMinimumWidth(240);
         edit->installEventFilter(this);
+        edit->ensurePolished();
+        edit->setMinimumHeight(edit->sizeHint().height());  // never squashed by the results below
         auto *whole = new QLabel(this);
         whole->setObjectName(QStringLiteral("serialWhole%1").arg(k));
         whole->setProperty("role", QStringLiteral("serialWhole"));

@@ -44,6 +44,15 @@ void scan(QLineEdit *e, const QString &serial)
     QCoreApplication::processEvents();
 }
 
+// Saves the view; says so when the view outgrew the size it was given (a layout jump).
+void save(imualign::ui::OperatorView &v, const QDir &out, const char *name)
+{
+    const QPixmap shot = v.grab();
+    if (shot.size() != QSize(1440, 900))
+        std::fprintf(stderr, "%s: the view is %dx%d, not 1440x900\n", name, shot.width(), shot.height());
+    shot.save(out.filePath(QString::fromLatin1(name)));
+}
+
 QLineEdit *field(imualign::ui::OperatorView &v, int k) { return v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k)); }
 
 bool runToEnd(imualign::ui::OperatorView &v, const char *what)
@@ -86,7 +95,7 @@ int main(int argc, char **argv)
     const QStringList serials{"IMU-24-0117", "IMU-24-0118", "IMU-24-0119", "IMU-24-0120"};
     for (int k = 0; k < 4; ++k)
         scan(field(v, k), serials[k]);
-    v.grab().save(out.filePath(QStringLiteral("operator-ready.png")));
+    save(v, out, "operator-ready.png");
 
     bool finished = false;
     QObject::connect(&v, &imualign::ui::OperatorView::runFinished, [&] { finished = true; });
@@ -100,13 +109,13 @@ int main(int argc, char **argv)
     QKeyEvent enter(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);
     QCoreApplication::sendEvent(v.findChild<QPushButton *>(QStringLiteral("start")), &enter);
     waitFor([&] { return finished || doneSteps() >= 7; }, 120000);
-    v.grab().save(out.filePath(QStringLiteral("operator-running.png")));
+    save(v, out, "operator-running.png");
     if (!waitFor([&] { return finished; }, 240000)) {
         std::fprintf(stderr, "the run did not finish\n");
         return 1;
     }
     waitFor([] { return false; }, 200);
-    v.grab().save(out.filePath(QStringLiteral("operator-result.png")));
+    save(v, out, "operator-result.png");
 
     // The failed unit's reasons, one click away.
     for (imualign::ui::ResultTile *t : v.findChildren<imualign::ui::ResultTile *>())
@@ -127,7 +136,7 @@ int main(int argc, char **argv)
         QCoreApplication::sendEvent(field(v, 0), &press);
     }
     QCoreApplication::processEvents();
-    v.grab().save(out.filePath(QStringLiteral("operator-next-batch.png")));
+    save(v, out, "operator-next-batch.png");
 
     // A run that ends early: unit 1 stops streaming, then the simulated e-stop (8 s after the first motion).
     imualign::ui::OperatorViewOptions o2 = o;
@@ -139,10 +148,10 @@ int main(int argc, char **argv)
         scan(field(v2, k), QStringLiteral("IMU-24-%1").arg(121 + k, 4, 10, QLatin1Char('0')));
     if (!runToEnd(v2, "e-stop"))
         return 1;
-    v2.grab().save(out.filePath(QStringLiteral("operator-estop.png")));
+    save(v2, out, "operator-estop.png");
     v2.findChild<QPushButton *>(QStringLiteral("nextBatch"))->click();
     QCoreApplication::processEvents();
-    v2.grab().save(out.filePath(QStringLiteral("operator-unloaded.png")));
+    save(v2, out, "operator-unloaded.png");
     std::printf("wrote %s/operator-{ready,running,result,reasons,next-batch,estop,unloaded}.png\n", qPrintable(out.path()));
     return 0;
 }

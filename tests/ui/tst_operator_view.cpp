@@ -355,6 +355,9 @@ private slots:
             scan(v, k, first[k]);
         QTRY_VERIFY(start->hasFocus());
         QVERIFY(band->text().contains(QStringLiteral("Press START")));
+        auto *band_frame = v.findChild<QWidget *>(QStringLiteral("instructionBand"));
+        const QRect band_at = band_frame->geometry();
+        const QRect units_at = v.findChild<QLineEdit *>(QStringLiteral("serial3"))->geometry();
         QTest::keyClick(start, Qt::Key_Return);
         QVERIFY(v.running());
         QCOMPARE(v.batch(), OperatorView::Batch::Running);
@@ -381,6 +384,13 @@ private slots:
         QVERIFY2(summary.startsWith(state->text()), qPrintable(state->text() + QStringLiteral(" / ") + summary));
         QVERIFY2(summary.contains(QStringLiteral("finished ")), qPrintable(summary));
         QVERIFY(!start->isVisible() && next->isVisible());  // nothing to start with the last batch's serials
+        QVERIFY2(band->text().contains(QStringLiteral("again")), qPrintable(band->text()));  // not judged: a retest
+        // Nothing moved: the band and the fields where they were, the window its size.
+        QCoreApplication::sendPostedEvents();  // the pending relayout done (no wait)
+        QCoreApplication::processEvents();
+        QCOMPARE(band_frame->geometry(), band_at);
+        QCOMPARE(v.findChild<QLineEdit *>(QStringLiteral("serial3"))->geometry(), units_at);
+        QCOMPARE(v.size(), QSize(1280, 800));
         QTRY_VERIFY(s0->hasFocus());
         QTRY_COMPARE(s0->selectedText(), first[0]);
 
@@ -663,6 +673,8 @@ private slots:
         QVERIFY(banner->isVisible());
         QVERIFY(go_on->isEnabled());
         QCOMPARE(state->property("state").toString(), QStringLiteral("orient"));  // the engine waits for the answer
+        QCOMPARE(v.findChild<QWidget *>(QStringLiteral("instructionBand"))->height(), v.findChild<QWidget *>(QStringLiteral("instructionPage"))->height());
+        QCOMPARE(v.size(), QSize(1280, 800));  // the prompt took the band's reserved room
 
         // The minute passes on the view's clock: the band says so.
         jumped_ms += 60000;
@@ -751,7 +763,8 @@ private slots:
         host.resize(400, 500);
         host.show();
         QVERIFY(QTest::qWaitForWindowExposed(&host));
-        QCOMPARE(tile->findChild<QLabel *>(QStringLiteral("tileInstruction"))->text(), QStringLiteral("Put IMU0023 in the reject bin"));
+        QCOMPARE(tile->findChild<QLabel *>(QStringLiteral("tileInstruction"))->text(), QStringLiteral("→ Reject bin"));
+        QCOMPARE(imualign::ui::OperatorText::rejectInstruction({QStringLiteral("IMU0023")}), QStringLiteral("Put IMU0023 in the reject bin"));
         QCOMPARE(tile->findChild<QLabel *>(QStringLiteral("tileReason"))->text(), reasons[0]);
         QVERIFY(tile->findChild<QLabel *>(QStringLiteral("tileSerial"))->text().contains(QStringLiteral("Slot 3")));
         auto *more = tile->findChild<QPushButton *>(QStringLiteral("tileMore"));

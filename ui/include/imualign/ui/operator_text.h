@@ -31,8 +31,9 @@ public:
     // unit is the engine's analysis (null when the run ended before it), data
     // the unit's run data (null when the station did not open).
     static QStringList unitReasons(const UnitAnalysis *unit, const UnitRunData *data, const RunReport &report, bool opened);
-    // "Put IMU0023 in the reject bin" (one or more serials).
-    static QString rejectInstruction(const QStringList &serials);
+    // "Put IMU0023 in the reject bin"; for more than one unit, by their
+    // 0-based slots (shown 1-based): "Put the 2 FAIL units in the reject bin (slots 1, 3)".
+    static QString rejectInstruction(const QStringList &serials, const QList<int> &slot_list = {});
     // The engine's state as the operator reads it ("Table turning", "Waiting for the operator").
     static QString stateText(RunState state);
     // 0:27, 1:05 (minutes:seconds) of a duration in seconds.

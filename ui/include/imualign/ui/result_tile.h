@@ -30,6 +30,10 @@ public:
     // Opens the list of every reason (the tile's "All N reasons" button), window-modal, not blocking.
     void showAllReasons();
 
+    // The tile takes the room the view gives it, whatever its wrapped texts
+    // would like (with QSizePolicy::Ignored): the window never grows for it.
+    bool hasHeightForWidth() const override { return false; }
+
 protected:
     void resizeEvent(QResizeEvent *event) override;
 
