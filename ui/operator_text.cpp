@@ -147,6 +147,75 @@ QString OperatorText::rejectInstruction(const QStringList &serials, const QList<
     return tr("Put the %1 FAIL units in the reject bin (slots %2)").arg(serials.size()).arg(numbers.join(QStringLiteral(", ")));
 }
 
+QString OperatorText::loadInstruction(int filled, int n)
+{
+    if (filled == 0)
+        return n == 1 ? tr("Scan the serial, then START") : tr("Scan %1 serials, then START").arg(n);
+    if (filled < n)
+        return filled == 1 ? tr("Scan the next serial (slot %1), or START to test 1 unit").arg(filled + 1)
+                           : tr("Scan the next serial (slot %1), or START to test %2 units").arg(filled + 1).arg(filled);
+    return filled == 1 ? tr("Press START (or Enter) to test the unit") : tr("Press START (or Enter) to test %1 units").arg(filled);
+}
+
+QString OperatorText::handsOffText(RunState s, double left_s)
+{
+    QString text;
+    switch (s) {
+    case RunState::Connect:
+    case RunState::Preflight: text = tr("Hands off – starting: checking the table and the units"); break;
+    case RunState::StaticCapture:
+    case RunState::SizeAveraging: text = tr("Hands off – measuring at rest"); break;
+    case RunState::Orient: text = tr("Hands off – table coming to rest"); break;
+    case RunState::ComputeM:
+    case RunState::Verify:
+    case RunState::Judge:
+    case RunState::Store: text = tr("Computing the results – hands off"); break;
+    case RunState::SafeStop: return tr("Hands off – stopping the table");
+    default: text = tr("Hands off – table turning"); break;
+    }
+    if (left_s >= 0)
+        text += tr(" – %1 s").arg(std::lround(left_s));
+    return text;
+}
+
+QString OperatorText::resultInstruction(const QStringList &rejects, const QList<int> &reject_slots, const QStringList &retests, int passed)
+{
+    QStringList todo;
+    if (!rejects.isEmpty())
+        todo << rejectInstruction(rejects, reject_slots);
+    if (retests.size() == 1)
+        todo << tr("Test %1 again").arg(retests.front());
+    else if (!retests.isEmpty())
+        todo << tr("Test the %1 units again").arg(retests.size());
+    if (!todo.isEmpty())
+        return todo.join(QStringLiteral(" · "));
+    return passed == 1 ? tr("Passed – unload the fixture") : tr("All %1 passed – unload the fixture").arg(passed);
+}
+
+QString OperatorText::stopText(const std::vector<FailureCode> &codes, bool table_stopped)
+{
+    QStringList what;
+    for (FailureCode c : codes)
+        if (!what.contains(failureCodeText(c)))
+            what << failureCodeText(c);
+    return what.join(QLatin1Char(' ')) + (table_stopped ? tr("  The table is stopped.") : QString());
+}
+
+QString OperatorText::promptText(const EngineEvent &prompt)
+{
+    const QString axis = QString::fromStdString(prompt.fixture_axis_up).toUpper();
+    if (axis.isEmpty())
+        return QString::fromStdString(prompt.text);  // a prompt this view has no words for: the engine's
+    return tr("Mount the fixture with %1 along the table axis (pointing up), then press Continue").arg(axis);
+}
+
+QString OperatorText::orientationPicture(const std::string &axis)
+{
+    if (axis.size() != 2 || (axis[0] != '+' && axis[0] != '-') || axis[1] < 'x' || axis[1] > 'z')
+        return {};
+    return QStringLiteral(":/imualign/orientation/%1-%2.png").arg(axis[0] == '+' ? QLatin1String("plus") : QLatin1String("minus")).arg(QLatin1Char(axis[1]));
+}
+
 QString OperatorText::stateText(RunState s)
 {
     switch (s) {

@@ -29,14 +29,6 @@
 namespace imualign::ui {
 namespace {
 
-// The mount picture for a fixture axis ("+x" ... "-z"); empty when there is none.
-QString orientationPicture(const std::string &axis)
-{
-    if (axis.size() != 2 || (axis[0] != '+' && axis[0] != '-') || axis[1] < 'x' || axis[1] > 'z')
-        return {};
-    return QStringLiteral(":/imualign/orientation/%1-%2.png").arg(axis[0] == '+' ? QLatin1String("plus") : QLatin1String("minus")).arg(QLatin1Char(axis[1]));
-}
-
 bool builtinStation(const QString &path) { return path.isEmpty() || path == station::kBuiltinStation; }
 
 // The view's default clock: monotonic, in ms.
@@ -466,13 +458,7 @@ QString OperatorView::loadInstruction() const
     int filled = 0;
     for (const QString &s : serials_->serials())
         filled += !s.isEmpty();
-    const int n = serials_->count();
-    if (filled == 0)
-        return n == 1 ? tr("Scan the serial, then START") : tr("Scan %1 serials, then START").arg(n);
-    if (filled < n)
-        return filled == 1 ? tr("Scan the next serial (slot %1), or START to test 1 unit").arg(filled + 1)
-                           : tr("Scan the next serial (slot %1), or START to test %2 units").arg(filled + 1).arg(filled);
-    return filled == 1 ? tr("Press START (or Enter) to test the unit") : tr("Press START (or Enter) to test %1 units").arg(filled);
+    return OperatorText::loadInstruction(filled, serials_->count());
 }
 
 // The band's instruction for the batch's phase; while running, the hands-off
@@ -494,23 +480,8 @@ void OperatorView::updateBand()
                                             : tr("Remount the fixture, then press Continue  ·  waiting for operator %1").arg(wait));
         band_->setProperty("waitS", double(now - prompt_since_ms_) / 1000.0);
     }
-    QString text;
-    switch (state_now_) {
-    case RunState::Connect:
-    case RunState::Preflight: text = tr("Hands off – starting: checking the table and the units"); break;
-    case RunState::StaticCapture:
-    case RunState::SizeAveraging: text = tr("Hands off – measuring at rest"); break;
-    case RunState::Orient: text = tr("Hands off – table coming to rest"); break;
-    case RunState::ComputeM:
-    case RunState::Verify:
-    case RunState::Judge:
-    case RunState::Store: text = tr("Computing the results – hands off"); break;
-    case RunState::SafeStop: text = tr("Hands off – stopping the table"); break;
-    default: text = tr("Hands off – table turning"); break;
-    }
-    const double left = time_left_at_ms_ < 0 ? -1 : time_left_s_ - double(now - time_left_at_ms_) / 1000.0;
-    if (left >= 0 && state_now_ != RunState::SafeStop)
-        text += tr(" – %1 s").arg(std::lround(std::max(0.0, left)));
+    const double left = time_left_at_ms_ < 0 ? -1 : std::max(0.0, time_left_s_ - double(now - time_left_at_ms_) / 1000.0);
+    const QString text = OperatorText::handsOffText(state_now_, left);
     band_->setInstruction(text, tr("ABORT stops the table at once."));
 }
 
@@ -561,11 +532,8 @@ void OperatorView::onStateEvent(const EngineEvent &e)
 
 void OperatorView::onPrompt(const EngineEvent &e)
 {
-    // Worded here from the axis; the engine's text where a prompt has none.
-    const QString axis = QString::fromStdString(e.fixture_axis_up).toUpper();
-    const QString text = axis.isEmpty() ? QString::fromStdString(e.text)
-                                        : tr("Mount the fixture with %1 along the table axis (pointing up), then press Continue").arg(axis);
-    band_->showPrompt(text, orientationPicture(e.fixture_axis_up), !simulated_run_);
+    const QString text = OperatorText::promptText(e);
+    band_->showPrompt(text, OperatorText::orientationPicture(e.fixture_axis_up), !simulated_run_);
     prompt_since_ms_ = nowMs();
     time_left_at_ms_ = -1;  // the table time left resumes at the next window
     state_->setText(tr("Waiting for the operator"));
@@ -588,12 +556,7 @@ void OperatorView::onFinished(const RunOutcome &o)
         const bool lost = link.last_failed_ns > link.last_ok_ns;
         devices_->finishRun(true, r.table_stopped, lost, QString::fromStdString(r.stop_error));
         if (r.status == RunStatus::Aborted) {
-            QStringList what;
-            for (FailureCode c : r.failure_codes)
-                if (!what.contains(OperatorText::failureCodeText(c)))
-                    what << OperatorText::failureCodeText(c);
-            band_->showFault(OperatorText::faultHeadline(r.failure_codes),
-                             what.join(QLatin1Char(' ')) + (r.table_stopped ? tr("  The table is stopped.") : QString()));
+            band_->showFault(OperatorText::faultHeadline(r.failure_codes), OperatorText::stopText(r.failure_codes, r.table_stopped));
             band_->setToolTip(QString::fromStdString(r.message));  // the engine's own words, for the engineer
         }
         steps_->finish(r.table_stopped);  // the stop step: the table stopped, the outcome recorded
@@ -638,15 +601,7 @@ void OperatorView::showTiles(const RunOutcome &o)
                       QStringLiteral("<br><span style='font-size:11pt; font-weight:400; color:#52606d'>%1</span>")
                           .arg(o.opened && !r.run_id.empty() ? tr("run %1, recorded in %2").arg(QString::fromStdString(r.run_id), o.db_path).toHtmlEscaped()
                                                              : tr("not recorded")));
-    QStringList todo;
-    if (!rejects.isEmpty())
-        todo << OperatorText::rejectInstruction(rejects, reject_slots);
-    if (retests.size() == 1)
-        todo << tr("Test %1 again").arg(retests.front());
-    else if (!retests.isEmpty())
-        todo << tr("Test the %1 units again").arg(retests.size());
-    result_instruction_ = !todo.isEmpty() ? todo.join(QStringLiteral(" · ")) : passed == 1 ? tr("Passed – unload the fixture")
-                                                                                          : tr("All %1 passed – unload the fixture").arg(passed);
+    result_instruction_ = OperatorText::resultInstruction(rejects, reject_slots, retests, passed);
     live_frame_->hide();  // the tiles take its place; the next start shows it again
     results_->show();
 }

@@ -71,9 +71,9 @@ ResultTile::ResultTile(int slot, const QString &serial, const UnitAnalysis *a, c
         l->addLayout(row);
     }
     if (a && a->has_matrix) {
-        auto *al = new QLabel(anglesText(*a), this);
-        al->setObjectName(QStringLiteral("tileAngles"));
-        l->addWidget(al);
+        angles_ = new QLabel(anglesText(*a), this);
+        angles_->setObjectName(QStringLiteral("tileAngles"));
+        l->addWidget(angles_);
     }
     l->addStretch(1);
     auto *when = new QLabel(finished_at, this);
@@ -108,6 +108,18 @@ void ResultTile::resizeEvent(QResizeEvent *event)
     const QFontMetrics fm(title_->font());
     const int room = std::max(40, contentsRect().width() - 32 - fm.horizontalAdvance(prefix));
     title_->setText(prefix + fm.elidedText(serial_, Qt::ElideMiddle, room));
+    if (!angles_)
+        return;
+    // The angles only where they fit whole (a small screen keeps the verdict
+    // and the reasons; the angles are in History): never clipped.
+    int needed = layout()->contentsMargins().top() + layout()->contentsMargins().bottom();
+    for (QWidget *w : findChildren<QWidget *>(QString(), Qt::FindDirectChildrenOnly)) {
+        if (w->isHidden() && w != angles_)
+            continue;
+        const int width = contentsRect().width() - 32;
+        needed += (w->hasHeightForWidth() ? w->heightForWidth(width) : w->sizeHint().height()) + layout()->spacing();
+    }
+    angles_->setVisible(needed <= height());
 }
 
 }  // namespace imualign::ui

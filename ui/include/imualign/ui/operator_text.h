@@ -23,6 +23,12 @@ public:
     static QString runHeadline(const RunReport &report, bool opened);
     // The fault banner's headline for a run that stopped ("EMERGENCY STOP" ...).
     static QString faultHeadline(const std::vector<FailureCode> &codes);
+    // The fault band's text for a run that stopped: what each code means, and whether the table is stopped.
+    static QString stopText(const std::vector<FailureCode> &codes, bool table_stopped);
+    // A mount prompt worded from its fixture axis ("Mount the fixture with +Y along ...").
+    static QString promptText(const EngineEvent &prompt);
+    // The mount picture (a resource path) for a fixture axis ("+x" ... "-z"); empty when there is none.
+    static QString orientationPicture(const std::string &axis);
     // What a run-level code means and what to do.
     static QString failureCodeText(FailureCode code);
     // One failed check in plain words ("Misalignment φxy −3.69° is beyond ±2°").
@@ -34,6 +40,12 @@ public:
     // "Put IMU0023 in the reject bin"; for more than one unit, by their
     // 0-based slots (shown 1-based): "Put the 2 FAIL units in the reject bin (slots 1, 3)".
     static QString rejectInstruction(const QStringList &serials, const QList<int> &slot_list = {});
+    // The band while loading: `filled` of `n` slots scanned ("Scan 4 serials, then START").
+    static QString loadInstruction(int filled, int n);
+    // The band during a run: the hands-off state, with the table time left when known (>= 0).
+    static QString handsOffText(RunState state, double left_s);
+    // The band after a run: the reject bin, the retests, or all passed.
+    static QString resultInstruction(const QStringList &rejects, const QList<int> &reject_slots, const QStringList &retests, int passed);
     // The engine's state as the operator reads it ("Table turning", "Waiting for the operator").
     static QString stateText(RunState state);
     // 0:27, 1:05 (minutes:seconds) of a duration in seconds.

@@ -42,6 +42,7 @@ private:
     QString serial_;
     QStringList reasons_;
     QLabel *title_ = nullptr;
+    QLabel *angles_ = nullptr;
 };
 
 }  // namespace imualign::ui
