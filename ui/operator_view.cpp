@@ -410,6 +410,7 @@ void OperatorView::onStart()
     simulated_run_ = sim.enabled;
     resetSteps();
     band_->clearBanners();
+    band_->setToolTip(QString());
     while (QLayoutItem *it = tiles_->takeAt(0)) {  // the last batch's tiles go for good
         delete it->widget();
         delete it;
@@ -478,7 +479,6 @@ void OperatorView::updateBand()
         const QString wait = OperatorText::minutesSeconds(double(now - prompt_since_ms_) / 1000.0);
         band_->setPromptNote(simulated_run_ ? tr("Simulation: the simulated operator remounts the fixture and continues.")
                                             : tr("Remount the fixture, then press Continue  ·  waiting for operator %1").arg(wait));
-        band_->setProperty("waitS", double(now - prompt_since_ms_) / 1000.0);
     }
     const double left = time_left_at_ms_ < 0 ? -1 : std::max(0.0, time_left_s_ - double(now - time_left_at_ms_) / 1000.0);
     const QString text = OperatorText::handsOffText(state_now_, left);

@@ -124,6 +124,16 @@ class TstOperatorView : public QObject {
         return o;
     }
 
+    // An imualign-sim with one unit, started by the test; why not, empty when started.
+    static QString startOneUnit(imualign::station::SimChild &sim)
+    {
+        imualign::station::SimChildOptions so;
+        so.units = 1;
+        so.extra_args = {kSimRate};
+        so.executable = QStringLiteral(IMUALIGN_SIM);
+        return sim.start(so);
+    }
+
     // A station file for one unit on an imualign-sim started by the test (real devices, no simulated operator).
     QString writeStation(const imualign::station::SimChild &sim, const QString &name) const
     {
@@ -521,11 +531,7 @@ private slots:
     void tableNotAnswering_shownInStatus_windowKeepsResponding()
     {
         imualign::station::SimChild sim;
-        imualign::station::SimChildOptions so;
-        so.units = 1;
-        so.extra_args = {kSimRate};
-        so.executable = QStringLiteral(IMUALIGN_SIM);
-        const QString err = sim.start(so);
+        const QString err = startOneUnit(sim);
         QVERIFY2(err.isEmpty(), qPrintable(err));
         OperatorViewOptions o = options(QStringLiteral("lost-table.sqlite"));
         o.station_path = writeStation(sim, QStringLiteral("lost-table.json"));
@@ -640,11 +646,7 @@ private slots:
     void realStation_promptWait60s_bandCountsPlotsRun_thenContinue()
     {
         imualign::station::SimChild sim;
-        imualign::station::SimChildOptions so;
-        so.units = 1;
-        so.extra_args = {kSimRate};
-        so.executable = QStringLiteral(IMUALIGN_SIM);
-        const QString err = sim.start(so);
+        const QString err = startOneUnit(sim);
         QVERIFY2(err.isEmpty(), qPrintable(err));
         const QString station_path = writeStation(sim, QStringLiteral("bench.json"));
 
@@ -707,10 +709,7 @@ private slots:
     void simulate_realStationFile_refusedForOperator()
     {
         imualign::station::SimChild sim;
-        imualign::station::SimChildOptions so;
-        so.units = 1;
-        so.executable = QStringLiteral(IMUALIGN_SIM);
-        const QString err = sim.start(so);
+        const QString err = startOneUnit(sim);
         QVERIFY2(err.isEmpty(), qPrintable(err));
         OperatorViewOptions o = options(QStringLiteral("simulate.sqlite"));
         o.station_path = writeStation(sim, QStringLiteral("simulate.json"));
