@@ -59,6 +59,7 @@ Figures runOnce(const QString &station_path, const QString &db, int units, const
     imualign::ui::OperatorView v(o);
     v.resize(1600, 1000);
     v.show();
+    v.setEngineer(true);  // a station file run simulated: the engineer's (an operator is refused)
     v.findChild<QCheckBox *>(QStringLiteral("simulate"))->setChecked(true);
     for (int k = 0; k < units; ++k)
         v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k))->setText(QStringLiteral("BENCH-%1").arg(k + 1, 2, 10, QLatin1Char('0')));
