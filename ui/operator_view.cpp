@@ -496,7 +496,7 @@ void OperatorView::onEvent(const EngineEvent &e)
         steps_->apply(e);
         time_left_s_ = e.time_left_s;
         time_left_at_ms_ = nowMs();
-        time_left_->setText(tr("About %1 s of table time left").arg(std::lround(e.time_left_s)));
+        time_left_->setText(tr("About %1 s left").arg(std::lround(e.time_left_s)));
         updateBand();
         break;
     case EngineEvent::Kind::Prompt: onPrompt(e); break;

@@ -1,7 +1,8 @@
 // Renders the operator view (offscreen QWidget::grab) through two batches,
 // as an operator runs them, into PNGs:
 //   render_operator_screenshots OUT_DIR
-// operator-ready (batch 1 scanned, START focused), operator-running (hands
+// operator-ready (batch 1 scanned, START focused), operator-prompt (a mount
+// prompt; in simulation its Continue is greyed), operator-running (hands
 // off, time left), operator-result (one unit simulated out of spec with
 // --imu-misalign: the reject instruction), operator-reasons (that unit's
 // reasons, one click away), operator-next-batch (batch 2 scanned over the
@@ -99,6 +100,14 @@ int main(int argc, char **argv)
 
     bool finished = false;
     QObject::connect(&v, &imualign::ui::OperatorView::runFinished, [&] { finished = true; });
+    // The second mount prompt, as it goes up (the simulated operator answers it at once).
+    int prompts = 0;
+    QObject::connect(&v, &imualign::ui::OperatorView::promptShown, [&] {
+        if (++prompts != 2)
+            return;
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        save(v, out, "operator-prompt.png");
+    });
     auto *steps = v.findChild<QListWidget *>(QStringLiteral("steps"));
     const auto doneSteps = [&] {
         int n = 0;
@@ -152,6 +161,6 @@ int main(int argc, char **argv)
     v2.findChild<QPushButton *>(QStringLiteral("nextBatch"))->click();
     QCoreApplication::processEvents();
     save(v2, out, "operator-unloaded.png");
-    std::printf("wrote %s/operator-{ready,running,result,reasons,next-batch,estop,unloaded}.png\n", qPrintable(out.path()));
+    std::printf("wrote %s/operator-{ready,prompt,running,result,reasons,next-batch,estop,unloaded}.png\n", qPrintable(out.path()));
     return 0;
 }
