@@ -12,6 +12,8 @@ add_library(core STATIC
   two_axis.cpp
   alignment.cpp
   planner.cpp
+  averaging_sizing.cpp
+  profile_design.cpp
   imu_frame.cpp
   imu_model.cpp
   allan.cpp

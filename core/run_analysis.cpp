@@ -1,6 +1,7 @@
 #include "imualign/core/run_analysis.h"
 
 #include "imualign/core/allan.h"
+#include "imualign/core/averaging_sizing.h"
 #include "imualign/core/errors.h"
 #include "imualign/core/planner.h"
 #include "imualign/core/units.h"
@@ -14,6 +15,8 @@ namespace imualign {
 namespace {
 
 const char *kGyro[3] = {"x", "y", "z"};
+// One-sided level of the white-noise bound an averaging time is sized at (docs/run.md).
+constexpr double kSizingConfidence = 0.84;
 
 }  // namespace
 
@@ -112,9 +115,50 @@ StaticNoise characteriseStatic(std::span<const ImuSample> samples)
 
 namespace {
 
+// One gyro's need at one rate: from the robust model (averaging_sizing.h)
+// when the whole-curve fit has a white-dominated part, else from the curve
+// itself (the shortest tau at or below the limit, a curve still falling at its
+// longest tau extended at the white-noise slope). Empty time: the floor is
+// above the limit.
+struct GyroNeed {
+    std::optional<double> time_s;
+    double floor_dps = 0, floor_tau_s = 0, limit_dps = 0;
+    std::string inputs;  // what the time was sized from, for the record
+};
+
+GyroNeed gyroNeed(const StaticNoise &noise, int g, double rate, const AveragingSpec &a)
+{
+    GyroNeed n;
+    n.limit_dps = noiseLimitDps(rate, a.accuracy_deg, a.noise_ratio);
+    const DevCurve &c = noise.curves[std::size_t(g)];
+    const auto &fit = noise.terms[std::size_t(g)].fit;
+    if (fit) {
+        if (const auto m = fitSizingModel(c, *fit, kSizingConfidence)) {
+            const SizingResult r = sizeFromModel(*m, n.limit_dps);
+            n.time_s = r.time_s;
+            n.floor_dps = r.floor_dps;
+            n.floor_tau_s = r.floor_tau_s;
+            n.inputs = "model " + describeSizingModel(*m);
+            return n;
+        }
+    }
+    const std::vector<AdevPoint> pts = toAdevPoints(c);
+    if (pts.empty())
+        return n;
+    const AveragingPlan plan = planFromAdevCurve(pts, rate, a.accuracy_deg, a.noise_ratio);
+    n.floor_dps = plan.floor_dps;
+    n.floor_tau_s = plan.floor_tau_s;
+    n.inputs = "one point of the curve (no white-noise part in the fit)";
+    if (plan.averaging_time_s)
+        n.time_s = plan.averaging_time_s;
+    else if (plan.floor_tau_s == pts.back().tau_s)
+        n.time_s = pts.back().tau_s * std::pow(pts.back().adev_dps / plan.noise_limit_dps, 2);
+    return n;
+}
+
 // The longest time any gyro of any unit needs at `rate` (Auto mode), with the
-// gyro that governs it; a unit whose noise floor is above the limit gets its
-// unit_failure (once) instead.
+// gyro that governs it and its inputs; a unit whose noise floor is above the
+// limit gets its unit_failure (once) instead.
 double autoAveragingNeedS(const AveragingSpec &a, double rate, const std::vector<const StaticNoise *> &units,
                           AveragingDecision &d, std::string &governing)
 {
@@ -123,28 +167,17 @@ double autoAveragingNeedS(const AveragingSpec &a, double rate, const std::vector
         if (!units[u])
             continue;
         for (int g = 0; g < 3; ++g) {
-            const DevCurve &c = units[u]->curves[std::size_t(g)];
-            const std::vector<AdevPoint> pts = toAdevPoints(c);
-            if (pts.empty())
-                continue;
-            const AveragingPlan plan = planFromAdevCurve(pts, rate, a.accuracy_deg, a.noise_ratio);
-            double tg = 0;
-            if (plan.averaging_time_s) {
-                tg = *plan.averaging_time_s;
-            } else if (plan.floor_tau_s == pts.back().tau_s) {
-                // Still falling at the capture's longest tau: extend it at the white-noise slope.
-                tg = pts.back().tau_s * std::pow(pts.back().adev_dps / plan.noise_limit_dps, 2);
-            } else {
-                if (d.unit_failure[u].empty())
-                    d.unit_failure[u] = "gyro " + std::string(kGyro[g]) + " noise floor " +
-                                        formatNumber(plan.floor_dps) + " deg/s at " + formatFixed(plan.floor_tau_s, 2) +
-                                        " s is above the limit " + formatNumber(plan.noise_limit_dps) +
-                                        " deg/s at " + formatNumber(rate) + " deg/s";
+            const GyroNeed n = gyroNeed(*units[u], g, rate, a);
+            if (!n.time_s) {
+                if (d.unit_failure[u].empty() && n.limit_dps > 0 && n.floor_dps > 0)
+                    d.unit_failure[u] = "gyro " + std::string(kGyro[g]) + " noise floor " + formatNumber(n.floor_dps) +
+                                        " deg/s at " + formatFixed(n.floor_tau_s, 2) + " s is above the limit " +
+                                        formatNumber(n.limit_dps) + " deg/s at " + formatNumber(rate) + " deg/s";
                 continue;
             }
-            if (tg > need) {
-                need = tg;
-                governing = "slot " + std::to_string(u) + " gyro " + kGyro[g];
+            if (*n.time_s > need) {
+                need = *n.time_s;
+                governing = "slot " + std::to_string(u) + " gyro " + kGyro[g] + ", " + n.inputs;
             }
         }
     }
@@ -172,6 +205,7 @@ AveragingDecision decideAveraging(const Profile &profile, const std::vector<Plan
         } else {
             std::string governing;
             const double need = autoAveragingNeedS(a, rate, units, d, governing);
+            d.need_s.push_back(need);
             t = std::clamp(need, a.min_s, a.max_s);
             basis = "auto: " + formatFixed(need, 3) + " s needed (" + (governing.empty() ? std::string("no unit") : governing) +
                     ", Psi_T " + formatNumber(a.accuracy_deg) + " deg, k " + formatNumber(a.noise_ratio) +
@@ -217,15 +251,22 @@ double earthResidualFraction(double rate_dps, double window_s)
     return half_turn_rad < 1e-12 ? 1.0 : std::abs(std::sin(half_turn_rad) / half_turn_rad);
 }
 
-Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise, const Eigen::Vector3d &axis_unit)
+double horizontalEarthRateDps(std::optional<double> latitude_deg)
+{
+    const double omega = units::dphToDps(units::kEarthRateDph);
+    return latitude_deg ? omega * std::abs(std::cos(units::degToRad(*latitude_deg))) : omega;
+}
+
+Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise, const Eigen::Vector3d &axis_unit,
+                                      std::optional<double> latitude_deg)
 {
     Eigen::Vector3d u = Eigen::Vector3d::Zero();
     const double n = double(std::max<std::int64_t>(w.samples, 1));
     // The horizontal Earth rate turns with the table top; over a window of
     // whole revolutions it averages to zero, otherwise a fraction of it stays,
-    // in an unknown direction across the axis (bounded by the full Earth rate:
-    // the station's latitude is not configured).
-    const double earth = units::dphToDps(units::kEarthRateDph) * earthResidualFraction(w.commanded_rate_dps, w.windowS());
+    // in an unknown direction across the axis (the horizontal Earth rate at the
+    // station's latitude; the full Earth rate when it is not configured).
+    const double earth = horizontalEarthRateDps(latitude_deg) * earthResidualFraction(w.commanded_rate_dps, w.windowS());
     const Eigen::Vector3d a = axis_unit.normalized();
     for (int g = 0; g < 3; ++g) {
         double var = w.std_dps[g] * w.std_dps[g] / n;

@@ -74,6 +74,7 @@ void RunEngine::prepare(const RunSetup &setup)
         report_.data[u].slot = setup.units[u].slot;
         report_.data[u].serial = setup.units[u].serial;
         report_.data[u].fixture_R_unit = setup.units[u].fixture_R_unit;
+        report_.data[u].latitude_deg = setup.station.latitude_deg;
     }
     static_samples_.assign(n, {});
     window_acc_.assign(n, std::nullopt);

@@ -23,7 +23,7 @@ std::vector<RateStep> calibrationSteps(const UnitRunData &unit, const StaticNois
         RateStep s;
         s.table_rate_dps = unit_R_fixture * w.axis_fixture * w.table_rate_dps;
         s.gyro_mean_dps = w.mean_dps;
-        s.gyro_mean_u_dps = windowMeanUncertainty(w, noise, unit_R_fixture * w.axis_fixture);
+        s.gyro_mean_u_dps = windowMeanUncertainty(w, noise, unit_R_fixture * w.axis_fixture, unit.latitude_deg);
         s.time_s = double(w.t_start_ns + w.t_end_ns) * 0.5e-9;
         cal.push_back(s);
     }
@@ -56,7 +56,7 @@ std::vector<VerificationGroup> verificationGroups(const UnitRunData &unit, const
             groups.push_back(VerificationGroup{w.step, mag, w.axis, unit_R_fixture * w.axis_fixture});
             it = groups.end() - 1;
         }
-        const Eigen::Vector3d u = windowMeanUncertainty(w, noise, unit_R_fixture * w.axis_fixture);
+        const Eigen::Vector3d u = windowMeanUncertainty(w, noise, unit_R_fixture * w.axis_fixture, unit.latitude_deg);
         const bool pos = w.commanded_rate_dps > 0;
         (pos ? it->pos : it->neg) += w.mean_dps;
         (pos ? it->pos_var : it->neg_var) += u.cwiseAbs2();

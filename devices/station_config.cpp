@@ -115,11 +115,13 @@ Outcome<StationConfig> parseStationConfig(const QByteArray &json, const QString 
     const QJsonDocument doc = QJsonDocument::fromJson(json);
     StationConfig c;
     try {
-        const Reader top(doc.object(), "", {"version", "name", "id", "table", "limits", "fixture", "database", "comment"});
+        const Reader top(doc.object(), "", {"version", "name", "id", "latitude_deg", "table", "limits", "fixture", "database", "comment"});
         if (int(top.number("version", 0, 0, 1e6, true, true)) != 1)
             throw ConfigError("version must be 1");
         c.name = top.text("name", "");
         c.station_id = QString::fromStdString(top.text("id", c.name));
+        if (top.has("latitude_deg"))
+            c.latitude_deg = top.number("latitude_deg", 0, -90, 90, true);
         if (top.has("database")) {
             const Reader dbr(top.object("database", true), "database", {"path", "serial_pattern", "comment"});
             const QString db_path = QString::fromStdString(dbr.text("path", ""));

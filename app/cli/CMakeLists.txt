@@ -5,6 +5,7 @@ add_executable(imualign
   cmd_budget.cpp
   cmd_requirement.cpp
   cmd_plan.cpp
+  cmd_design.cpp
   cmd_db.cpp
   cmd_db_sync.cpp
   cmd_db_user.cpp

@@ -17,6 +17,8 @@ namespace imualign::cli {
 
 int planCommand(const QStringList &args)
 {
+    if (args.contains(QStringLiteral("--design-profile")))
+        return designProfileCommand(args);
     VerbParser p(QStringLiteral("plan"),
                  QStringLiteral("Averaging time that keeps gyro noise k times below the alignment goal\n"
                                 "(article Example 3): limit = w sin(Psi_T) / k, met by white noise of the given\n"

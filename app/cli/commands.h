@@ -10,6 +10,7 @@ namespace imualign::cli {
 int budgetCommand(const QStringList &args);
 int requirementCommand(const QStringList &args);
 int planCommand(const QStringList &args);
+int designProfileCommand(const QStringList &args);  // plan --design-profile
 int dbCommand(const QStringList &args);
 int adevCommand(const QStringList &args);
 int tableCommand(const QStringList &args);

@@ -80,6 +80,7 @@ StationCapabilities capabilitiesOf(const StationConfig &cfg)
     caps.max_accel_dps2 = cfg.table.limits.max_accel_dps2;
     caps.imu_range_dps = cfg.table.limits.imu_range_dps;
     caps.table_axes = cfg.table.map.axes;
+    caps.latitude_deg = cfg.latitude_deg;
     return caps;
 }
 

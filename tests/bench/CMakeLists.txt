@@ -44,3 +44,8 @@ target_link_libraries(bench_gui_run PRIVATE imualign::ui)
 target_compile_definitions(bench_gui_run PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
   IMUALIGN_MAPS="${PROJECT_SOURCE_DIR}/resources/maps")
 add_dependencies(bench_gui_run imualign-sim)
+
+# bench_cycle: designed profile against the default in the virtual rig (issue 22).
+add_executable(bench_cycle bench_cycle.cpp)
+target_link_libraries(bench_cycle PRIVATE imualign::core_sim imualign::core Qt6::Core)
+target_compile_definitions(bench_cycle PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")

@@ -26,3 +26,8 @@ imualign_add_qtest(tst_id_text SOURCES tst_id_text.cpp LIBS imualign::core Qt6::
 imualign_add_qtest(tst_input_file SOURCES tst_input_file.cpp LIBS imualign::core Qt6::Core LABELS unit)
 imualign_add_qtest(tst_run_completeness SOURCES tst_run_completeness.cpp LIBS imualign::core Qt6::Core LABELS unit)
 target_compile_definitions(tst_run_completeness PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+
+# Robust averaging sizing (issue 22): 20 seeded static captures.
+imualign_add_qtest(tst_averaging_sizing SOURCES tst_averaging_sizing.cpp LIBS imualign::core_sim imualign::core LABELS unit TIMEOUT 120)
+target_compile_definitions(tst_averaging_sizing PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+imualign_add_qtest(tst_profile_design SOURCES tst_profile_design.cpp LIBS imualign::core LABELS unit)

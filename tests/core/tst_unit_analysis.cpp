@@ -8,6 +8,7 @@
 #include "imualign/core/planner.h"
 #include "imualign/core/run_analysis.h"
 #include "imualign/core/run_engine.h"
+#include "imualign/core/units.h"
 #include "imualign/core/virtual_rig.h"
 
 #include <QtTest>
@@ -205,6 +206,29 @@ private slots:
         d.whole_revolutions.assign(d.rates_dps.size(), false);  // the basis text still says "whole revolutions"
         QVERIFY(d.basis[0].find("whole revolutions") != std::string::npos);
         QCOMPARE(windowAveragingS(w, d), 1.0);
+    }
+
+    // The station's latitude: the Earth-rate term of a window of not-whole
+    // revolutions uses the horizontal component Omega_E cos(lat), which turns
+    // with the table; without a latitude the full Omega_E bounds it.
+    void latitude_horizontalEarthTermShrinks()
+    {
+        const double omega = units::dphToDps(units::kEarthRateDph);
+        QCOMPARE(horizontalEarthRateDps(std::nullopt), omega);
+        QVERIFY(std::abs(horizontalEarthRateDps(45.0) - omega / std::sqrt(2.0)) < 1e-15);
+        QVERIFY(std::abs(horizontalEarthRateDps(-60.0) - omega / 2) < 1e-15);
+        QVERIFY(horizontalEarthRateDps(90.0) < 1e-18);  // at the pole it is all along the axis
+        WindowStats w;
+        w.commanded_rate_dps = 90;  // a quarter revolution in 1 s: most of it stays
+        w.t_start_ns = 0;
+        w.t_end_ns = 1'000'000'000;
+        w.samples = 1000;
+        const Eigen::Vector3d axis(0, 0, 1);
+        const Eigen::Vector3d bound = windowMeanUncertainty(w, nullptr, axis);
+        const Eigen::Vector3d at45 = windowMeanUncertainty(w, nullptr, axis, 45.0);
+        QVERIFY(bound.x() > 0);
+        QVERIFY(std::abs(at45.x() * at45.x() / (bound.x() * bound.x()) - 0.5) < 1e-12);  // half the variance
+        QCOMPARE(at45.z(), 0.0);  // along the axis: cancelled by the +/- windows
     }
 };
 

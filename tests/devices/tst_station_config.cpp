@@ -129,6 +129,16 @@ private slots:
         o["database"] = QJsonObject{{"file", "x"}};
         QVERIFY(QString::fromStdString(parse(o).error().message()).contains("unknown key 'database.file'"));
     }
+    void latitude_optionalAndRead()
+    {
+        QJsonObject o = simStation();
+        o.remove(QStringLiteral("latitude_deg"));
+        QVERIFY(!parse(o).value().latitude_deg.has_value());
+        o[QStringLiteral("latitude_deg")] = -33.9;
+        const Outcome<StationConfig> c = parse(o);
+        QVERIFY2(c.ok(), c.ok() ? "" : c.error().message().c_str());
+        QCOMPARE(*c.value().latitude_deg, -33.9);
+    }
     void badFixture_isRefusedNamingTheKey_data()
     {
         QTest::addColumn<QJsonObject>("slot");
@@ -180,6 +190,11 @@ private slots:
                                      << "station s.json: table.register_map: register map " IMUALIGN_RESOURCES_DIR "/stations/nope.json: cannot read";
         QTest::newRow("enable timeout") << set(d, QStringLiteral("table"), QStringLiteral("enable_timeout_ms"), 0)
                                         << "station s.json: 'table.enable_timeout_ms' must be an integer in [1, 600000]";
+        o = d;
+        o[QStringLiteral("latitude_deg")] = 91;
+        QTest::newRow("latitude") << o << "station s.json: 'latitude_deg' must be a number in [-90, 90]";
+        o[QStringLiteral("latitude_deg")] = QStringLiteral("north");
+        QTest::newRow("latitude text") << o << "station s.json: 'latitude_deg' must be a number in [-90, 90]";
         o = d;
         o[QStringLiteral("version")] = 7;
         QTest::newRow("version") << o << "station s.json: version must be 1";

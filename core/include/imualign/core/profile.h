@@ -83,6 +83,9 @@ struct StationCapabilities {
     double max_accel_dps2 = 0;      // table
     double imu_range_dps = 0;       // the units under test
     int table_axes = 1;
+    // Station latitude (deg, -90 .. 90; station file "latitude_deg"); empty:
+    // not configured (the Earth-rate terms take the full Omega_E as a bound).
+    std::optional<double> latitude_deg;
     std::vector<std::string> mountable_axes = {"+x", "-x", "+y", "-y", "+z", "-z"};  // operator mounts
 };
 

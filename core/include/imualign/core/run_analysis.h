@@ -105,6 +105,7 @@ StaticNoise characteriseStatic(std::span<const ImuSample> samples);
 struct AveragingDecision {
     std::vector<double> rates_dps;            // distinct rate magnitudes of the plan
     std::vector<double> time_s;               // one per rate
+    std::vector<double> need_s;               // Auto: per rate, the sized time before clamping and rounding
     std::vector<bool> whole_revolutions;      // one per rate: time_s was rounded to whole revolutions
     std::vector<std::string> basis;           // how each time was chosen, in words
     std::vector<std::string> unit_failure;    // per unit: why it cannot meet the goal (empty: it can)
@@ -126,6 +127,7 @@ struct UnitRunData {
     std::uint64_t corrupt_frames = 0;
     std::string failure;                      // set when the unit failed during the run
     std::string averaging_failure;            // from decideAveraging
+    std::optional<double> latitude_deg;       // the station's, when configured (Earth-rate term)
 };
 
 struct VerificationAxis {
@@ -173,7 +175,13 @@ void judgeUnit(UnitAnalysis &analysis);
 // capture's noise model at the window length, and the horizontal Earth rate a
 // window of not-whole revolutions leaves (a fraction |sinc(wT/2)| of up to
 // Earth rate, across axis_unit, the table axis in the unit frame).
-Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise, const Eigen::Vector3d &axis_unit);
+Eigen::Vector3d windowMeanUncertainty(const WindowStats &w, const StaticNoise *noise, const Eigen::Vector3d &axis_unit,
+                                      std::optional<double> latitude_deg = std::nullopt);
+// The horizontal component of the Earth rate, Omega_E |cos(latitude)| (deg/s),
+// the part that turns with a vertical table axis; Omega_E when the latitude is
+// not known (a bound). The vertical part Omega_E sin(latitude) lies along the
+// table axis: a constant offset that the +/- windows cancel.
+double horizontalEarthRateDps(std::optional<double> latitude_deg);
 // The fraction of a rotating vector a window of |rate| * window_s degrees leaves:
 // |sin(x) / x| with x half the angle turned (0 for whole revolutions).
 double earthResidualFraction(double rate_dps, double window_s);

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <vector>
 
 namespace imualign::devices {
@@ -38,6 +39,7 @@ struct StationConfig {
     std::vector<FixtureSlot> fixture_slots;  // 0..16 slots, in slot order
     ModbusTableOptions table;      // link, map (loaded), limits, heartbeat, disable_on_stop
     QString register_map_path;     // as resolved ("builtin" for the compiled-in map)
+    std::optional<double> latitude_deg;  // "latitude_deg", -90 .. 90; empty when not given
 };
 
 // base_dir resolves a relative register_map path (the station file's folder).
