@@ -10,6 +10,7 @@
 #include <QJsonObject>
 
 #include <cmath>
+#include <sstream>
 
 namespace imualign {
 
@@ -94,7 +95,10 @@ DesignBreakdown breakdown(const Profile &p, double window_s, double prompt_s)
 
 std::string numberText(double v)
 {
-    return formatNumber(v);
+    std::ostringstream s;
+    s.precision(4);
+    s << v;
+    return s.str();
 }
 
 }  // namespace
@@ -124,7 +128,7 @@ DesignOutcome designProfile(const StationCapabilities &station, const SizingMode
         const SizingResult r = sizeFromModel(noise, noiseLimitDps(w_max, goal.accuracy_deg, goal.noise_ratio));
         out.refusal = "no rate up to " + numberText(w_max) + " deg/s (the table's " + numberText(station.max_rate_dps) +
                       ", 95 % of the IMU's " + numberText(station.imu_range_dps) + ") meets the noise limit: the modelled floor " +
-                      numberText(r.floor_dps) + " deg/s at " + numberText(r.floor_tau_s) + " s is above w sin(Psi_T) / k = " +
+                      numberText(r.floor_dps) + " deg/s (at " + (r.floor_tau_s >= 9e4 ? std::string("windows beyond 1e5 s") : numberText(r.floor_tau_s) + " s") + ") is above w sin(Psi_T) / k = " +
                       numberText(noiseLimitDps(w_max, goal.accuracy_deg, goal.noise_ratio)) + " deg/s";
         return out;
     }

@@ -19,6 +19,7 @@
 #include <vector>
 
 using namespace imualign;
+using imualign::test::trueResidualDeg;
 
 namespace {
 
@@ -27,18 +28,6 @@ struct Figures {
     double worst_residual_deg = 0;
     int inside = 0, elements = 0, passed = 0, units = 0;
 };
-
-double trueResidualDeg(const Eigen::Matrix3d &M_true, const Eigen::Matrix3d &A)
-{
-    const Eigen::Matrix3d E = M_true * A - Eigen::Matrix3d::Identity();
-    double worst = 0;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            if (i != j)
-                worst = std::max(worst, units::radToDeg(std::abs(std::asin(E(i, j)))));
-    return worst;
-}
-
 void runOnce(const Profile &profile, const StationCapabilities &st, std::uint64_t seed, int units, Figures &f)
 {
     RunSetup s;

@@ -104,6 +104,33 @@ private slots:
         QVERIFY2(r.out.contains("159.4 deg/s"), qPrintable(r.out));
     }
 
+    // plan --design-profile (issue 22): the profile file in the run's format,
+    // the predicted breakdown, exit 1 with the reason for a goal no rate meets.
+    void designProfile_writesProfileAndBreakdown_refusesTheImpossible()
+    {
+        QTemporaryDir dir;
+        const QString station = example("../stations/sim.json");
+        const QString out = dir.filePath("designed.json");
+        const QStringList base = {"plan", "--design-profile", "--station", station, "--accuracy-deg", "0.02", "--noise-ratio", "10"};
+        const Run r = runCli(base + QStringList{"--arw-deg-per-rt-h", "0.3", "--prompt-s", "20", "--out", out});
+        QCOMPARE(r.exit_code, 0);
+        for (const char *part : {"static capture", "ramps", "settles", "averaging", "3 x 20 s = 60.00 s", "predicted table time"})
+            QVERIFY2(r.out.contains(QLatin1String(part)), qPrintable(r.out));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject p = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(p["format"].toString(), QStringLiteral("imualign profile"));
+        QCOMPARE(p["steps"].toArray().size(), 6);
+        QCOMPARE(p["averaging"].toObject()["mode"].toString(), QStringLiteral("auto"));
+        const Run no = runCli(base + QStringList{"--arw-deg-per-rt-h", "300", "--out", dir.filePath("none.json")});
+        QCOMPARE(no.exit_code, 1);
+        QVERIFY2(no.out.contains("no profile meets the goal: no rate up to 300 deg/s"), qPrintable(no.out));
+        QVERIFY(!QFile::exists(dir.filePath("none.json")));  // nothing written
+        const Run both = runCli(base + QStringList{"--arw-deg-per-rt-h", "0.3", "--recording", "x.txt"});
+        QCOMPARE(both.exit_code, 2);
+        QVERIFY2(both.err.contains("exactly one of"), qPrintable(both.err));
+    }
+
     void help_printsUsageAndExitsZero()
     {
         for (const char *verb : {"budget", "requirement", "plan"}) {

@@ -3,11 +3,26 @@
 // tests in simulated time (the database's own tests cover the real store).
 
 #include "imualign/core/run_engine.h"
+#include "imualign/core/units.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 namespace imualign::test {
+
+// Largest off-diagonal angle (deg) of M_true A - I: the unit's true residual misalignment.
+inline double trueResidualDeg(const Eigen::Matrix3d &M_true, const Eigen::Matrix3d &A)
+{
+    const Eigen::Matrix3d E = M_true * A - Eigen::Matrix3d::Identity();
+    double worst = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (i != j)
+                worst = std::max(worst, units::radToDeg(std::abs(std::asin(E(i, j)))));
+    return worst;
+}
 
 class RecordingSink : public RunSink {
 public:

@@ -14,6 +14,7 @@
 #include <cmath>
 
 using namespace imualign;
+using imualign::test::trueResidualDeg;
 using imualign::test::RecordingObserver;
 using imualign::test::RecordingSink;
 
@@ -62,18 +63,6 @@ void runOn(VirtualRig &rig, const RunSetup &setup, Outcome &out, int abort_at_wi
     out.stop_calls = rig.stopCalls();
     for (int k = 0; k < rig.units(); ++k)
         out.truth.push_back(rig.truth(k));
-}
-
-// Largest off-diagonal angle (deg) of M_true A - I: the unit's true residual misalignment.
-double trueResidualDeg(const Eigen::Matrix3d &M_true, const Eigen::Matrix3d &A)
-{
-    const Eigen::Matrix3d E = M_true * A - Eigen::Matrix3d::Identity();
-    double worst = 0;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            if (i != j)
-                worst = std::max(worst, units::radToDeg(std::abs(std::asin(E(i, j)))));
-    return worst;
 }
 
 bool contains(const std::vector<RunState> &states, RunState s)
