@@ -36,3 +36,8 @@ set_source_files_properties(data/data_dir/builtin-only.txt PROPERTIES QT_RESOURC
 qt_add_resources(tst_data_dir tst_data_dir_files PREFIX /imualign
   FILES data/data_dir/builtin-short.json data/data_dir/builtin-only.txt)
 add_dependencies(tst_data_dir imualign_data)
+
+# Robust averaging sizing (issue 22): 20 seeded static captures.
+imualign_add_qtest(tst_averaging_sizing SOURCES tst_averaging_sizing.cpp LIBS imualign::core_sim imualign::core LABELS unit TIMEOUT 120)
+target_compile_definitions(tst_averaging_sizing PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+imualign_add_qtest(tst_profile_design SOURCES tst_profile_design.cpp LIBS imualign::core LABELS unit)
