@@ -303,12 +303,8 @@ bool OperatorView::checkSlot(int k)
         QStringList upto;  // the slots before this one, as the run will see them
         for (int j = 0; j <= k; ++j)
             upto << serials_->serial(j);
-        // One unit, however its label was typed: "imu0009" is IMU0009.
-        for (int j = 0; j < k && why.isEmpty(); ++j)
-            if (upto[j].compare(s, Qt::CaseInsensitive) == 0)
-                why = serialRefusal({station::SerialIssue::Kind::Duplicate, j});
-        if (why.isEmpty())
-            why = serialRefusal(station::checkSerial(upto, k, station_->serial_pattern));  // input_text.h
+        // checkSerial compares without case: "imu0009" is IMU0009.
+        why = serialRefusal(station::checkSerial(upto, k, station_->serial_pattern));  // input_text.h
     }
     serials_->setRefusal(k, why);
     return why.isEmpty();

@@ -98,8 +98,10 @@ SerialIssue checkSerial(const QStringList &serials, qsizetype i, const QString &
     const QRegularExpression re(QRegularExpression::anchoredPattern(pattern));
     if (!re.match(serials[i]).hasMatch())
         return {SerialIssue::Kind::Pattern, -1};
-    if (const qsizetype first = serials.indexOf(serials[i]); first != i)
-        return {SerialIssue::Kind::Duplicate, first};
+    // One unit however its label was typed: "imu0009" is IMU0009.
+    for (qsizetype j = 0; j < i; ++j)
+        if (serials[j].compare(serials[i], Qt::CaseInsensitive) == 0)
+            return {SerialIssue::Kind::Duplicate, j};
     return {};
 }
 
@@ -113,7 +115,10 @@ QString serialProblem(const QStringList &serials, qsizetype i, const QString &pa
     case SerialIssue::Kind::Pattern:
         return QStringLiteral("serial '%1' (slot %2) does not match the station's pattern %3").arg(shown).arg(slotNumber(int(i))).arg(pattern);
     case SerialIssue::Kind::Duplicate:
-        return QStringLiteral("serial '%1' is given twice").arg(shown);
+        return QStringLiteral("serial '%1' is given twice (slot %2 and slot %3; serials are compared without case)")
+            .arg(shown)
+            .arg(slotNumber(int(checkSerial(serials, i, pattern).earlier_slot)))
+            .arg(slotNumber(int(i)));
     case SerialIssue::Kind::None:
         break;
     }

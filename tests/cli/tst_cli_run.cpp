@@ -296,6 +296,9 @@ private slots:
         QTest::addColumn<QString>("message");
         QTest::newRow("no units") << QStringList{"run", "--simulate"} << "--units";
         QTest::newRow("duplicate serial") << QStringList{"run", "--simulate", "--units", "X1,X1"} << "given twice";
+        // One unit however its label was typed (issue 16): imu0009 is IMU0009.
+        QTest::newRow("duplicate serial in another case") << QStringList{"run", "--simulate", "--units", "IMU0009,imu0009"}
+                                                          << "'imu0009' is given twice (slot 1 and slot 2; serials are compared without case)";
         QTest::newRow("bad serial") << QStringList{"run", "--simulate", "--units", "bad serial"} << "does not match";
         QTest::newRow("too many units") << QStringList{"run", "--simulate", "--units", "a,b,c,d,e"} << "has 4 slots";
         QTest::newRow("unknown profile") << QStringList{"run", "--simulate", "--units", "a", "--profile", "nope"} << "neither a file";
