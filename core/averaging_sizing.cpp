@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
 
 namespace imualign {
 
@@ -56,13 +55,7 @@ bool colouredResolved(const DevCurve &curve, double n2)
     return false;
 }
 
-std::string num(double v)
-{
-    std::ostringstream s;
-    s.precision(4);
-    s << v;
-    return s.str();
-}
+std::string num(double v) { return formatSignificant(v, 4); }
 
 }  // namespace
 

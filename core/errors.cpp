@@ -27,4 +27,12 @@ std::string formatFixed(double value, int decimals)
     return s.str();
 }
 
+std::string formatSignificant(double value, int digits)
+{
+    std::ostringstream s;
+    s.precision(digits);
+    s << value;
+    return s.str();
+}
+
 }  // namespace imualign

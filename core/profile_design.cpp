@@ -10,7 +10,6 @@
 #include <QJsonObject>
 
 #include <cmath>
-#include <sstream>
 
 namespace imualign {
 
@@ -93,13 +92,7 @@ DesignBreakdown breakdown(const Profile &p, double window_s, double prompt_s)
     return b;
 }
 
-std::string numberText(double v)
-{
-    std::ostringstream s;
-    s.precision(4);
-    s << v;
-    return s.str();
-}
+std::string numberText(double v) { return formatSignificant(v, 4); }
 
 }  // namespace
 

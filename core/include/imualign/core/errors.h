@@ -33,6 +33,9 @@ std::string formatNumber(double value);
 // Fixed-point text with `decimals` digits after the point ("0.020").
 std::string formatFixed(double value, int decimals);
 
+// value with `digits` significant digits (iostream general format: 0.6443, 1.581e-05).
+std::string formatSignificant(double value, int digits);
+
 // Throws PreconditionError("<what> = <value>: <rule>") unless ok.
 void require(bool ok, const std::string &what, double value, const std::string &rule);
 
