@@ -16,6 +16,7 @@
 #include "imualign/core/limit_check.h"
 #include "imualign/core/profile.h"
 #include "imualign/core/response_fit.h"
+#include "imualign/core/thermal_result.h"
 
 #include <Eigen/Core>
 
@@ -192,6 +193,7 @@ struct UnitAnalysis {
     double dropped_fraction = 0;
     double max_angle_u_deg = 0;               // largest standard uncertainty of a misalignment angle
     std::int64_t saturated_samples = 0;
+    std::optional<UnitThermal> thermal;       // a thermal run only (thermal_result.h); M above is the reference set point's
     std::string reasonText() const;           // "; "-joined
 };
 

@@ -116,6 +116,7 @@ struct RunReport {
     double table_time_s = 0;                 // from the static capture's start to rest at the end
     double physical_minimum_s = 0;           // the profile's ramps, settles, averages and static capture
     std::int64_t started_ns = 0;
+    std::vector<ThermalStepRecord> thermal_steps;  // a thermal run only (thermal_result.h)
 };
 
 // The durable record of a run. Calls come from the engine's thread, in order:
