@@ -8,6 +8,8 @@
 // single-axis table the operator mounts the fixture with that axis along the
 // table's rotation axis. Rates in deg/s, accelerations in deg/s^2, times in s.
 
+#include "imualign/core/thermal_profile.h"
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -86,6 +88,7 @@ struct Profile {
     AveragingSpec averaging;
     std::vector<ProfileStep> steps;
     ProfileLimits limits;
+    std::optional<ThermalPlan> thermal;   // a thermal profile: the steps run at every set point (thermal_profile.h)
 };
 
 // What the station can do, for validation.
