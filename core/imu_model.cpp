@@ -47,13 +47,25 @@ ImuModel::ImuModel(const ImuTruth &truth, const FrameScale &scale) : truth_(trut
         gm_[i] = gm_sigma * unit_(rng_);  // start in the stationary distribution
 }
 
+Eigen::Matrix3d ImuTruth::responseAt(double temperature_c) const
+{
+    const double d = temperature_c - reference_temperature_c;
+    return M + M_per_c * d + M_per_c2 * (d * d);
+}
+
+Eigen::Vector3d ImuTruth::biasAt(double temperature_c) const
+{
+    const double d = temperature_c - reference_temperature_c;
+    return bias_dps + bias_per_c * d + bias_per_c2 * (d * d);
+}
+
 FrameFields ImuModel::next(const Eigen::Vector3d &true_rate_dps, double temperature_c)
 {
     for (int i = 0; i < 3; ++i) {
         gm_[i] = gm_[i] * gm_decay_ + gm_sigma_step_ * unit_(rng_);
         rrw_[i] += rrw_sigma_step_ * unit_(rng_);
     }
-    Eigen::Vector3d g = truth_.M * true_rate_dps + truth_.bias_dps + gm_ + rrw_ +
+    Eigen::Vector3d g = truth_.responseAt(temperature_c) * true_rate_dps + truth_.biasAt(temperature_c) + gm_ + rrw_ +
                         truth_.noise.temp_coeff_dps_per_c * (temperature_c - truth_.reference_temperature_c);
     for (int i = 0; i < 3; ++i)
         g[i] += white_sigma_dps_ * unit_(rng_);

@@ -38,6 +38,15 @@ struct ImuTruth {
     double sample_rate_hz = 2460.0;
     double reference_temperature_c = 25.0;
     std::uint64_t seed = 1;
+    // Temperature dependence (issue 21), with d = T - reference_temperature_c:
+    // M(T) = M + M_per_c d + M_per_c2 d^2, bias(T) = bias + bias_per_c d + bias_per_c2 d^2
+    // (noise.temp_coeff_dps_per_c adds to bias_per_c on every gyro). Zero: none.
+    Eigen::Matrix3d M_per_c = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d M_per_c2 = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d bias_per_c = Eigen::Vector3d::Zero();
+    Eigen::Vector3d bias_per_c2 = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d responseAt(double temperature_c) const;
+    Eigen::Vector3d biasAt(double temperature_c) const;  // without noise.temp_coeff_dps_per_c
 };
 
 // A plausible unit: axis-to-frame misalignment up to max_misalignment_deg per

@@ -101,6 +101,15 @@ struct StationCapabilities {
     // not configured (the Earth-rate terms take the full Omega_E as a bound).
     std::optional<double> latitude_deg;
     std::vector<std::string> mountable_axes = {"+x", "-x", "+y", "-y", "+z", "-z"};  // operator mounts
+    // The station's temperature chamber (station file "chamber"); empty: none,
+    // and a thermal profile cannot run.
+    struct Chamber {
+        double min_set_point_c = -40;
+        double max_set_point_c = 85;
+        double max_ramp_c_per_min = 0;  // 0: no ramp register (only step changes)
+        bool table_inside = false;
+    };
+    std::optional<Chamber> chamber;
 };
 
 // Unit vector of "+x" ... "-z"; empty for anything else.

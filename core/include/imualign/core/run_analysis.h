@@ -52,6 +52,7 @@ private:
 struct WindowStats {
     int window = 0;                      // index into the expanded plan (-1: static capture)
     int step = 0;                        // index into Profile::steps
+    int thermal_step = -1;               // a thermal run: the set point (ThermalStepRecord::index); else -1
     StepPhase phase = StepPhase::Calibration;
     std::string axis;                    // fixture axis "+x" ...
     Eigen::Vector3d axis_fixture = Eigen::Vector3d::UnitZ();

@@ -143,6 +143,10 @@ public:
     RunEngine(TablePort &table, SamplePort &imus, ClockPort &clock, OperatorPort &op, RunSink &sink,
               RunObserver *observer = nullptr);
 
+    // The station's temperature chamber, for a thermal profile (not owned;
+    // nullptr: none). Set before run().
+    void setChamber(ChamberPort *chamber) { chamber_ = chamber; }
+
     // Validates (throws PreconditionError naming every problem) and runs.
     RunReport run(const RunSetup &setup);
 
@@ -208,6 +212,7 @@ private:
     OperatorPort &op_;
     RunSink &sink_;
     RunObserver *observer_;
+    ChamberPort *chamber_ = nullptr;
     std::atomic<RunState> state_{RunState::Idle};
     std::atomic<bool> abort_{false};
     std::mutex abort_mutex_;
