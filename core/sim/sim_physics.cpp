@@ -64,6 +64,18 @@ ImuTruth simulatedUnitTruth(const SimUnitSpec &s)
         t.noise.temp_coeff_dps_per_c[i] = tc(tc_rng);
     t.reference_temperature_c = s.reference_temperature_c;
     t.sample_rate_hz = s.rate_hz;
+    std::mt19937_64 th_rng(t.seed ^ 0x7E3D21ull);
+    auto draw = [&th_rng](double bound) {
+        return bound > 0 ? std::uniform_real_distribution<double>(-bound, bound)(th_rng) : 0.0;
+    };
+    for (int i = 0; i < 9; ++i) {
+        t.M_per_c(i / 3, i % 3) = draw(s.max_M_per_c);
+        t.M_per_c2(i / 3, i % 3) = draw(s.max_M_per_c2);
+    }
+    for (int i = 0; i < 3; ++i) {
+        t.bias_per_c[i] = draw(s.max_bias_per_c_dps);
+        t.bias_per_c2[i] = draw(s.max_bias_per_c2_dps);
+    }
     return t;
 }
 

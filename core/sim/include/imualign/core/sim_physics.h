@@ -54,6 +54,16 @@ struct SimUnitSpec {
     double max_temp_coeff_dps_per_c = 0.001;
     double reference_temperature_c = 25.0;
     double rate_hz = 2460.0;
+    // Temperature dependence of M and bias (issue 21; ImuTruth::responseAt,
+    // biasAt), drawn per unit from its own stream (the draws above do not
+    // change): every element of M_per_c within +/- max_M_per_c (1/C), of
+    // M_per_c2 within +/- max_M_per_c2 (1/C^2), of bias_per_c within
+    // +/- max_bias_per_c_dps (deg/s/C), of bias_per_c2 within
+    // +/- max_bias_per_c2_dps (deg/s/C^2). Zero (the default): none.
+    double max_M_per_c = 0;
+    double max_M_per_c2 = 0;
+    double max_bias_per_c_dps = 0;
+    double max_bias_per_c2_dps = 0;
 };
 ImuTruth simulatedUnitTruth(const SimUnitSpec &spec);
 
