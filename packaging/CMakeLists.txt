@@ -41,7 +41,7 @@ add_custom_target(imualign_data ALL ${stage_commands}
                   COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/translations
                   COMMENT "Staging resources/ into share/imualign" VERBATIM)
 # Building a program restages them: a stale copy would win over the fresh compiled-in one.
-foreach(prog imualign imualign-gui imualign-sim)
+foreach(prog imualign imualign-render imualign-gui imualign-sim)
   add_dependencies(${prog} imualign_data)
 endforeach()
 
@@ -80,6 +80,8 @@ add_custom_target(imualign_package_files ALL DEPENDS ${man_pages} ${CMAKE_CURREN
 set(data_dest ${CMAKE_INSTALL_DATADIR}/imualign)
 set(doc_dest ${CMAKE_INSTALL_DATADIR}/doc/imualign)
 install(TARGETS imualign imualign-gui imualign-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# imualign runs it as <bindir>/../libexec/imualign-render (app/cli/render_exec.cpp).
+install(TARGETS imualign-render RUNTIME DESTINATION libexec)
 foreach(d IN LISTS data_dirs)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/${d} DESTINATION ${data_dest})
 endforeach()

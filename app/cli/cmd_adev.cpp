@@ -1,6 +1,8 @@
 // imualign adev: Allan-family deviation of a recording, with confidence
 // bounds and the IEEE 952 noise terms (issue 3).
+#if IMUALIGN_CLI_RENDER
 #include "adev_plot.h"
+#endif
 #include "cli_common.h"
 #include "commands.h"
 
@@ -353,6 +355,13 @@ QString channelName(const AdevRequest &r, std::size_t k)
 
 void writePlot(const AdevRequest &r, const AdevResult &res)
 {
+#if !IMUALIGN_CLI_RENDER
+    // imualign hands every --plot to imualign-render before it parses the
+    // command (main.cpp): only the renderer gets here.
+    (void)r;
+    (void)res;
+    throw UsageError(QStringLiteral("--plot: only imualign-render draws plots"));
+#else
     std::vector<PlotChannel> pc;
     for (std::size_t k = 0; k < res.curves.size(); ++k)
         pc.push_back({channelName(r, k), &res.curves[k], res.terms[k]});
@@ -361,6 +370,7 @@ void writePlot(const AdevRequest &r, const AdevResult &res)
                               .arg(r.rate_hz).arg(res.data.rows).arg(r.input);
     if (!writeDeviationPlot(r.plot, pc, title, r.kind == DevKind::TimeDev ? QStringLiteral("deg") : QStringLiteral("deg/s")))
         throw UsageError(QStringLiteral("--plot: cannot write '%1'").arg(QString::fromStdString(displayPath(r.plot.toStdString()))));
+#endif
 }
 
 // Every number with 17 significant digits: it reads back to the same double, as in the JSON.

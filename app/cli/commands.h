@@ -17,6 +17,10 @@ int tableCommand(const QStringList &args);
 int recordCommand(const QStringList &args);
 int runCommand(const QStringList &args);
 int analyzeCommand(const QStringList &args);
-int reportCommand(const QStringList &args);
+int reportCommand(const QStringList &args);  // imualign-render only
+// imualign: runs imualign-render (<dir of this program>/../libexec) in this
+// process's place with the same arguments; returns (exit 3, one line on
+// stderr) only when it cannot (render_exec.cpp).
+int execRenderer(int argc, char *argv[]);
 
 }  // namespace imualign::cli

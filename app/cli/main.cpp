@@ -1,4 +1,7 @@
-// imualign: headless command-line front end of the station.
+// imualign: headless command-line front end of the station. Built twice
+// (app/cli/CMakeLists.txt): `imualign` (QtCore only), which hands the verbs
+// that draw to `imualign-render` (IMUALIGN_CLI_RENDER: the same CLI with
+// QtGui, a QGuiApplication for them).
 #include "cli_common.h"
 #include "commands.h"
 
@@ -7,7 +10,9 @@
 #include "imualign/db/results_store.h"
 
 #include <QCoreApplication>
+#if IMUALIGN_CLI_RENDER
 #include <QGuiApplication>
+#endif
 
 #include <cstdio>
 #include <cstring>
@@ -40,7 +45,11 @@ constexpr Verb kVerbs[] = {
     {"db", "results database: history, export, stats, check; sync to the central database; station users", imualign::cli::dbCommand},
     {"table", "manual rate-table control: status, enable, disable, rate, position, stop", imualign::cli::tableCommand},
     {"record", "static capture of every fixture slot into raw recordings", imualign::cli::recordCommand},
+#if IMUALIGN_CLI_RENDER
     {"report", "a unit's calibration certificate or a run's report as PDF", imualign::cli::reportCommand},
+#else
+    {"report", "a unit's calibration certificate or a run's report as PDF", nullptr},  // imualign-render's
+#endif
 };
 
 void printUsage(std::FILE *to)
@@ -69,11 +78,9 @@ bool wantsGui(int argc, char *argv[])
     return false;
 }
 
-}  // namespace
-
-int main(int argc, char *argv[])
+#if IMUALIGN_CLI_RENDER
+std::unique_ptr<QCoreApplication> makeApplication(int &argc, char *argv[])
 {
-    std::unique_ptr<QCoreApplication> app_holder;
     if (wantsGui(argc, argv)) {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
             qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -86,10 +93,23 @@ int main(int argc, char *argv[])
             if (::stat(dir.constData(), &st) == 0 && st.st_uid == ::getuid() && (st.st_mode & 0777) == 0700)
                 qputenv("XDG_RUNTIME_DIR", dir);
         }
-        app_holder = std::make_unique<QGuiApplication>(argc, argv);
-    } else {
-        app_holder = std::make_unique<QCoreApplication>(argc, argv);
+        return std::make_unique<QGuiApplication>(argc, argv);
     }
+    return std::make_unique<QCoreApplication>(argc, argv);
+}
+#endif
+
+}  // namespace
+
+int main(int argc, char *argv[])
+{
+#if IMUALIGN_CLI_RENDER
+    const std::unique_ptr<QCoreApplication> app_holder = makeApplication(argc, argv);
+#else
+    if (wantsGui(argc, argv))
+        return imualign::cli::execRenderer(argc, argv);  // returns only when it cannot
+    const auto app_holder = std::make_unique<QCoreApplication>(argc, argv);
+#endif
     QCoreApplication::setApplicationName(QStringLiteral("imualign"));
     QCoreApplication::setApplicationVersion(QStringLiteral(IMUALIGN_VERSION));
     const QStringList args = QCoreApplication::arguments().mid(1);

@@ -30,7 +30,7 @@ build_package() {
   done
 
   dpkg-deb -c "$deb" | awk '{print $6}' >"$work/contents"
-  for f in ./usr/bin/imualign ./usr/bin/imualign-gui ./usr/bin/imualign-sim \
+  for f in ./usr/bin/imualign ./usr/bin/imualign-gui ./usr/bin/imualign-sim ./usr/libexec/imualign-render \
            ./usr/share/imualign/profiles/short.json ./usr/share/imualign/stations/sim.json \
            ./usr/share/imualign/maps/imualign-sim.json ./usr/share/imualign/orientation/plus-z.png \
            ./usr/share/imualign/db/sqlite/0001_initial.sql ./usr/share/imualign/db/postgres/0001_initial.sql \
@@ -83,6 +83,11 @@ run_extracted() {
     --hole-diameter-mm 2.85 --screw-diameter-mm 2 --hole-spacing-mm 39.6,42.6 >budget.txt
   diff -u "$scratch/budget-built.txt" budget.txt || fail "budget: the extracted program prints otherwise than the build's"
   grep -q 'psi_T = .*1\.3043 deg' budget.txt || fail "budget: not Example 1's total (docs/cli.md: 1.3043 deg)"
+
+  # imualign hands --plot to the extracted ../libexec/imualign-render (app/cli/render_exec.cpp).
+  seq 1 400 | sed 's/$/.5/' >rate.txt
+  "$bin/imualign" adev rate.txt --rate-hz 100 --plot plot.png >adev.txt || fail "adev --plot: the extracted renderer failed"
+  [ "$(head -c 4 plot.png | od -An -c | tr -d ' ')" = '211PNG' ] || fail "adev --plot wrote no PNG"
 
   # --profile short reads the extracted data directory: its copy, marked here, is the one recorded.
   local rc=0
