@@ -24,6 +24,7 @@ add_library(core STATIC
   allan_noise.cpp
   allan_io.cpp
   allan_io_text.cpp
+  allan_io_parallel.cpp
   allan_io_binary.cpp
   profile.cpp
   table_geometry.cpp

@@ -8,9 +8,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <atomic>
 #include <set>
-#include <thread>
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -72,6 +70,55 @@ void reserveColumn(std::vector<double> &col, std::size_t capacity)
     if (e > a)
         madvise(reinterpret_cast<void *>(a), e - a, MADV_HUGEPAGE);
 #endif
+}
+
+void checkTextStart(std::string_view head, const std::string &name)
+{
+    if (head.size() >= 2 && (head.substr(0, 2) == "\xFF\xFE" || head.substr(0, 2) == "\xFE\xFF"))
+        throw PreconditionError(name + ": UTF-16 text; save it as UTF-8 or ASCII");
+    const std::size_t nul = head.find('\0');
+    if (nul != std::string_view::npos)
+        throw PreconditionError(name + ": binary data (a NUL byte at offset " + std::to_string(nul) +
+                                "), not text; raw float64 needs --format f64 (.npy and gzip are recognised)");
+}
+
+// Whole lines from `in` through the parser, in a buffer of opt.buffer_bytes.
+// size: the input's bytes when known (the row estimate), else -1.
+void parseStream(ByteReader &in, const std::string &name, const SampleReadOptions &opt, std::int64_t size,
+                 SampleColumns &out, std::unique_ptr<TextParser> &parser, bool continuation)
+{
+    const std::size_t cap = std::max<std::size_t>(opt.buffer_bytes, 16);
+    std::vector<char> buf(cap + kParsePad + 1);
+    std::size_t have = 0;
+    for (bool eof = false; !eof;) {
+        const std::size_t got = in.read(buf.data() + have, cap - have);
+        eof = have + got < cap;
+        const bool first = !parser;
+        have += got;
+        if (eof && have > 0 && buf[have - 1] != '\n')
+            buf[have++] = '\n';  // the last line without its line end
+        if (first) {
+            const std::size_t lines = countNewlines(buf.data(), buf.data() + have);
+            std::int64_t expected = static_cast<std::int64_t>(lines);
+            if (!eof && size > 0 && have > 0)
+                expected = static_cast<std::int64_t>(static_cast<double>(size) / static_cast<double>(have) *
+                                                     static_cast<double>(lines) * 1.02) + 1024;
+            parser = std::make_unique<TextParser>(name, opt, out, std::min(expected, opt.max_rows + 1));
+            if (continuation)
+                parser->continuation();
+        }
+        const char *last = static_cast<const char *>(memrchr(buf.data(), '\n', have));
+        if (!last) {
+            if (have == cap)
+                throw PreconditionError(name + ": a line longer than " + std::to_string(cap) +
+                                        " bytes (binary data? raw float64 needs --format f64)");
+            continue;
+        }
+        const std::size_t done = static_cast<std::size_t>(last + 1 - buf.data());
+        parser->parse(buf.data(), buf.data() + done);
+        std::memmove(buf.data(), buf.data() + done, have - done);
+        have -= done;
+    }
 }
 
 }  // namespace detail
@@ -157,57 +204,7 @@ Opened openInput(const std::string &path, const std::string &name)
     return o;
 }
 
-std::size_t countNewlines(const char *b, const char *e) { return static_cast<std::size_t>(std::count(b, e, '\n')); }
 
-// Text: the first buffer decides the row estimate and catches binary input.
-void checkTextStart(std::string_view head, const std::string &name)
-{
-    if (head.size() >= 2 && (head.substr(0, 2) == "\xFF\xFE" || head.substr(0, 2) == "\xFE\xFF"))
-        throw PreconditionError(name + ": UTF-16 text; save it as UTF-8 or ASCII");
-    const std::size_t nul = head.find('\0');
-    if (nul != std::string_view::npos)
-        throw PreconditionError(name + ": binary data (a NUL byte at offset " + std::to_string(nul) +
-                                "), not text; raw float64 needs --format f64 (.npy and gzip are recognised)");
-}
-
-// Whole lines from `in` through the parser, in a buffer of opt.buffer_bytes.
-// size: the input's bytes when known (the row estimate), else -1.
-void parseStream(ByteReader &in, const std::string &name, const SampleReadOptions &opt, std::int64_t size,
-                 SampleColumns &out, std::unique_ptr<TextParser> &parser, bool continuation)
-{
-    const std::size_t cap = std::max<std::size_t>(opt.buffer_bytes, 16);
-    std::vector<char> buf(cap + kParsePad + 1);
-    std::size_t have = 0;
-    for (bool eof = false; !eof;) {
-        const std::size_t got = in.read(buf.data() + have, cap - have);
-        eof = have + got < cap;
-        const bool first = !parser;
-        have += got;
-        if (eof && have > 0 && buf[have - 1] != '\n')
-            buf[have++] = '\n';  // the last line without its line end
-        if (first) {
-            const std::size_t lines = countNewlines(buf.data(), buf.data() + have);
-            std::int64_t expected = static_cast<std::int64_t>(lines);
-            if (!eof && size > 0 && have > 0)
-                expected = static_cast<std::int64_t>(static_cast<double>(size) / static_cast<double>(have) *
-                                                     static_cast<double>(lines) * 1.02) + 1024;
-            parser = std::make_unique<TextParser>(name, opt, out, std::min(expected, opt.max_rows + 1));
-            if (continuation)
-                parser->continuation();
-        }
-        const char *last = static_cast<const char *>(memrchr(buf.data(), '\n', have));
-        if (!last) {
-            if (have == cap)
-                throw PreconditionError(name + ": a line longer than " + std::to_string(cap) +
-                                        " bytes (binary data? raw float64 needs --format f64)");
-            continue;
-        }
-        const std::size_t done = static_cast<std::size_t>(last + 1 - buf.data());
-        parser->parse(buf.data(), buf.data() + done);
-        std::memmove(buf.data(), buf.data() + done, have - done);
-        have -= done;
-    }
-}
 
 void readText(ByteReader &in, const std::string &name, const SampleReadOptions &opt, std::int64_t size,
               SampleColumns &out)
@@ -220,105 +217,6 @@ void readText(ByteReader &in, const std::string &name, const SampleReadOptions &
     if (!parser)
         parser = std::make_unique<TextParser>(name, opt, out, 0);
     parser->finish();
-}
-
-// Bytes [pos, end) of a file by pread (several readers share one descriptor).
-class PreadSource : public Source {
-public:
-    PreadSource(int fd, std::int64_t pos, std::int64_t end) : fd_(fd), pos_(pos), end_(end) {}
-    std::size_t read(char *dst, std::size_t n) override
-    {
-        n = static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(n), end_ - pos_));
-        for (;;) {
-            const ssize_t got = n ? ::pread(fd_, dst, n, pos_) : 0;
-            if (got >= 0) {
-                pos_ += got;
-                return static_cast<std::size_t>(got);
-            }
-            if (errno != EINTR)
-                throw PreconditionError(std::string("read error (") + std::strerror(errno) + ")");
-        }
-    }
-
-private:
-    int fd_;
-    std::int64_t pos_, end_;
-};
-
-// Part starts at line starts near k/parts of the file.
-std::vector<std::int64_t> partCuts(int fd, std::int64_t size, int parts)
-{
-    std::vector<std::int64_t> cuts{0};
-    std::vector<char> buf(65536);
-    for (int k = 1; k < parts; ++k) {
-        const std::int64_t at = std::max(cuts.back(), size * k / parts);
-        const ssize_t got = ::pread(fd, buf.data(), buf.size(), at);
-        const void *nl = got > 0 ? std::memchr(buf.data(), '\n', static_cast<std::size_t>(got)) : nullptr;
-        if (!nl)
-            break;
-        cuts.push_back(at + (static_cast<const char *>(nl) - buf.data()) + 1);
-    }
-    cuts.push_back(size);
-    return cuts;
-}
-
-// A big regular text file in parts on opt.threads threads. False (and no
-// output) when a part failed or left the decimal-comma rule undecided: the
-// caller then reads the file sequentially, which gives the exact message and line.
-bool readTextParallel(int fd, std::int64_t size, const std::string &name, const SampleReadOptions &opt,
-                      SampleColumns &out)
-{
-    // More parts than threads: the merge frees each part as it goes, so the
-    // peak is about (1 + 1/parts) x the columns.
-    const std::vector<std::int64_t> cuts = partCuts(fd, size, 8);
-    const std::size_t n = cuts.size() - 1;
-    std::vector<SampleColumns> parts(n);
-    std::vector<char> ok(n, 0);
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t k; (k = next.fetch_add(1)) < n;) {
-            try {
-                PreadSource src(fd, cuts[k], cuts[k + 1]);
-                ByteReader in(src);
-                if (k == 0) {
-                    checkTextStart(in.peek(4096), name);
-                    if (in.peek(3) == "\xEF\xBB\xBF")
-                        in.skip(3);
-                }
-                std::unique_ptr<TextParser> parser;
-                parseStream(in, name, opt, k == 0 ? size : cuts[k + 1] - cuts[k], parts[k], parser, k > 0);
-                ok[k] = parser && parser->finish(false);
-            } catch (const std::exception &) {
-                ok[k] = 0;  // read again sequentially for the message
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < opt.threads && static_cast<std::size_t>(t) < n; ++t)
-        pool.emplace_back(work);
-    work();
-    for (auto &t : pool)
-        t.join();
-    std::int64_t rows = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-        if (!ok[k])
-            return false;
-        rows += parts[k].rows;
-    }
-    if (rows == 0 || rows > opt.max_rows)
-        return false;
-    out = std::move(parts[0]);
-    for (std::size_t k = 1; k < n; ++k) {
-        for (std::size_t c = 0; c < out.columns.size(); ++c) {
-            auto &dst = out.columns[c];
-            if (dst.capacity() < static_cast<std::size_t>(rows) + opt.spare_capacity)
-                reserveColumn(dst, static_cast<std::size_t>(rows) + opt.spare_capacity);
-            dst.insert(dst.end(), parts[k].columns[c].begin(), parts[k].columns[c].end());
-        }
-        parts[k] = SampleColumns{};
-    }
-    out.rows = rows;
-    return true;
 }
 
 void checkOptions(const SampleReadOptions &opt)

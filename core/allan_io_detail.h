@@ -79,11 +79,22 @@ public:
     bool finish(bool strict = true);
     // This parser continues a file at a line start: no header row here.
     void continuation() { started_ = true; }
+    // Values go into dst[c][0 .. cap) (one pointer per requested column, the
+    // row index counted from this parser's first row) instead of growing
+    // out.columns; a row beyond cap fails the parse. For a part of a file
+    // whose lines were counted first (allan_io_mapped.cpp).
+    void intoSlices(std::vector<double *> dst, std::size_t cap);
+    // Parses the blank and comment lines and the header row at the start of
+    // the input (stopping before the first data row); returns where it stops.
+    const char *skipPrefix(const char *b, const char *e);
 
 private:
     const char *line(const char *p, const char *e);
+    template <bool Slices>
     const char *singleColumn(const char *b, const char *e);
     const char *firstRow(const char *p, const char *nl);
+    bool numericRow(const char *p, const char *nl) const;
+    void store(std::size_t slot, double v);
     const char *field(const char *q, std::size_t f, const char *line_start);
     const char *lineEnd(const char *q, const char *e, const char *line_start);
     void checkComma(const char *line_start, const char *e);
@@ -105,6 +116,8 @@ private:
     bool comma_line_seen_ = false;
     bool suspect_ = false;       // this line: a comma between two digits after an integer field
     std::int64_t comma_line_ = 0;
+    std::vector<double *> slices_;  // intoSlices
+    std::size_t slice_cap_ = 0;
 };
 
 // Raw float64 / .npy values into columns.
@@ -114,6 +127,26 @@ void readNpy(ByteReader &in, const std::string &name, const SampleReadOptions &o
 
 // Makes room for more values in a column, with transparent huge pages asked for.
 void reserveColumn(std::vector<double> &col, std::size_t capacity);
+
+// The number of '\n' in [b, e) (SSE2 where the target has it).
+std::size_t countNewlines(const char *b, const char *e);
+
+// Text input's first bytes: refuses UTF-16 and binary data (a NUL byte).
+void checkTextStart(std::string_view head, const std::string &name);
+
+// Whole lines from `in` through the parser, in a buffer of opt.buffer_bytes;
+// makes the parser at the first buffer unless it is given (size: the input's
+// bytes when known, for the row estimate, else -1).
+void parseStream(ByteReader &in, const std::string &name, const SampleReadOptions &opt, std::int64_t size,
+                 SampleColumns &out, std::unique_ptr<TextParser> &parser, bool continuation);
+
+// A big regular text file (descriptor fd, `size` bytes) parsed in parts on
+// opt.threads threads straight into the output columns (the lines of each
+// part counted first, so each part fills its own slice). False, with `out`
+// untouched, when a part failed or left the decimal-comma rule undecided:
+// the caller then reads it sequentially, which gives the exact message and line.
+bool readTextParallel(int fd, std::int64_t size, const std::string &name, const SampleReadOptions &opt,
+                      SampleColumns &out);
 
 // A field of input described without echoing unsafe bytes: 'abc' for short
 // printable ASCII, otherwise "binary data", "non-ASCII text", "an empty field", ...

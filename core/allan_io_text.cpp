@@ -60,6 +60,31 @@ std::uint64_t newlineMask(const char *p)
 #endif
 }
 
+}  // namespace
+
+std::size_t countNewlines(const char *b, const char *e)
+{
+    std::size_t n = 0;
+#if defined(__SSE2__)
+    const __m128i nl = _mm_set1_epi8('\n');
+    while (e - b >= 16) {
+        // Up to 255 blocks of 16 bytes into byte counters (each compare is 0 or -1), then summed.
+        const std::size_t blocks = std::min<std::size_t>(255, static_cast<std::size_t>(e - b) / 16);
+        __m128i acc = _mm_setzero_si128();
+        for (std::size_t i = 0; i < blocks; ++i, b += 16)
+            acc = _mm_sub_epi8(acc, _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i *>(b)), nl));
+        const __m128i sums = _mm_sad_epu8(acc, _mm_setzero_si128());
+        n += static_cast<std::size_t>(_mm_cvtsi128_si64(sums)) +
+             static_cast<std::size_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(sums, sums)));
+    }
+#endif
+    for (; b < e; ++b)
+        n += *b == '\n';
+    return n;
+}
+
+namespace {
+
 unsigned leadingDigits(const char *p) { return static_cast<unsigned>(__builtin_ctz(~digitMask(p))); }
 
 // The value of the n (0..8) digits at p; reads 8 bytes (little-endian SWAR).
@@ -178,24 +203,63 @@ TextParser::TextParser(const std::string &name, const SampleReadOptions &options
         reserveColumn(c, static_cast<std::size_t>(std::max<std::int64_t>(expected_rows, 1024)) + options.spare_capacity);
 }
 
+void TextParser::intoSlices(std::vector<double *> dst, std::size_t cap)
+{
+    slices_ = std::move(dst);
+    slice_cap_ = cap;
+}
+
 void TextParser::parse(const char *b, const char *e)
 {
     end_ = e;
     while (b < e && !started_)
         b = line(b, e);
     if (max_field_ == 1)
-        b = singleColumn(b, e);
+        b = slices_.empty() ? singleColumn<false>(b, e) : singleColumn<true>(b, e);
     while (b < e)
         b = line(b, e);
+}
+
+const char *TextParser::skipPrefix(const char *b, const char *e)
+{
+    end_ = e;
+    while (b < e) {
+        const char *q = b;
+        while (isBlank(*q))
+            ++q;
+        const bool empty = *q == '\n' || *q == '#' || (*q == '\r' && q[1] == '\n');
+        if (!empty && (started_ || numericRow(b, static_cast<const char *>(
+                                                     std::memchr(q, '\n', static_cast<std::size_t>(e - q))))))
+            break;
+        b = line(b, e);
+    }
+    return b;
+}
+
+// Row `out_.rows` (0-based, this parser's), column slot.
+void TextParser::store(std::size_t slot, double v)
+{
+    if (!slices_.empty()) {
+        if (static_cast<std::size_t>(out_.rows) >= slice_cap_)
+            lineError("more rows than lines counted");
+        slices_[slot][out_.rows] = v;
+        return;
+    }
+    auto &col = out_.columns[slot];
+    if (col.size() == col.capacity())
+        reserveColumn(col, col.capacity() + col.capacity() / 2 + 4096);
+    col.push_back(v);
 }
 
 // One number per line, the common case: the line ends are found 64 bytes at
 // a time, so each line's number is parsed independently of the previous one
 // (no chain of dependent loads from one line's end to the next line's start).
 // Any line that is not exactly a number and its line end goes to line().
+template <bool Slices>
 const char *TextParser::singleColumn(const char *b, const char *e)
 {
     auto &col = out_.columns[0];
+    double *const slice = Slices ? slices_[0] : nullptr;
     const char *ls = b;
     // Counters in locals (not members) so they stay in registers.
     std::int64_t lines = line_no_, rows = out_.rows;
@@ -226,9 +290,17 @@ const char *TextParser::singleColumn(const char *b, const char *e)
                     sync();
                     lineError("more than " + std::to_string(options_.max_rows) + " rows, the reader's limit");
                 }
-                if (col.size() == col.capacity())
-                    reserveColumn(col, col.capacity() + col.capacity() / 2 + 4096);
-                col.push_back(v);
+                if constexpr (Slices) {
+                    if (static_cast<std::size_t>(rows) > slice_cap_) {
+                        sync();
+                        lineError("more rows than lines counted");
+                    }
+                    slice[rows - 1] = v;
+                } else {
+                    if (col.size() == col.capacity())
+                        reserveColumn(col, col.capacity() + col.capacity() / 2 + 4096);
+                    col.push_back(v);
+                }
                 integers = integers && r.integer;
             }
             ls = end + 1;
@@ -272,10 +344,7 @@ const char *TextParser::field(const char *q, std::size_t f, const char *line_sta
             fieldError(start, line_start, f, "is not a number");
         if (!std::isfinite(v))
             fieldError(start, line_start, f, "is not a finite number");
-        auto &col = out_.columns[static_cast<std::size_t>(slot)];
-        if (col.size() == col.capacity())
-            reserveColumn(col, col.capacity() + col.capacity() / 2 + 4096);
-        col.push_back(v);
+        store(static_cast<std::size_t>(slot), v);
         check_commas_ = check_commas_ && r.integer;
     } else {
         while (!isBlank(*q) && *q != '\n' && *q != '\r' && *q != ';' && (*q != ',' || mark_ == ','))
@@ -314,6 +383,20 @@ const char *TextParser::lineEnd(const char *q, const char *e, const char *line_s
 const char *TextParser::firstRow(const char *p, const char *nl)
 {
     started_ = true;
+    if (!numericRow(p, nl)) {
+        out_.had_header = true;
+        // Names separated by commas ("gx,gy"): the commas are field separators.
+        if (std::memchr(p, ',', static_cast<std::size_t>(nl - p)))
+            check_commas_ = false;
+        return nl + 1;
+    }
+    --line_no_;
+    return line(p, end_);
+}
+
+// Whether some field of the line [p, nl) is a number.
+bool TextParser::numericRow(const char *p, const char *nl) const
+{
     bool numeric = false;
     for (const char *q = p; q < nl && !numeric;) {
         while (q < nl && (isBlank(*q) || *q == ';' || *q == '\r' || (*q == ',' && mark_ != ',')))
@@ -327,15 +410,7 @@ const char *TextParser::firstRow(const char *p, const char *nl)
         while (q < nl && !isBlank(*q) && *q != ';' && *q != '\r' && (*q != ',' || mark_ == ','))
             ++q;
     }
-    if (!numeric) {
-        out_.had_header = true;
-        // Names separated by commas ("gx,gy"): the commas are field separators.
-        if (std::memchr(p, ',', static_cast<std::size_t>(nl - p)))
-            check_commas_ = false;
-        return nl + 1;
-    }
-    --line_no_;
-    return line(p, end_);
+    return numeric;
 }
 
 // A line with a comma between digits after an integer field and (so far) no

@@ -128,6 +128,7 @@ private slots:
     void specialFiles_refused();
     void rowLimit_refused();
     void bigFileOnThreads_sameAsOneThread();
+    void bigSingleColumnOnThreads_sameAsOneThread();
 
 private:
     std::string write(const QString &name, const std::string &text)
@@ -499,6 +500,41 @@ void TstAllanIo::bigFileOnThreads_sameAsOneThread()
     try { readSamples(bad, one); } catch (const PreconditionError &e) { m1 = QString::fromUtf8(e.what()); }
     try { readSamples(bad, two); } catch (const PreconditionError &e) { m2 = QString::fromUtf8(e.what()); }
     QVERIFY2(m1.contains(QStringLiteral("'oops' in column 2 is not a number")), qPrintable(m1));
+    QCOMPARE(m2, m1);
+}
+
+void TstAllanIo::bigSingleColumnOnThreads_sameAsOneThread()
+{
+    // One column (the parser's fast path into each part's slice), a byte-order
+    // mark and a header, comments and blank lines in the middle (gaps the
+    // slices must close), and no line end after the last value.
+    std::mt19937_64 rng(5);
+    std::string text = "\xEF\xBB\xBF# rate\ngz\n";
+    for (int i = 0; text.size() < (std::size_t{18} << 20); ++i) {
+        text += std::to_string(double(rng() % 2000000) / 1e6 - 1) + "\n";
+        if (i % 250000 == 11)
+            text += "\n# a comment in the middle\n   \n";
+    }
+    text += "0.125";
+    const std::string path = write("big.txt", text);
+    SampleReadOptions one = cols({1}), two = one;
+    two.threads = 2;
+    const SampleColumns a = readSamples(path, one), b = readSamples(path, two);
+    QVERIFY(a.had_header && b.had_header);
+    QVERIFY(a.rows > 1500000);
+    QCOMPARE(b.rows, a.rows);
+    QCOMPARE(b.columns[0].size(), std::size_t(a.rows));
+    QVERIFY(b.columns == a.columns);
+    QCOMPARE(b.columns[0].back(), 0.125);
+    // Decimal commas (one per line, no point anywhere): the same refusal, naming the same line.
+    std::string commas;
+    while (commas.size() < (std::size_t{17} << 20))
+        commas += "0,25\n";
+    const std::string cpath = write("commas.txt", commas);
+    QString m1, m2;
+    try { readSamples(cpath, one); } catch (const PreconditionError &e) { m1 = QString::fromUtf8(e.what()); }
+    try { readSamples(cpath, two); } catch (const PreconditionError &e) { m2 = QString::fromUtf8(e.what()); }
+    QVERIFY2(m1.contains(QStringLiteral("commas.txt:1: one comma between digits")), qPrintable(m1));
     QCOMPARE(m2, m1);
 }
 

@@ -14,7 +14,7 @@ bin="$work/$target"
 extra=()
 case $target in
   fuzz_frame_decoder) sources=("$src/core/imu_frame.cpp"); extra=(-dict="$src/tests/fuzz/frame.dict") ;;
-  fuzz_adev_reader) sources=("$src/core/allan_io.cpp" "$src/core/allan_io_text.cpp" "$src/core/allan_io_binary.cpp"
+  fuzz_adev_reader) sources=("$src/core/allan_io.cpp" "$src/core/allan_io_text.cpp" "$src/core/allan_io_parallel.cpp" "$src/core/allan_io_binary.cpp"
                              "$src/core/errors.cpp" -lz) ;;
   *) echo "unknown fuzz target $target" >&2; exit 2 ;;
 esac
