@@ -39,7 +39,8 @@ def field(out, name):
 
 def bench(path, rate, runs, imualign, compute):
     me = [sys.executable, os.path.abspath(__file__)]
-    rows = {"imualign whole": [], "allantools whole": [], "imualign compute": [], "allantools compute": []}
+    rows = {"imualign whole": [], "allantools whole": [], "imualign compute": [], "imualign compute 2T": [],
+            "allantools compute": []}
     for _ in range(runs):
         w, c, out = timed([imualign, "adev", path, "--rate-hz", str(rate), "--kind", "oadev", "--taus", "octave", "--csv"])
         rows["imualign whole"].append((w, c))
@@ -50,6 +51,8 @@ def bench(path, rate, runs, imualign, compute):
         rel = max(abs(a - b) / b for a, b in zip(ours, theirs))
         _, _, out = timed([compute, path, str(rate), "3"])
         rows["imualign compute"].append((field(out, "compute_s"), None))
+        _, _, out = timed([compute, path, str(rate), "3", "2"])  # the sweep on two threads, as the CLI runs it
+        rows["imualign compute 2T"].append((field(out, "compute_s"), None))
         _, _, out = timed(me + ["compute", path, str(rate), "3"])
         rows["allantools compute"].append((field(out, "compute_s"), None))
     med = {k: (statistics.median(w for w, _ in v), statistics.median(c for _, c in v) if v[0][1] is not None else None)
@@ -59,7 +62,8 @@ def bench(path, rate, runs, imualign, compute):
         print("%-20s median wall %8.3f s%s" % (k, w, "" if c is None else ", CPU %.3f s" % c))
     print("ratio whole command (AllanTools / imualign): wall %.1fx, CPU %.1fx" % (
         med["allantools whole"][0] / med["imualign whole"][0], med["allantools whole"][1] / med["imualign whole"][1]))
-    print("ratio compute only (phase + octave sweep): %.1fx" % (med["allantools compute"][0] / med["imualign compute"][0]))
+    print("ratio compute only (phase + octave sweep): %.1fx on one thread, %.1fx with the sweep on two" % (
+        med["allantools compute"][0] / med["imualign compute"][0], med["allantools compute"][0] / med["imualign compute 2T"][0]))
     print("load: %s" % open("/proc/loadavg").read().strip())
 
 
