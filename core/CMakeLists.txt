@@ -26,6 +26,7 @@ add_library(core STATIC
   allan_io_text.cpp
   allan_io_binary.cpp
   profile.cpp
+  profile_thermal.cpp
   table_geometry.cpp
   run_analysis.cpp
   unit_analysis.cpp

@@ -1,5 +1,7 @@
 #include "imualign/core/profile.h"
 
+#include "profile_reader.h"
+
 #include "imualign/core/errors.h"
 #include "imualign/core/input_file.h"
 #include "imualign/core/table_geometry.h"
@@ -17,100 +19,11 @@
 #include <set>
 
 namespace imualign {
+
+using profile_detail::fail;
+using profile_detail::Reader;
+
 namespace {
-
-[[noreturn]] void fail(const std::string &where, const std::string &why)
-{
-    throw PreconditionError(where + ": " + why);
-}
-
-// A JSON object read strictly: every key must be consumed or declared known.
-class Reader {
-public:
-    Reader(const QJsonObject &o, std::string where) : o_(o), where_(std::move(where)) {}
-
-    std::string key(const char *k) const { return where_ + "." + k; }
-    bool has(const char *k) const { return o_.contains(QLatin1String(k)); }
-
-    QJsonValue take(const char *k, bool required)
-    {
-        used_.insert(k);
-        if (!o_.contains(QLatin1String(k))) {
-            if (required)
-                fail(key(k), "missing");
-            return QJsonValue(QJsonValue::Undefined);
-        }
-        return o_.value(QLatin1String(k));
-    }
-    double number(const char *k, bool required, double fallback, double lo, double hi)
-    {
-        const QJsonValue v = take(k, required);
-        if (v.isUndefined())
-            return fallback;
-        if (!v.isDouble())
-            fail(key(k), "must be a number");
-        const double x = v.toDouble();
-        if (!std::isfinite(x) || x < lo || x > hi)
-            fail(key(k), formatNumber(x) + " is outside [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
-        return x;
-    }
-    int integer(const char *k, bool required, int fallback, int lo, int hi)
-    {
-        const double x = number(k, required, fallback, lo, hi);
-        if (x != std::floor(x))
-            fail(key(k), "must be a whole number");
-        return int(x);
-    }
-    std::string text(const char *k, bool required, const std::string &fallback)
-    {
-        const QJsonValue v = take(k, required);
-        if (v.isUndefined())
-            return fallback;
-        if (!v.isString())
-            fail(key(k), "must be a string");
-        return v.toString().toStdString();
-    }
-    bool boolean(const char *k, bool fallback)
-    {
-        const QJsonValue v = take(k, false);
-        if (v.isUndefined())
-            return fallback;
-        if (!v.isBool())
-            fail(key(k), "must be true or false");
-        return v.toBool();
-    }
-    QJsonObject object(const char *k, bool required)
-    {
-        const QJsonValue v = take(k, required);
-        if (v.isUndefined())
-            return {};
-        if (!v.isObject())
-            fail(key(k), "must be an object");
-        return v.toObject();
-    }
-    QJsonArray array(const char *k, bool required)
-    {
-        const QJsonValue v = take(k, required);
-        if (v.isUndefined())
-            return {};
-        if (!v.isArray())
-            fail(key(k), "must be a list");
-        return v.toArray();
-    }
-    // Unknown keys are errors: a typo must not silently fall back to a default.
-    void finish() const
-    {
-        for (auto it = o_.begin(); it != o_.end(); ++it) {
-            if (!used_.count(it.key().toStdString()))
-                fail(where_ + "." + it.key().toStdString(), "unknown key");
-        }
-    }
-
-private:
-    QJsonObject o_;
-    std::string where_;
-    std::set<std::string> used_;
-};
 
 SettleCriteria readSettle(const QJsonObject &o, const std::string &where, const SettleCriteria &base)
 {
@@ -326,6 +239,8 @@ Profile parseProfile(const std::string &json, const std::string &source)
     for (qsizetype i = 0; i < steps.size(); ++i)
         p.steps.push_back(readStep(steps[i], source + ".steps[" + std::to_string(i) + "]", p.settle));
     p.limits = readLimits(top.object("limits", true), source + ".limits", p.limits);
+    if (top.has("thermal"))
+        p.thermal = profile_detail::readThermal(top.object("thermal", true), source + ".thermal");
     top.finish();
 
     // Every unit axis must be calibrated, or M cannot be determined: the
@@ -391,6 +306,8 @@ std::vector<std::string> validateProfile(const Profile &p, const StationCapabili
             prev_rate = s.order == RateOrder::PlusMinus ? -w : w;
         }
     }
+    if (p.thermal)
+        profile_detail::validateThermal(*p.thermal, st, problems);
     return problems;
 }
 

@@ -17,4 +17,5 @@ qt_add_resources(station station_resources
   FILES ${PROJECT_SOURCE_DIR}/resources/profiles/default.json
         ${PROJECT_SOURCE_DIR}/resources/profiles/short.json
         ${PROJECT_SOURCE_DIR}/resources/profiles/two-axis.json
+        ${PROJECT_SOURCE_DIR}/resources/profiles/thermal.json
         ${PROJECT_SOURCE_DIR}/resources/stations/sim.json)

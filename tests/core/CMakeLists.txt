@@ -19,6 +19,9 @@ imualign_add_qtest(tst_run_engine_two_axis SOURCES tst_run_engine_two_axis.cpp L
 target_compile_definitions(tst_run_engine_two_axis PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 imualign_add_qtest(tst_profile SOURCES tst_profile.cpp LIBS imualign::core Qt6::Core LABELS unit)
 target_compile_definitions(tst_profile PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+# A profile's thermal section (issue 21): parsing, the set-point rules, the station's chamber.
+imualign_add_qtest(tst_profile_thermal SOURCES tst_profile_thermal.cpp LIBS imualign::core Qt6::Core LABELS unit)
+target_compile_definitions(tst_profile_thermal PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 imualign_add_qtest(tst_unit_analysis SOURCES tst_unit_analysis.cpp LIBS imualign::core_sim imualign::core LABELS unit TIMEOUT 120)
 target_compile_definitions(tst_unit_analysis PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 

@@ -13,7 +13,7 @@ if ! qt=$(pkg-config --cflags --libs Qt6Core 2> /dev/null); then echo "SKIP: no 
 mkdir -p "$work/obj"
 flags=(-std=c++20 -O1 -g -fPIC -fsanitize=address,undefined -fno-sanitize-recover=undefined
        -I"$src/core/include" -I"$src/devices/include" -I/usr/include/eigen3 $(pkg-config --cflags Qt6Core))
-sources=(core/profile.cpp core/errors.cpp core/input_file.cpp core/id_text.cpp core/imu_frame.cpp core/table_geometry.cpp
+sources=(core/profile.cpp core/profile_thermal.cpp core/thermal_soak.cpp core/errors.cpp core/input_file.cpp core/id_text.cpp core/imu_frame.cpp core/table_geometry.cpp
          devices/station_config.cpp devices/slot_stream.cpp devices/register_map.cpp devices/run_manifest.cpp
          devices/chamber_map.cpp devices/register_codec.cpp)
 objs=()
