@@ -162,7 +162,7 @@ void validateThermal(const ThermalPlan &plan, const StationCapabilities &st, std
         // A ramped step cannot settle before the ramp has arrived.
         const SoakRule &soak = sp.soak.value_or(plan.soak);
         if (previous && plan.ramp_c_per_min > 0) {
-            const double ramp_s = std::abs(sp.set_point_c - *previous) / plan.ramp_c_per_min * 60;
+            const double ramp_s = std::abs(sp.set_point_c - *previous) / plan.ramp_c_per_min * 60 / c.time_scale;
             if (soak.timeout_s < ramp_s + soak.stable_for_s)
                 add((sp.soak ? key + ".soak" : std::string("thermal.soak")) + ".timeout_s",
                     formatNumber(soak.timeout_s) + " s is shorter than the ramp from " + celsius(*previous) + " (" + formatNumber(ramp_s) +

@@ -169,7 +169,7 @@ ChamberLimits readChamberLimits(const Reader &lim, const ChamberMap &map)
 ChamberStation readChamber(const QJsonObject &o, const QString &base_dir)
 {
     const Reader t(o, "chamber", {"transport", "tcp", "rtu", "register_map", "response_timeout_ms", "byte_timeout_ms",
-                                  "retries", "retry_backoff_ms", "limits", "table_inside", "comment"});
+                                  "retries", "retry_backoff_ms", "limits", "table_inside", "sim_time_scale", "comment"});
     ChamberStation c;
     c.chamber.link = readLink(t, "chamber");
     const QString map = QString::fromStdString(t.nonEmpty("register_map"));
@@ -187,6 +187,7 @@ ChamberStation readChamber(const QJsonObject &o, const QString &base_dir)
                                                 {"min_set_point_c", "max_set_point_c", "max_ramp_c_per_min", "safe_set_point_c"}),
                                          c.chamber.map);
     c.table_inside = t.flag("table_inside", false);
+    c.sim_time_scale = t.number("sim_time_scale", 1, 1, 100000);
     return c;
 }
 
@@ -394,6 +395,17 @@ Outcome<StationConfig> loadStationConfig(const QString &path)
         return DeviceError{DeviceError::Code::Config, "station " + path.toStdString() + ": " + e.what(), {}};
     }
     return parseStationConfig(QByteArray::fromStdString(bytes), path, QFileInfo(path).absolutePath());
+}
+
+StationCapabilities::Chamber chamberCapabilities(const ChamberStation &c)
+{
+    StationCapabilities::Chamber caps;
+    caps.min_set_point_c = c.chamber.limits.min_set_point_c;
+    caps.max_set_point_c = c.chamber.limits.max_set_point_c;
+    // Without a ramp register the controller only steps (ModbusChamber refuses a ramp).
+    caps.max_ramp_c_per_min = c.chamber.map.find(chamber_fn::kRampRate) ? c.chamber.limits.max_ramp_c_per_min : 0;
+    caps.table_inside = c.table_inside;
+    return caps;
 }
 
 }  // namespace imualign::devices

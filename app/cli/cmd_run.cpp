@@ -270,7 +270,7 @@ int runCommand(const QStringList &args)
                                 "Exit codes: 0 every unit passed, 1 a unit failed, 2 bad usage or files,\n"
                                 "3 a station fault (table, ports, database) or the run was aborted."));
     p.addValueOption(QStringLiteral("station"), QStringLiteral("Station configuration (default: the built-in simulated station)."), QStringLiteral("file"));
-    p.addValueOption(QStringLiteral("profile"), QStringLiteral("Profile file, or a built-in profile name: default, short, two-axis (default: default)."), QStringLiteral("file|name"));
+    p.addValueOption(QStringLiteral("profile"), QStringLiteral("Profile file, or a built-in profile name: default, short, two-axis, thermal (default: default)."), QStringLiteral("file|name"));
     p.addValueOption(QStringLiteral("units"), QStringLiteral("Serial numbers of the units in slot order, comma-separated."), QStringLiteral("SN1,SN2,..."));
     p.addValueOption(QStringLiteral("operator"), QStringLiteral("Operator name for the record (default: $USER)."), QStringLiteral("name"));
     p.addValueOption(QStringLiteral("db"), QStringLiteral("Results database (default: the station's, else %1).").arg(db::defaultDatabasePath()), QStringLiteral("file"));
@@ -351,10 +351,16 @@ int runCommand(const QStringList &args)
         return kExitStation;
     }
     observer.start();
+    const QString chamber = session.chamberIdentity().isEmpty()
+                                ? QString()
+                                : QStringLiteral(", chamber '%1'%2").arg(session.chamberIdentity(),
+                                                                        simulate ? QStringLiteral(" on 127.0.0.1:%1").arg(session.simChamberPort()) : QString());
     if (!p.json())
-        std::printf("imualign run: %lld units, profile '%s' %s, station '%s', database %s%s\n", static_cast<long long>(n_units),
+        std::printf("imualign run: %lld units, profile '%s' %s, station '%s', database %s%s%s\n", static_cast<long long>(n_units),
                     profile.name.c_str(), profile.version.c_str(), qPrintable(session.stationId()), qPrintable(db_path),
-                    simulate ? qPrintable(QStringLiteral(", simulated (seed %1, table on 127.0.0.1:%2)").arg(seed).arg(session.simModbusPort())) : "");
+                    simulate ? qPrintable(QStringLiteral(", simulated (seed %1, table on 127.0.0.1:%2)").arg(seed).arg(session.simModbusPort())) : "",
+                    qPrintable(chamber));
+    std::fflush(stdout);  // the banner says the station is open: a supervisor waits for it
     const RunReport report = session.run();  // stops the readers
 
     // ---- the answer ----

@@ -11,7 +11,9 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QJsonArray>
 #include <QJsonDocument>
+#include <QJsonObject>
 #include <QSaveFile>
 #include <QSocketNotifier>
 #include <QTimer>
@@ -60,7 +62,7 @@ std::unique_ptr<SimController> startTable(const AppOptions &a)
 // controller), or on a two-axis table (--axes 2) both axes, the fixture on the
 // inner one (the geometry of resources/stations/sim-2axis.json with the true
 // non-orthogonality); writes the truth file; prints their ports. Null on failure (printed).
-std::unique_ptr<SimImuFarm> startImus(const AppOptions &a, SimController *table)
+std::unique_ptr<SimImuFarm> startImus(const AppOptions &a, SimController *table, SimChamber *chamber)
 {
     SimImuOptions io = a.imu;
     const bool two_axes = a.table.map.axes == 2;
@@ -79,13 +81,32 @@ std::unique_ptr<SimImuFarm> startImus(const AppOptions &a, SimController *table)
         return m;
     });
     farm->setMount(a.mount);
+    if (chamber)  // the units sit in the chamber: IMU k is its unit mass k
+        farm->setTemperatureSource([chamber, n = io.units] {
+            const imualign::ChamberModel m = chamber->model();
+            std::vector<double> c;
+            for (int k = 0; k < n && k < m.units(); ++k)
+                c.push_back(m.unitC(k));
+            return c;
+        });
     if (Status s = farm->start(); !s) {
         std::fprintf(stderr, "imualign-sim: %s\n", s.error().message().c_str());
         return nullptr;
     }
     if (!a.truth_path.isEmpty()) {
         QSaveFile f(a.truth_path);
-        const QByteArray json = QJsonDocument(farm->truthJson()).toJson();
+        QJsonObject truth = farm->truthJson();
+        if (chamber) {
+            QJsonArray taus;
+            for (double tau : a.chamber_sim.model.unit_tau_s)
+                taus.append(tau);
+            truth[QStringLiteral("temperature_source")] = QStringLiteral("chamber");
+            truth[QStringLiteral("chamber")] = QJsonObject{{"time_scale", a.chamber_sim.time_scale},
+                                                           {"ambient_c", a.chamber_sim.model.ambient_c},
+                                                           {"air_tau_s", a.chamber_sim.model.air_tau_s},
+                                                           {"unit_tau_s", taus}};
+        }
+        const QByteArray json = QJsonDocument(truth).toJson();
         if (!f.open(QIODevice::WriteOnly) || f.write(json) != json.size() || !f.commit()) {
             std::fprintf(stderr, "imualign-sim: --truth: cannot write '%s'\n", qPrintable(f.fileName()));
             return nullptr;
@@ -151,13 +172,14 @@ int main(int argc, char *argv[])
     if (a.tcp || a.rtu)
         if (!(sim = startTable(a)))
             return 3;
-    std::unique_ptr<SimImuFarm> farm;
-    if (a.imus)
-        if (!(farm = startImus(a, sim.get())))
-            return 3;
+    // The chamber before the IMUs, which take their temperatures from it.
     std::unique_ptr<SimChamber> chamber;
     if (a.chamber)
         if (!(chamber = startChamber(a)))
+            return 3;
+    std::unique_ptr<SimImuFarm> farm;
+    if (a.imus)
+        if (!(farm = startImus(a, sim.get(), chamber.get())))
             return 3;
     std::fflush(stdout);
 

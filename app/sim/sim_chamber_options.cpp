@@ -17,7 +17,8 @@ void declareChamberOptions(QCommandLineParser &p)
     add("chamber-map", "The chamber's register map (default: the built-in imualign-sim chamber map).", "file");
     add("chamber-time-scale", "Simulated chamber seconds per real second, 1 .. 100000 (default 1).", "x");
     add("chamber-air-tau-s", "Time constant of the chamber air, s (default 120).", "s");
-    add("chamber-unit-tau-s", "Time constants of the units' masses, s, one per unit, comma-separated (default 600,600,600,600).",
+    add("chamber-unit-tau-s", "Time constants of the units' masses, s, one per unit, comma-separated (default 600 for each of --units, "
+                              "else 600,600,600,600); with --imu-ports IMU k takes unit mass k's temperature.",
         "list");
     add("chamber-ambient-c", "Room temperature, C: where air and units start (default 23).", "c");
     p.addOption(QCommandLineOption(QStringLiteral("chamber-no-reply"), QStringLiteral("Fault: the chamber never replies.")));
@@ -82,8 +83,12 @@ std::optional<QString> parseChamberOptions(const QCommandLineParser &p, AppOptio
             o.model.unit_tau_s.push_back(tau);
         }
     } else {
-        o.model.unit_tau_s = {600, 600, 600, 600};
+        o.model.unit_tau_s.assign(a.imus ? std::size_t(a.imu.units) : 4, 600);  // one mass per simulated IMU
     }
+    if (a.imus && int(o.model.unit_tau_s.size()) < a.imu.units)
+        return QStringLiteral("--chamber-unit-tau-s gives %1 unit masses but --units is %2: give one per IMU")
+            .arg(o.model.unit_tau_s.size())
+            .arg(a.imu.units);
     if (p.isSet(QStringLiteral("chamber-map"))) {
         Outcome<ChamberMap> m = loadChamberMap(p.value(QStringLiteral("chamber-map")));
         if (!m)

@@ -185,7 +185,11 @@ void declareImuOptions(QCommandLineParser &p)
     opt(p, "mount", "Fixture axis along the table axis: +x, -x, +y, -y, +z, -z (default +z).", "axis");
     opt(p, "temp-rise-c", "IMU self-heating after start: T0 + rise (1 - exp(-t/tau)) (default 5; 0 = constant).", "degC");
     opt(p, "temp-tau-s", "Time constant of the self-heating (default 600).", "s");
-    opt(p, "temp-coeff-dps-per-c", "Largest bias temperature coefficient per gyro, seeded (default 0.001).", "deg/s/degC");
+    opt(p, "temp-coeff-dps-per-c", "Largest bias temperature coefficient per gyro, seeded (default 0.001; with --chamber-tcp 0).", "deg/s/degC");
+    opt(p, "imu-m-per-c", "Largest first-order temperature coefficient of each element of M, seeded in +/- this (default 0; with --chamber-tcp 5e-5).", "1/degC");
+    opt(p, "imu-m-per-c2", "Largest second-order temperature coefficient of each element of M (default 0; with --chamber-tcp 2e-7).", "1/degC^2");
+    opt(p, "imu-bias-per-c", "Largest first-order temperature coefficient of each gyro's bias (default 0; with --chamber-tcp 1e-3).", "deg/s/degC");
+    opt(p, "imu-bias-per-c2", "Largest second-order temperature coefficient of each gyro's bias (default 0; with --chamber-tcp 1e-5).", "deg/s/degC^2");
     opt(p, "imu-drop-rate", "Fault: probability that an IMU frame is not sent (default 0).", "p");
     opt(p, "imu-corrupt-rate", "Fault: probability that an IMU frame has a flipped byte (default 0).", "p");
     opt(p, "imu-stop", "Fault: IMU UNIT stops streaming after S seconds.", "unit:s");
@@ -215,9 +219,21 @@ std::optional<QString> parseImuOptions(const QCommandLineParser &p, AppOptions &
         io.latitude_deg = std::numeric_limits<double>::quiet_NaN();
     else
         io.latitude_deg = number("latitude-deg", 45, -90, 90);
+    // With a simulated chamber the units take their temperature from its unit
+    // masses (main.cpp), and their thermal behaviour is the truth's
+    // coefficients: realistic MEMS spreads unless given (docs/chamber.md).
+    const bool chamber = p.isSet(QStringLiteral("chamber-tcp"));
+    for (const char *self_heating : {"temp-rise-c", "temp-tau-s"})
+        if (chamber && p.isSet(QString::fromLatin1(self_heating)))
+            return QStringLiteral("--%1: with --chamber-tcp the IMUs take the chamber's unit temperatures, not a self-heating curve")
+                .arg(QLatin1String(self_heating));
     io.temperature_rise_c = number("temp-rise-c", io.temperature_rise_c, -50, 100);
     io.temperature_tau_s = number("temp-tau-s", io.temperature_tau_s, 1e-3, 1e7);
-    io.max_temp_coeff_dps_per_c = number("temp-coeff-dps-per-c", io.max_temp_coeff_dps_per_c, 0, 10);
+    io.max_temp_coeff_dps_per_c = number("temp-coeff-dps-per-c", chamber ? 0 : io.max_temp_coeff_dps_per_c, 0, 10);
+    io.max_M_per_c = number("imu-m-per-c", chamber ? 5e-5 : 0, 0, 1e-2);
+    io.max_M_per_c2 = number("imu-m-per-c2", chamber ? 2e-7 : 0, 0, 1e-4);
+    io.max_bias_per_c_dps = number("imu-bias-per-c", chamber ? 1e-3 : 0, 0, 1);
+    io.max_bias_per_c2_dps = number("imu-bias-per-c2", chamber ? 1e-5 : 0, 0, 1e-2);
     io.drop_frame_rate = number("imu-drop-rate", 0, 0, 1);
     io.corrupt_frame_rate = number("imu-corrupt-rate", 0, 0, 1);
     if (number.error)

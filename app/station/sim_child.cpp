@@ -79,6 +79,8 @@ QString SimChild::start(const SimChildOptions &o)
                      QStringLiteral("--seed"), QString::number(o.seed)};
     if (!o.truth_path.isEmpty())
         args << QStringLiteral("--truth") << o.truth_path;
+    if (o.chamber)
+        args << QStringLiteral("--chamber-tcp") << QStringLiteral("127.0.0.1:0");
     args << o.extra_args;
     process_.setProgram(exe);
     process_.setArguments(args);
@@ -89,9 +91,10 @@ QString SimChild::start(const SimChildOptions &o)
         return QStringLiteral("--simulate: cannot start '%1': %2").arg(exe, process_.errorString());
     const QRegularExpression listening(QStringLiteral("^listening on 127\\.0\\.0\\.1:(\\d+)$"));
     const QRegularExpression imu(QStringLiteral("^imu (\\d+) on (.+)$"));
+    const QRegularExpression chamber(QStringLiteral("^chamber listening on 127\\.0\\.0\\.1:(\\d+) \\(time scale ([0-9.e+]+)\\)$"));
     QDeadlineTimer deadline(10000);
     QByteArray pending;
-    while (port_ == 0 || int(imu_ports_.size()) < o.units) {
+    while (port_ == 0 || int(imu_ports_.size()) < o.units || (o.chamber && chamber_port_ == 0)) {
         if (process_.state() == QProcess::NotRunning || deadline.hasExpired()) {
             const QString err = errorOutput();
             return QStringLiteral("--simulate: the simulator did not come up%1").arg(err.isEmpty() ? QString() : QStringLiteral(": ") + err);
@@ -106,6 +109,10 @@ QString SimChild::start(const SimChildOptions &o)
                 port_ = m.captured(1).toInt();
             else if (const auto m2 = imu.match(line); m2.hasMatch())
                 imu_ports_.push_back(m2.captured(2));
+            else if (const auto m3 = chamber.match(line); m3.hasMatch()) {
+                chamber_port_ = m3.captured(1).toInt();
+                chamber_time_scale_ = m3.captured(2).toDouble();
+            }
         }
     }
     return {};

@@ -6,6 +6,7 @@
 #include "imualign/core/input_file.h"
 #include "imualign/db/run_sink.h"
 #include "imualign/db/sqlite_store.h"
+#include "imualign/devices/modbus_chamber.h"
 #include "imualign/devices/modbus_rate_table.h"
 #include "imualign/devices/run_manifest.h"
 #include "imualign/devices/port_adapters.h"
@@ -72,7 +73,7 @@ std::pair<Profile, QString> loadProfileArg(const QString &arg)
     if (!QFileInfo::exists(path) && !arg.contains(QLatin1Char('/')))
         path = QString::fromStdString(dataFile("profiles/" + arg.toStdString() + ".json"));
     if (!QFileInfo::exists(path))
-        throw InputError(RunInput::Profile, QStringLiteral("'%1' is neither a file nor a built-in profile (default, short, two-axis)").arg(arg),
+        throw InputError(RunInput::Profile, QStringLiteral("'%1' is neither a file nor a built-in profile (default, short, two-axis, thermal)").arg(arg),
                          InputError::Problem::ProfileUnknown, -1, arg);
     const QByteArray bytes = readAllOf(path, RunInput::Profile);
     return {parseProfile(bytes.toStdString(), arg.toStdString()), QString::fromUtf8(bytes)};
@@ -86,6 +87,8 @@ StationCapabilities capabilitiesOf(const StationConfig &cfg)
     caps.imu_range_dps = cfg.table.limits.imu_range_dps;
     caps.table_axes = cfg.geometry ? 2 : 1;  // the axes a run can use: a second one needs its geometry
     caps.latitude_deg = cfg.latitude_deg;
+    if (cfg.chamber)
+        caps.chamber = chamberCapabilities(*cfg.chamber);
     return caps;
 }
 
@@ -181,6 +184,9 @@ struct StationSession::Parts {
     std::unique_ptr<db::SqliteStore> store;
     SimChild sim;
     std::unique_ptr<ModbusRateTable> table;
+    std::unique_ptr<ModbusChamber> chamber;          // a thermal profile's only
+    std::unique_ptr<ChamberPortAdapter> chamber_port;
+    QString chamber_identity;
     std::vector<std::unique_ptr<ImuReader>> readers;
     RunSetup setup;
     QString station_id;
@@ -232,6 +238,24 @@ void writeSimTruth(const QString &from, const QString &to, const QStringList &se
         throw StationError(QStringLiteral("cannot write the simulator's truth file '%1'").arg(out.fileName()), StationError::Problem::TruthFile);
 }
 
+// A simulated chamber runs time_scale times faster than the engine's clock:
+// the soak rules' times shrink and their rate limits grow by that factor, so
+// the rule holds in the chamber's own time (docs/chamber.md, "sim-thermal").
+// Set points, tolerances and the ramp (applied by the chamber in its time) stay.
+void inChamberTime(ThermalPlan &plan, double time_scale)
+{
+    auto scale = [time_scale](SoakRule &r) {
+        r.stable_for_s /= time_scale;
+        r.rate_window_s /= time_scale;
+        r.timeout_s /= time_scale;
+        r.unit_rate_limit_c_per_min *= time_scale;
+    };
+    scale(plan.soak);
+    for (ThermalSetPoint &sp : plan.set_points)
+        if (sp.soak)
+            scale(*sp.soak);
+}
+
 }  // namespace
 
 void StationSession::open(RunObserver *observer, OperatorPort *manual_operator)
@@ -242,6 +266,8 @@ void StationSession::open(RunObserver *observer, OperatorPort *manual_operator)
     if (sim_.enabled)
         startSimulator(*p, cfg);
     p->table = std::make_unique<ModbusRateTable>(cfg.table);
+    if (run_.profile.thermal)
+        openChamber(*p, cfg);
     const std::vector<ImuReader *> reader_ptrs = openReaders(*p, cfg);
     buildRun(*p, cfg, reader_ptrs);
     p->sim_operator = std::make_unique<SimOperatorPort>(cfg.table.link);
@@ -249,6 +275,8 @@ void StationSession::open(RunObserver *observer, OperatorPort *manual_operator)
     if (!op)
         throw StationError(QStringLiteral("no operator to answer the prompts of a run on a real station"), StationError::Problem::NoOperator);
     p->engine = std::make_unique<RunEngine>(*p->table_port, *p->samples, p->clock, *op, *p->sink, observer);
+    if (p->chamber_port)
+        p->engine->setChamber(p->chamber_port.get());
 
     std::lock_guard lock(mutex_);
     parts_ = std::move(p);
@@ -283,6 +311,9 @@ void StationSession::startSimulator(Parts &p, StationConfig &cfg)
             so2.extra_args << QStringLiteral("--non-orthogonality-arcsec") << QString::number(cfg.geometry->non_orthogonality_arcsec, 'g', 12);
     }
     so2.executable = sim_.executable;
+    so2.chamber = cfg.chamber.has_value();
+    if (cfg.chamber && !sim_.extra_args.contains(QStringLiteral("--chamber-time-scale")))
+        so2.extra_args << QStringLiteral("--chamber-time-scale") << QString::number(cfg.chamber->sim_time_scale, 'g', 12);
     const QString truth_tmp = QDir::temp().filePath(QStringLiteral("imualign-truth-%1.json").arg(QUuid::createUuid().toString(QUuid::Id128)));
     if (!sim_.truth_path.isEmpty())
         so2.truth_path = truth_tmp;
@@ -295,11 +326,34 @@ void StationSession::startSimulator(Parts &p, StationConfig &cfg)
     cfg.table.link.transport = ModbusSettings::Transport::Tcp;
     cfg.table.link.host = "127.0.0.1";
     cfg.table.link.port = p.sim.modbusPort();
+    if (cfg.chamber) {
+        cfg.chamber->chamber.link.transport = ModbusSettings::Transport::Tcp;
+        cfg.chamber->chamber.link.host = "127.0.0.1";
+        cfg.chamber->chamber.link.port = p.sim.chamberPort();
+        cfg.chamber->chamber.link.unit_id = 1;
+    }
     for (qsizetype k = 0; k < serials.size(); ++k) {
         cfg.fixture_slots[std::size_t(k)].port = p.sim.imuPorts()[std::size_t(k)];
         cfg.fixture_slots[std::size_t(k)].decoder = QStringLiteral("binary");
         cfg.fixture_slots[std::size_t(k)].stream = SlotStream{};  // the simulator's binary frames
     }
+}
+
+// The chamber of a thermal profile (prepareRun checked the station has one),
+// connected and identified before any reader opens, so an unreachable or
+// misconfigured controller stops the run before anything moves. The engine
+// connects it again in its own connect phase (a reconnect: harmless).
+void StationSession::openChamber(Parts &p, const StationConfig &cfg)
+{
+    if (!cfg.chamber)
+        throw StationError(QStringLiteral("the profile is thermal but the station has no chamber"));
+    p.chamber = std::make_unique<ModbusChamber>(cfg.chamber->chamber);
+    p.chamber_port = std::make_unique<ChamberPortAdapter>(*p.chamber);
+    ChamberInfo info;
+    if (PortStatus s = p.chamber_port->connect(info); !s)
+        throw StationError(QStringLiteral("chamber: %1").arg(QString::fromStdString(s.error)), StationError::Problem::Other, -1,
+                           QString::fromStdString(s.error));
+    p.chamber_identity = QString::fromStdString(info.identity);
 }
 
 // Every slot's reader started; returns once all ports are open. Throws StationError.
@@ -342,6 +396,10 @@ void StationSession::buildRun(Parts &p, const StationConfig &cfg, const std::vec
     const QStringList &serials = run_.serials;
     p.setup.profile = run_.profile;
     p.setup.station = run_.caps;
+    if (sim_.enabled && p.setup.profile.thermal && p.setup.station.chamber && p.sim.chamberTimeScale() > 1) {
+        inChamberTime(*p.setup.profile.thermal, p.sim.chamberTimeScale());
+        p.setup.station.chamber->time_scale = p.sim.chamberTimeScale();
+    }
     p.setup.geometry = cfg.geometry;
     p.setup.positioning = cfg.positioning;
     for (qsizetype k = 0; k < serials.size(); ++k)
@@ -423,5 +481,7 @@ std::shared_ptr<const LiveTrace> StationSession::liveTrace() const
 QString StationSession::stationId() const { return parts_ ? parts_->station_id : QString(); }
 QString StationSession::recordingsDir() const { return parts_ ? parts_->sink->dir() : QString(); }
 int StationSession::simModbusPort() const { return parts_ ? parts_->sim.modbusPort() : 0; }
+int StationSession::simChamberPort() const { return parts_ ? parts_->sim.chamberPort() : 0; }
+QString StationSession::chamberIdentity() const { return parts_ ? parts_->chamber_identity : QString(); }
 
 }  // namespace imualign::station

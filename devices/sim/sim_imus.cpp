@@ -42,6 +42,8 @@ QJsonArray matrixJson(const Eigen::Matrix3d &m)
     return rows;
 }
 
+QJsonArray vectorJson(const Eigen::Vector3d &v) { return QJsonArray{v[0], v[1], v[2]}; }
+
 // Writes what the pty takes without blocking: like a real IMU, the simulator
 // never waits for a reader; bytes nobody takes are lost on the wire.
 std::size_t writeAvailable(int fd, const std::uint8_t *p, std::size_t n)
@@ -64,6 +66,7 @@ std::size_t writeAvailable(int fd, const std::uint8_t *p, std::size_t n)
 struct SimImuFarm::Impl {
     SimImuOptions o;
     std::function<TableMotion()> motion;
+    std::function<std::vector<double>()> temperatures;  // empty: self-heating
     std::vector<Unit> units;
     mutable std::mutex mutex;  // units' stats and the mount
     Eigen::Matrix3d table_R_fixture = Eigen::Matrix3d::Identity();
@@ -145,9 +148,11 @@ struct SimImuFarm::Impl {
             const Eigen::Vector3d w_unit =
                 o.geometry ? twoAxisFixtureRateDps(*o.geometry, m.rate_dps, m.position_deg, m.inner_rate_dps, m.inner_position_deg, o.latitude_deg)
                            : fixtureFrameRateDps(m.rate_dps, m.position_deg, mount, o.latitude_deg);
-            const double temperature_c = selfHeatingC(o.temperature_c, o.temperature_rise_c, o.temperature_tau_s, elapsed);
+            const double self_heated_c = selfHeatingC(o.temperature_c, o.temperature_rise_c, o.temperature_tau_s, elapsed);
+            const std::vector<double> external_c = temperatures ? temperatures() : std::vector<double>{};
             for (int k = 0; k < int(units.size()); ++k) {
                 Unit &u = units[k];
+                const double temperature_c = std::size_t(k) < external_c.size() ? external_c[std::size_t(k)] : self_heated_c;
                 std::vector<std::uint8_t> bytes;
                 SimImuStats delta;
                 std::uint64_t trailing, leading;
@@ -239,6 +244,10 @@ SimImuFarm::SimImuFarm(SimImuOptions options, std::function<TableMotion()> motio
         spec.max_scale = d_->o.max_scale;
         spec.noise = d_->o.noise;
         spec.max_temp_coeff_dps_per_c = d_->o.max_temp_coeff_dps_per_c;
+        spec.max_M_per_c = d_->o.max_M_per_c;
+        spec.max_M_per_c2 = d_->o.max_M_per_c2;
+        spec.max_bias_per_c_dps = d_->o.max_bias_per_c_dps;
+        spec.max_bias_per_c2_dps = d_->o.max_bias_per_c2_dps;
         spec.reference_temperature_c = d_->o.temperature_c;
         spec.rate_hz = d_->o.rate_hz;
         const ImuTruth t = simulatedUnitTruth(spec);
@@ -300,6 +309,11 @@ std::vector<std::string> SimImuFarm::portPaths() const
     return out;
 }
 
+void SimImuFarm::setTemperatureSource(std::function<std::vector<double>()> unit_temperatures_c)
+{
+    d_->temperatures = std::move(unit_temperatures_c);
+}
+
 void SimImuFarm::setMount(const Eigen::Matrix3d &table_R_fixture)
 {
     std::lock_guard lock(d_->mutex);
@@ -328,12 +342,17 @@ QJsonObject SimImuFarm::truthJson() const
                                  {"temp_coeff_dps_per_c", QJsonArray{t.noise.temp_coeff_dps_per_c[0], t.noise.temp_coeff_dps_per_c[1],
                                                                      t.noise.temp_coeff_dps_per_c[2]}},
                                  {"reference_temperature_c", t.reference_temperature_c},
+                                 {"M_per_c", matrixJson(t.M_per_c)},
+                                 {"M_per_c2", matrixJson(t.M_per_c2)},
+                                 {"bias_per_c", vectorJson(t.bias_per_c)},
+                                 {"bias_per_c2", vectorJson(t.bias_per_c2)},
                                  {"seed", QString::number(t.seed)}});
     }
     return QJsonObject{{"rate_hz", d_->o.rate_hz},
                        {"temperature_c", d_->o.temperature_c},
                        {"temperature_rise_c", d_->o.temperature_rise_c},
                        {"temperature_tau_s", d_->o.temperature_tau_s},
+                       {"temperature_source", d_->temperatures ? "external" : "self-heating"},
                        {"latitude_deg", std::isfinite(d_->o.latitude_deg) ? QJsonValue(d_->o.latitude_deg) : QJsonValue()},
                        {"seed", QString::number(d_->o.seed)},
                        {"units", units}};

@@ -206,6 +206,16 @@ private slots:
         QVERIFY2(QString::fromStdString(problems.front()).startsWith(problem), problems.front().c_str());
     }
 
+    void fasterChamberTime_shortensTheRampInStationTime()
+    {
+        // A simulated chamber 10x faster: the 600 s ramp from -40 to -10 C takes 60 s of the station's clock.
+        const Profile p = parseProfile(edited(thermalText(), {R"("timeout_s": 7200)", R"("timeout_s": 400)"}), "src");
+        StationCapabilities st = thermalStation();
+        QCOMPARE(int(validateProfile(p, st).size()), 4);
+        st.chamber->time_scale = 10;
+        const auto problems = validateProfile(p, st);
+        QVERIFY2(problems.empty(), problems.empty() ? "" : problems.front().c_str());
+    }
     void rateOnlyProfile_needsNoChamber()
     {
         const Profile p = loadProfile(IMUALIGN_PROFILE_DIR "/short.json");

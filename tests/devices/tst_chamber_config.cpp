@@ -100,6 +100,35 @@ private slots:
                                                                QStringLiteral("s.json"), QStringLiteral("/tmp"));
         QVERIFY(none.ok() && !none.value().chamber);
     }
+    void shippedThermalStation_becomesTheChambersCapabilities()
+    {
+        const Outcome<StationConfig> c = loadStationConfig(QStringLiteral(IMUALIGN_RESOURCES_DIR "/stations/sim-thermal.json"));
+        QVERIFY2(c.ok(), c.ok() ? "" : c.error().message().c_str());
+        QVERIFY(c.value().chamber);
+        const ChamberStation &ch = *c.value().chamber;
+        QVERIFY(ch.register_map_path.endsWith(QStringLiteral("maps/imualign-sim-chamber.json")));
+        QCOMPARE(QString::fromStdString(ch.chamber.map.name), QStringLiteral("imualign-sim chamber controller"));
+        QCOMPARE(ch.sim_time_scale, 60.0);
+        const imualign::StationCapabilities::Chamber caps = chamberCapabilities(ch);
+        QCOMPARE(caps.min_set_point_c, -40.0);
+        QCOMPARE(caps.max_set_point_c, 85.0);
+        QCOMPARE(caps.max_ramp_c_per_min, 5.0);
+        QVERIFY(caps.table_inside);
+        // The same station without the chamber is resources/stations/sim.json.
+        const Outcome<StationConfig> plain = loadStationConfig(QStringLiteral(IMUALIGN_RESOURCES_DIR "/stations/sim.json"));
+        QVERIFY(plain.ok() && !plain.value().chamber);
+        QCOMPARE(plain.value().fixture_slots.size(), c.value().fixture_slots.size());
+    }
+    void chamberWithoutRampRegister_offersNoRamp()
+    {
+        // The Watlow F4 map has no ramp_rate register: the station's ramp limit cannot be used.
+        QByteArray chamber = kChamber;
+        chamber.replace("\"register_map\": \"builtin\"", "\"register_map\": \"" IMUALIGN_RESOURCES_DIR "/maps/watlow-f4.json\"");
+        const Outcome<StationConfig> c = parseStationConfig(station(chamber), QStringLiteral("s.json"), QStringLiteral("/tmp"));
+        QVERIFY2(c.ok(), c.ok() ? "" : c.error().message().c_str());
+        QCOMPARE(chamberCapabilities(*c.value().chamber).max_ramp_c_per_min, 0.0);
+        QCOMPARE(c.value().chamber->sim_time_scale, 1.0);  // the default
+    }
     void stationChamberSection_errorsNameTheKey_data()
     {
         QTest::addColumn<QByteArray>("from");
@@ -121,6 +150,8 @@ private slots:
                                    << "unknown key 'chamber.limits.ramp'";
         QTest::newRow("map file") << QByteArray("\"register_map\": \"builtin\"") << QByteArray("\"register_map\": \"nowhere.json\"")
                                   << "chamber.register_map: chamber map /tmp/nowhere.json: ";
+        QTest::newRow("time scale") << QByteArray("\"table_inside\": true") << QByteArray("\"table_inside\": true, \"sim_time_scale\": 0.5")
+                                    << "'chamber.sim_time_scale' must be a number in [1, 100000]";
     }
     void stationChamberSection_errorsNameTheKey()
     {

@@ -2,14 +2,24 @@
 // own port, scaled time (a heating step in about a second), the units' masses
 // lagging the air, the fault option, and option errors (exit 2, one line).
 #include "sim_process.h"
+#include "imualign/core/imu_model.h"
+#include "imualign/devices/imu_reader.h"
 #include "imualign/devices/modbus_chamber.h"
 #include "imualign/devices/sim_chamber_registers.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSignalSpy>
+#include <QTemporaryDir>
 
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTest>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <thread>
 
@@ -28,6 +38,71 @@ ModbusChamberOptions options(int port)
     o.map = defaultChamberMap();
     o.limits = {-40, 85, 5, 23};
     return o;
+}
+
+// The next line of the simulator's output that starts with `prefix` (5 s at most).
+QString lineStartingWith(QProcess &p, const QString &prefix)
+{
+    for (;;) {
+        while (p.canReadLine()) {
+            const QString line = QString::fromUtf8(p.readLine()).trimmed();
+            if (line.startsWith(prefix))
+                return line;
+        }
+        if (!p.waitForReadyRead(5000))
+            return {};
+    }
+}
+
+Eigen::Matrix3d matrixOf(const QJsonValue &v)
+{
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            m(i, j) = v.toArray()[i].toArray()[j].toDouble();
+    return m;
+}
+
+Eigen::Vector3d vectorOf(const QJsonValue &v)
+{
+    return {v.toArray()[0].toDouble(), v.toArray()[1].toDouble(), v.toArray()[2].toDouble()};
+}
+
+// Unit 0 of the simulator's truth file as an ImuTruth (its thermal part).
+ImuTruth truthOf(const QString &path)
+{
+    QFile f(path);
+    f.open(QIODevice::ReadOnly);
+    const QJsonObject u = QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("units")).toArray()[0].toObject();
+    ImuTruth t;
+    t.M = matrixOf(u.value(QStringLiteral("M_true")));
+    t.M_per_c = matrixOf(u.value(QStringLiteral("M_per_c")));
+    t.M_per_c2 = matrixOf(u.value(QStringLiteral("M_per_c2")));
+    t.bias_dps = vectorOf(u.value(QStringLiteral("bias_dps")));
+    t.bias_per_c = vectorOf(u.value(QStringLiteral("bias_per_c")));
+    t.bias_per_c2 = vectorOf(u.value(QStringLiteral("bias_per_c2")));
+    t.reference_temperature_c = u.value(QStringLiteral("reference_temperature_c")).toDouble();
+    return t;
+}
+
+// Mean gyro output and temperature of the next `n` samples the reader takes (deadline 5 s).
+std::pair<Eigen::Vector3d, double> meanOfNext(ImuReader &r, std::size_t n)
+{
+    r.buffer().take();  // from now on
+    std::vector<ImuSample> got;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (got.size() < n && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));  // draining the reader's buffer, deadline above
+        const std::vector<ImuSample> b = r.buffer().take();
+        got.insert(got.end(), b.begin(), b.end());
+    }
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    double t = 0;
+    for (const ImuSample &s : got) {
+        g += s.gyro_dps;
+        t += s.temperature_c;
+    }
+    return {g / double(std::max<std::size_t>(1, got.size())), got.size() >= n ? t / double(got.size()) : NAN};
 }
 
 }  // namespace
@@ -80,6 +155,78 @@ private slots:
         QCOMPARE(id.error().code, DeviceError::Code::Timeout);
         QVERIFY2(QString::fromStdString(id.error().message()).contains("reading model_id at input 0"), id.error().message().c_str());
     }
+    // The IMUs sit in the chamber (issue 21): each takes its own unit mass's
+    // temperature (a light and a heavy one part while heating), and a unit's
+    // output at rest moves with it by its truth's biasAt(T).
+    void imusInTheChamber_followTheirUnitMassAndBiasAt()
+    {
+        QTemporaryDir dir;
+        const QString truth = dir.filePath(QStringLiteral("truth.json"));
+        SimProcess sim;
+        QVERIFY2(sim.start({QStringLiteral("--chamber-tcp"), QStringLiteral("127.0.0.1:0"), QStringLiteral("--chamber-time-scale"),
+                            QStringLiteral("600"), QStringLiteral("--chamber-air-tau-s"), QStringLiteral("30"),
+                            QStringLiteral("--chamber-unit-tau-s"), QStringLiteral("60,900"), QStringLiteral("--imu-ports"), dir.path(),
+                            QStringLiteral("--units"), QStringLiteral("2"), QStringLiteral("--imu-seed"), QStringLiteral("11"),
+                            QStringLiteral("--truth"), truth, QStringLiteral("--imu-bias-per-c"), QStringLiteral("0.005"),
+                            QStringLiteral("--arw"), QStringLiteral("0.01"), QStringLiteral("--bias-instability"), QStringLiteral("0"),
+                            QStringLiteral("--latitude-deg"), QStringLiteral("none")},
+                           QStringLiteral("chamber listening on ")),
+                 qPrintable(sim.line + QString::fromUtf8(sim.p.readAllStandardError())));
+        std::vector<std::unique_ptr<ImuReader>> readers;
+        for (const QString &prefix : {QStringLiteral("imu 0 on "), QStringLiteral("imu 1 on ")}) {
+            const QString line = lineStartingWith(sim.p, prefix);
+            QVERIFY2(!line.isEmpty(), qPrintable(QString::fromUtf8(sim.p.readAllStandardError())));
+            ImuPortSettings ps;
+            ps.port_path = line.mid(prefix.size());
+            ps.buffer_capacity = 1 << 18;
+            readers.push_back(std::make_unique<ImuReader>(ps));
+            QSignalSpy opened(readers.back().get(), &ImuReader::opened);
+            readers.back()->start();
+            QVERIFY(opened.wait(5000));
+        }
+        const ImuTruth t = truthOf(truth);
+        // The chamber's default spreads of M (5e-5 /C, 2e-7 /C^2) and the given bias spread were drawn.
+        QVERIFY(t.M_per_c.cwiseAbs().maxCoeff() > 0 && t.M_per_c.cwiseAbs().maxCoeff() <= 5e-5);
+        QVERIFY(t.M_per_c2.cwiseAbs().maxCoeff() > 0 && t.M_per_c2.cwiseAbs().maxCoeff() <= 2e-7);
+        QVERIFY(t.bias_per_c.cwiseAbs().maxCoeff() <= 0.005);
+        const auto [cold_dps, cold_c] = meanOfNext(*readers[0], 1200);
+        QVERIFY2(std::abs(cold_c - 23) < 0.2, qPrintable(QString::number(cold_c)));  // the chamber's ambient
+
+        ModbusChamber chamber(options(sim.port()));
+        QVERIFY(chamber.connect().ok());
+        QVERIFY(chamber.setSetPoint(80).ok());
+        // x600: the light unit's 60 s are 0.1 s, the heavy one's 900 s are 1.5 s.
+        ModbusLink masses(options(sim.port()).link);
+        QVERIFY(masses.open().ok());
+        double light = cold_c, heavy = cold_c, heavy_mass = 0;
+        for (auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+             std::chrono::steady_clock::now() < deadline && !(light > 79.9);) {
+            const double before = light;
+            light = meanOfNext(*readers[0], 25).second;
+            heavy = meanOfNext(*readers[1], 25).second;
+            const auto u = masses.read(RegisterKind::Input, sim::kChamberUnitBase, 2, "unit temperatures");
+            QVERIFY(u.ok());
+            heavy_mass = std::int16_t(u.value()[1]) * sim::kChamberUnitScale;
+            QVERIFY2(light >= before - 0.05 && light <= 80.05, qPrintable(QStringLiteral("%1 after %2").arg(light).arg(before)));
+        }
+        QVERIFY2(light > 79.9, qPrintable(QStringLiteral("light unit %1 C").arg(light)));
+        // The heavy unit lags as its mass does (the air is at 80 C by now).
+        QVERIFY2(heavy < 75 && std::abs(heavy - heavy_mass) < 5,
+                 qPrintable(QStringLiteral("heavy unit %1 C, its mass %2 C").arg(heavy).arg(heavy_mass)));
+        const auto [hot_dps, hot_c] = meanOfNext(*readers[0], 1200);
+        const auto u = masses.read(RegisterKind::Input, sim::kChamberUnitBase, 1, "unit temperature");
+        QVERIFY(u.ok());
+        QVERIFY2(std::abs(hot_c - std::int16_t(u.value()[0]) * sim::kChamberUnitScale) < 0.05, qPrintable(QString::number(hot_c)));
+        // At rest (no table, no Earth rate) the output is the bias: it moved by biasAt(hot) - biasAt(cold).
+        const Eigen::Vector3d expected = t.biasAt(hot_c) - t.biasAt(cold_c);
+        const Eigen::Vector3d measured = hot_dps - cold_dps;
+        QVERIFY2(expected.cwiseAbs().maxCoeff() > 0.05, "the seed draws a bias coefficient too small to see");
+        QVERIFY2((measured - expected).cwiseAbs().maxCoeff() < 2e-3,
+                 qPrintable(QStringLiteral("measured %1 %2 %3, expected %4 %5 %6")
+                                .arg(measured[0]).arg(measured[1]).arg(measured[2]).arg(expected[0]).arg(expected[1]).arg(expected[2])));
+        for (auto &r : readers)
+            r->stop();
+    }
     void badOptions_exit2WithOneLine_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -94,6 +241,16 @@ private slots:
         QTest::newRow("map") << QStringList{tcp, QStringLiteral("127.0.0.1:0"), QStringLiteral("--chamber-map"), QStringLiteral("/nonexistent.json")}
                              << "--chamber-map: chamber map /nonexistent.json: ";
         QTest::newRow("address") << QStringList{tcp, QStringLiteral("localhost")} << "--chamber-tcp: 'localhost' is not HOST:PORT";
+        QTest::newRow("self-heating in a chamber")
+            << QStringList{tcp, QStringLiteral("127.0.0.1:0"), QStringLiteral("--imu-ports"), QStringLiteral("/tmp"), QStringLiteral("--temp-rise-c"), QStringLiteral("5")}
+            << "--temp-rise-c: with --chamber-tcp the IMUs take the chamber's unit temperatures";
+        QTest::newRow("a mass per IMU")
+            << QStringList{tcp, QStringLiteral("127.0.0.1:0"), QStringLiteral("--imu-ports"), QStringLiteral("/tmp"), QStringLiteral("--units"),
+                           QStringLiteral("3"), QStringLiteral("--chamber-unit-tau-s"), QStringLiteral("600,600")}
+            << "--chamber-unit-tau-s gives 2 unit masses but --units is 3: give one per IMU";
+        QTest::newRow("spread") << QStringList{tcp, QStringLiteral("127.0.0.1:0"), QStringLiteral("--imu-ports"), QStringLiteral("/tmp"),
+                                              QStringLiteral("--imu-m-per-c"), QStringLiteral("1")}
+                                << "--imu-m-per-c: '1' must be a number in [0, 0.01]";
     }
     void badOptions_exit2WithOneLine()
     {

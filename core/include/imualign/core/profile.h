@@ -108,6 +108,12 @@ struct StationCapabilities {
         double max_set_point_c = 85;
         double max_ramp_c_per_min = 0;  // 0: no ramp register (only step changes)
         bool table_inside = false;
+        // Chamber seconds per second of the station's clock (added for issue 21's
+        // simulated station): 1 for a real chamber; imualign-sim's chamber runs
+        // faster (--chamber-time-scale), and the session then hands the engine
+        // the profile's soak rules in station time (docs/chamber.md). Validation
+        // converts a ramp's chamber time with it.
+        double time_scale = 1;
     };
     std::optional<Chamber> chamber;
 };

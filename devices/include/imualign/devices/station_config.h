@@ -5,6 +5,7 @@
 // issues add the IMU ports and the database. Unknown keys are errors naming
 // the key.
 
+#include "imualign/core/profile.h"
 #include "imualign/core/table_geometry.h"
 #include "imualign/devices/device_error.h"
 #include "imualign/devices/modbus_chamber.h"
@@ -39,7 +40,17 @@ struct ChamberStation {
     ModbusChamberOptions chamber;   // link, map (loaded), limits
     QString register_map_path;      // as resolved ("builtin" for the compiled-in simulator map)
     bool table_inside = false;      // "table_inside": the table turns inside the chamber
+    // "sim_time_scale" (1 .. 100000, default 1): with --simulate, the simulated
+    // chamber's seconds per second of the station's clock (imualign-sim
+    // --chamber-time-scale); the session applies the profile's soak rules in
+    // chamber time (docs/chamber.md). Unused off simulation.
+    double sim_time_scale = 1;
 };
+
+// What a profile may ask of this chamber (StationCapabilities::chamber, for
+// validateProfile): the set-point range and ramp of "chamber.limits" (no ramp
+// when the map has no ramp_rate register), table_inside.
+StationCapabilities::Chamber chamberCapabilities(const ChamberStation &chamber);
 
 struct StationConfig {
     std::string name;

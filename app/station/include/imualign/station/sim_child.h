@@ -18,6 +18,7 @@ struct SimChildOptions {
     QString truth_path;            // --truth for the child
     QStringList extra_args;        // --sim-arg values, passed through
     QString executable;            // empty: simExecutablePath()
+    bool chamber = false;          // also serve a simulated chamber (--chamber-tcp on a free loopback port)
 };
 
 class SimChild {
@@ -27,12 +28,14 @@ public:
     SimChild(const SimChild &) = delete;
     SimChild &operator=(const SimChild &) = delete;
 
-    // Starts the child and waits (10 s at most) until it prints its port and
-    // every pty. Returns an error message, empty on success.
+    // Starts the child and waits (10 s at most) until it prints its port,
+    // every pty and, with a chamber, the chamber's port and time scale. Returns an error message, empty on success.
     QString start(const SimChildOptions &options);
     void stop();
 
     int modbusPort() const { return port_; }
+    int chamberPort() const { return chamber_port_; }               // 0: no chamber
+    double chamberTimeScale() const { return chamber_time_scale_; }  // as the simulator reports it
     const std::vector<QString> &imuPorts() const { return imu_ports_; }
     QString portDir() const { return dir_; }
     // What the child printed on stderr (for an error message).
@@ -42,6 +45,8 @@ private:
     QProcess process_;
     QString dir_;
     int port_ = 0;
+    int chamber_port_ = 0;
+    double chamber_time_scale_ = 1;
     std::vector<QString> imu_ports_;
 };
 

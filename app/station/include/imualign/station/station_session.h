@@ -110,7 +110,8 @@ StationFile loadStation(const QString &path);
 // profile and its text. Throws InputError (or the profile parser's error).
 std::pair<Profile, QString> loadProfileArg(const QString &arg);
 
-// What the engine may ask of the station (table limits, axes).
+// What the engine may ask of the station (table limits, axes, the chamber's
+// set-point range and ramp).
 StationCapabilities capabilitiesOf(const devices::StationConfig &config);
 
 // The one rule for a serial in a slot (0-based), shared by prepareRun() and
@@ -198,11 +199,15 @@ public:
     QString stationId() const;
     QString recordingsDir() const;
     int simModbusPort() const;
+    int simChamberPort() const;       // 0: no simulated chamber
+    // The chamber's identity when a thermal profile connected it at open(); empty otherwise.
+    QString chamberIdentity() const;
 
 private:
     struct Parts;
     void openStore(Parts &p);
     void startSimulator(Parts &p, devices::StationConfig &cfg);
+    void openChamber(Parts &p, const devices::StationConfig &cfg);
     std::vector<devices::ImuReader *> openReaders(Parts &p, const devices::StationConfig &cfg);
     void buildRun(Parts &p, const devices::StationConfig &cfg, const std::vector<devices::ImuReader *> &readers);
     PreparedRun run_;

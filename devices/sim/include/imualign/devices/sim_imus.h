@@ -54,6 +54,13 @@ struct SimImuOptions {
     double temperature_rise_c = 5.0;
     double temperature_tau_s = 600.0;
     double max_temp_coeff_dps_per_c = 0.001;  // per gyro, seeded in +/- this
+    // Temperature dependence of M and bias (issue 21; SimUnitSpec's spreads,
+    // ImuTruth::responseAt/biasAt about temperature_c): each element drawn in
+    // +/- these. Zero: none (the default).
+    double max_M_per_c = 0;          // 1/C
+    double max_M_per_c2 = 0;         // 1/C^2
+    double max_bias_per_c_dps = 0;   // deg/s/C
+    double max_bias_per_c2_dps = 0;  // deg/s/C^2
     // Output buffering of each unit's serial adapter: frames the pty cannot take
     // at once wait this long before the oldest are lost (frames_unread). It keeps
     // a simulator starved by a loaded machine from losing frames a real device
@@ -108,10 +115,17 @@ public:
 
     std::vector<std::string> portPaths() const;
     void setMount(const Eigen::Matrix3d &table_R_fixture);
+    // Where the units' temperatures come from instead of the self-heating
+    // curve: called once per streaming tick, it returns each unit's
+    // temperature (deg C, one per unit; a shorter list leaves the rest
+    // self-heating), e.g. the unit masses of a simulated chamber. Set before start().
+    void setTemperatureSource(std::function<std::vector<double>()> unit_temperatures_c);
     SimImuStats stats(int unit) const;
     const ImuTruth &truth(int unit) const;
-    // {"rate_hz", "latitude_deg", "seed", "units": [{"slot", "serial", "M_true" (3x3 row-major,
-    //  unit frame), "bias_dps", "arw_deg_per_rt_h", "bias_instability_dph", "seed"}]}
+    // {"rate_hz", "latitude_deg", "seed", "temperature_source" ("self-heating" or "external"),
+    //  "units": [{"slot", "serial", "M_true" (3x3 row-major, unit frame), "bias_dps",
+    //  "arw_deg_per_rt_h", "bias_instability_dph", "temp_coeff_dps_per_c", "reference_temperature_c",
+    //  "M_per_c", "M_per_c2" (3x3), "bias_per_c", "bias_per_c2" (per gyro), "seed"}]}
     QJsonObject truthJson() const;
 
 private:
