@@ -24,6 +24,7 @@
 #include <QSaveFile>
 #include <QUuid>
 
+#include <algorithm>
 #include <thread>
 #include <tuple>
 
@@ -312,7 +313,9 @@ void StationSession::startSimulator(Parts &p, StationConfig &cfg)
     }
     so2.executable = sim_.executable;
     so2.chamber = cfg.chamber.has_value();
-    if (cfg.chamber && !sim_.extra_args.contains(QStringLiteral("--chamber-time-scale")))
+    // The caller's --sim-arg=--chamber-time-scale=X wins; the session reads the scale back from the banner.
+    const auto own_scale = [](const QString &a) { return a == QLatin1String("--chamber-time-scale") || a.startsWith(QLatin1String("--chamber-time-scale=")); };
+    if (cfg.chamber && std::none_of(sim_.extra_args.begin(), sim_.extra_args.end(), own_scale))
         so2.extra_args << QStringLiteral("--chamber-time-scale") << QString::number(cfg.chamber->sim_time_scale, 'g', 12);
     const QString truth_tmp = QDir::temp().filePath(QStringLiteral("imualign-truth-%1.json").arg(QUuid::createUuid().toString(QUuid::Id128)));
     if (!sim_.truth_path.isEmpty())

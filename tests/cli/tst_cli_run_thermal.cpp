@@ -82,13 +82,23 @@ private slots:
         QVERIFY(!QFileInfo::exists(db));
     }
 
+    void simulatedThermalStation_servesTheChamberAndTheSessionIdentifiesIt_data()
+    {
+        QTest::addColumn<QStringList>("sim_args");
+        QTest::addColumn<double>("time_scale");
+        QTest::newRow("the station's time scale") << QStringList{} << 60.0;
+        QTest::newRow("the caller's") << QStringList{QStringLiteral("--sim-arg=--chamber-time-scale=120")} << 120.0;
+    }
     void simulatedThermalStation_servesTheChamberAndTheSessionIdentifiesIt()
     {
+        QFETCH(QStringList, sim_args);
+        QFETCH(double, time_scale);
         QTemporaryDir tmp;
         const QString truth_path = tmp.filePath(QStringLiteral("truth.json"));
         QProcess p;
-        p.start(QStringLiteral(IMUALIGN_CLI), {"run", "--simulate", "--seed", "5", "--station", kThermalStation, "--profile", "thermal",
-                                                "--units", "A,B", "--db", tmp.filePath("r.db"), simRateArg(), "--sim-truth", truth_path});
+        p.start(QStringLiteral(IMUALIGN_CLI), QStringList{"run", "--simulate", "--seed", "5", "--station", kThermalStation, "--profile", "thermal",
+                                                          "--units", "A,B", "--db", tmp.filePath("r.db"), simRateArg(), "--sim-truth", truth_path} +
+                                                  sim_args);
         QVERIFY(p.waitForStarted(5000));
         // The banner comes once the session is open: store, simulator, table, chamber (connected, identified), readers.
         QString banner;
@@ -110,7 +120,7 @@ private slots:
         QVERIFY(tf.open(QIODevice::ReadOnly));
         const QJsonObject truth = QJsonDocument::fromJson(tf.readAll()).object();
         QCOMPARE(truth.value("temperature_source").toString(), QStringLiteral("chamber"));
-        QCOMPARE(truth.value("chamber").toObject().value("time_scale").toDouble(), 60.0);
+        QCOMPARE(truth.value("chamber").toObject().value("time_scale").toDouble(), time_scale);
         const QJsonArray units = truth.value("units").toArray();
         QCOMPARE(units.size(), 2);
         QCOMPARE(units[0].toObject().value("serial").toString(), QStringLiteral("A"));
