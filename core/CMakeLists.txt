@@ -27,6 +27,7 @@ add_library(core STATIC
   allan_io_parallel.cpp
   allan_io_binary.cpp
   profile.cpp
+  profile_thermal.cpp
   table_geometry.cpp
   run_analysis.cpp
   unit_analysis.cpp
