@@ -210,7 +210,7 @@ void RunEngine::sizeAveraging()
         notify(EngineEvent::Kind::Info, "averaging time: " + b);
         record([&] { sink_.event("averaging", b); });
     }
-    report_.physical_minimum_s = physicalMinimumS(setup_->profile, plan_, report_.averaging);
+    report_.physical_minimum_s = positionedMinimumS(setup_->profile, 0);
 }
 
 // One window of the plan: orient (when the fixture axis changes), accelerate

@@ -117,6 +117,16 @@ void RunEngine::awaitInPosition(int axis, double target_deg)
     }
 }
 
+double RunEngine::positionedMinimumS(const Profile &profile, std::size_t from) const
+{
+    const std::vector<PlannedWindow> rest(plan_.begin() + std::ptrdiff_t(from), plan_.end());
+    const double t = physicalMinimumS(profile, rest, report_.averaging);
+    if (!setup_->geometry)
+        return t;
+    const std::vector<TablePose> poses(poses_.begin() + std::ptrdiff_t(from), poses_.end());
+    return t + positioningMinimumS(poses, setup_->positioning, pose_);
+}
+
 // The window's unit rotation vector in the fixture frame, from the declared
 // geometry at the positions the table last measured (the held axis' position
 // picks the direction when the outer axis turns).

@@ -287,7 +287,6 @@ void RunEngine::waitForWindowEnd(std::size_t i, std::int64_t t1_ns)
 // the physical minimum).
 void RunEngine::reportProgress(std::size_t i, const PlannedWindow &w, double averaging_s)
 {
-    std::vector<PlannedWindow> rest(plan_.begin() + std::ptrdiff_t(i), plan_.end());
     Profile none = setup_->profile;
     none.static_capture_s = 0;
     EngineEvent e;
@@ -295,7 +294,9 @@ void RunEngine::reportProgress(std::size_t i, const PlannedWindow &w, double ave
     e.state = state_.load();
     e.window = int(i);
     e.windows = int(plan_.size());
-    e.time_left_s = physicalMinimumS(none, rest, report_.averaging);
+    e.time_left_s = positionedMinimumS(none, i);
+    if (setup_->geometry)
+        e.pose = poseView(*setup_->geometry, poses_[i]);
     e.text = toString(w.phase) + " about " + w.axis + " at " + formatFixed(w.rate_dps, 1) + " deg/s for " + formatFixed(averaging_s, 2) + " s";
     if (observer_)
         observer_->onEvent(e);

@@ -128,6 +128,42 @@ std::optional<TablePose> poseFor(const TableGeometry &g, const Eigen::Vector3d &
     return p;
 }
 
+PoseView poseView(const TableGeometry &g, const TablePose &p)
+{
+    PoseView v;
+    v.pose = p;
+    const double outer_deg = p.turning == 0 ? 0.0 : p.hold_deg[0];
+    const double inner_deg = p.turning == 1 ? 0.0 : p.hold_deg[1];
+    v.base_R_fixture = g.baseRFixture(outer_deg, inner_deg);
+    v.outer_axis_base = g.outer_axis.normalized();
+    v.inner_axis_base = rot(g.outer_axis, outer_deg) * g.innerAxis();
+    return v;
+}
+
+double positioningMinimumS(const std::vector<TablePose> &poses, const PositioningSpec &ps, const std::optional<TablePose> &before)
+{
+    const auto moveS = [&](double distance_deg) {
+        // Accelerating to the rate and braking from it take rate / accel each and cover rate^2 / accel together.
+        const double v = ps.rate_dps, a = ps.accel_dps2;
+        return distance_deg * a >= v * v ? distance_deg / v + v / a : 2 * std::sqrt(distance_deg / a);
+    };
+    double t = 0;
+    std::optional<TablePose> last = before;
+    for (const TablePose &p : poses) {
+        if (last && *last == p)
+            continue;
+        const int held = 1 - p.turning;
+        const bool known = last && last->turning != held;  // that axis was held before: at its position
+        if (known) {
+            const double d = std::abs(std::fmod(p.hold_deg[held] - last->hold_deg[held] + 540.0, 360.0) - 180.0);
+            t += moveS(d);
+        }
+        t += ps.settle_s;
+        last = p;
+    }
+    return t;
+}
+
 std::string vectorText(const Eigen::Vector3d &v)
 {
     const auto c = [](double x) { return formatFixed(std::abs(x) < 5e-5 ? 0.0 : x, 4); };  // no "-0.0000"

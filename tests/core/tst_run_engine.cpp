@@ -266,6 +266,10 @@ private slots:
                 ++at;
         QCOMPARE(at, order.size());
         // Table time against the physical minimum: the engine adds polls only.
+        // A single-axis table has no positioning moves: the profile's minimum as it was.
+        QCOMPARE(out.report.physical_minimum_s, RunEngine::physicalMinimumS(setup.profile, plan, out.report.averaging));
+        for (const EngineEvent &e : out.observer.events)
+            QVERIFY(!e.pose);  // no two-axis pose to draw: the mount prompt's picture instead
         QVERIFY(out.report.physical_minimum_s > 20);
         QVERIFY2(out.report.table_time_s < 1.10 * out.report.physical_minimum_s,
                  qPrintable(QStringLiteral("%1 s vs %2 s").arg(out.report.table_time_s).arg(out.report.physical_minimum_s)));

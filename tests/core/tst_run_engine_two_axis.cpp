@@ -118,7 +118,29 @@ private slots:
         // Both axes at rest after the run's stop.
         rig.sleepUntilNs(rig.nowNs() + 5'000'000'000);
         QVERIFY(std::abs(rig.table().axis(0).rate_dps) < 1e-9 && std::abs(rig.table().axis(1).rate_dps) < 1e-9);
-        qInfo("two-axis run: table time %.1f s, physical minimum %.1f s", out.report.table_time_s, out.report.physical_minimum_s);
+        // The physical minimum counts the positioning moves (table_geometry.h,
+        // tst_table_geometry counts them by hand): the table time cannot beat it.
+        const std::vector<PlannedWindow> plan = expandProfile(setup.profile);
+        const double turning = RunEngine::physicalMinimumS(setup.profile, plan, out.report.averaging);
+        std::vector<TablePose> poses;
+        for (const PlannedWindow &w : plan)
+            poses.push_back(*poseFor(*setup.geometry, w.axis_fixture));
+        const double moves = positioningMinimumS(poses, setup.positioning);
+        QVERIFY(std::abs(moves - 3.2) < 1e-9);
+        QVERIFY(std::abs(out.report.physical_minimum_s - (turning + moves)) < 1e-9);
+        QVERIFY2(out.report.table_time_s >= out.report.physical_minimum_s,
+                 qPrintable(QStringLiteral("%1 s vs %2 s").arg(out.report.table_time_s).arg(out.report.physical_minimum_s)));
+        // The windows' Progress events carry their pose (what the operator view draws).
+        int with_pose = 0;
+        for (const EngineEvent &e : out.observer.events)
+            if (e.kind == EngineEvent::Kind::Progress) {
+                QVERIFY(e.pose);
+                QVERIFY(e.pose->pose == poses[std::size_t(e.window)]);
+                ++with_pose;
+            }
+        QCOMPARE(with_pose, int(plan.size()));
+        qInfo("two-axis run: table time %.1f s, physical minimum %.1f s (positioning moves %.1f s)", out.report.table_time_s,
+              out.report.physical_minimum_s, moves);
     }
 
     // The acceptance statistics on a few seeds (bench_two_axis runs 20).

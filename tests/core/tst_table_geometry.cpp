@@ -130,6 +130,52 @@ private slots:
         QVERIFY2(problems[0].rfind("steps[1].axis: [0.5774, 0.5774, 0.5774] is out of this table's reach", 0) == 0, problems[0].c_str());
     }
 
+    // The built-in two-axis profile's poses: +z (inner turns, outer held at 0),
+    // +x, +y, [1,1,0] (outer turns, inner held at 0, 270, 315 deg). Counted by
+    // hand at 90 deg/s, 200 deg/s^2, 0.2 s settle: the outer's first move and
+    // the inner's move after it turned the +z windows start where the plan
+    // cannot know (settle only); 0 -> 270 is 90 deg the short way (90/90 +
+    // 90/200 s), 270 -> 315 45 deg (45/90 + 90/200 s); a 10 deg move never
+    // reaches 90 deg/s (2 sqrt(10/200) s).
+    void positioningMinimum_countsEachMoveAndSettle()
+    {
+        const TableGeometry g = nominalTwoAxisGeometry();
+        std::vector<TablePose> poses;
+        for (const Eigen::Vector3d &v : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0),
+                                         Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 1, 0).normalized()})
+            poses.push_back(*poseFor(g, v));
+        QCOMPARE(poses[3].hold_deg[1], 270.0);
+        QCOMPARE(poses[4].hold_deg[1], 315.0);
+        PositioningSpec ps;
+        ps.rate_dps = 90;
+        ps.accel_dps2 = 200;
+        ps.settle_s = 0.2;
+        const double moves = 0.2 + 0.2 + (1.0 + 0.45 + 0.2) + (0.5 + 0.45 + 0.2);
+        QVERIFY(std::abs(positioningMinimumS(poses, ps) - moves) < 1e-12);
+        // From the +y pose on (the table standing in it): only the 45 deg move.
+        const std::vector<TablePose> rest(poses.begin() + 4, poses.end());
+        QVERIFY(std::abs(positioningMinimumS(rest, ps, poses[3]) - (0.5 + 0.45 + 0.2)) < 1e-12);
+        QCOMPARE(positioningMinimumS({poses[3]}, ps, poses[3]), 0.0);  // no move at all
+        TablePose near = poses[3];
+        near.hold_deg[1] = 280;
+        QVERIFY(std::abs(positioningMinimumS({near}, ps, poses[3]) - (2 * std::sqrt(10.0 / 200) + 0.2)) < 1e-12);
+        QCOMPARE(positioningMinimumS({}, ps), 0.0);
+    }
+
+    // The picture's pose: the held axis at its position, the turning one at 0.
+    void poseView_fixtureAttitudeAtTheHeldPosition()
+    {
+        const TableGeometry g = nominalTwoAxisGeometry();
+        const PoseView skew = poseView(g, *poseFor(g, Eigen::Vector3d(1, 1, 0).normalized()));
+        QCOMPARE(skew.pose.turning, 0);
+        // The outer axis (vertical) is the fixture's [1,1,0]/sqrt(2) in the base frame.
+        QVERIFY(angleDeg(skew.base_R_fixture * Eigen::Vector3d(1, 1, 0).normalized(), skew.outer_axis_base) < 1e-9);
+        QVERIFY(angleDeg(skew.inner_axis_base, Eigen::Vector3d::UnitX()) < 1e-9);
+        const PoseView z = poseView(g, *poseFor(g, Eigen::Vector3d::UnitZ()));
+        QCOMPARE(z.pose.turning, 1);
+        QVERIFY(angleDeg(z.base_R_fixture * Eigen::Vector3d::UnitZ(), z.inner_axis_base) < 1e-9);  // +z along the inner axis
+    }
+
     void badGeometry_namesTheProblem_data()
     {
         QTest::addColumn<int>("which");

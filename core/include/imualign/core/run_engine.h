@@ -77,6 +77,9 @@ struct EngineEvent {
     double time_left_s = 0;
     std::string fixture_axis_up;  // Prompt of a mount: the fixture axis to point up ("+x" ... "-z"), else empty
     std::optional<FailureCode> code;  // Fault: the run's code for it (text is the engine's sentence)
+    // Progress on a two-axis table (RunSetup::geometry): how the table stands
+    // for the window (table_geometry.h), which the operator view draws; else empty.
+    std::optional<PoseView> pose;
 };
 
 struct UnitSetup {
@@ -156,6 +159,8 @@ public:
     // The profile's physical minimum table time under an averaging decision:
     // static capture + for each window ramp |dw| / accel, settle time after a
     // ramp, averaging time; + ramps to rest for each remount and at the end.
+    // On a two-axis table the run's minimum adds the positioning moves
+    // (positioningMinimumS, table_geometry.h): see positionedMinimumS.
     static double physicalMinimumS(const Profile &profile, const std::vector<PlannedWindow> &plan,
                                    const AveragingDecision &decision);
 
@@ -177,6 +182,9 @@ private:
     void planPoses();
     TableReading readBothAxes();
     Eigen::Vector3d windowAxisFixture(std::size_t i) const;
+    // physicalMinimumS of the plan from window `from` on, with the positioning
+    // moves of a two-axis table (from the current pose) added.
+    double positionedMinimumS(const Profile &profile, std::size_t from) const;
     void accelerate(double rate_dps, double accel_dps2);
     bool settle(double rate_dps, const SettleCriteria &criteria, double &last_rate_dps);
     void average(std::size_t i, const PlannedWindow &w, double averaging_s);

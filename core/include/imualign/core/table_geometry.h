@@ -106,6 +106,29 @@ std::optional<TablePose> poseFor(const TableGeometry &g, const Eigen::Vector3d &
 // when the profile can run on this table.
 std::vector<std::string> validateProfileOnTable(const Profile &profile, const TableGeometry &g);
 
+// A window's pose as a picture shows it (the operator view, ui/pose_picture):
+// the pose, and the fixture's attitude and both axes in the base frame with
+// the held axis at its position and the turning axis at 0 deg (where the
+// turning axis stands does not change the direction turned about, so the
+// picture does not move with it).
+struct PoseView {
+    TablePose pose;
+    Eigen::Matrix3d base_R_fixture = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d outer_axis_base = Eigen::Vector3d::UnitZ();  // unit
+    Eigen::Vector3d inner_axis_base = Eigen::Vector3d::UnitX();  // unit, non-orthogonality applied
+};
+PoseView poseView(const TableGeometry &g, const TablePose &p);
+
+// The positioning moves' part of a two-axis run's physical minimum table time
+// (s): for each pose that differs from the one before it (`before`, then
+// poses[k-1]), the held axis' move over the shortest angle as a trapezoid at
+// ps.rate_dps and ps.accel_dps2 (a triangle when too short to reach the rate),
+// plus ps.settle_s in position. A minimum counts no distance it cannot know:
+// where the plan does not know that axis' position before the move (the first
+// move, or the axis turned in the pose before) the move counts its settle only.
+double positioningMinimumS(const std::vector<TablePose> &poses, const PositioningSpec &ps,
+                           const std::optional<TablePose> &before = std::nullopt);
+
 // "[0.7071, 0.7071, 0.0000]" (4 decimals): a direction for the record and messages.
 std::string vectorText(const Eigen::Vector3d &v);
 
