@@ -8,6 +8,7 @@ add_library(ui STATIC
   result_tile.cpp
   operator_text.cpp
   instruction_band.cpp
+  orientation_drawing.cpp
   serial_fields.cpp
   operator_style.cpp
   main_window.cpp
@@ -50,6 +51,7 @@ add_library(ui STATIC
   include/imualign/ui/result_tile.h
   include/imualign/ui/operator_text.h
   include/imualign/ui/instruction_band.h
+  include/imualign/ui/orientation_drawing.h
   include/imualign/ui/serial_fields.h
   include/imualign/ui/main_window.h
   include/imualign/ui/live_plot.h

@@ -1,6 +1,7 @@
 #include "imualign/ui/instruction_band.h"
 
 #include <QFrame>
+#include <QImage>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPixmap>
@@ -21,17 +22,30 @@ InstructionBand::InstructionBand(QWidget *parent) : QStackedWidget(parent)
     setFixedHeight(kBandHeight);
     instruction_page_ = new QFrame(this);
     instruction_page_->setObjectName(QStringLiteral("instructionPage"));
-    auto *l = new QVBoxLayout(instruction_page_);
-    l->setContentsMargins(20, 8, 20, 8);
+    auto *row = new QHBoxLayout(instruction_page_);
+    row->setContentsMargins(12, 8, 20, 8);
+    row->setSpacing(16);
+    // A two-axis table's pose (showPose): its picture left of the texts.
+    pose_picture_ = new QLabel(instruction_page_);
+    pose_picture_->setObjectName(QStringLiteral("posePicture"));
+    pose_picture_->hide();
+    row->addWidget(pose_picture_);
+    auto *l = new QVBoxLayout;
     l->setSpacing(2);
+    row->addLayout(l, 1);
     instruction_ = new QLabel(instruction_page_);
     instruction_->setObjectName(QStringLiteral("instruction"));
     instruction_->setWordWrap(true);
+    pose_text_ = new QLabel(instruction_page_);
+    pose_text_->setObjectName(QStringLiteral("poseText"));
+    pose_text_->setWordWrap(true);
+    pose_text_->hide();
     detail_ = new QLabel(instruction_page_);
     detail_->setObjectName(QStringLiteral("instructionDetail"));
     detail_->setWordWrap(true);
     l->addStretch(1);
     l->addWidget(instruction_);
+    l->addWidget(pose_text_);
     l->addWidget(detail_);
     l->addStretch(1);
     addWidget(instruction_page_);
@@ -130,6 +144,26 @@ void InstructionBand::showPrompt(const QString &text, const QString &picture, bo
     prompt_note_->clear();
     setCurrentWidget(prompt_);
 }
+
+void InstructionBand::showPose(const QImage &picture, const QString &text)
+{
+    QPixmap pm = QPixmap::fromImage(picture);
+    pm.setDevicePixelRatio(pm.height() / double(kPictureHeight));
+    pose_picture_->setPixmap(pm);
+    pose_picture_->show();
+    pose_text_->setText(text);
+    pose_text_->show();
+}
+
+void InstructionBand::clearPose()
+{
+    pose_picture_->clear();
+    pose_picture_->hide();
+    pose_text_->clear();
+    pose_text_->hide();
+}
+
+bool InstructionBand::poseShown() const { return !pose_picture_->isHidden(); }
 
 void InstructionBand::setPromptNote(const QString &note) { prompt_note_->setText(note); }
 

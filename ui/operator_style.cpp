@@ -31,6 +31,7 @@ QPushButton#abort:disabled { background: #d9a3a3; }
 QFrame#instructionPage { background: #102a43; border-radius: 10px; }
 QLabel#instruction { font-size: 24pt; font-weight: 800; color: white; }
 QLabel#instructionDetail { font-size: 13pt; color: #bcccdc; }
+QLabel#poseText { font-size: 15pt; font-weight: 700; color: #f0f4f8; }
 QFrame#promptBanner { background: #ffb020; border-radius: 10px; }
 QFrame#promptBanner QLabel { color: #1f1300; }
 QLabel#promptText { font-size: 19pt; font-weight: 700; }

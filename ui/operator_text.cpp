@@ -205,7 +205,7 @@ QString OperatorText::loadInstruction(int filled, int n)
     return filled == 1 ? tr("Press START (or Enter) to test the unit") : tr("Press START (or Enter) to test %n units", nullptr, filled);
 }
 
-QString OperatorText::handsOffText(RunState s, double left_s)
+QString OperatorText::handsOffText(RunState s, double left_s, bool two_axis)
 {
     QString text;
     switch (s) {
@@ -213,7 +213,7 @@ QString OperatorText::handsOffText(RunState s, double left_s)
     case RunState::Preflight: text = tr("Hands off – starting: checking the table and the units"); break;
     case RunState::StaticCapture:
     case RunState::SizeAveraging: text = tr("Hands off – measuring at rest"); break;
-    case RunState::Orient: text = tr("Hands off – table coming to rest"); break;
+    case RunState::Orient: text = two_axis ? tr("Hands off – table positioning the fixture") : tr("Hands off – table coming to rest"); break;
     case RunState::ComputeM:
     case RunState::Verify:
     case RunState::Judge:
@@ -264,8 +264,39 @@ QString OperatorText::orientationPicture(const std::string &axis)
     return QStringLiteral(":/imualign/orientation/%1-%2.png").arg(axis[0] == '+' ? QLatin1String("plus") : QLatin1String("minus")).arg(QLatin1Char(axis[1]));
 }
 
-QString OperatorText::stateText(RunState s)
+QString OperatorText::directionText(const Eigen::Vector3d &v)
 {
+    static const char *kAxes[3] = {"X", "Y", "Z"};
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(std::abs(v[i]) - 1) < 1e-6)
+            return (v[i] > 0 ? QStringLiteral("+") : QString(QChar(0x2212))) + QLatin1String(kAxes[i]);
+    const auto c = [](double x) { return number(std::abs(x) < 5e-4 ? 0.0 : x, 3); };
+    // "[0.707, 0.707, 0.000]"; with a decimal comma "[0,707; 0,707; 0,000]".
+    const QString sep = QLocale().decimalPoint() == QLatin1String(",") ? QStringLiteral("; ") : QStringLiteral(", ");
+    return QStringLiteral("[%1%4%2%4%3]").arg(c(v.x()), c(v.y()), c(v.z()), sep);
+}
+
+QString OperatorText::poseText(const PoseView &view)
+{
+    const QString about = directionText(view.pose.axis_fixture);
+    if (view.pose.turning == 0)
+        return tr("The outer axis turns the fixture about %1, the inner axis held at %2°").arg(about, number(view.pose.hold_deg[1], 1));
+    return tr("The inner axis turns the fixture about %1, the outer axis held at %2°").arg(about, number(view.pose.hold_deg[0], 1));
+}
+
+drawing::PoseLabels OperatorText::poseLabels(const PoseView &view)
+{
+    drawing::PoseLabels l;
+    l.caption = tr("about %1").arg(directionText(view.pose.axis_fixture));
+    l.outer = view.pose.turning == 0 ? tr("outer axis") : tr("outer axis %1°").arg(number(view.pose.hold_deg[0], 1));
+    l.inner = view.pose.turning == 1 ? tr("inner axis") : tr("inner axis %1°").arg(number(view.pose.hold_deg[1], 1));
+    return l;
+}
+
+QString OperatorText::stateText(RunState s, bool two_axis)
+{
+    if (s == RunState::Orient && two_axis)
+        return tr("Positioning the table");
     switch (s) {
     case RunState::Idle: return tr("Ready");
     case RunState::Connect: return tr("Connecting");

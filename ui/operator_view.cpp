@@ -414,6 +414,8 @@ void OperatorView::onStart()
     run_serials_ = serials;
     prompt_since_ms_ = time_left_at_ms_ = -1;
     state_now_ = RunState::Connect;
+    pose_.reset();
+    band_->clearPose();
     live_->setTrace(nullptr, serials);
     live_attached_ = false;
     live_frame_->show();
@@ -475,7 +477,7 @@ void OperatorView::updateBand()
                                             : tr("Remount the fixture, then press Continue  ·  waiting for operator %1").arg(wait));
     }
     const double left = time_left_at_ms_ < 0 ? -1 : std::max(0.0, time_left_s_ - double(now - time_left_at_ms_) / 1000.0);
-    const QString text = OperatorText::handsOffText(state_now_, left);
+    const QString text = OperatorText::handsOffText(state_now_, left, pose_.has_value());
     band_->setInstruction(text, tr("ABORT stops the table at once."));
 }
 
@@ -491,6 +493,8 @@ void OperatorView::onEvent(const EngineEvent &e)
         time_left_s_ = e.time_left_s;
         time_left_at_ms_ = nowMs();
         time_left_->setText(tr("About %L1 s left").arg(std::lround(e.time_left_s)));
+        if (e.pose)
+            showPose(*e.pose);
         updateBand();
         break;
     case EngineEvent::Kind::Prompt: onPrompt(e); break;
@@ -509,7 +513,11 @@ void OperatorView::onEvent(const EngineEvent &e)
 void OperatorView::onStateEvent(const EngineEvent &e)
 {
     state_now_ = e.state;
-    state_->setText(OperatorText::stateText(e.state));
+    state_->setText(OperatorText::stateText(e.state, pose_.has_value()));
+    if (pose_ && (e.state == RunState::ComputeM || e.state == RunState::SafeStop)) {
+        band_->clearPose();  // the windows are over: no pose to show
+        pose_.reset();
+    }
     state_->setProperty("state", QString::fromStdString(toString(e.state)));
     // The prompt goes once the answer moved the run on (in simulation too).
     if (band_->promptUp() && e.state != RunState::Orient && e.state != RunState::Connect && e.state != RunState::Preflight) {
@@ -537,10 +545,22 @@ void OperatorView::onPrompt(const EngineEvent &e)
     emit promptShown(text);
 }
 
+// A two-axis table's pose for the window, drawn when it changes (keyed on the
+// engine's pose, not on its words).
+void OperatorView::showPose(const PoseView &view)
+{
+    if (pose_ && pose_->pose == view.pose)
+        return;
+    pose_ = view;
+    band_->showPose(drawing::posePicture(view, OperatorText::poseLabels(view)), OperatorText::poseText(view));
+}
+
 void OperatorView::onFinished(const RunOutcome &o)
 {
     prompt_since_ms_ = -1;
     band_->clearBanners();
+    band_->clearPose();
+    pose_.reset();
     const RunReport &r = o.report;
     if (!o.opened) {
         band_->showFault(tr("STATION FAULT"), o.error);

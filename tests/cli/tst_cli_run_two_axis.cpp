@@ -87,6 +87,24 @@ private slots:
         QCOMPARE(again.size(), 4);
         for (int k = 0; k < 4; ++k)
             QCOMPARE(again[k].toObject().value("M"), units[k].toObject().value("M"));
+
+        // Unit A's certificate (PDF, read back with pdftotext) lists the
+        // skew-axis verification by its vector, with its residual (the run's,
+        // recomputed from the stored windows) and the profile's limits.
+        const QString pdf = tmp.filePath("A.pdf");
+        const CliRun c = runCli({"report", "unit", "A", "--db", tmp.filePath("r.db"), "--out", pdf});
+        QVERIFY2(c.exit_code == 0, qPrintable(c.err));
+        const QString text = pdfText(pdf);
+        QVERIFY2(!text.isEmpty(), "pdftotext gave no text (poppler-utils)");
+        const QRegularExpressionMatch row =
+            QRegularExpression(QStringLiteral("about \\[0\\.707, 0\\.707, 0\\.000\\]\\s+60\\.0\\s+([0-9.]+)\\s+0\\.0500\\s+(-?[0-9.]+)\\s+2000\\.0\\s+PASS"))
+                .match(text);
+        QVERIFY2(row.hasMatch(), qPrintable(text.mid(text.indexOf(QStringLiteral("Verification rotation")), 600)));
+        QVERIFY(text.contains(QRegularExpression(QStringLiteral("about \\+z\\s+60\\.0\\s+[0-9.]+\\s+0\\.0500"))));
+        const QJsonObject skew = units[0].toObject().value("verification").toArray()[1].toObject();
+        QVERIFY2(std::abs(row.captured(1).toDouble() - skew.value("misalignment_deg").toDouble()) <= 1e-4,
+                 qPrintable(row.captured(0) + QStringLiteral(" vs ") + QString::number(skew.value("misalignment_deg").toDouble())));
+        QVERIFY(std::abs(row.captured(2).toDouble() - skew.value("scale_error_ppm").toDouble()) <= 0.1);
     }
 
     // 6 s after the first motion: the outer axis holds its position while the

@@ -4,7 +4,7 @@
 imualign_add_qtest(tst_operator_view SOURCES tst_operator_view.cpp
   LIBS imualign::ui Qt6::Sql LABELS integration TIMEOUT 600 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_operator_view PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
-  IMUALIGN_MAPS="${PROJECT_SOURCE_DIR}/resources/maps")
+  IMUALIGN_MAPS="${PROJECT_SOURCE_DIR}/resources/maps" IMUALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # db_test_support.h: runs made through the store as the db tests make them.
 target_include_directories(tst_operator_view PRIVATE ${PROJECT_SOURCE_DIR}/tests/db)
 add_dependencies(tst_operator_view imualign-sim)
@@ -14,14 +14,17 @@ add_dependencies(tst_operator_view imualign-sim)
 add_executable(render_operator_screenshots render_screenshots.cpp)
 target_link_libraries(render_operator_screenshots PRIVATE imualign::ui)
 target_compile_definitions(render_operator_screenshots PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
-  IMUALIGN_VERSION="${PROJECT_VERSION}" IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
+  IMUALIGN_VERSION="${PROJECT_VERSION}" IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}"
+  IMUALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(render_operator_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(render_operator_screenshots imualign-sim)
 
 # Not a test: draws the prompt banner's six mount pictures
-# (resources/orientation/*.png, committed; compiled into the ui library).
+# (resources/orientation/*.png, committed; compiled into the ui library) with
+# the ui library's drawing program (ui/orientation_drawing.cpp), which also
+# draws a two-axis table's poses live in the operator view.
 add_executable(render_orientation_pictures render_orientation_pictures.cpp)
-target_link_libraries(render_orientation_pictures PRIVATE Qt6::Gui)
+target_link_libraries(render_orientation_pictures PRIVATE imualign::ui)
 set_target_properties(render_orientation_pictures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 # Every text of every view goes through tr() (a pseudo-translation walks the window).

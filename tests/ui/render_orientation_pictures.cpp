@@ -2,10 +2,17 @@
 // (resources/orientation/{plus,minus}-{x,y,z}.png, compiled into the ui
 // library): an isometric fixture block on the rate table with the named
 // fixture axis pointing up along the table's rotation axis, the other two
-// axes labelled, the rotation marked. QPainter only (no QtSvg here).
-//   render_orientation_pictures OUT_DIR
+// axes labelled, the rotation marked. QPainter only (no QtSvg here), with the
+// drawing program the operator view draws a two-axis table's poses with
+// (ui/orientation_drawing.h: palette, view, table, arrows, labels).
+//   render_orientation_pictures OUT_DIR [--poses]
+// (--poses also writes the two-axis pose pictures the operator view draws
+// live, pose-*.png, to look at: not resources.)
 // Regenerate: cmake --build build --target render_orientation_pictures &&
 //   build/tests/render_orientation_pictures resources/orientation
+#include "imualign/ui/operator_text.h"
+#include "imualign/ui/orientation_drawing.h"
+
 #include <QDir>
 #include <QGuiApplication>
 #include <QImage>
@@ -15,15 +22,9 @@
 #include <cmath>
 #include <cstdio>
 
+using namespace imualign::ui::drawing;
+
 namespace {
-
-// Screen directions of the world axes: L (front left), R (front right), U (up).
-// L x R = U is right-handed in this view (from the front, above the table).
-const QPointF kL(-std::cos(M_PI / 6), std::sin(M_PI / 6));
-const QPointF kR(std::cos(M_PI / 6), std::sin(M_PI / 6));
-const QPointF kU(0, -1);
-
-const QColor kAxisColor[3] = {QColor(0xd6, 0x45, 0x45), QColor(0x1b, 0x87, 0x3f), QColor(0x26, 0x80, 0xc2)};
 
 struct Mount {
     const char *file;
@@ -34,40 +35,7 @@ const Mount kMounts[] = {
     {"minus-y", "-Y", "+X", "+Z"}, {"plus-z", "+Z", "+X", "+Y"}, {"minus-z", "-Z", "+Y", "+X"},
 };
 
-QColor colorOf(const char *axis) { return kAxisColor[axis[1] - 'X']; }
-
-void arrow(QPainter &p, QPointF from, QPointF to, const QColor &c, double width)
-{
-    p.setPen(QPen(c, width, Qt::SolidLine, Qt::RoundCap));
-    const QPointF d = to - from;
-    const double len = std::hypot(d.x(), d.y());
-    const QPointF u = d / len, n(-u.y(), u.x());
-    const double head = 5 * width;
-    p.drawLine(from, to - u * head * 0.6);
-    QPainterPath h;
-    h.moveTo(to);
-    h.lineTo(to - u * head + n * head * 0.55);
-    h.lineTo(to - u * head - n * head * 0.55);
-    h.closeSubpath();
-    p.setPen(Qt::NoPen);
-    p.setBrush(c);
-    p.drawPath(h);
-}
-
-void label(QPainter &p, QPointF at, const QString &text, const QColor &c, int px)
-{
-    QFont f(QStringLiteral("DejaVu Sans"));
-    f.setPixelSize(px);
-    f.setBold(true);
-    p.setFont(f);
-    const QFontMetricsF fm(f);
-    const QRectF r(at.x() - fm.horizontalAdvance(text) / 2 - 6, at.y() - fm.height() / 2, fm.horizontalAdvance(text) + 12, fm.height());
-    p.setPen(Qt::NoPen);
-    p.setBrush(QColor(255, 255, 255, 230));
-    p.drawRoundedRect(r, 6, 6);
-    p.setPen(c);
-    p.drawText(r, Qt::AlignCenter, text);
-}
+QColor colorOf(const char *axis) { return axisColor(axis[1] - 'X'); }
 
 QImage draw(const Mount &m)
 {
@@ -75,41 +43,30 @@ QImage draw(const Mount &m)
     QImage img(W, H, QImage::Format_ARGB32_Premultiplied);
     img.fill(Qt::transparent);
     QPainter p(&img);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.setPen(Qt::NoPen);
-    p.setBrush(Qt::white);
-    p.drawRoundedRect(QRectF(0, 0, W, H), 24, 24);
+    card(p, W, H);
 
     const QPointF c(W * 0.58, H * 0.77);  // centre of the table top
     // The table: an isometric disc with its edge, and the base below it.
-    const double rx = 130, ry = rx * std::tan(M_PI / 6) * 0.75;
-    p.setBrush(QColor(0x9a, 0xa5, 0xb1));
-    p.drawEllipse(c + QPointF(0, 16), rx, ry);
-    p.drawRect(QRectF(c.x() - rx, c.y(), 2 * rx, 16));
-    p.setBrush(QColor(0xcb, 0xd2, 0xd9));
-    p.drawEllipse(c, rx, ry);
-    p.setPen(QPen(QColor(0x7b, 0x87, 0x94), 2));
-    p.setBrush(Qt::NoBrush);
-    p.drawEllipse(c, rx * 0.92, ry * 0.92);
+    tableDisc(p, c, 130);
 
     // The rotation axis: dash-dot through the table's centre, with the spin arrow.
-    p.setPen(QPen(QColor(0x33, 0x4e, 0x68), 3, Qt::DashDotLine));
+    p.setPen(QPen(kSpin, 3, Qt::DashDotLine));
     p.drawLine(c + QPointF(0, 30), c + QPointF(0, -(c.y() - 18)));
     const QPointF top(c.x(), 44);
     QPainterPath spin;
     const QRectF er(top.x() - 46, top.y() - 13, 92, 26);
     spin.arcMoveTo(er, 200);
     spin.arcTo(er, 200, 280);
-    p.setPen(QPen(QColor(0x33, 0x4e, 0x68), 4));
+    p.setPen(QPen(kSpin, 4));
     p.drawPath(spin);
     {
         QPointF tip = spin.pointAtPercent(1.0), before = spin.pointAtPercent(0.93);
-        arrow(p, before, tip + (tip - before) * 0.8, QColor(0x33, 0x4e, 0x68), 4);
+        arrow(p, before, tip + (tip - before) * 0.8, kSpin, 4);
     }
     QFont f(QStringLiteral("DejaVu Sans"));
     f.setPixelSize(22);
     p.setFont(f);
-    p.setPen(QColor(0x33, 0x4e, 0x68));
+    p.setPen(kSpin);
     p.drawText(QPointF(top.x() + 56, top.y() + 8), QStringLiteral("ω"));
 
     // The fixture block: a cube standing on the table, faces shaded.
@@ -145,10 +102,32 @@ QImage draw(const Mount &m)
     cf.setPixelSize(40);
     cf.setBold(true);
     p.setFont(cf);
-    p.setPen(QColor(0x10, 0x2a, 0x43));
+    p.setPen(kInk);
     p.drawText(QPointF(22, 52), QStringLiteral("%1 up").arg(QString::fromLatin1(m.up)));
     p.end();
     return img;
+}
+
+// --poses: the pictures the operator view draws live on the simulated
+// two-axis station (nominalTwoAxisGeometry) for the built-in two-axis
+// profile's four poses, pose-{plus-z,plus-x,plus-y,skew}.png, to look at.
+int writePoses(const QDir &out)
+{
+    const imualign::TableGeometry g = imualign::nominalTwoAxisGeometry();
+    const std::pair<const char *, Eigen::Vector3d> poses[] = {{"plus-z", Eigen::Vector3d::UnitZ()},
+                                                              {"plus-x", Eigen::Vector3d::UnitX()},
+                                                              {"plus-y", Eigen::Vector3d::UnitY()},
+                                                              {"skew", Eigen::Vector3d(1, 1, 0).normalized()}};
+    for (const auto &[name, axis] : poses) {
+        const imualign::PoseView view = imualign::poseView(g, *imualign::poseFor(g, axis));
+        const QString path = out.filePath(QStringLiteral("pose-%1.png").arg(QLatin1String(name)));
+        if (!posePicture(view, imualign::ui::OperatorText::poseLabels(view)).save(path)) {
+            std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
+            return 1;
+        }
+    }
+    std::printf("wrote %s/pose-{plus-z,plus-x,plus-y,skew}.png\n", qPrintable(out.path()));
+    return 0;
 }
 
 }  // namespace
@@ -171,5 +150,7 @@ int main(int argc, char **argv)
         }
     }
     std::printf("wrote %s/{plus,minus}-{x,y,z}.png\n", qPrintable(out.path()));
+    if (argc > 2 && QLatin1String(argv[2]) == QLatin1String("--poses"))
+        return writePoses(out);
     return 0;
 }

@@ -8,7 +8,9 @@
 // reasons, one click away), operator-next-batch (batch 2 scanned over the
 // result: the old tiles greyed), operator-unloaded (after "Unload - scan next
 // batch"), and operator-estop: a run that ends early (one unit stops
-// streaming, then the simulated e-stop), each unit with its own reason.
+// streaming, then the simulated e-stop), each unit with its own reason; and
+// operator-two-axis: the simulated two-axis station during the skew-axis
+// verification, the table's pose beside the band instead of a mount prompt.
 // Used by scripts/screenshots for docs/screenshots/.
 //   render_operator_screenshots OUT_DIR LOCALE
 // renders the window in that language (the build's .qm, as imualign-gui
@@ -21,6 +23,7 @@
 #include "render_support.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QKeyEvent>
 #include <QLabel>
@@ -83,6 +86,44 @@ bool runToEnd(imualign::ui::OperatorView &v, const char *what)
         std::fprintf(stderr, "the %s run did not finish\n", what);
     waitFor([] { return false; }, 200);  // the result laid out and painted
     return ok;
+}
+
+// The simulated two-axis station (run simulated, as an engineer may): the
+// band during the skew-axis verification, the table's pose beside it.
+bool twoAxisShot(const imualign::ui::OperatorViewOptions &base, const QDir &out)
+{
+    imualign::ui::OperatorViewOptions o = base;
+    o.station_path = QStringLiteral(IMUALIGN_SOURCE_DIR "/resources/stations/sim-2axis.json");
+    o.profile = QStringLiteral(IMUALIGN_SOURCE_DIR "/tests/cli/data/two-axis-short.json");
+    o.sim_args = {QStringLiteral("--imu-rate-hz=820"), QStringLiteral("--watchdog-ms=5000")};
+    imualign::ui::OperatorView v(o);
+    v.setEngineer(true);
+    v.findChild<QCheckBox *>(QStringLiteral("simulate"))->setChecked(true);
+    v.resize(1440, 900);
+    v.show();
+    for (int k = 0; k < 4; ++k)
+        scan(field(v, k), QStringLiteral("IMU-24-%1").arg(131 + k, 4, 10, QLatin1Char('0')));
+    bool finished = false;
+    QObject::connect(&v, &imualign::ui::OperatorView::runFinished, [&] { finished = true; });
+    QKeyEvent enter(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);
+    QCoreApplication::sendEvent(v.findChild<QPushButton *>(QStringLiteral("start")), &enter);
+    auto *words = v.findChild<QLabel *>(QStringLiteral("poseText"));
+    auto *instruction = v.findChild<QLabel *>(QStringLiteral("instruction"));
+    const bool skew = waitFor([&] {
+        return finished || (words->isVisible() && words->text().contains(QStringLiteral("315")) &&
+                            instruction->text().contains(QStringLiteral("turning")));
+    }, 180000);
+    if (!skew || finished) {
+        std::fprintf(stderr, "the two-axis run showed no skew-axis pose\n");
+        return false;
+    }
+    waitFor([] { return false; }, 300);  // the live plots drawn
+    save(v, out, "operator-two-axis.png");
+    if (!waitFor([&] { return finished; }, 180000)) {
+        std::fprintf(stderr, "the two-axis run did not finish\n");
+        return false;
+    }
+    return true;
 }
 
 }  // namespace
@@ -186,6 +227,8 @@ int main(int argc, char **argv)
     v2.findChild<QPushButton *>(QStringLiteral("nextBatch"))->click();
     QCoreApplication::processEvents();
     save(v2, out, "operator-unloaded.png");
-    std::printf("wrote %s/operator-{ready,prompt,running,result,reasons,next-batch,estop,unloaded}.png\n", qPrintable(out.path()));
+    if (g_locale_suffix.isEmpty() && !twoAxisShot(o, out))
+        return 1;
+    std::printf("wrote %s/operator-{ready,prompt,running,result,reasons,next-batch,estop,unloaded,two-axis}.png\n", qPrintable(out.path()));
     return 0;
 }

@@ -18,6 +18,7 @@
 #include "imualign/ui/main_window.h"
 #include "imualign/ui/operator_text.h"
 #include "imualign/ui/operator_view.h"
+#include "imualign/ui/orientation_drawing.h"
 #include "imualign/ui/result_tile.h"
 
 #include <QCheckBox>
@@ -342,6 +343,78 @@ private slots:
                  QStringLiteral("passed"));
         QCOMPARE(units, 4);
         QVERIFY(QFile::exists(QDir(o.recordings_dir).filePath(QStringLiteral("run.json"))));
+    }
+
+    // A simulated two-axis run (the built-in sim-2axis station, run simulated
+    // as an engineer may) through the widgets: no mount prompt at all; each
+    // window's pose beside the band while positioning and turning, its picture
+    // drawn from the engine's pose (EngineEvent::pose, not its words) and its
+    // words naming the turning axis, the direction and the held axis' angle;
+    // the band itself hands off, "positioning" while the table moves.
+    void twoAxisRun_showsThePosePicture_neverAMountPrompt()
+    {
+        OperatorViewOptions o = options(QStringLiteral("two-axis.sqlite"));
+        o.station_path = QStringLiteral(IMUALIGN_SOURCE_DIR "/resources/stations/sim-2axis.json");
+        o.profile = QStringLiteral(IMUALIGN_SOURCE_DIR "/tests/ui/data/two-axis-gui.json");
+        o.sim_args << QStringLiteral("--watchdog-ms=5000");  // as tst_cli_run_two_axis: a starved simulator on a loaded machine
+        OperatorView v(o);
+        v.setEngineer(true);
+        auto *simulate = v.findChild<QCheckBox *>(QStringLiteral("simulate"));
+        simulate->setChecked(true);
+        v.resize(1280, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy finished(&v, &OperatorView::runFinished);
+        QSignalSpy prompts(&v, &OperatorView::promptShown);
+        auto *controller = v.findChild<imualign::ui::RunController *>(QStringLiteral("runController"));
+        auto *picture = v.findChild<QLabel *>(QStringLiteral("posePicture"));
+        auto *words = v.findChild<QLabel *>(QStringLiteral("poseText"));
+        auto *instruction = v.findChild<QLabel *>(QStringLiteral("instruction"));
+        QVERIFY(controller && picture && words && instruction);
+        QVERIFY(!picture->isVisible());
+        // After the view's own slot (connected first): what the band shows for each event.
+        QStringList problems, texts;
+        int progress = 0, orient = 0;
+        connect(controller, &imualign::ui::RunController::engineEvent, this, [&](const imualign::EngineEvent &e) {
+            if (v.findChild<QFrame *>(QStringLiteral("promptBanner"))->isVisible())
+                problems << QStringLiteral("a prompt banner is up");
+            if (e.kind == imualign::EngineEvent::Kind::State && e.state == imualign::RunState::Orient) {
+                ++orient;
+                if (!instruction->text().startsWith(QStringLiteral("Hands off – table positioning the fixture")))
+                    problems << QStringLiteral("orient: band says '%1'").arg(instruction->text());
+            }
+            if (e.kind != imualign::EngineEvent::Kind::Progress)
+                return;
+            ++progress;
+            if (!e.pose) {
+                problems << QStringLiteral("window %1: no pose").arg(e.window);
+                return;
+            }
+            const QImage want = imualign::ui::drawing::posePicture(*e.pose, imualign::ui::OperatorText::poseLabels(*e.pose));
+            if (!picture->isVisible() || picture->pixmap().toImage() != QPixmap::fromImage(want).toImage())
+                problems << QStringLiteral("window %1: the picture is not its pose's").arg(e.window);
+            if (!words->isVisible() || !instruction->text().startsWith(QStringLiteral("Hands off")))
+                problems << QStringLiteral("window %1: '%2' / '%3'").arg(e.window).arg(instruction->text(), words->text());
+            if (!texts.contains(words->text()))
+                texts << words->text();
+        });
+        scan(v, 0, QStringLiteral("T1"));
+        QTest::mouseClick(v.findChild<QPushButton *>(QStringLiteral("start")), Qt::LeftButton);
+        QVERIFY(v.running());
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 180000);
+        const RunOutcome out = finished.takeFirst().at(0).value<RunOutcome>();
+        QVERIFY2(out.opened, qPrintable(out.error));
+        QVERIFY2(out.report.status == imualign::RunStatus::Passed, out.report.message.c_str());
+        QCOMPARE(prompts.count(), 0);
+        QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QStringLiteral("; "))));
+        QCOMPARE(progress, 8);  // + - about each of the four directions
+        QCOMPARE(orient, 4);    // one positioning move per direction
+        // One pose per direction, named as the station turns it.
+        QCOMPARE(texts, (QStringList{QStringLiteral("The inner axis turns the fixture about +Z, the outer axis held at 0.0°"),
+                                     QStringLiteral("The outer axis turns the fixture about +X, the inner axis held at 0.0°"),
+                                     QStringLiteral("The outer axis turns the fixture about +Y, the inner axis held at 270.0°"),
+                                     QStringLiteral("The outer axis turns the fixture about [0.707, 0.707, 0.000], the inner axis held at 315.0°")}));
+        QVERIFY(!picture->isVisible() && !words->isVisible());  // the run is over: no pose
     }
 
     // Two batches back to back, as an operator runs them: batch 1 scanned

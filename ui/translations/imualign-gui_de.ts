@@ -440,6 +440,42 @@
             <numerusform>Zu wenige Daten in Ruhe (%n Messwerte): Prüfen Sie das Kabel des Prüflings und prüfen Sie dann erneut.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Hands off – table positioning the fixture</source>
+        <translation>Nicht berühren – Drehtisch positioniert die Vorrichtung</translation>
+    </message>
+    <message>
+        <source>The outer axis turns the fixture about %1, the inner axis held at %2°</source>
+        <translation>Die äußere Achse dreht die Vorrichtung um %1, die innere Achse steht bei %2°</translation>
+    </message>
+    <message>
+        <source>The inner axis turns the fixture about %1, the outer axis held at %2°</source>
+        <translation>Die innere Achse dreht die Vorrichtung um %1, die äußere Achse steht bei %2°</translation>
+    </message>
+    <message>
+        <source>about %1</source>
+        <translation>um %1</translation>
+    </message>
+    <message>
+        <source>outer axis</source>
+        <translation>äußere Achse</translation>
+    </message>
+    <message>
+        <source>outer axis %1°</source>
+        <translation>äußere Achse %1°</translation>
+    </message>
+    <message>
+        <source>inner axis</source>
+        <translation>innere Achse</translation>
+    </message>
+    <message>
+        <source>inner axis %1°</source>
+        <translation>innere Achse %1°</translation>
+    </message>
+    <message>
+        <source>Positioning the table</source>
+        <translation>Drehtisch positioniert</translation>
+    </message>
 </context>
 <context>
     <name>OutboxMonitor</name>

@@ -430,6 +430,42 @@
             <numerusform>静态数据过少（%n 个采样）：请检查被测件的线缆，然后重新测试。</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Hands off – table positioning the fixture</source>
+        <translation>请勿触碰 – 转台正在定位工装</translation>
+    </message>
+    <message>
+        <source>The outer axis turns the fixture about %1, the inner axis held at %2°</source>
+        <translation>外轴使工装绕 %1 旋转，内轴保持在 %2°</translation>
+    </message>
+    <message>
+        <source>The inner axis turns the fixture about %1, the outer axis held at %2°</source>
+        <translation>内轴使工装绕 %1 旋转，外轴保持在 %2°</translation>
+    </message>
+    <message>
+        <source>about %1</source>
+        <translation>绕 %1</translation>
+    </message>
+    <message>
+        <source>outer axis</source>
+        <translation>外轴</translation>
+    </message>
+    <message>
+        <source>outer axis %1°</source>
+        <translation>外轴 %1°</translation>
+    </message>
+    <message>
+        <source>inner axis</source>
+        <translation>内轴</translation>
+    </message>
+    <message>
+        <source>inner axis %1°</source>
+        <translation>内轴 %1°</translation>
+    </message>
+    <message>
+        <source>Positioning the table</source>
+        <translation>转台正在定位</translation>
+    </message>
 </context>
 <context>
     <name>OutboxMonitor</name>

@@ -2,7 +2,8 @@
 // The operator view's one instruction band: always in the same place and of
 // the same height (nothing below it moves), it shows one of three pages: the
 // next action in large type ("Scan 4 serials, then START", "Hands off - table
-// turning - 62 s", "Put IMU0023 in the reject bin"), an operator prompt (the
+// turning - 62 s", "Put IMU0023 in the reject bin"; on a two-axis table with
+// the pose's picture and words beside it), an operator prompt (the
 // mount picture, its text, the wait so far, Continue / Abort), or a fault
 // (headline, what to do, OK to acknowledge). A fault or a prompt covers the
 // instruction until it is acknowledged, answered or cleared.
@@ -10,6 +11,7 @@
 #include <QStackedWidget>
 
 class QFrame;
+class QImage;
 class QLabel;
 class QPushButton;
 
@@ -27,6 +29,12 @@ public:
     // whether Continue is the operator's to press (off simulation).
     void showPrompt(const QString &text, const QString &picture, bool operator_answers);
     void setPromptNote(const QString &note);
+    // A two-axis table's pose beside the instruction (which stays): its
+    // picture (drawn at 2x, shown as the mount pictures are) and its words;
+    // it stays until clearPose().
+    void showPose(const QImage &picture, const QString &text);
+    void clearPose();
+    bool poseShown() const;
     void showFault(const QString &headline, const QString &text);
     // Back to the instruction (a prompt answered, the next batch started).
     void clearBanners();
@@ -44,6 +52,8 @@ private:
     QFrame *instruction_page_ = nullptr;
     QLabel *instruction_ = nullptr;
     QLabel *detail_ = nullptr;
+    QLabel *pose_picture_ = nullptr;
+    QLabel *pose_text_ = nullptr;
     QFrame *prompt_ = nullptr;
     QLabel *prompt_text_ = nullptr;
     QLabel *prompt_note_ = nullptr;

@@ -9,6 +9,7 @@
 // Slots are 1-based here, as everywhere a person reads them.
 
 #include "imualign/core/run_engine.h"
+#include "imualign/ui/orientation_drawing.h"
 
 #include <QCoreApplication>
 #include <QStringList>
@@ -49,12 +50,20 @@ public:
     static QString rejectInstruction(const QStringList &serials, const QList<int> &slot_list = {});
     // The band while loading: `filled` of `n` slots scanned ("Scan 4 serials, then START").
     static QString loadInstruction(int filled, int n);
-    // The band during a run: the hands-off state, with the table time left when known (>= 0).
-    static QString handsOffText(RunState state, double left_s);
+    // The band during a run: the hands-off state, with the table time left when
+    // known (>= 0); on a two-axis table Orient is a positioning move, no prompt.
+    static QString handsOffText(RunState state, double left_s, bool two_axis = false);
+    // A two-axis table's pose for the window (EngineEvent::pose), in words:
+    // "The outer axis turns the fixture about +X, the inner axis held at 0°".
+    static QString poseText(const PoseView &pose);
+    // The pose picture's words: "about +X", "outer axis", "inner axis 315°".
+    static drawing::PoseLabels poseLabels(const PoseView &pose);
+    // A fixture direction: "+X" along an axis, else its vector "[0.707, 0.707, 0.000]".
+    static QString directionText(const Eigen::Vector3d &direction);
     // The band after a run: the reject bin, the retests, or all passed.
     static QString resultInstruction(const QStringList &rejects, const QList<int> &reject_slots, const QStringList &retests, int passed);
     // The engine's state as the operator reads it ("Table turning", "Waiting for the operator").
-    static QString stateText(RunState state);
+    static QString stateText(RunState state, bool two_axis = false);
     // A time of day in the GUI's locale, with seconds, without the time zone (14:03:27; 2:03:27 PM).
     static QString clockTime(const QTime &time);
     // 0:27, 1:05 (minutes:seconds) of a duration in seconds.

@@ -108,6 +108,7 @@ private:
     void onEvent(const EngineEvent &event);
     void onStateEvent(const EngineEvent &event);
     void onPrompt(const EngineEvent &event);
+    void showPose(const PoseView &view);
     void onFinished(const RunOutcome &outcome);
     void showTiles(const RunOutcome &outcome);
     void refreshDevices();
@@ -151,6 +152,7 @@ private:
     QStringList run_serials_;
     RunState state_now_ = RunState::Idle;
     qint64 prompt_since_ms_ = -1;   // the prompt the engine waits on, since (view clock)
+    std::optional<PoseView> pose_;  // a two-axis table: the pose shown on the band (this run's windows)
     double time_left_s_ = -1;       // the engine's estimate at the last window start
     qint64 time_left_at_ms_ = -1;
     QString result_instruction_;
