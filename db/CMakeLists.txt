@@ -20,6 +20,9 @@ add_library(db STATIC
   station_audit.cpp
   unit_checks.cpp
   unit_checks.h
+  thermal_records.cpp
+  thermal_records.h
+  thermal_exports.cpp
 )
 add_library(imualign::db ALIAS db)
 target_include_directories(db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -33,5 +36,7 @@ qt_add_resources(db db_migrations
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0002_outbox.sql
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0003_users.sql
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0004_unit_checks.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0005_thermal.sql
         ${PROJECT_SOURCE_DIR}/resources/db/postgres/0001_initial.sql
-        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0002_unit_checks.sql)
+        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0002_unit_checks.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0003_thermal.sql)

@@ -1,5 +1,6 @@
 #include "imualign/db/exports.h"
 
+#include "thermal_records.h"
 #include "unit_checks.h"
 #include "imualign/db/export_text.h"
 
@@ -61,6 +62,8 @@ QByteArray cHeader(const UnitAlignment &a, const QString &ended)
     h += QStringLiteral("static const double IMUALIGN_%1_MINV[3][3] = {\n%2\n};\n\n").arg(id, cMatrix(a.M_inv));
     h += QStringLiteral("static const double IMUALIGN_%1_BIAS_DPS[3] = {%2, %3, %4};\n\n")
              .arg(id, num(a.bias_dps[0]), num(a.bias_dps[1]), num(a.bias_dps[2]));
+    if (a.thermal)
+        h += detail::thermalCHeader(*a.thermal, id);
     h += QStringLiteral("#endif /* IMUALIGN_ALIGNMENT_%1_H */\n").arg(id);
     return h.toUtf8();
 }
@@ -113,6 +116,8 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format)
         o[QStringLiteral("scale_error_ppm")] =
             QJsonArray{a.scale_error_ppm[0], a.scale_error_ppm[1], a.scale_error_ppm[2]};
         o[QStringLiteral("checks")] = detail::checksJson(a.checks);
+        if (a.thermal)
+            o[QStringLiteral("thermal")] = detail::thermalJson(*a.thermal);
         return QJsonDocument(o).toJson(QJsonDocument::Indented);
     }
     case ExportFormat::Csv: {
@@ -134,6 +139,9 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format)
         // Last, so the columns before keep their places: 1 for a simulated run.
         header << QStringLiteral("simulated");
         row << (a.sim_seed ? QStringLiteral("1") : QStringLiteral("0"));
+        // A thermal unit's model after all of those (docs/records.md, "Thermal records").
+        if (a.thermal)
+            detail::appendThermalCsv(*a.thermal, header, row);
         // Text cells quoted and neutralised (csvTextCell): a serial is whatever the station's pattern allowed.
         return (csvRecord(header) + csvRecord(row)).toUtf8();
     }
@@ -168,6 +176,7 @@ std::optional<UnitAlignment> alignmentOf(const RunDetails &run, int slot)
     a.phi_deg = result->phi_deg;
     a.scale_error_ppm = result->scale_error_ppm;
     a.checks = result->checks;
+    a.thermal = result->thermal;
     return a;
 }
 

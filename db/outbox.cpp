@@ -131,6 +131,10 @@ std::optional<RunPayload> Outbox::nextPending() const
     p.results = rows(db, what, QStringLiteral("SELECT * FROM results WHERE run_id = ? ORDER BY slot"), id);
     p.raw_data = rows(db, what, QStringLiteral("SELECT * FROM raw_data WHERE run_id = ? ORDER BY slot, path"), id);
     p.unit_checks = rows(db, what, QStringLiteral("SELECT * FROM unit_checks WHERE run_id = ? ORDER BY slot, seq"), id);
+    p.thermal_steps = rows(db, what, QStringLiteral("SELECT * FROM thermal_steps WHERE run_id = ? ORDER BY step_index"), id);
+    p.thermal_points = rows(db, what, QStringLiteral("SELECT * FROM thermal_points WHERE run_id = ? ORDER BY slot, step_index"), id);
+    p.thermal_models = rows(db, what, QStringLiteral("SELECT * FROM thermal_models WHERE run_id = ? ORDER BY slot"), id);
+    p.thermal_fits = rows(db, what, QStringLiteral("SELECT * FROM thermal_fits WHERE run_id = ? ORDER BY slot, quantity"), id);
     p.events = rows(db, what, QStringLiteral("SELECT * FROM events WHERE run_id = ? ORDER BY id"), id);
     return p;
 }

@@ -380,6 +380,11 @@ PostgresStore::Replicated PostgresStore::replicateRun(const RunPayload &p)
     insertRows(impl, what, QStringLiteral("results"), p.results, child_drop, child_extra);
     insertRows(impl, what, QStringLiteral("raw_data"), p.raw_data, child_drop, child_extra);
     insertRows(impl, what, QStringLiteral("unit_checks"), p.unit_checks, child_drop, child_extra);
+    // The set points before the points that refer to them, the models before their coefficients.
+    insertRows(impl, what, QStringLiteral("thermal_steps"), p.thermal_steps, child_drop, child_extra);
+    insertRows(impl, what, QStringLiteral("thermal_points"), p.thermal_points, child_drop, child_extra);
+    insertRows(impl, what, QStringLiteral("thermal_models"), p.thermal_models, child_drop, child_extra);
+    insertRows(impl, what, QStringLiteral("thermal_fits"), p.thermal_fits, child_drop, child_extra);
     if (!p.events.empty()) {
         // origin_event_id from each row's own id: insertRows binds the same
         // extras for every row, so events go one statement per row set here.
@@ -457,6 +462,10 @@ std::optional<UnitAlignment> PostgresStore::latestPassingAlignment(const QString
 }
 std::vector<YieldRow> PostgresStore::yield(const StatsFilter &f, YieldGroup g) const { return detail::yield(impl_->db, f, g); }
 std::vector<Distribution> PostgresStore::distributions(const StatsFilter &f) const { return detail::distributions(impl_->db, f); }
+std::vector<Distribution> PostgresStore::thermalDistributions(const StatsFilter &f) const
+{
+    return detail::thermalDistributions(impl_->db, f);
+}
 std::pair<qint64, qint64> PostgresStore::retests(const StatsFilter &f) const { return detail::retests(impl_->db, f); }
 
 qint64 PostgresStore::runCount() const
@@ -482,6 +491,9 @@ CheckReport PostgresStore::check() const
         "run_units_insert_running", "steps_no_update", "steps_no_delete", "steps_insert_running", "results_no_update",
         "results_no_delete", "results_insert_running", "raw_data_no_update", "raw_data_no_delete",
         "raw_data_insert_running", "unit_checks_no_update", "unit_checks_no_delete", "unit_checks_insert_running",
+        "thermal_steps_no_update", "thermal_steps_no_delete", "thermal_steps_insert_running", "thermal_points_no_update",
+        "thermal_points_no_delete", "thermal_points_insert_running", "thermal_models_no_update", "thermal_models_no_delete",
+        "thermal_models_insert_running", "thermal_fits_no_update", "thermal_fits_no_delete", "thermal_fits_insert_running",
         "events_no_update", "events_no_delete"};
     QSqlQuery tr = impl_->plain(what, QStringLiteral("SELECT tgname FROM pg_trigger WHERE NOT tgisinternal AND tgenabled <> 'D'"));
     QStringList present;

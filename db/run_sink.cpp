@@ -60,6 +60,8 @@ void StoreRunSink::windowDone(const std::vector<std::pair<int, WindowStats>> &pe
         s.gyro_std_dps = w.std_dps;
         if (w.samples > 0)
             s.temperature_c = w.temperature_c;
+        if (w.thermal_step >= 0)
+            s.thermal_step = w.thermal_step;
         steps.push_back(s);
     }
     if (!steps.empty())
@@ -110,6 +112,7 @@ UnitResult toUnitResult(const UnitAnalysis &a, const UnitRunData &d)
         r.arw_deg_per_rt_h = arw;
         r.bias_instability_dph = bi;
     }
+    r.thermal = a.thermal;  // a thermal run's record, as the engine made it (thermal_result.h)
     for (const WindowStats &w : d.windows) {
         if (w.phase == StepPhase::Calibration) {
             r.averaging_time_s = w.windowS();
@@ -142,6 +145,7 @@ void StoreRunSink::finish(const RunReport &report)
             o.units.push_back(r);
         }
     }
+    o.thermal_steps = report.thermal_steps;
     if (raw_data_)
         o.raw_data = raw_data_();
     // The rate table's identity as read at Connect (model, firmware, map), for

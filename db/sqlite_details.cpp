@@ -1,9 +1,11 @@
 // Read side of the SQLite store: one run with everything under it, for the
-// certificates and run reports. Plain SELECTs over the schema-1 tables, so a
-// later schema that only adds tables reads the same.
+// certificates and run reports. Plain SELECTs over the schema-1 tables (and
+// the thermal tables of schema 5, thermal_records.cpp), so a later schema
+// that only adds tables reads the same.
 #include "imualign/db/sqlite_store.h"
 
 #include "sqlite_impl.h"
+#include "thermal_records.h"
 #include "unit_checks.h"
 
 #include <QSqlRecord>
@@ -110,8 +112,11 @@ std::optional<RunDetails> SqliteStore::runDetails(const QString &uuid) const
         d.units.push_back(res);
     }
     u.finish();
-    for (UnitResult &res : d.units)
+    for (UnitResult &res : d.units) {
         res.checks = detail::readUnitChecks(db, run_id, res.slot);
+        res.thermal = detail::readUnitThermal(db, run_id, res.slot);
+    }
+    d.thermal_steps = detail::readThermalSteps(db, run_id);
 
     QSqlQuery s = run(db, what, QStringLiteral("SELECT * FROM steps WHERE run_id = ? ORDER BY slot, seq"), {run_id});
     while (s.next()) {
@@ -135,6 +140,8 @@ std::optional<RunDetails> SqliteStore::runDetails(const QString &uuid) const
         st.gyro_std_dps = {real(rec, QStringLiteral("gyro_std_x_dps")), real(rec, QStringLiteral("gyro_std_y_dps")),
                            real(rec, QStringLiteral("gyro_std_z_dps"))};
         st.temperature_c = optionalReal(rec, QStringLiteral("temperature_c"));
+        if (!rec.value(QStringLiteral("thermal_step")).isNull())
+            st.thermal_step = rec.value(QStringLiteral("thermal_step")).toInt();
         d.steps.push_back(st);
     }
     s.finish();

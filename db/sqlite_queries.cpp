@@ -3,6 +3,7 @@
 #include "imualign/db/sqlite_store.h"
 
 #include "sqlite_impl.h"
+#include "thermal_records.h"
 #include "unit_checks.h"
 #include "store_queries.h"
 
@@ -113,6 +114,10 @@ QString canonicalRunText(const QSqlDatabase &db, qint64 run_id, const RunOverrid
     // Since schema 4; a run without checks (every older run) hashes as before.
     if (hasUnitChecks(db, run_id))
         appendRows(out, db, QStringLiteral("unit_checks"), QStringLiteral("slot, seq"), run_id);
+    // Since schema 5; a run without thermal rows (every rate-only run) hashes as before.
+    if (hasThermalRecords(db, run_id))
+        for (const auto &[table, order] : thermalTables())
+            appendRows(out, db, table, order, run_id);
     return out;
 }
 
@@ -150,6 +155,11 @@ std::vector<YieldRow> SqliteStore::yield(const StatsFilter &f, YieldGroup group)
 
 std::vector<Distribution> SqliteStore::distributions(const StatsFilter &f) const { return detail::distributions(impl_->db, f); }
 
+std::vector<Distribution> SqliteStore::thermalDistributions(const StatsFilter &f) const
+{
+    return detail::thermalDistributions(impl_->db, f);
+}
+
 std::pair<qint64, qint64> SqliteStore::retests(const StatsFilter &f) const { return detail::retests(impl_->db, f); }
 
 CheckReport SqliteStore::check() const
@@ -172,7 +182,11 @@ CheckReport SqliteStore::check() const
         "runs_immutable_update", "runs_no_delete", "run_units_immutable_update", "run_units_no_delete",
         "run_units_insert_running", "steps_no_update", "steps_no_delete", "steps_insert_running", "results_no_update",
         "results_no_delete", "results_insert_running", "raw_data_no_update", "raw_data_no_delete", "events_no_update",
-        "events_no_delete", "runs_enqueue_finished", "outbox_no_delete", "outbox_sent_final"};
+        "events_no_delete", "runs_enqueue_finished", "outbox_no_delete", "outbox_sent_final", "unit_checks_no_update",
+        "unit_checks_no_delete", "unit_checks_insert_running", "thermal_steps_no_update", "thermal_steps_no_delete",
+        "thermal_steps_insert_running", "thermal_points_no_update", "thermal_points_no_delete", "thermal_points_insert_running",
+        "thermal_models_no_update", "thermal_models_no_delete", "thermal_models_insert_running", "thermal_fits_no_update",
+        "thermal_fits_no_delete", "thermal_fits_insert_running"};
     QSqlQuery tr = run(db, what, QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'trigger'"));
     QStringList present;
     while (tr.next())

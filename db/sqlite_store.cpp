@@ -2,6 +2,7 @@
 #include "imualign/core/numbering.h"
 
 #include "sqlite_impl.h"
+#include "thermal_records.h"
 #include "unit_checks.h"
 
 #include "imualign/core/id_text.h"
@@ -431,12 +432,13 @@ void insertStep(QSqlDatabase &db, qint64 run_id, const StepRecord &s, const QStr
         QStringLiteral("INSERT INTO steps (run_id, slot, seq, kind, unit_axis, axis_x, axis_y, axis_z, "
                        "commanded_rate_dps, measured_rate_dps, window_start_s, window_s, sample_count, dropped_frames, "
                        "corrupt_frames, saturated_samples, gyro_mean_x_dps, gyro_mean_y_dps, gyro_mean_z_dps, "
-                       "gyro_std_x_dps, gyro_std_y_dps, gyro_std_z_dps, temperature_c) "
-                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                       "gyro_std_x_dps, gyro_std_y_dps, gyro_std_z_dps, temperature_c, thermal_step) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         {run_id, s.slot, s.seq, toString(s.kind), s.unit_axis, s.axis_unit[0], s.axis_unit[1], s.axis_unit[2],
          s.commanded_rate_dps, s.measured_rate_dps, s.window_start_s, s.window_s, s.sample_count, s.dropped_frames,
          s.corrupt_frames, s.saturated_samples, s.gyro_mean_dps[0], s.gyro_mean_dps[1], s.gyro_mean_dps[2],
-         s.gyro_std_dps[0], s.gyro_std_dps[1], s.gyro_std_dps[2], optionalValue(s.temperature_c)});
+         s.gyro_std_dps[0], s.gyro_std_dps[1], s.gyro_std_dps[2], optionalValue(s.temperature_c),
+         s.thermal_step ? QVariant(*s.thermal_step) : QVariant(QMetaType(QMetaType::Int))});
 }
 }  // namespace
 
@@ -468,6 +470,7 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
                               u.phi_deg.allFinite() && u.scale_error_ppm.allFinite()))
             throw StoreError(QStringLiteral("%1: slot %2 result has non-finite values").arg(what).arg(slotNumber(u.slot)));
     }
+    detail::checkThermalOutcome(o, what);
     for (const RawDataRef &r : o.raw_data) {
         checkText(QStringLiteral("raw data path"), r.path, 4096, true);
         if (r.sha256.size() != 64)
@@ -509,6 +512,8 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
         if (!q.exec())
             throw StoreError(QStringLiteral("%1: storing slot %2 result: %3").arg(what).arg(slotNumber(u.slot)).arg(q.lastError().text()));
     }
+    // After the units (each slot checked above); set points before the points that refer to them.
+    detail::insertThermalRecords(db, run_id, o, what);
     for (const RawDataRef &r : o.raw_data)
         run(db, what, QStringLiteral("INSERT INTO raw_data (run_id, slot, path, sha256, bytes) VALUES (?, ?, ?, ?, ?)"),
             {run_id, r.slot, r.path, r.sha256.toLower(), r.bytes});

@@ -1,6 +1,7 @@
 // Read side of the results store, shared by both backends: the SQL here runs
 // unchanged on SQLite and PostgreSQL (same schema, portable expressions).
 #include "store_queries.h"
+#include "thermal_records.h"
 #include "unit_checks.h"
 
 #include <QSqlRecord>
@@ -82,7 +83,11 @@ std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, cons
             if (i != j)
                 a.phi_deg(i, j) = val(QStringLiteral("phi_%1%2_deg").arg(QChar(axes[i])).arg(QChar(axes[j])));
     }
-    a.checks = readUnitChecks(db, rec.value(QStringLiteral("run_id")).toLongLong(), rec.value(QStringLiteral("slot")).toInt());
+    const qint64 run_id = rec.value(QStringLiteral("run_id")).toLongLong();
+    const int slot = rec.value(QStringLiteral("slot")).toInt();
+    q.finish();
+    a.checks = readUnitChecks(db, run_id, slot);
+    a.thermal = readUnitThermal(db, run_id, slot);
     return a;
 }
 
@@ -168,6 +173,54 @@ std::vector<Distribution> distributions(const QSqlDatabase &db, const StatsFilte
         }
         out.push_back(dist);
     }
+    return out;
+}
+
+std::vector<Distribution> thermalDistributions(const QSqlDatabase &db, const StatsFilter &f)
+{
+    QVariantList binds;
+    const QString where = periodClause(f, QStringLiteral("r.started_utc"), QStringLiteral("r.station_id"), binds);
+    // d/dT at t_ref_c of each quantity: the x^1 coefficient over t_scale_c (NULL for order 0, not counted).
+    const QString v = QStringLiteral("(f.coef_1 / m.t_scale_c)");
+    QSqlQuery d = run(db, QStringLiteral("thermal distributions"),
+                      QStringLiteral("SELECT f.quantity, COUNT(%1), AVG(%1), AVG(%1 * %1), MIN(%1), MAX(%1) FROM thermal_fits f "
+                                     "JOIN thermal_models m ON m.run_id = f.run_id AND m.slot = f.slot "
+                                     "JOIN run_units u ON u.run_id = f.run_id AND u.slot = f.slot JOIN runs r ON r.id = f.run_id "
+                                     "WHERE u.verdict = 'pass' AND %2 GROUP BY f.quantity ORDER BY f.quantity")
+                          .arg(v, where),
+                      binds);
+    std::array<Distribution, kThermalQuantities> by_q;
+    while (d.next()) {
+        const int q = d.value(0).toInt();
+        if (q < 0 || q >= kThermalQuantities)
+            continue;
+        Distribution &dist = by_q[std::size_t(q)];
+        dist.count = d.value(1).toLongLong();
+        if (dist.count == 0)
+            continue;
+        dist.mean = d.value(2).toDouble();
+        const double n = double(dist.count);
+        dist.std_dev = dist.count > 1 ? std::sqrt(std::max(0.0, (d.value(3).toDouble() - dist.mean * dist.mean) * n / (n - 1))) : 0.0;
+        dist.min = d.value(4).toDouble();
+        dist.max = d.value(5).toDouble();
+    }
+    // Bias x, y, z, then the scale errors (the diagonal of M, ppm), then the six angles (off-diagonal, deg; small angles).
+    static const char *kAxes = "xyz";
+    std::vector<Distribution> out;
+    auto add = [&](int q, const QString &name, double factor) {
+        Distribution dist = by_q[std::size_t(q)];
+        dist.quantity = name;
+        dist.mean *= factor, dist.std_dev *= factor, dist.min *= factor, dist.max *= factor;
+        out.push_back(dist);
+    };
+    for (int i = 0; i < 3; ++i)
+        add(9 + i, QStringLiteral("bias_%1_dps_per_c").arg(QChar(kAxes[i])), 1.0);
+    for (int i = 0; i < 3; ++i)
+        add(4 * i, QStringLiteral("scale_error_%1_ppm_per_c").arg(QChar(kAxes[i])), 1e6);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (i != j)
+                add(3 * i + j, QStringLiteral("phi_%1%2_deg_per_c").arg(QChar(kAxes[i])).arg(QChar(kAxes[j])), 180.0 / M_PI);
     return out;
 }
 

@@ -18,5 +18,7 @@ std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, cons
 std::vector<YieldRow> yield(const QSqlDatabase &db, const StatsFilter &f, YieldGroup group);
 std::vector<Distribution> distributions(const QSqlDatabase &db, const StatsFilter &f);
 std::pair<qint64, qint64> retests(const QSqlDatabase &db, const StatsFilter &f);
+// ResultsStore::thermalDistributions over the thermal tables (schema 5 / central 3).
+std::vector<Distribution> thermalDistributions(const QSqlDatabase &db, const StatsFilter &f);
 
 }  // namespace imualign::db::detail

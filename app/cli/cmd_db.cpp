@@ -16,6 +16,7 @@
 #include <QJsonObject>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <memory>
 
 namespace imualign::cli {
@@ -160,7 +161,8 @@ int runStats(const QStringList &args)
 {
     VerbParser p(QStringLiteral("db stats"),
                  QStringLiteral("Yield per day, station and fixture slot; distributions of the misalignment angles\n"
-                                "and scale errors of passing units (for SPC); retest rate."));
+                                "and scale errors of passing units (for SPC), and of the first-order temperature\n"
+                                "coefficients of those with a temperature model; retest rate."));
     addDbOption(p);
     p.addValueOption(QStringLiteral("since"), QStringLiteral("From this UTC date or time (inclusive)."), QStringLiteral("date"));
     p.addValueOption(QStringLiteral("until"), QStringLiteral("Up to this UTC date or time (exclusive)."), QStringLiteral("date"));
@@ -190,15 +192,19 @@ int runStats(const QStringList &args)
             a.append(QJsonObject{{"group", y.group}, {"tested", y.units_tested}, {"passed", y.units_passed}, {"yield", y.yield()}});
         return a;
     };
+    auto distJson = [](const std::vector<Distribution> &list) {
+        QJsonArray a;
+        for (const Distribution &d : list)
+            a.append(QJsonObject{{"quantity", d.quantity}, {"count", d.count}, {"mean", d.mean}, {"std_dev", d.std_dev},
+                                 {"min", d.min}, {"max", d.max}});
+        return a;
+    };
     if (p.json()) {
-        QJsonArray dists;
-        for (const Distribution &d : r.distributions)
-            dists.append(QJsonObject{{"quantity", d.quantity}, {"count", d.count}, {"mean", d.mean}, {"std_dev", d.std_dev},
-                                     {"min", d.min}, {"max", d.max}});
         printJson(QJsonObject{{"yield_by_day", yieldJson(r.yield_by_day)},
                               {"yield_by_station", yieldJson(r.yield_by_station)},
                               {"yield_by_slot", yieldJson(r.yield_by_slot)},
-                              {"distributions", dists},
+                              {"distributions", distJson(r.distributions)},
+                              {"thermal_distributions", distJson(r.thermal_distributions)},
                               {"serials_tested", r.serials_tested},
                               {"serials_retested", r.serials_retested},
                               {"retest_rate", r.retestRate()},
@@ -234,11 +240,19 @@ int runStats(const QStringList &args)
     yieldTable(QStringLiteral("Yield by day"), r.yield_by_day);
     yieldTable(QStringLiteral("Yield by station"), r.yield_by_station);
     yieldTable(QStringLiteral("Yield by fixture slot"), r.yield_by_slot, true);
+    auto distTable = [&](const std::vector<Distribution> &list) {
+        for (const Distribution &d : list)
+            out += QStringLiteral("  %1 n %2  mean %3  std %4  min %5  max %6\n")
+                       .arg(d.quantity, -24).arg(d.count, 7).arg(d.mean, 11, 'g', 5).arg(d.std_dev, 11, 'g', 5)
+                       .arg(d.min, 11, 'g', 5).arg(d.max, 11, 'g', 5);
+    };
     out += QStringLiteral("Distributions over passing units\n");
-    for (const Distribution &d : r.distributions)
-        out += QStringLiteral("  %1 n %2  mean %3  std %4  min %5  max %6\n")
-                   .arg(d.quantity, -18).arg(d.count, 7).arg(d.mean, 11, 'g', 5).arg(d.std_dev, 11, 'g', 5)
-                   .arg(d.min, 11, 'g', 5).arg(d.max, 11, 'g', 5);
+    distTable(r.distributions);
+    // Only when the period has a thermal unit: a rate-only line's report stays as it was.
+    if (std::any_of(r.thermal_distributions.begin(), r.thermal_distributions.end(), [](const Distribution &d) { return d.count > 0; })) {
+        out += QStringLiteral("Temperature coefficients over passing units with a model (d/dT at the model's reference temperature)\n");
+        distTable(r.thermal_distributions);
+    }
     out += QStringLiteral("Retest rate: %1 of %2 serials tested more than once (%3 %)\n")
                .arg(r.serials_retested).arg(r.serials_tested).arg(fixed(100 * r.retestRate(), 1));
     if (backlog) {

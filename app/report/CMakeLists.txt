@@ -8,6 +8,8 @@ add_library(report STATIC
   report_pages.cpp
   report_certificate.cpp
   report_run.cpp
+  report_thermal.cpp
+  report_thermal.h
   include/imualign/report/report.h
   include/imualign/report/report_data.h
   include/imualign/report/report_pdf.h

@@ -1,7 +1,9 @@
 // The unit's calibration certificate: identification, M and M^-1 with
 // expanded uncertainty, angles and scale errors, verification and acceptance
-// criteria, the verdict, the static capture's Allan plot, the record's hashes.
+// criteria, the verdict, a thermal unit's models over temperature
+// (report_thermal.cpp), the static capture's Allan plot, the record's hashes.
 #include "report_pages.h"
+#include "report_thermal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -284,7 +286,7 @@ void allanSection(PageLayout &l, const CertificateData &c)
     [[maybe_unused]] const QFont body = l.font(8.5);
     [[maybe_unused]] const QFont note = l.font(7.5);
     // ---- 6 Allan ----
-    l.heading(QStringLiteral("6  Noise of the static capture (overlapping Allan deviation)"));
+    l.heading(QStringLiteral("%1  Noise of the static capture (overlapping Allan deviation)").arg(thermal::hasThermal(c) ? 7 : 6));
     if (c.allan.noise) {
         l.allanPlot(*c.allan.noise, r.averaging_time_s, 190);
         QString s = QStringLiteral("Recomputed from the unit's raw recording: %1 samples at %2 Hz").arg(c.allan.samples)
@@ -323,7 +325,7 @@ void recordSection(PageLayout &l, const CertificateData &c)
     [[maybe_unused]] const QFont body = l.font(8.5);
     [[maybe_unused]] const QFont note = l.font(7.5);
     // ---- 7 record ----
-    l.heading(QStringLiteral("7  Record and traceability"));
+    l.heading(QStringLiteral("%1  Record and traceability").arg(thermal::hasThermal(c) ? 8 : 7));
     const QFont mono = l.font(7, false, true);
     l.keyValues({{QStringLiteral("Content SHA-256"), c.content_sha256},
                  {QStringLiteral("Run chain hash"), orDash(c.run.chain_hash)},
@@ -355,6 +357,8 @@ void certificateBody(PageLayout &l, const CertificateData &c)
     identificationSection(l, c);
     matrixSections(l, c);
     criteriaSection(l, c);
+    if (thermal::hasThermal(c))
+        thermal::thermalSection(l, c, 6);  // the thermal run's models, before the noise and the record
     allanSection(l, c);
     recordSection(l, c);
 }

@@ -1,5 +1,7 @@
 #include "imualign/report/report_data.h"
 
+#include "report_thermal.h"
+
 #include "imualign/db/export_text.h"
 #include "imualign/devices/recording.h"
 #include "imualign/devices/run_manifest.h"
@@ -355,6 +357,8 @@ QString canonicalCertificateText(const CertificateData &c)
     line(QStringLiteral("raw_path"), c.raw.path);
     line(QStringLiteral("raw_sha256"), c.raw.sha256_db);
     line(QStringLiteral("raw_bytes"), c.raw.state == RawDataCheck::State::NotRecorded ? QString() : QString::number(c.raw.bytes_db));
+    // A thermal unit's record after all of those (none for a rate-only unit, whose text is unchanged).
+    thermal::thermalCanonical(c, line);
     return t;
 }
 

@@ -104,6 +104,18 @@ void PageLayout::line(const QPointF &a, const QPointF &b, double width_pt, const
     p_->drawLine(dev(a), dev(b));
 }
 
+void PageLayout::polyline(const std::vector<QPointF> &points, double width_pt, const QColor &c, Qt::PenStyle style)
+{
+    if (!p_ || points.size() < 2)
+        return;
+    QPainterPath path(dev(points.front()));
+    for (std::size_t k = 1; k < points.size(); ++k)
+        path.lineTo(dev(points[k]));
+    p_->setPen(QPen(c, width_pt * u_, style, Qt::FlatCap, Qt::RoundJoin));
+    p_->setBrush(Qt::NoBrush);
+    p_->drawPath(path);
+}
+
 void PageLayout::fill(const QRectF &r, const QColor &c)
 {
     if (p_)

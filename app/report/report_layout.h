@@ -82,6 +82,8 @@ public:
     // Drawing (no-ops in the dry pass). Rectangles in points.
     void text(const QRectF &r, int flags, const QString &s, const QFont &f, const QColor &c = palette::kInk);
     void line(const QPointF &a, const QPointF &b, double width_pt, const QColor &c, Qt::PenStyle style = Qt::SolidLine);
+    // A connected line through the points (a plotted curve).
+    void polyline(const std::vector<QPointF> &points, double width_pt, const QColor &c, Qt::PenStyle style = Qt::SolidLine);
     void fill(const QRectF &r, const QColor &c);
     void frame(const QRectF &r, double width_pt, const QColor &c);
 

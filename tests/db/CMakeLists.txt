@@ -38,3 +38,6 @@ add_dependencies(tst_central_line imualign imualign-sim)
 
 # The station's users (password hashes) and audit log (issue 9).
 imualign_add_qtest(tst_station_audit SOURCES tst_station_audit.cpp LIBS imualign::db Qt6::Sql LABELS unit)
+
+# The records of a thermal run (issue 21, schema 5): store, hash, exports, stats.
+imualign_add_qtest(tst_thermal_records SOURCES tst_thermal_records.cpp LIBS imualign::db Qt6::Sql LABELS unit)

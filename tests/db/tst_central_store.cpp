@@ -4,6 +4,7 @@
 // shared queries giving the station's answers.
 #include "central_test_support.h"
 #include "db_test_support.h"
+#include "thermal_test_support.h"
 
 #include "imualign/db/central_config.h"
 #include "imualign/db/outbox.h"
@@ -345,6 +346,74 @@ private slots:
         QVERIFY(compared >= 1);
     }
 
+    // A thermal run's records (schema 5 / central 3) travel with their run:
+    // the central rows (windows with their set points, set points, estimates,
+    // models, coefficients) hash to the station's chain hash, and the central
+    // store reads the same model and the same coefficient statistics back.
+    void thermalRecords_replicatedWithTheirRun_sameHashSameModel()
+    {
+        REQUIRE_PG();
+        const CentralConfig c = serverConfig(freshDatabaseName("thermal"));
+        const QString path = dir_.filePath("thermal.sqlite");
+        {
+            SqliteStore store({path});
+            RunHeader h = headerFor(4, "st-10");
+            h.fixture_id = QStringLiteral("st-10-fx");
+            const QString uuid = store.beginRun(h);
+            for (int slot = 0; slot < kUnitsPerRun; ++slot)
+                for (int seq = 0; seq < kStepsPerUnit; ++seq) {
+                    StepRecord st = stepFor(4, slot, seq);
+                    st.thermal_step = seq % int(kThermalSetPoints.size());
+                    store.addStep(uuid, st);
+                }
+            store.finishRun(uuid, thermalOutcome(outcomeFor(4), 77, /*no_model_slot=*/1));
+        }
+        ReplicatorOptions ro;
+        ro.sqlite_path = path;
+        ro.central = c;
+        Replicator rep(ro);
+        const SyncReport r = rep.drain();
+        QVERIFY2(!r.failed, qPrintable(r.error));
+        QCOMPARE(r.runs_sent, 1);
+        PostgresStore central(c, true);
+        const CheckReport cc = central.check();
+        QVERIFY2(cc.ok(), qPrintable(cc.problems.join("\n")));
+        SqliteOptions so;
+        so.path = path;
+        so.read_only = true;
+        SqliteStore local(so);
+        int compared = 0;
+        for (int slot = 0; slot < kUnitsPerRun; ++slot) {
+            const auto la = local.latestPassingAlignment(serialFor(4, slot)), lb = central.latestPassingAlignment(serialFor(4, slot));
+            QCOMPARE(bool(lb), bool(la));
+            if (!la)
+                continue;
+            QVERIFY(la->thermal && lb->thermal);
+            QCOMPARE(bool(lb->thermal->model), slot != 1);
+            QCOMPARE(lb->thermal->points.size(), la->thermal->points.size());
+            QCOMPARE(lb->thermal->points[0].has_estimate, la->thermal->points[0].has_estimate);
+            QCOMPARE(lb->thermal->points[2].point.M(0, 1), la->thermal->points[2].point.M(0, 1));
+            if (la->thermal->model) {
+                for (int q = 0; q < imualign::kThermalQuantities; ++q) {
+                    QVERIFY(lb->thermal->model->fits[std::size_t(q)].coef == la->thermal->model->fits[std::size_t(q)].coef);
+                    QVERIFY(lb->thermal->model->fits[std::size_t(q)].cov == la->thermal->model->fits[std::size_t(q)].cov);
+                }
+                QVERIFY(lb->thermal->held_out->difference == la->thermal->held_out->difference);
+            }
+            ++compared;
+        }
+        QVERIFY(compared >= 2);
+        const auto ta = local.thermalDistributions({}), tb = central.thermalDistributions({});
+        QCOMPARE(tb.size(), ta.size());
+        for (std::size_t i = 0; i < ta.size(); ++i) {
+            QCOMPARE(tb[i].quantity, ta[i].quantity);
+            QCOMPARE(tb[i].count, ta[i].count);
+            QVERIFY(ta[i].count > 0);
+            QCOMPARE(tb[i].min, ta[i].min);
+            QCOMPARE(tb[i].max, ta[i].max);
+        }
+    }
+
     // The crash window between the central commit and the local "sent" mark:
     // the next drain finds the run there and only marks it.
     void committedButNotMarked_resendIsANoop()
@@ -454,6 +523,8 @@ private slots:
                                     "DROP TRIGGER outbox_sent_final", "DROP TABLE outbox", "DROP TABLE replication",
                                     "DROP TABLE users",  // schema 3
                                     "DROP TABLE unit_checks",  // schema 4
+                                    "DROP TABLE thermal_fits", "DROP TABLE thermal_points", "DROP TABLE thermal_models",
+                                    "DROP TABLE thermal_steps", "ALTER TABLE steps DROP COLUMN thermal_step",  // schema 5
                                     "PRAGMA user_version = 1"}) {
                 QString error;
                 QVERIFY2(raw.exec(sql, &error), qPrintable(error));

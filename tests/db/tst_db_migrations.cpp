@@ -128,6 +128,32 @@ private slots:
         QVERIFY(!bad.ok());
         QCOMPARE(bad.chain_breaks, qint64(1));
     }
+
+    // Migration 5 (the thermal records) on a file of schema 3: the old run's
+    // windows get a NULL thermal_step and no thermal rows, so it hashes to its
+    // sealed chain hash; the four thermal tables and their twelve guards are there.
+    void schema3File_migratedTo5_thermalTablesAndOldRunUnchanged()
+    {
+        const QString path = dir_.filePath("schema3to5.sqlite");
+        QVERIFY(QFile::copy(QStringLiteral(IMUALIGN_DB_TEST_DATA "/schema3_run.sqlite"), path));
+        QVERIFY(QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner));
+        {
+            SqliteStore store({path});
+            QCOMPARE(store.schemaVersion(), 5);
+            const CheckReport c = store.check();
+            QVERIFY2(c.ok(), qPrintable(c.problems.join("\n")));
+            const auto old_run = store.runDetails(QStringLiteral("8bbd695a-eb4d-4e1f-8d7c-02f53ffbea79"));
+            QVERIFY(old_run && old_run->thermal_steps.empty() && !old_run->steps.empty());
+            for (const StepRecord &s : old_run->steps)
+                QVERIFY(!s.thermal_step);
+            for (const UnitResult &u : old_run->units)
+                QVERIFY(!u.thermal);
+        }
+        RawConnection raw(path);
+        QCOMPARE(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM steps WHERE thermal_step IS NOT NULL")).toInt(), 0);
+        QCOMPARE(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name LIKE 'thermal_%'")).toInt(), 4);
+        QCOMPARE(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM sqlite_master WHERE type = 'trigger' AND name LIKE 'thermal_%'")).toInt(), 12);
+    }
 };
 
 QTEST_GUILESS_MAIN(TstDbMigrations)

@@ -26,6 +26,7 @@ public:
     std::optional<UnitAlignment> latestPassingAlignment(const QString &) const override { return std::nullopt; }
     std::vector<YieldRow> yield(const StatsFilter &, YieldGroup) const override { return {}; }
     std::vector<Distribution> distributions(const StatsFilter &) const override { return {}; }
+    std::vector<Distribution> thermalDistributions(const StatsFilter &) const override { return {}; }
     std::pair<qint64, qint64> retests(const StatsFilter &) const override { return {0, 0}; }
     CheckReport check() const override { return {}; }
 };

@@ -6,7 +6,7 @@
 // aborts it in crash recovery), so every finished run is queued exactly once;
 // it leaves the backlog only when markSent() records that the central server
 // committed it. Reads the run as stored (rows of runs, run_units, steps,
-// results, raw_data and its events) in one read transaction. Opens its own
+// results, raw_data, unit_checks, the thermal tables and its events) in one read transaction. Opens its own
 // connection to the file (WAL, busy timeout, synchronous=FULL): it may run in
 // another process or thread than the station's writer. Not thread-safe.
 
@@ -48,6 +48,7 @@ struct RunPayload {
     std::vector<QSqlRecord> units;     // units rows of the run's serials
     QSqlRecord run;                    // runs row
     std::vector<QSqlRecord> run_units, steps, results, raw_data, unit_checks, events;
+    std::vector<QSqlRecord> thermal_steps, thermal_points, thermal_models, thermal_fits;  // a thermal run (schema 5)
 };
 
 // An event to send on its own (station-level, or logged after its run was sent).

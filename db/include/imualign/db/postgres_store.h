@@ -21,7 +21,7 @@
 namespace imualign::db {
 
 // The central schema version this build writes (resources/db/postgres/NNNN_*.sql).
-inline constexpr int kCentralSchemaVersion = 2;
+inline constexpr int kCentralSchemaVersion = 3;
 QString centralMigrationSql(int version);
 // Single statements of a migration (function bodies between $$ kept whole).
 QStringList centralMigrationStatements(int version);
@@ -60,6 +60,7 @@ public:
     std::optional<UnitAlignment> latestPassingAlignment(const QString &serial) const override;
     std::vector<YieldRow> yield(const StatsFilter &filter, YieldGroup group) const override;
     std::vector<Distribution> distributions(const StatsFilter &filter) const override;
+    std::vector<Distribution> thermalDistributions(const StatsFilter &filter) const override;
     std::pair<qint64, qint64> retests(const StatsFilter &filter) const override;
     // Immutability triggers, each origin's hash chain (contiguous from 1 and
     // every run's hash recomputed from its central rows), the daily yield.

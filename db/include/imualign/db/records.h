@@ -2,6 +2,8 @@
 // Plain records the run engine writes and the UI/CLI read through the
 // results store. Units in names; times as UTC QDateTime (stored ISO 8601, ms).
 
+#include "imualign/core/thermal_result.h"
+
 #include <Eigen/Core>
 
 #include <QDateTime>
@@ -66,6 +68,7 @@ struct StepRecord {
     Eigen::Vector3d gyro_mean_dps = Eigen::Vector3d::Zero();
     Eigen::Vector3d gyro_std_dps = Eigen::Vector3d::Zero();
     std::optional<double> temperature_c;
+    std::optional<int> thermal_step;                     // a thermal run's set point (ThermalStepRecord::index); schema 5
 };
 
 // One limit check of a unit as stored (core/limit_check.h: ids and rules).
@@ -95,6 +98,10 @@ struct UnitResult {
     std::optional<double> averaging_time_s;
     std::vector<LimitCheckRecord> checks;  // the verdict's limit checks, in analysis order (none before schema 4)
     bool has_matrix = true;  // false: the unit failed before M existed (only the verdict is stored)
+    // A thermal run (schema 5, docs/records.md "Thermal records"): the estimates
+    // per set point, the model M(T), bias(T) and the held-out check, as the
+    // engine made them (core/thermal_result.h). Absent for a rate-only run.
+    std::optional<UnitThermal> thermal;
 };
 
 struct RawDataRef {
@@ -111,6 +118,7 @@ struct RunOutcome {
     QDateTime ended_utc;                   // invalid: now
     std::vector<UnitResult> units;         // one per slot that has an outcome
     std::vector<RawDataRef> raw_data;
+    std::vector<ThermalStepRecord> thermal_steps;  // a thermal run's set points (schema 5); empty otherwise
 };
 
 // ---- read side ----
@@ -150,6 +158,7 @@ struct UnitAlignment {
     Eigen::Matrix3d phi_deg = Eigen::Matrix3d::Zero();
     Eigen::Vector3d scale_error_ppm = Eigen::Vector3d::Zero();
     std::vector<LimitCheckRecord> checks;  // the run's limit checks of this unit
+    std::optional<UnitThermal> thermal;    // the run's temperature record of this unit (a thermal run)
 };
 
 enum class YieldGroup { Day, Station, FixtureSlot };
@@ -181,6 +190,9 @@ struct StatsReport {
     std::vector<YieldRow> yield_by_station;
     std::vector<YieldRow> yield_by_slot;
     std::vector<Distribution> distributions;  // six angles, three scale errors (passing units)
+    // First-order temperature coefficients of passing units with a model:
+    // bias per C, scale error per C, misalignment per C (ResultsStore::thermalDistributions).
+    std::vector<Distribution> thermal_distributions;
     qint64 serials_tested = 0;
     qint64 serials_retested = 0;  // serials with more than one run in the period
     double retestRate() const { return serials_tested ? double(serials_retested) / double(serials_tested) : 0.0; }
@@ -207,6 +219,7 @@ struct RunDetails {
     std::vector<StepRecord> steps;     // by slot, then seq (seq 0: the static capture)
     std::vector<RunEvent> events;      // in the order they were logged
     std::vector<RawDataRef> raw_data;  // by slot
+    std::vector<ThermalStepRecord> thermal_steps;  // a thermal run's set points, in index order (schema 5)
 };
 
 // A page of the list of runs (the GUI's history), newest first.

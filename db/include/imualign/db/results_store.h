@@ -47,6 +47,12 @@ public:
     virtual std::vector<YieldRow> yield(const StatsFilter &filter, YieldGroup group) const = 0;
     // Six misalignment angles and three scale errors over passing units.
     virtual std::vector<Distribution> distributions(const StatsFilter &filter) const = 0;
+    // The first-order temperature coefficients (d/dT at the model's reference
+    // temperature) over passing units with a temperature model of order >= 1:
+    // bias_<a>_dps_per_c (3), scale_error_<a>_ppm_per_c (3, from the diagonal
+    // of M), phi_<ab>_deg_per_c (6, from the off-diagonal, small angles);
+    // always these 12, count 0 when no unit has one (docs/records.md).
+    virtual std::vector<Distribution> thermalDistributions(const StatsFilter &filter) const = 0;
     // {serials tested, serials tested more than once} in the period.
     virtual std::pair<qint64, qint64> retests(const StatsFilter &filter) const = 0;
     // All of the above.
@@ -57,6 +63,7 @@ public:
         r.yield_by_station = yield(filter, YieldGroup::Station);
         r.yield_by_slot = yield(filter, YieldGroup::FixtureSlot);
         r.distributions = distributions(filter);
+        r.thermal_distributions = thermalDistributions(filter);
         std::tie(r.serials_tested, r.serials_retested) = retests(filter);
         return r;
     }

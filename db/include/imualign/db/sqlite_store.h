@@ -41,7 +41,7 @@ struct SqliteOptions {
 
 // The schema version this build writes; migrations 1..kSchemaVersion ship in
 // resources/db/sqlite/ and are compiled in.
-inline constexpr int kSchemaVersion = 4;
+inline constexpr int kSchemaVersion = 5;
 
 // The default database path: <user data dir>/imualign/results.sqlite.
 QString defaultDatabasePath();
@@ -68,6 +68,7 @@ public:
     std::optional<UnitAlignment> latestPassingAlignment(const QString &serial) const override;
     std::vector<YieldRow> yield(const StatsFilter &filter, YieldGroup group) const override;
     std::vector<Distribution> distributions(const StatsFilter &filter) const override;
+    std::vector<Distribution> thermalDistributions(const StatsFilter &filter) const override;
     std::pair<qint64, qint64> retests(const StatsFilter &filter) const override;
     CheckReport check() const override;
     std::optional<RunDetails> runDetails(const QString &uuid) const override;  // sqlite_details.cpp

@@ -93,7 +93,10 @@ CertificateData buildCertificate(const db::RunDetails &run, int slot);
 // same text (the run's provenance and
 // status, the unit's identification, verdict, M, M_u, M^-1, bias, angles,
 // scale errors, residuals, noise summary, averaging time, the raw recording's
-// reference and the table identity); numbers with 17 significant digits.
+// reference and the table identity; for a unit of a thermal run then its
+// thermal record: the set points, the estimates per set point, the model's
+// coefficients and covariance, the held-out check); numbers with 17
+// significant digits.
 // A function of the database record alone, so anyone can recompute the hash.
 QString canonicalCertificateText(const CertificateData &c);
 
