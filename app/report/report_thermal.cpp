@@ -88,7 +88,7 @@ QString seriesName(Kind kind, int k)
 std::vector<Series> seriesOf(const UnitThermal &t, Kind kind)
 {
     const int n = kind == Kind::Angle ? 6 : 3;
-    std::vector<Series> out(std::size_t(n));
+    std::vector<Series> out(static_cast<std::size_t>(n));
     for (int k = 0; k < n; ++k)
         out[std::size_t(k)] = Series{seriesName(kind, k), kColors[k], {}, {}};
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;

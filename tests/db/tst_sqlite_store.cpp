@@ -113,7 +113,7 @@ private slots:
             << "INSERT INTO steps SELECT NULL, run_id, slot, seq + 100, kind, unit_axis, axis_x, axis_y, axis_z, "
                "commanded_rate_dps, measured_rate_dps, window_start_s, window_s, sample_count, dropped_frames, "
                "corrupt_frames, saturated_samples, gyro_mean_x_dps, gyro_mean_y_dps, gyro_mean_z_dps, gyro_std_x_dps, "
-               "gyro_std_y_dps, gyro_std_z_dps, temperature_c FROM steps LIMIT 1"
+               "gyro_std_y_dps, gyro_std_z_dps, temperature_c, thermal_step FROM steps LIMIT 1"
             << "finished";
     }
     void finishedRun_isImmutable()
