@@ -43,6 +43,8 @@ add_dependencies(tst_cli_db_user imualign)
 # Records that cannot lie (issue 17): the certificate's canonical text, a
 # certificate PDF with hostile ids read back by poppler, the station's id rule.
 imualign_add_qtest(tst_records SOURCES tst_records.cpp LIBS imualign::report imualign::station Qt6::Gui LABELS unit)
+# A thermal unit's certificate (issue 21): its canonical text and PDF (plots, tables) read back by poppler.
+imualign_add_qtest(tst_thermal_certificate SOURCES tst_thermal_certificate.cpp LIBS imualign::report imualign::db Qt6::Gui Qt6::Sql LABELS unit)
 # A run SIGKILLed half way: analyze, db check/history, recovery; SIGTERM at start; bad input files.
 imualign_add_qtest(tst_cli_records SOURCES tst_cli_records.cpp LIBS imualign::db Qt6::Sql LABELS integration TIMEOUT 300 RESOURCE_LOCK modbus_transports)
 target_compile_definitions(tst_cli_records PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
