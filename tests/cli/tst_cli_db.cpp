@@ -1,6 +1,7 @@
 // `imualign db ...` through the real executable against a database written
 // by the store: output, exports, tamper detection and exit codes.
 #include "../db/db_test_support.h"
+#include "../db/thermal_test_support.h"
 #include "cli_runner.h"
 
 #include "imualign/db/sqlite_store.h"
@@ -97,6 +98,44 @@ private slots:
         const Run s = cli({"db", "stats", "--db", db_, "--station", "st-02"});
         QCOMPARE(s.exit_code, 0);
         QVERIFY(s.out.contains("st-02") && !s.out.contains("st-01"));
+        // No thermal unit: the 12 temperature coefficients, none counted, and no such section in the text.
+        const QJsonArray thermal = o["thermal_distributions"].toArray();
+        QCOMPARE(thermal.size(), 12);
+        for (const auto &v : thermal)
+            QCOMPARE(v.toObject()["count"].toInteger(), qint64(0));
+        QVERIFY(!s.out.contains("Temperature coefficients"));
+    }
+
+    // A thermal run's units (issue 21): `db export` carries the model in every
+    // format, `db stats` prints the first-order temperature coefficients.
+    void thermalUnit_exportAndStats()
+    {
+        const QString path = dir_.filePath("thermal.sqlite");
+        {
+            SqliteStore store({path});
+            const QString uuid = store.beginRun(headerFor(11));
+            store.finishRun(uuid, thermalOutcome(outcomeFor(11), 3));
+        }
+        const Run j = cli({"db", "export", serialFor(11, 1), "--db", path, "--json"});
+        QCOMPARE(j.exit_code, 0);
+        const QJsonObject model = QJsonDocument::fromJson(j.out.toUtf8()).object()["thermal"].toObject()["model"].toObject();
+        QCOMPARE(model["order"].toInt(), kThermalOrder);
+        QCOMPARE(model["quantities"].toArray().size(), 12);
+        const Run c = cli({"db", "export", serialFor(11, 1), "--db", path, "--format", "c-header"});
+        QCOMPARE(c.exit_code, 0);
+        QVERIFY2(c.out.contains("static inline int imualign_SN4_1_thermal_alignment(double t_c, double minv[3][3], double bias_dps[3])"),
+                 qPrintable(c.out));
+        const Run csv = cli({"db", "export", serialFor(11, 1), "--db", path, "--format", "csv"});
+        QVERIFY(csv.out.section('\n', 0, 0).contains(",simulated,thermal_order,thermal_t_ref_c,"));
+        const Run t = cli({"db", "stats", "--db", path});
+        QCOMPARE(t.exit_code, 0);
+        QVERIFY2(t.out.contains("Temperature coefficients over passing units with a model"), qPrintable(t.out));
+        QVERIFY(t.out.contains("bias_x_dps_per_c") && t.out.contains("scale_error_z_ppm_per_c") && t.out.contains("phi_zy_deg_per_c"));
+        const Run s = cli({"db", "stats", "--db", path, "--json"});
+        const QJsonArray thermal = QJsonDocument::fromJson(s.out.toUtf8()).object()["thermal_distributions"].toArray();
+        QCOMPARE(thermal.size(), 12);
+        QCOMPARE(thermal[0].toObject()["quantity"].toString(), QStringLiteral("bias_x_dps_per_c"));
+        QCOMPARE(thermal[0].toObject()["count"].toInteger(), qint64(kUnitsPerRun));  // run 11: every unit passes
     }
 
     void check_okThenDetectsTampering()
