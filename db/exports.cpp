@@ -15,13 +15,7 @@ namespace {
 
 QString num(double v) { return QString::number(v, 'g', 17); }
 
-QJsonArray matrixJson(const Eigen::Matrix3d &m)
-{
-    QJsonArray rows;
-    for (int i = 0; i < 3; ++i)
-        rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2)});
-    return rows;
-}
+using detail::matrixJson;
 
 QString cMatrix(const Eigen::Matrix3d &m)
 {

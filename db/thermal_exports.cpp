@@ -13,14 +13,6 @@ namespace {
 
 QString num(double v) { return QString::number(v, 'g', 17); }
 
-QJsonArray matrixJson(const Eigen::Matrix3d &m)
-{
-    QJsonArray rows;
-    for (int i = 0; i < 3; ++i)
-        rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2)});
-    return rows;
-}
-
 QJsonArray vectorJson(const Eigen::VectorXd &v)
 {
     QJsonArray a;
@@ -123,6 +115,14 @@ QString cFunctions(const QString &P, const QString &f)
 }
 
 }  // namespace
+
+QJsonArray matrixJson(const Eigen::Matrix3d &m)
+{
+    QJsonArray rows;
+    for (int i = 0; i < 3; ++i)
+        rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2)});
+    return rows;
+}
 
 QJsonObject thermalJson(const UnitThermal &t)
 {

@@ -8,6 +8,7 @@
 
 #include "imualign/db/records.h"
 
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QSqlDatabase>
 #include <QStringList>
@@ -41,6 +42,8 @@ const std::vector<std::pair<QString, QString>> &thermalTables();
 // m11 .. m33 (M row-major), bias_x_dps, bias_y_dps, bias_z_dps.
 QString thermalQuantityName(int q);
 
+// A 3x3 matrix as JSON rows (every export's form of a matrix).
+QJsonArray matrixJson(const Eigen::Matrix3d &m);
 // The export forms (thermal_exports.cpp, docs/records.md "Thermal records").
 QJsonObject thermalJson(const UnitThermal &t);
 // Columns after the CSV export's own: thermal_order, thermal_t_ref_c,
