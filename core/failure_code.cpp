@@ -6,7 +6,7 @@
 namespace imualign {
 namespace {
 
-constexpr std::array<std::pair<FailureCode, std::string_view>, 12> kFailureCodes = {{
+constexpr std::array<std::pair<FailureCode, std::string_view>, 15> kFailureCodes = {{
     {FailureCode::Config, "config"},
     {FailureCode::TableComms, "table_comms"},
     {FailureCode::TableFault, "table_fault"},
@@ -19,6 +19,9 @@ constexpr std::array<std::pair<FailureCode, std::string_view>, 12> kFailureCodes
     {FailureCode::UnitFailed, "unit_failed"},
     {FailureCode::Database, "database"},
     {FailureCode::Internal, "internal"},
+    {FailureCode::SoakTimeout, "soak_timeout"},
+    {FailureCode::ChamberAlarm, "chamber_alarm"},
+    {FailureCode::ChamberComms, "chamber_comms"},
 }};
 
 }  // namespace

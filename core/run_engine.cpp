@@ -31,11 +31,15 @@ RunReport RunEngine::run(const RunSetup &setup)
     try {
         connect();
         preflight();
-        staticCapture();
-        sizeAveraging();
-        for (std::size_t i = 0; i < plan_.size(); ++i)
-            runWindow(i);
-        finishMotion();
+        if (thermal_) {
+            runThermal();  // per set point: soak, static capture, sizing, windows (run_engine_thermal.cpp)
+        } else {
+            staticCapture();
+            sizeAveraging();
+            for (std::size_t i = 0; i < plan_.size(); ++i)
+                runWindow(i);
+            finishMotion();
+        }
         judge();
     } catch (const Fault &f) {
         final_state = RunState::Faulted;
@@ -48,8 +52,11 @@ RunReport RunEngine::run(const RunSetup &setup)
         final_state = RunState::Faulted;
         fail(RunStatus::Aborted, FailureCode::Internal, e.what());
     }
-    // Every way out stops the table first, then records.
+    // Every way out stops the table first (and sends a thermal run's chamber
+    // to its safe state), then records.
     safeStop();
+    if (thermal_)
+        chamberSafe();
     store(final_state);
     report_.final_state = final_state;
     enter(final_state);
@@ -67,6 +74,7 @@ void RunEngine::prepare(const RunSetup &setup)
             all += (all.empty() ? "" : "; ") + p;
         throw PreconditionError("profile '" + setup.profile.name + "': " + all);
     }
+    validateThermalRun(setup, chamber_ != nullptr);
     setup_ = &setup;
     report_ = RunReport{};
     const std::size_t n = setup.units.size();
@@ -95,6 +103,7 @@ void RunEngine::prepare(const RunSetup &setup)
     static_end_ns_ = 0;
     commanded_rate_ = 0;
     sink_begun_ = false;
+    prepareThermal();
 }
 
 void RunEngine::fail(RunStatus status, FailureCode code, const std::string &message)
@@ -117,6 +126,11 @@ void RunEngine::connect()
     if (PortStatus s = table_.connect(report_.table); !s)
         throw Fault{FailureCode::TableComms, "table: " + s.error};
     notify(EngineEvent::Kind::Info, "table: " + report_.table.identity);
+    if (thermal_) {
+        if (PortStatus s = chamber_->connect(report_.chamber); !s)
+            throw Fault{FailureCode::ChamberComms, "chamber: " + s.error};
+        notify(EngineEvent::Kind::Info, "chamber: " + report_.chamber.identity);
+    }
 }
 
 void RunEngine::preflight()
@@ -131,6 +145,8 @@ void RunEngine::preflight()
     }
     table_.setRunActive(true);
     readTable();  // throws on an alarm: nothing moves while one is active
+    if (thermal_)
+        watchChamber(true);  // the same for the chamber's alarms, limits and door
     if (PortStatus s = table_.enable(); !s)
         throw Fault{FailureCode::TableComms, "table: " + s.error};
     if (setup_->geometry)
@@ -151,7 +167,8 @@ void RunEngine::staticCapture()
     table_t0_ns_ = clock_.nowNs();
     std::vector<ImuSample> batch;
     for (std::size_t u = 0; u < report_.data.size(); ++u) {
-        baseline_[u] = imus_.health(int(u));
+        if (!thermal_)  // a thermal run counts from its first soak (runThermal)
+            baseline_[u] = imus_.health(int(u));
         batch.clear();
         imus_.take(int(u), batch);  // start clean at t0
         clocks_[u].correct(batch);  // (the recording holds these: analyze replays the same clock)
@@ -190,6 +207,7 @@ void RunEngine::sizeAveraging()
         acc.add(static_samples_[u]);
         WindowStats w;
         w.window = -1;
+        w.thermal_step = thermal_step_;
         w.axis = "none";
         acc.finish(w);
         static_windows.emplace_back(d.slot, w);
@@ -324,6 +342,7 @@ void RunEngine::average(std::size_t i, const PlannedWindow &w, double averaging_
         WindowStats ws;
         ws.window = int(i);
         ws.step = w.step;
+        ws.thermal_step = thermal_step_;
         ws.phase = w.phase;
         ws.axis = w.axis;
         ws.axis_fixture = setup_->geometry ? windowAxisFixture(i) : w.axis_fixture;
@@ -366,6 +385,10 @@ void RunEngine::judge()
     enter(RunState::ComputeM);
     enter(RunState::Verify);
     enter(RunState::Judge);
+    if (thermal_) {
+        judgeThermal();  // the models across the set points (run_engine_thermal.cpp)
+        return;
+    }
     bool all_pass = true;
     for (const UnitRunData &d : report_.data) {
         report_.units.push_back(analyzeUnit(d, setup_->profile.limits));

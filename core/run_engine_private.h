@@ -20,6 +20,13 @@ struct RunEngine::Aborted {
     std::string message;
 };
 
+// A thermal run's plan against the station and the engine (run_engine_thermal.cpp):
+// throws PreconditionError naming every problem (no chamber, a set point
+// outside the chamber's range, a ramp beyond its maximum, a bad soak rule, too
+// few fitted set points for the model order, a bad reference). Nothing for a
+// profile without a thermal plan.
+void validateThermalRun(const RunSetup &setup, bool has_chamber);
+
 template <class F>
 void RunEngine::record(F &&f)
 {

@@ -45,6 +45,7 @@ std::string toString(RunState s)
     case RunState::Done: return "done";
     case RunState::Aborted: return "aborted";
     case RunState::Faulted: return "faulted";
+    case RunState::Soak: return "soak";
     }
     return "?";
 }
@@ -147,6 +148,16 @@ void RunEngine::failUnit(std::size_t u, UnitProblem problem, const std::string &
         throw Aborted{FailureCode::UnitFailed, "no unit left: every unit on the fixture failed"};
 }
 
+namespace {
+double meanTemperatureC(const std::vector<ImuSample> &batch)
+{
+    double sum = 0;
+    for (const ImuSample &x : batch)
+        sum += x.temperature_c;
+    return sum / double(batch.size());
+}
+}  // namespace
+
 // Moves every unit's new samples into the open window or static capture, and
 // fails the units whose stream broke.
 void RunEngine::pump()
@@ -159,8 +170,11 @@ void RunEngine::pump()
         batch.clear();
         imus_.take(int(u), batch);
         clocks_[u].correct(batch);
-        if (!batch.empty())
+        if (!batch.empty()) {
             last_sample_ns_[u] = std::max(last_sample_ns_[u], batch.back().host_time_ns);
+            if (thermal_)
+                last_unit_c_[u] = meanTemperatureC(batch);
+        }
         if (collecting_static_[u])
             static_samples_[u].insert(static_samples_[u].end(), batch.begin(), batch.end());
         if (window_acc_[u])
@@ -179,6 +193,8 @@ void RunEngine::pump()
         else if (silent_s > setup_->unit_silence_s)
             failUnit(u, {K::Silent, silent_s}, "no samples for " + formatFixed(silent_s, 2) + " s");
     }
+    if (chamber_watch_)
+        watchChamber(false);  // a thermal run: the chamber's alarms, limits and door, soaking or turning
 }
 
 // Sleeps in poll-sized slices until t_ns, pumping samples, reading the table

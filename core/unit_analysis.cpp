@@ -175,11 +175,27 @@ std::string failureText(const LimitCheck &c)
         return "verification: residual misalignment " + formatFixed(c.value, 4) + " deg is above " + limit + " deg";
     if (id == "residual_scale_error_ppm")
         return "verification: residual scale error " + formatFixed(c.value, 0) + " ppm is above " + limit + " ppm";
+    if (id == "thermal_held_out_residual_deg")
+        return "held-out temperature: residual misalignment after compensation " + formatFixed(c.value, 4) + " deg is above " + limit + " deg";
+    if (id == "thermal_held_out_bias_sigma")
+        return "held-out temperature: bias differs from the model by " + formatFixed(c.value, 2) + " sigma, above " + limit;
+    if (id == "thermal_sensor_chamber_c")
+        return "temperature sensor differs from the chamber by " + formatFixed(c.value, 2) + " C, beyond " + limit + " C";
     if (id.starts_with("misalignment_") && id.size() == 19)  // misalignment_<ij>_deg
         return "out of spec: misalignment phi_" + id.substr(13, 2) + " " + formatFixed(c.value, 4) + " deg is beyond " + limit + " deg";
     if (id.starts_with("scale_error_") && id.size() == 17)  // scale_error_<i>_ppm
         return "out of spec: scale error of gyro " + id.substr(12, 1) + " " + formatFixed(c.value, 0) + " ppm is beyond " + limit + " ppm";
     return id + " " + formatNumber(c.value) + " " + c.unit + " is beyond " + limit + " " + c.unit;
+}
+
+std::optional<VerificationWorst> verifyWithAlignment(const UnitRunData &unit, const Eigen::Matrix3d &A)
+{
+    UnitAnalysis a;
+    a.alignment.A = A;
+    verifyUnit(unit, unit.noise ? &*unit.noise : nullptr, unit.fixture_R_unit.transpose(), a);
+    if (!a.residual_misalignment_deg)
+        return std::nullopt;
+    return VerificationWorst{*a.residual_misalignment_deg, a.residual_misalignment_u_deg.value_or(0)};
 }
 
 std::string UnitAnalysis::reasonText() const

@@ -1,5 +1,7 @@
 #include "imualign/core/virtual_rig.h"
 
+#include "imualign/core/errors.h"
+
 #include <cmath>
 #include <string>
 
@@ -11,6 +13,18 @@ VirtualRigOptions::VirtualRigOptions()
 }
 
 namespace {
+std::optional<ChamberModel> chamberFor(const VirtualRigOptions &o)
+{
+    if (!o.chamber)
+        return std::nullopt;
+    ChamberModelParams p = *o.chamber;
+    if (p.unit_tau_s.size() == 1 && o.units > 1)
+        p.unit_tau_s.assign(std::size_t(o.units), p.unit_tau_s.front());
+    require(int(p.unit_tau_s.size()) == o.units, "virtual rig chamber unit_tau_s", double(p.unit_tau_s.size()),
+            "must name one time constant per unit (" + std::to_string(o.units) + ") or one for all");
+    return ChamberModel(p);
+}
+
 TableModelParams tableParams(const VirtualRigOptions &o)
 {
     TableModelParams p = o.table;
@@ -28,7 +42,7 @@ struct VirtualRig::Unit {
     bool vanished = false;
 };
 
-VirtualRig::VirtualRig(VirtualRigOptions options) : o_(std::move(options)), table_(tableParams(o_))
+VirtualRig::VirtualRig(VirtualRigOptions options) : o_(std::move(options)), table_(tableParams(o_)), chamber_(chamberFor(o_))
 {
     for (int k = 0; k < o_.units; ++k) {
         SimUnitSpec spec = o_.unit;
@@ -181,7 +195,17 @@ void VirtualRig::advanceTo(std::int64_t t_ns)
         if (dt <= 0)
             break;
         table_.step(dt);
+        if (chamber_)
+            chamber_->step(dt);
         table_time_s_ += dt;
+        if (chamber_ && o_.chamber_alarm_at_s >= 0 && !chamber_alarm_done_ && table_time_s_ >= o_.chamber_alarm_at_s) {
+            chamber_->injectAlarm();
+            chamber_alarm_done_ = true;
+        }
+        if (chamber_ && o_.chamber_door_open_at_s >= 0 && !chamber_door_done_ && table_time_s_ >= o_.chamber_door_open_at_s) {
+            chamber_->setDoorOpen(true);
+            chamber_door_done_ = true;
+        }
         if (o_.drive_fault_after_s >= 0 && !drive_fault_done_ && first_motion_s_ >= 0 &&
             table_time_s_ - first_motion_s_ >= o_.drive_fault_after_s) {
             table_.injectDriveFault(o_.drive_fault_axis, kFaultDrive);
@@ -200,8 +224,6 @@ void VirtualRig::advanceTo(std::int64_t t_ns)
                 o_.geometry ? twoAxisFixtureRateDps(*o_.geometry, a.rate_dps, a.position_deg, table_.axis(1).rate_dps,
                                                     table_.axis(1).position_deg, o_.latitude_deg)
                             : fixtureFrameRateDps(a.rate_dps, a.position_deg, table_R_fixture_, o_.latitude_deg);
-            const double temp = selfHeatingC(o_.unit.reference_temperature_c, o_.temperature_rise_c, o_.temperature_tau_s,
-                                             next_burst_s_);
             double arrival = burst_end;
             if (o_.stall_every_s > 0 && o_.stall_s > 0) {
                 const double phase = std::fmod(burst_end, o_.stall_every_s);
@@ -216,7 +238,7 @@ void VirtualRig::advanceTo(std::int64_t t_ns)
                 const auto due = std::uint64_t(std::floor(burst_end * fs));
                 bytes.clear();
                 for (; u.generated < due; ++u.generated) {
-                    const auto f = encodeFrame(u.model->next(w, temp));
+                    const auto f = encodeFrame(u.model->next(w, unitTemperatureC(int(k), next_burst_s_)));
                     bytes.insert(bytes.end(), f.begin(), f.end());
                 }
                 if (!u.vanished)
@@ -226,6 +248,71 @@ void VirtualRig::advanceTo(std::int64_t t_ns)
         }
     }
     now_ns_ = t_ns;
+}
+
+// The unit's mass in the chamber, else self-heating after power-up.
+double VirtualRig::unitTemperatureC(int unit, double t_s) const
+{
+    if (chamber_)
+        return chamber_->unitC(unit);
+    return selfHeatingC(o_.unit.reference_temperature_c, o_.temperature_rise_c, o_.temperature_tau_s, t_s);
+}
+
+PortStatus VirtualRig::noChamber() const { return PortStatus::failure("virtual rig: no chamber (VirtualRigOptions::chamber)"); }
+
+PortStatus VirtualRig::connect(ChamberInfo &info)
+{
+    if (!chamber_)
+        return noChamber();
+    info.identity = "virtual chamber (core ChamberModel, air tau " + formatFixed(chamber_->params().air_tau_s, 0) + " s)";
+    info.has_ramp = true;
+    info.has_run_stop = true;
+    return PortStatus::success();
+}
+
+PortStatus VirtualRig::commandSetPoint(double set_point_c, double ramp_c_per_min)
+{
+    if (!chamber_)
+        return noChamber();
+    ++set_point_commands_;
+    chamber_->setRamp(ramp_c_per_min);
+    chamber_->commandSetPoint(set_point_c);
+    return PortStatus::success();
+}
+
+PortStatus VirtualRig::setRunning(bool run)
+{
+    if (!chamber_)
+        return noChamber();
+    chamber_->setRunning(run);
+    return PortStatus::success();
+}
+
+PortStatus VirtualRig::read(ChamberReading &out)
+{
+    if (!chamber_)
+        return noChamber();
+    out.process_c = chamber_->airC();
+    out.set_point_c = chamber_->commandedSetPointC();
+    out.ramp_c_per_min = chamber_->rampCPerMin();
+    out.running = chamber_->running();
+    out.alarm = chamber_->alarmCode() != kChamberAlarmNone;
+    out.high_limit = chamber_->highLimit();
+    out.low_limit = chamber_->lowLimit();
+    out.door_open = chamber_->doorOpen();
+    out.alarm_code = chamber_->alarmCode();
+    return PortStatus::success();
+}
+
+PortStatus VirtualRig::safeState()
+{
+    ++safe_state_calls_;
+    if (!chamber_)
+        return noChamber();
+    chamber_->setRamp(0);
+    chamber_->commandSetPoint(o_.chamber_safe_c);
+    chamber_->setRunning(true);  // refused while an alarm latches: the controller stays stopped, as a real one
+    return PortStatus::success();
 }
 
 }  // namespace imualign

@@ -17,6 +17,8 @@ imualign_add_qtest(tst_run_engine SOURCES tst_run_engine.cpp LIBS imualign::core
 target_compile_definitions(tst_run_engine PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 imualign_add_qtest(tst_run_engine_two_axis SOURCES tst_run_engine_two_axis.cpp LIBS imualign::core_sim imualign::core LABELS unit TIMEOUT 120)
 target_compile_definitions(tst_run_engine_two_axis PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+imualign_add_qtest(tst_run_engine_thermal SOURCES tst_run_engine_thermal.cpp LIBS imualign::core_sim imualign::core LABELS unit TIMEOUT 120)
+target_compile_definitions(tst_run_engine_thermal PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 imualign_add_qtest(tst_profile SOURCES tst_profile.cpp LIBS imualign::core Qt6::Core LABELS unit)
 target_compile_definitions(tst_profile PRIVATE IMUALIGN_PROFILE_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 imualign_add_qtest(tst_unit_analysis SOURCES tst_unit_analysis.cpp LIBS imualign::core_sim imualign::core LABELS unit TIMEOUT 120)

@@ -24,6 +24,10 @@ enum class FailureCode {
     UnitFailed,     // "unit_failed": one or more units failed (or none is left)
     Database,       // "database": the results store failed
     Internal,       // "internal": an unexpected error inside the run
+    // A thermal run (issue 21, docs/chamber.md):
+    SoakTimeout,    // "soak_timeout": a set point's soak did not settle within its timeout
+    ChamberAlarm,   // "chamber_alarm": the chamber reported an alarm, a tripped limit or an open door
+    ChamberComms,   // "chamber_comms": the chamber does not answer or refuses a command
 };
 
 // The stored id ("estop" ...).

@@ -14,6 +14,13 @@
 //   misalignment_uncertainty_deg    deg       value <= max_uncertainty_deg (largest u of a phi_ij)
 //   residual_misalignment_deg       deg       value <= max_residual_misalignment_deg (worst verification axis)
 //   residual_scale_error_ppm        ppm       |value| <= max_residual_scale_error_ppm (worst verification axis)
+//   A thermal run (issue 21, docs/chamber.md):
+//   thermal_held_out_residual_deg   deg       value <= ThermalPlan::max_held_out_residual_deg (the held-out
+//                                             set point's worst verification axis after compensation with M(T)^-1)
+//   thermal_held_out_bias_sigma     sigma     value <= ThermalPlan::max_held_out_bias_sigma (largest
+//                                             |bias - model| / combined sigma of the three gyros)
+//   thermal_sensor_chamber_c        deg C     no set point flagged the unit (SoakRule::unit_chamber_limit_c > 0;
+//                                             value the largest |unit - chamber| over the set points)
 //
 // A comparison with NaN passes, as the verdict always did ("beyond the limit"
 // is the test, not "within it").

@@ -204,6 +204,17 @@ UnitAnalysis analyzeUnit(const UnitRunData &unit, const ProfileLimits &limits);
 // Derives pass and reasons from run_problems, checks and fit_problem.
 void judgeUnit(UnitAnalysis &analysis);
 
+// The unit's verification windows with a given A applied instead of its own
+// calibration's (a thermal run's held-out set point with the model's
+// M(T)^-1): the worst axis' residual misalignment and its standard
+// uncertainty, deg (as UnitAnalysis::residual_misalignment_deg and _u_deg);
+// empty without a paired verification step.
+struct VerificationWorst {
+    double misalignment_deg = 0;
+    double misalignment_u_deg = 0;
+};
+std::optional<VerificationWorst> verifyWithAlignment(const UnitRunData &unit, const Eigen::Matrix3d &A);
+
 // The standard uncertainty of each gyro's window mean: the white part from the
 // window's own sample deviation (std^2 / n), the coloured part of the static
 // capture's noise model at the window length, and the horizontal Earth rate a

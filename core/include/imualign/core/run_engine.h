@@ -21,7 +21,18 @@
 //                  the limit checks and the verdict. The three states are reported
 //                  back to back.
 //   SafeStop       the table commanded to stop (entered on every way out, also
-//                  after a fault; before Store, so nothing slow runs first)
+//                  after a fault; before Store, so nothing slow runs first);
+//                  a thermal run's chamber sent to its safe state as well
+//
+// A thermal profile (Profile::thermal, docs/chamber.md "The thermal phase")
+// runs Connect and Preflight once (the chamber connected and read too), then
+// for each set point in order: Soak (the chamber commanded, the table at rest,
+// the soak rule fed until it settles; EngineEvent::Kind::Soak reports it),
+// StaticCapture, SizeAveraging and the windows as above (each WindowStats
+// carries thermal_step), the table to rest and the set point's analysis;
+// after the last set point ComputeM/Verify/Judge assemble the thermal model
+// per unit (run_engine_thermal.cpp). A chamber alarm, tripped limit or open
+// door at any time (soaking or turning) faults the run like an e-stop.
 //   Store          the outcome, results and raw-data references, in one commit
 //   Done | Aborted | Faulted   final
 //
@@ -41,6 +52,7 @@
 #include "imualign/core/run_analysis.h"
 #include "imualign/core/run_ports.h"
 #include "imualign/core/table_geometry.h"
+#include "imualign/core/thermal_soak.h"
 
 #include <atomic>
 #include <functional>
@@ -54,6 +66,7 @@ namespace imualign {
 enum class RunState {
     Idle, Connect, Preflight, StaticCapture, SizeAveraging, Orient, Accelerate, Settle, Average,
     ComputeM, Verify, Judge, Store, SafeStop, Done, Aborted, Faulted,
+    Soak,  // a thermal run: the chamber goes to a set point and the units soak (added last: the values above keep theirs)
 };
 std::string toString(RunState state);
 
@@ -66,6 +79,8 @@ struct EngineEvent {
         UnitFailed, // `slot` failed; text says why
         Fault,      // the run cannot go on; text says why
         Prompt,     // an operator prompt was raised (text); the OperatorPort answers it
+        Soak,       // a thermal run's soak at set point `thermal_step`: chamber_c, unit_c,
+                    // stable_s, time_left_s (until the soak's timeout), soak_state
     };
     Kind kind = Kind::Info;
     RunState state = RunState::Idle;
@@ -77,6 +92,18 @@ struct EngineEvent {
     double time_left_s = 0;
     std::string fixture_axis_up;  // Prompt of a mount: the fixture axis to point up ("+x" ... "-z"), else empty
     std::optional<FailureCode> code;  // Fault: the run's code for it (text is the engine's sentence)
+    // Soak (a thermal run): the set point (0-based index into ThermalPlan::set_points, of
+    // thermal_steps), the chamber air, each unit's own temperature in slot order (NaN: no
+    // reading this time; a failed unit's NaN too), how long the soak rule has held
+    // (stable_s, of the rule's stable_for_s) and what it says ("waiting", "settled" ...).
+    int thermal_step = -1;
+    int thermal_steps = 0;
+    double set_point_c = 0;
+    double chamber_c = 0;
+    std::vector<double> unit_c;
+    double stable_s = 0;
+    double stable_for_s = 0;
+    std::string soak_state;
 };
 
 struct UnitSetup {
@@ -97,6 +124,11 @@ struct RunSetup {
     // mount prompt), both axes read and watched; empty: a single-axis table.
     std::optional<TableGeometry> geometry;
     PositioningSpec positioning;
+    // A thermal run: the soak's poll period (chamber and units read, the soak
+    // rule fed, a Soak event) and the chamber's read period while the table
+    // turns (an alarm, a tripped limit or an open door faults the run).
+    double soak_poll_s = 0.5;
+    double chamber_poll_s = 1.0;
 };
 
 enum class RunStatus { Passed, Failed, Aborted };
@@ -117,6 +149,16 @@ struct RunReport {
     double physical_minimum_s = 0;           // the profile's ramps, settles, averages and static capture
     std::int64_t started_ns = 0;
     std::vector<ThermalStepRecord> thermal_steps;  // a thermal run only (thermal_result.h)
+    // A thermal run only (zero / false / empty otherwise). table_time_s is then
+    // the sum of the set points' measure_s and physical_minimum_s the sum of
+    // their physical minima; chamber_time_s runs from the first set point's
+    // command to the table at rest after the last, soak_time_s is the sum of
+    // the soaks (the overhead of the run is chamber_time_s - soak_time_s - table_time_s).
+    ChamberInfo chamber;                     // identity from connect
+    bool chamber_safe = false;               // safeState() succeeded on the way out
+    std::string chamber_error;               // why it did not
+    double chamber_time_s = 0;
+    double soak_time_s = 0;
 };
 
 // The durable record of a run. Calls come from the engine's thread, in order:
@@ -186,6 +228,17 @@ private:
     void fail(RunStatus status, FailureCode code, const std::string &message);
     void safeStop();
     void store(RunState &final_state);
+    // A thermal run (run_engine_thermal.cpp).
+    void prepareThermal();
+    void runThermal();
+    void soak(std::size_t k, ThermalStepRecord &record);
+    void measureSetPoint(std::size_t k, ThermalStepRecord &record);
+    void analyzeSetPoint(std::size_t k);
+    void judgeThermal();
+    void chamberSafe();
+    void watchChamber(bool force);
+    ChamberReading readChamber();
+    void reportSoak(std::size_t k, const ThermalSoak &soak);
     // The phases' building blocks.
     void waitForStreams();
     void promptMount(std::size_t i, const PlannedWindow &w);
@@ -237,6 +290,23 @@ private:
     double commanded_rate_ = 0;
     bool settle_pending_ = false;      // commanded_rate_ sent at the end of a window (overlap), not yet settled
     bool sink_begun_ = false;
+    // A thermal run's working state (run_engine_thermal.cpp).
+    bool thermal_ = false;             // the profile has a thermal plan
+    bool chamber_watch_ = false;       // read the chamber in pump() (from the first command on)
+    int thermal_step_ = -1;            // the set point being measured (-1: none)
+    std::int64_t chamber_read_ns_ = 0; // last chamber read
+    std::int64_t chamber_t0_ns_ = 0;   // first set-point command
+    double chamber_sum_c_ = 0;         // chamber air summed over the set point's measurement
+    int chamber_reads_ = 0;
+    std::vector<double> last_unit_c_;  // per unit: the mean temperature of its last batch (NaN: none)
+    std::vector<std::vector<bool>> flagged_;   // [set point][unit]: sensor vs chamber beyond the limit
+    std::vector<std::vector<UnitAnalysis>> point_analysis_;  // [set point][unit]
+    std::vector<std::vector<UnitThermalPoint>> point_data_;   // [set point][unit]
+    std::vector<std::vector<std::optional<StaticNoise>>> point_noise_;  // [set point][unit]: the static capture's
+    std::size_t thermal_ref_ = 0;      // the reference set point (ThermalPlan::reference_index resolved)
+    double thermal_table_s_ = 0;       // the set points' measure_s so far
+    double thermal_minimum_s_ = 0;     // their physical minima so far
+    bool thermal_done_ = false;        // every set point measured (the totals are final)
 };
 
 }  // namespace imualign

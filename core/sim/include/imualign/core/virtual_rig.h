@@ -7,10 +7,18 @@
 // for a seed: the tests use it for the statistics that need many runs
 // (uncertainty coverage) and for faults at exact moments.
 //
+// With a chamber (VirtualRigOptions::chamber, issue 21) the rig also
+// implements ChamberPort over core ChamberModel: each unit's temperature is
+// then its mass temperature in the model (instead of self-heating), so the
+// IMUs' M and bias follow their truths' temperature coefficients
+// (ImuTruth::responseAt, biasAt). The model's time constants are the caller's:
+// seconds to minutes make a five-temperature run take seconds of CPU.
+//
 // The samples go through the real binary frame encoder and decoder; host
 // timestamps are the virtual time at which a frame's 2 ms burst is "written".
 // Not thread-safe: one engine drives it from one thread.
 
+#include "imualign/core/chamber_model.h"
 #include "imualign/core/imu_frame.h"
 #include "imualign/core/imu_model.h"
 #include "imualign/core/run_ports.h"
@@ -52,11 +60,17 @@ struct VirtualRigOptions {
     // The fixture sits on the inner axis: no mount, a mount prompt is refused.
     std::optional<TableGeometry> geometry;
     int drive_fault_axis = 0;          // the axis drive_fault_after_s trips
+    // A temperature chamber around the fixture; empty: none (the ChamberPort
+    // calls then fail). unit_tau_s: one time constant per unit, or one for all.
+    std::optional<ChamberModelParams> chamber;
+    double chamber_safe_c = 23.0;      // safeState()'s set point
+    double chamber_alarm_at_s = -1;    // world time: the controller raises an alarm (and stops)
+    double chamber_door_open_at_s = -1;  // world time: the chamber door opens
 
     VirtualRigOptions();
 };
 
-class VirtualRig final : public TablePort, public SamplePort, public ClockPort, public OperatorPort {
+class VirtualRig final : public TablePort, public SamplePort, public ClockPort, public OperatorPort, public ChamberPort {
 public:
     explicit VirtualRig(VirtualRigOptions options);
     ~VirtualRig() override;
@@ -81,16 +95,28 @@ public:
     void sleepUntilNs(std::int64_t t_ns) override;
     // OperatorPort
     bool prompt(const OperatorPrompt &prompt) override;
+    // ChamberPort (fails without VirtualRigOptions::chamber)
+    PortStatus connect(ChamberInfo &info) override;
+    PortStatus commandSetPoint(double set_point_c, double ramp_c_per_min) override;
+    PortStatus setRunning(bool run) override;
+    PortStatus read(ChamberReading &out) override;
+    PortStatus safeState() override;
 
     const ImuTruth &truth(int unit) const;
     const TableModel &table() const { return table_; }
     double worldTimeS() const { return double(now_ns_) * 1e-9; }
     int stopCalls() const { return stop_calls_; }
     int prompts() const { return prompts_; }
+    const ChamberModel *chamber() const { return chamber_ ? &*chamber_ : nullptr; }
+    ChamberModel *chamberModel() { return chamber_ ? &*chamber_ : nullptr; }  // faults at a moment of the test's choosing
+    int safeStateCalls() const { return safe_state_calls_; }
+    int setPointCommands() const { return set_point_commands_; }
 
 private:
     struct Unit;
     void advanceTo(std::int64_t t_ns);
+    double unitTemperatureC(int unit, double t_s) const;
+    PortStatus noChamber() const;
 
     VirtualRigOptions o_;
     TableModel table_;
@@ -104,6 +130,11 @@ private:
     bool estop_done_ = false;
     int stop_calls_ = 0;
     int prompts_ = 0;
+    std::optional<ChamberModel> chamber_;
+    bool chamber_alarm_done_ = false;
+    bool chamber_door_done_ = false;
+    int safe_state_calls_ = 0;
+    int set_point_commands_ = 0;
 };
 
 }  // namespace imualign
