@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <functional>
 #include <cstdio>
@@ -69,6 +70,19 @@ QJsonObject promptJson(const EngineEvent &e)
         o["windows"] = e.windows;
     }
     return o;
+}
+
+// A thermal run's soak (every poll): the set point (counting from 1), the
+// chamber air and each unit's own temperature (null: no reading), how long
+// the soak rule has held and the time to its timeout.
+QJsonObject soakJson(const EngineEvent &e)
+{
+    QJsonArray units;
+    for (double c : e.unit_c)
+        units.append(std::isfinite(c) ? QJsonValue(c) : QJsonValue());
+    return {{"event", "soak"}, {"set_point", e.thermal_step + 1}, {"set_points", e.thermal_steps}, {"set_point_c", e.set_point_c},
+            {"chamber_c", e.chamber_c}, {"unit_c", units}, {"stable_s", e.stable_s}, {"stable_for_s", e.stable_for_s},
+            {"time_left_s", e.time_left_s}, {"state", QString::fromStdString(e.soak_state)}};
 }
 
 // Every unit of the run: the judged ones in full; when the run ended before
@@ -153,6 +167,7 @@ public:
                 break;
             case EngineEvent::Kind::Fault: o = {{"event", "fault"}, {"text", QString::fromStdString(e.text)}}; break;
             case EngineEvent::Kind::Prompt: o = promptJson(e); break;
+            case EngineEvent::Kind::Soak: o = soakJson(e); break;
             }
             o["t_s"] = t0_ns_ ? double(devices::monotonicNs() - t0_ns_) * 1e-9 : 0.0;
             line(o);
@@ -168,6 +183,14 @@ public:
         case EngineEvent::Kind::UnitFailed: std::printf("unit failed: %s\n", e.text.c_str()); break;
         case EngineEvent::Kind::Fault: std::printf("FAULT: %s\n", e.text.c_str()); break;
         case EngineEvent::Kind::Prompt: std::printf(">>> %s\n", e.text.c_str()); break;
+        case EngineEvent::Kind::Soak:
+            // A line every 30 s of the soak, and when it ends (the events come every poll).
+            if (e.soak_state != "waiting" || e.time_left_s <= last_soak_left_s_ - 30 || e.thermal_step != last_soak_step_) {
+                std::printf("[soak %d/%d] %s\n", e.thermal_step + 1, e.thermal_steps, e.text.c_str());
+                last_soak_left_s_ = e.time_left_s;
+                last_soak_step_ = e.thermal_step;
+            }
+            break;
         }
         std::fflush(stdout);
     }
@@ -183,6 +206,8 @@ private:
     bool json_;
     std::mutex mutex_;
     std::int64_t t0_ns_ = 0;
+    double last_soak_left_s_ = 0;  // text mode: the soak line's throttle
+    int last_soak_step_ = -1;
 };
 
 // Asks the person at the station: Enter continues, "abort" aborts. Gives up

@@ -236,9 +236,10 @@ void VirtualRig::advanceTo(std::int64_t t_ns)
                 if (int(k) == o_.unplug_unit && next_burst_s_ >= o_.unplug_at_s)
                     u.vanished = true;
                 const auto due = std::uint64_t(std::floor(burst_end * fs));
+                const double temperature_c = unitTemperatureC(int(k), next_burst_s_);  // once per burst
                 bytes.clear();
                 for (; u.generated < due; ++u.generated) {
-                    const auto f = encodeFrame(u.model->next(w, unitTemperatureC(int(k), next_burst_s_)));
+                    const auto f = encodeFrame(u.model->next(w, temperature_c));
                     bytes.insert(bytes.end(), f.begin(), f.end());
                 }
                 if (!u.vanished)
