@@ -70,7 +70,10 @@ RunSetup thermalSetup(const Profile &p, int units)
 
 // bias_instability_dph 0: the engine's bias uncertainty is the windows' own
 // (white and coloured noise at the window length); a Gauss-Markov bias that
-// wanders over a set point's minute is not in it (see biasInstability_*).
+// wanders over a set point's minute is not in it. With the ADIS16485's 6 deg/h
+// the 10 runs below gave 91.0 % coverage (1311 of 1440), the held-out bias
+// within 2 u 93 of 120 (model) and 87 of 120 (estimate), and 5 of 40 units
+// failed the 3-sigma held-out bias check: the bias sigmas are understated then.
 VirtualRigOptions thermalRig(std::uint64_t seed, int units = 4, double bias_instability_dph = 0)
 {
     VirtualRigOptions o;
