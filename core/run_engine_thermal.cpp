@@ -44,16 +44,16 @@ std::size_t referenceIndex(const ThermalPlan &plan)
     return best;
 }
 
+// (The wording is core/profile's validateProfile's, which checks the same against the station.)
 void checkRamp(const ThermalPlan &plan, const StationCapabilities::Chamber &c, std::vector<std::string> &problems)
 {
     const double ramp = plan.ramp_c_per_min;
     if (!(ramp >= 0))
-        problems.push_back("ramp " + formatFixed(ramp, 2) + " C/min must be >= 0");
-    else if (ramp > 0 && c.max_ramp_c_per_min == 0)
-        problems.push_back("ramp " + formatFixed(ramp, 2) + " C/min: the chamber takes no ramp (step changes only)");
-    else if (ramp > c.max_ramp_c_per_min && c.max_ramp_c_per_min > 0)
-        problems.push_back("ramp " + formatFixed(ramp, 2) + " C/min is above the chamber's maximum " +
-                           formatFixed(c.max_ramp_c_per_min, 2) + " C/min");
+        problems.push_back("ramp_c_per_min: " + formatNumber(ramp) + " C/min must be >= 0");
+    else if (ramp > 0 && c.max_ramp_c_per_min <= 0)
+        problems.push_back("ramp_c_per_min: " + formatNumber(ramp) + " C/min: this station's chamber takes no ramp rate (0: step)");
+    else if (ramp > c.max_ramp_c_per_min)
+        problems.push_back("ramp_c_per_min: " + formatNumber(ramp) + " C/min is beyond the chamber's " + formatNumber(c.max_ramp_c_per_min) + " C/min");
 }
 
 void checkSetPoints(const ThermalPlan &plan, const StationCapabilities &station, std::vector<std::string> &problems)
@@ -63,9 +63,10 @@ void checkSetPoints(const ThermalPlan &plan, const StationCapabilities &station,
         const ThermalSetPoint &sp = plan.set_points[k];
         const std::string where = "set_points[" + std::to_string(k) + "]";
         held_out += sp.held_out ? 1 : 0;
+        auto c = [](double v) { return formatNumber(v) + " C"; };
         if (station.chamber && !(sp.set_point_c >= station.chamber->min_set_point_c && sp.set_point_c <= station.chamber->max_set_point_c))
-            problems.push_back(where + ": " + celsius(sp.set_point_c) + " is outside the chamber's range " +
-                               celsius(station.chamber->min_set_point_c) + " .. " + celsius(station.chamber->max_set_point_c));
+            problems.push_back(where + ".set_point_c: " + c(sp.set_point_c) + " is outside the chamber's set-point range " +
+                               c(station.chamber->min_set_point_c) + " .. " + c(station.chamber->max_set_point_c));
         try {
             validateSoakRule(sp.soak.value_or(plan.soak));
         } catch (const std::exception &e) {
@@ -176,7 +177,7 @@ void validateThermalRun(const RunSetup &setup, bool has_chamber)
     if (!has_chamber)
         problems.push_back("the station has no chamber connected to the run (RunEngine::setChamber)");
     if (!setup.station.chamber)
-        problems.push_back("the station file has no chamber section");
+        problems.push_back("a thermal profile needs a temperature chamber, and this station has none (its station file has no \"chamber\" section)");
     if (plan.set_points.empty())
         problems.push_back("no set points");
     checkSetPoints(plan, setup.station, problems);
@@ -254,7 +255,8 @@ void RunEngine::soak(std::size_t k, ThermalStepRecord &rec)
     record([&] { sink_.event("soak", what); });
     command(0, setup_->profile.accel_dps2);  // at rest while soaking
     const std::int64_t t0 = clock_.nowNs();
-    const auto poll_ns = std::int64_t(setup_->soak_poll_s * 1e9);
+    // At least 10 readings per rate window (a simulated chamber's rules shrink with its time scale).
+    const auto poll_ns = std::int64_t(std::min(setup_->soak_poll_s, rule.rate_window_s / 10) * 1e9);
     std::vector<std::size_t> live;
     std::optional<ThermalSoak> soak;
     for (;;) {

@@ -358,6 +358,7 @@ private slots:
         QVERIFY(soaking.sink.windows.empty());
     }
 
+    // (The station's limits are validateProfile's wording too: either check may refuse first.)
     void thermalProfile_refusedBeforeAnythingMoves()
     {
         const Profile p = thermalProfile(0.5, {at(25), at(-10)}, 1);
@@ -381,13 +382,13 @@ private slots:
         refused(thermalSetup(p, 1), false, "thermal: the station has no chamber connected to the run");
         RunSetup no_section = thermalSetup(p, 1);
         no_section.station.chamber.reset();
-        refused(no_section, true, "the station file has no chamber section");
+        refused(no_section, true, "this station has none (its station file has no \"chamber\" section)");
         RunSetup hot = thermalSetup(p, 1);
         hot.profile.thermal->set_points[1].set_point_c = 120;
-        refused(hot, true, "set_points[1]: 120.0 C is outside the chamber's range -45.0 C .. 90.0 C");
+        refused(hot, true, "set_points[1].set_point_c: 120 C is outside the chamber's set-point range -45 C .. 90 C");
         RunSetup fast = thermalSetup(p, 1);
         fast.profile.thermal->ramp_c_per_min = 10;
-        refused(fast, true, "ramp 10.00 C/min is above the chamber's maximum 5.00 C/min");
+        refused(fast, true, "ramp_c_per_min: 10 C/min is beyond the chamber's 5 C/min");
         RunSetup few = thermalSetup(p, 1);
         few.profile.thermal->model_order = 2;
         refused(few, true, "2 fitted set points cannot determine a model of order 2");

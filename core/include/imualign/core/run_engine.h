@@ -125,7 +125,8 @@ struct RunSetup {
     std::optional<TableGeometry> geometry;
     PositioningSpec positioning;
     // A thermal run: the soak's poll period (chamber and units read, the soak
-    // rule fed, a Soak event) and the chamber's read period while the table
+    // rule fed, a Soak event; at most a tenth of the rule's rate_window_s)
+    // and the chamber's read period while the table
     // turns (an alarm, a tripped limit or an open door faults the run).
     double soak_poll_s = 0.5;
     double chamber_poll_s = 1.0;
