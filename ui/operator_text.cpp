@@ -88,6 +88,9 @@ QString OperatorText::failureCodeText(FailureCode code)
     case FailureCode::UnitFailed: return tr("Every unit on the fixture failed during the run.");
     case FailureCode::Database: return tr("The results could not be stored: call the engineer.");
     case FailureCode::Internal: return tr("An internal error stopped the run: call the engineer.");
+    case FailureCode::SoakTimeout: return tr("The units did not settle at the chamber's temperature in time: call the engineer.");
+    case FailureCode::ChamberAlarm: return tr("The temperature chamber raised an alarm or its door was opened: call the engineer.");
+    case FailureCode::ChamberComms: return tr("The temperature chamber does not answer: call the engineer.");
     }
     return tr("The run stopped: call the engineer.");
 }
@@ -219,6 +222,7 @@ QString OperatorText::handsOffText(RunState s, double left_s, bool two_axis)
     case RunState::Judge:
     case RunState::Store: text = tr("Computing the results – hands off"); break;
     case RunState::SafeStop: return tr("Hands off – stopping the table");
+    case RunState::Soak: text = tr("Hands off – the chamber is bringing the units to temperature"); break;
     default: text = tr("Hands off – table turning"); break;
     }
     if (left_s >= 0)
@@ -293,6 +297,26 @@ drawing::PoseLabels OperatorText::poseLabels(const PoseView &view)
     return l;
 }
 
+QString OperatorText::soakText(const EngineEvent &e)
+{
+    double lo = 0, hi = 0;
+    int n = 0;
+    for (double c : e.unit_c) {
+        if (!std::isfinite(c))
+            continue;
+        lo = n ? std::min(lo, c) : c;
+        hi = n ? std::max(hi, c) : c;
+        ++n;
+    }
+    const QString units = n == 0 ? tr("no unit reading yet")
+                                 : tr("units %1 to %2 °C").arg(number(lo, 1), number(hi, 1));
+    return tr("Soak %1 of %2 at %3 °C: chamber %4 °C, %5; stable %6 of %7 s; %8 to the timeout")
+        .arg(e.thermal_step + 1)
+        .arg(e.thermal_steps)
+        .arg(number(e.set_point_c, 1), number(e.chamber_c, 1), units, number(e.stable_s, 0), number(e.stable_for_s, 0),
+             minutesSeconds(e.time_left_s));
+}
+
 QString OperatorText::stateText(RunState s, bool two_axis)
 {
     if (s == RunState::Orient && two_axis)
@@ -315,6 +339,7 @@ QString OperatorText::stateText(RunState s, bool two_axis)
     case RunState::Done: return tr("Done");
     case RunState::Aborted: return tr("Stopped");
     case RunState::Faulted: return tr("Stopped by a fault");
+    case RunState::Soak: return tr("Chamber soaking");
     }
     return {};
 }

@@ -504,6 +504,11 @@ void OperatorView::onEvent(const EngineEvent &e)
         band_->setToolTip(QString::fromStdString(e.text));
         refreshDevices();  // a table that stopped answering shows now, not at the next tick
         break;
+    case EngineEvent::Kind::Soak:  // a thermal run: where the soak stands, in the time line
+        time_left_at_ms_ = -1;
+        time_left_->setText(OperatorText::soakText(e));
+        updateBand();
+        break;
     case EngineEvent::Kind::UnitFailed:  // its tile says why; the stream's health shows in the devices panel
     case EngineEvent::Kind::Info:
     case EngineEvent::Kind::Warning: break;

@@ -6,6 +6,7 @@
 // data (serial numbers typed, numbers) is not text and has no letters, or is
 // excluded by the widget it sits in (line edits' contents).
 #include "imualign/ui/main_window.h"
+#include "imualign/ui/operator_text.h"
 #include "imualign/ui/translations.h"
 
 #include "pseudo_translation.h"
@@ -48,6 +49,31 @@ private slots:
         QVERIFY(imualign::test::markedOrNoLetters(QStringLiteral("12.5 / 3")));
         QVERIFY(!hasWord(QStringLiteral("x")) && !hasWord(QStringLiteral("1.5 s")) && hasWord(QStringLiteral("Slot 3")));
         QCoreApplication::removeTranslator(&pseudo_);
+    }
+
+    void soakText_namesSetPointChamberUnitsAndTimeout()
+    {
+        // A thermal run's soak event in the operator's words: the set point of
+        // all, the chamber, the units' range (a unit without a reading left
+        // out), the stable time and the time to the timeout.
+        QLocale::setDefault(QLocale::c());
+        imualign::EngineEvent e;
+        e.kind = imualign::EngineEvent::Kind::Soak;
+        e.thermal_step = 1;
+        e.thermal_steps = 5;
+        e.set_point_c = -10;
+        e.chamber_c = -9.64;
+        e.unit_c = {std::nan(""), -8.13, -9.21, -8.9};
+        e.stable_s = 120.4;
+        e.stable_for_s = 300;
+        e.time_left_s = 95;
+        const QString minus(QChar(0x2212));
+        QCOMPARE(imualign::ui::OperatorText::soakText(e),
+                 QStringLiteral("Soak 2 of 5 at %1 \u00b0C: chamber %2 \u00b0C, units %3 to %4 \u00b0C; stable 120 of 300 s; ")
+                         .arg(minus + "10.0", minus + "9.6", minus + "9.2", minus + "8.1") +
+                     imualign::ui::OperatorText::minutesSeconds(95) + QStringLiteral(" to the timeout"));
+        e.unit_c = {std::nan(""), std::nan("")};
+        QVERIFY(imualign::ui::OperatorText::soakText(e).contains(QStringLiteral("no unit reading yet")));
     }
 
     void everyViewText_goesThroughTr()

@@ -476,6 +476,38 @@
         <source>Positioning the table</source>
         <translation>Drehtisch positioniert</translation>
     </message>
+    <message>
+        <source>The units did not settle at the chamber&apos;s temperature in time: call the engineer.</source>
+        <translation>Die Einheiten haben die Kammertemperatur nicht rechtzeitig erreicht: Rufen Sie den Ingenieur.</translation>
+    </message>
+    <message>
+        <source>The temperature chamber raised an alarm or its door was opened: call the engineer.</source>
+        <translation>Die Temperaturkammer hat Alarm gemeldet oder ihre Tür wurde geöffnet: Rufen Sie den Ingenieur.</translation>
+    </message>
+    <message>
+        <source>The temperature chamber does not answer: call the engineer.</source>
+        <translation>Die Temperaturkammer antwortet nicht: Rufen Sie den Ingenieur.</translation>
+    </message>
+    <message>
+        <source>Hands off – the chamber is bringing the units to temperature</source>
+        <translation>Nicht berühren – die Kammer bringt die Einheiten auf Temperatur</translation>
+    </message>
+    <message>
+        <source>no unit reading yet</source>
+        <translation>noch keine Messung der Einheiten</translation>
+    </message>
+    <message>
+        <source>units %1 to %2 °C</source>
+        <translation>Einheiten %1 bis %2 °C</translation>
+    </message>
+    <message>
+        <source>Soak %1 of %2 at %3 °C: chamber %4 °C, %5; stable %6 of %7 s; %8 to the timeout</source>
+        <translation>Temperieren %1 von %2 bei %3 °C: Kammer %4 °C, %5; stabil %6 von %7 s; %8 bis zum Zeitlimit</translation>
+    </message>
+    <message>
+        <source>Chamber soaking</source>
+        <translation>Kammer temperiert</translation>
+    </message>
 </context>
 <context>
     <name>OutboxMonitor</name>

@@ -466,6 +466,38 @@
         <source>Positioning the table</source>
         <translation>转台正在定位</translation>
     </message>
+    <message>
+        <source>The units did not settle at the chamber&apos;s temperature in time: call the engineer.</source>
+        <translation>被测单元未能按时稳定在温箱温度：请联系工程师。</translation>
+    </message>
+    <message>
+        <source>The temperature chamber raised an alarm or its door was opened: call the engineer.</source>
+        <translation>温箱报警或箱门被打开：请联系工程师。</translation>
+    </message>
+    <message>
+        <source>The temperature chamber does not answer: call the engineer.</source>
+        <translation>温箱无响应：请联系工程师。</translation>
+    </message>
+    <message>
+        <source>Hands off – the chamber is bringing the units to temperature</source>
+        <translation>请勿触碰 – 温箱正在使被测单元达到目标温度</translation>
+    </message>
+    <message>
+        <source>no unit reading yet</source>
+        <translation>尚无单元读数</translation>
+    </message>
+    <message>
+        <source>units %1 to %2 °C</source>
+        <translation>单元 %1 至 %2 °C</translation>
+    </message>
+    <message>
+        <source>Soak %1 of %2 at %3 °C: chamber %4 °C, %5; stable %6 of %7 s; %8 to the timeout</source>
+        <translation>恒温 %1/%2，%3 °C：温箱 %4 °C，%5；已稳定 %6/%7 s；距超时 %8</translation>
+    </message>
+    <message>
+        <source>Chamber soaking</source>
+        <translation>温箱恒温中</translation>
+    </message>
 </context>
 <context>
     <name>OutboxMonitor</name>

@@ -62,6 +62,8 @@ public:
     static QString directionText(const Eigen::Vector3d &direction);
     // The band after a run: the reject bin, the retests, or all passed.
     static QString resultInstruction(const QStringList &rejects, const QList<int> &reject_slots, const QStringList &retests, int passed);
+    // A thermal run's soak (EngineEvent::Kind::Soak): set point, chamber, the units' range, stable time, timeout.
+    static QString soakText(const EngineEvent &e);
     // The engine's state as the operator reads it ("Table turning", "Waiting for the operator").
     static QString stateText(RunState state, bool two_axis = false);
     // A time of day in the GUI's locale, with seconds, without the time zone (14:03:27; 2:03:27 PM).
