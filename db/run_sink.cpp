@@ -26,6 +26,7 @@ std::string StoreRunSink::begin(const RunSetup &setup)
     header_.profile_version = QString::fromStdString(setup.profile.version);
     header_.profile_sha256 = QString::fromStdString(setup.profile.sha256);
     header_.limits_version = QString::fromStdString(setup.profile.limits.version);
+    seq_stride_ = static_cast<int>(expandProfile(setup.profile).size()) + 1;
     uuid_ = store_.beginRun(header_);
     return uuid_.toStdString();
 }
@@ -41,7 +42,7 @@ void StoreRunSink::windowDone(const std::vector<std::pair<int, WindowStats>> &pe
             it == slots_.end() ? Eigen::Matrix3d::Identity() : unit_R_fixture_[std::size_t(it - slots_.begin())];
         StepRecord s;
         s.slot = slot;
-        s.seq = w.window + 1;  // 0: the static capture
+        s.seq = w.window + 1 + std::max(0, w.thermal_step) * seq_stride_;  // 0: the (first) static capture
         s.kind = w.window < 0 ? StepKind::Static
                  : w.phase == StepPhase::Calibration ? StepKind::Rotation
                                                      : StepKind::Verification;

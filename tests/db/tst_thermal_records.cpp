@@ -42,23 +42,29 @@ QString writeThermalRun(SqliteStore &store, int index, unsigned seed, int no_mod
     setup.profile.version = "1";
     setup.profile.sha256 = std::string(64, 'a');
     setup.profile.limits.version = "L1";
+    // One step of two windows (+/-100 deg/s): the engine numbers the windows
+    // 0 and 1 again at every set point, after that set point's static capture.
+    ProfileStep step;
+    step.rates_dps = {100};
+    step.order = imualign::RateOrder::PlusMinus;
+    setup.profile.steps = {step};
     for (const RunUnit &u : h.units)
         setup.units.push_back({u.slot, u.serial.toStdString(), Eigen::Matrix3d::Identity()});
     sink.begin(setup);
     const RunOutcome outcome = thermalOutcome(outcomeFor(index), seed, no_model_slot);
-    for (int k = 0; k < int(kThermalSetPoints.size()); ++k) {
+    for (int k = 0; k < 2 * int(kThermalSetPoints.size()); ++k) {
         std::vector<std::pair<int, WindowStats>> per_slot;
         for (const RunUnit &u : h.units) {
             WindowStats w;
-            w.window = k;
-            w.thermal_step = k;
+            w.window = k % 2 - 1;  // the static capture, then window 0, at each set point
+            w.thermal_step = k / 2;
             w.axis = "+z";
             w.commanded_rate_dps = 100;
             w.t_start_ns = std::int64_t(k + 1) * 1000000000;
             w.t_end_ns = w.t_start_ns + 500000000;
             w.samples = 100;
             w.sequence_span = 100;
-            w.temperature_c = kThermalSetPoints[std::size_t(k)];
+            w.temperature_c = kThermalSetPoints[std::size_t(k / 2)];
             per_slot.push_back({u.slot, w});
         }
         sink.windowDone(per_slot);
@@ -183,11 +189,14 @@ private slots:
                 return;
         }
         QVERIFY(!d->units[2].thermal->model);
-        // Each window keeps its set point.
-        QCOMPARE(int(d->steps.size()), kUnitsPerRun * int(kThermalSetPoints.size()));
+        // Each window keeps its set point, and the windows that repeat at every
+        // set point get a seq of their own (before: the second set point's
+        // static capture broke the (run, slot, seq) key and faulted the run).
+        QCOMPARE(int(d->steps.size()), 2 * kUnitsPerRun * int(kThermalSetPoints.size()));
         for (const StepRecord &s : d->steps) {
             QVERIFY(s.thermal_step);
-            QCOMPARE(*s.thermal_step, s.seq - 1);
+            QCOMPARE(s.seq / 3, *s.thermal_step);  // the plan's 2 windows and the static capture per set point
+            QVERIFY(s.kind == (s.seq % 3 == 0 ? StepKind::Static : StepKind::Rotation));
         }
         const CheckReport c = store.check();
         QVERIFY2(c.ok(), qPrintable(c.problems.join("\n")));

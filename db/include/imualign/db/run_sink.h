@@ -37,6 +37,9 @@ private:
     std::int64_t t0_ns_ = 0;
     std::vector<Eigen::Matrix3d> unit_R_fixture_;  // per slot index
     std::vector<int> slots_;
+    // A thermal run measures the plan's windows at every set point: a step's
+    // seq is thermal_step * seq_stride_ + window + 1, unique in the run.
+    int seq_stride_ = 0;
 };
 
 // The message of a "raw-data" event: {"slot": K, "path": "..."} (compact
