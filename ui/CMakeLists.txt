@@ -3,6 +3,7 @@
 add_library(ui STATIC
   run_controller.cpp
   operator_view.cpp
+  operator_view_layout.cpp
   device_panel.cpp
   step_list.cpp
   result_tile.cpp

@@ -78,6 +78,8 @@ public:
     // station file only to an engineer; on the built-in station to everyone.
     void setEngineer(bool engineer);
     bool simulateAllowed() const;
+    // The station file is the built-in simulated one (or none given).
+    static bool isBuiltinStation(const QString &path);
 
     enum class Batch { Load, Running, Result };
     Batch batch() const { return batch_; }
