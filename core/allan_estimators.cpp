@@ -44,6 +44,12 @@ constexpr std::int64_t kBlock = 2048;  // terms per partial sum
 // with bench_allan on the project's machine type.
 constexpr std::int64_t kSweepBlock = std::int64_t{1} << 17;
 constexpr std::int64_t kInnerBlock = std::int64_t{1} << 12;  // 32 KiB: stays in L1/L2
+// The block when short and long taus share one thread: the long taus' streams
+// of a block are prefetched while the short taus compute on it, so their
+// memory time overlaps that arithmetic (on the project's machine type 2^13
+// with the prefetch took 0.052 s for the 23 octave taus of 10^7 points, 2^17
+// without it 0.062 s).
+constexpr std::int64_t kOverlapBlock = std::int64_t{1} << 13;
 
 // sum_{i<n} (x2[i] - 2 x1[i] + x0[i])^2 with eight independent accumulators.
 IMUALIGN_CLONES
@@ -417,17 +423,53 @@ double deviation(DevKind kind, const std::vector<double> &x, double rate_hz, std
 
 namespace {
 
+// Asks for the cache lines of [p, p + len) ahead of their use (a hint: it
+// never faults, whatever the address).
+inline void prefetchLines(const double *p, std::int64_t len)
+{
+    const char *c = reinterpret_cast<const char *>(p);
+    const char *const e = reinterpret_cast<const char *>(p + len);
+    for (; c < e; c += 64)
+        __builtin_prefetch(c, 0, 1);
+}
+
+// The offsets from a block's start of the streams the taus `large` read
+// besides the block itself (m and 2m; 2m of one octave tau is m of the next).
+std::vector<std::int64_t> streamOffsets(const std::vector<std::int64_t> &ms, const std::vector<std::size_t> &large)
+{
+    std::vector<std::int64_t> out;
+    for (std::size_t k : large) {
+        out.push_back(ms[k]);
+        out.push_back(2 * ms[k]);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
 // The blocked sweep over i for the taus `small` (2m <= kInnerBlock: each
-// inner block while it sits in L1/L2) and `large` (the outer block, whose
-// i+m and i+2m streams come from the last-level cache when 2m < kSweepBlock
-// and from memory only for the longest taus); sums[k] for ms[k].
+// inner block while it sits in L1/L2) and `large` (the outer block's i+m and
+// i+2m streams; with small taus beside them, those streams are prefetched in
+// shares during the inner blocks, so the memory time overlaps the short taus'
+// arithmetic); sums[k] for ms[k].
 void oadevSweep(const double *p, std::int64_t n, const std::vector<std::int64_t> &ms, const std::vector<std::size_t> &small,
                 const std::vector<std::size_t> &large, std::vector<CompensatedSum> &sums)
 {
-    for (std::int64_t b = 0; b < n; b += kSweepBlock) {
-        const std::int64_t b_end = std::min(n, b + kSweepBlock);
-        for (std::int64_t bi = b; bi < b_end && !small.empty(); bi += kInnerBlock) {
+    const bool overlap = !small.empty() && !large.empty();
+    const std::int64_t block = overlap ? kOverlapBlock : kSweepBlock;
+    const std::vector<std::int64_t> offsets = overlap ? streamOffsets(ms, large) : std::vector<std::int64_t>{};
+    for (std::int64_t b = 0; b < n; b += block) {
+        const std::int64_t b_end = std::min(n, b + block);
+        const std::int64_t inner = (b_end - b + kInnerBlock - 1) / kInnerBlock;
+        const std::int64_t share = (b_end - b + inner - 1) / inner;  // of each stream, per inner block
+        std::int64_t q = 0;
+        for (std::int64_t bi = b; bi < b_end && !small.empty(); bi += kInnerBlock, ++q) {
             const std::int64_t bi_end = std::min(b_end, bi + kInnerBlock);
+            for (std::int64_t o : offsets) {
+                const std::int64_t s = b + o + q * share, e = std::min({s + share, b_end + o, n});
+                if (e > s)
+                    prefetchLines(p + s, e - s);
+            }
             for (std::size_t k : small) {
                 const std::int64_t m = ms[k];
                 const std::int64_t end = std::min(bi_end, n - 2 * m);
