@@ -477,11 +477,11 @@ void oadevSweep(const double *p, std::int64_t n, const std::vector<std::int64_t>
                     sums[k].add(sumSecondDiffSq(p + bi, p + bi + m, p + bi + 2 * m, end - bi));
             }
         }
-        for (std::size_t k : large) {
+        for (std::size_t k : large) {  // partial sums of kOverlapBlock terms whatever the block: the same sums on any thread count
             const std::int64_t m = ms[k];
             const std::int64_t end = std::min(b_end, n - 2 * m);
-            if (end > b)
-                sums[k].add(sumSecondDiffSq(p + b, p + b + m, p + b + 2 * m, end - b));
+            for (std::int64_t s = b; s < end; s += kOverlapBlock)
+                sums[k].add(sumSecondDiffSq(p + s, p + s + m, p + s + 2 * m, std::min(end, s + kOverlapBlock) - s));
         }
     }
 }

@@ -185,8 +185,9 @@ void TstAllanEstimators::oadevMany_equalsPerTau()
         QVERIFY(rel(many[k], deviation(DevKind::OverlappingAllan, p.x, 100.0, ms[k])) < 1e-12);
 }
 
-// Two threads (short taus beside long ones) give the very same sums: more
-// than one outer block, taus on both sides of the inner block.
+// Two threads (short taus beside long ones) give the very same sums, to the
+// last bit (==, not QCOMPARE's fuzzy compare): more than one outer block,
+// taus on both sides of the inner block.
 void TstAllanEstimators::oadevMany_twoThreadsSameSums()
 {
     std::mt19937_64 rng(43);
@@ -199,7 +200,7 @@ void TstAllanEstimators::oadevMany_twoThreadsSameSums()
     const auto one = overlappingAllanMany(p.x, 100.0, ms, 1);
     const auto two = overlappingAllanMany(p.x, 100.0, ms, 2);
     for (std::size_t k = 0; k < ms.size(); ++k) {
-        QCOMPARE(two[k], one[k]);
+        QVERIFY2(two[k] == one[k], qPrintable(QStringLiteral("m %1: %2 != %3").arg(ms[k]).arg(two[k], 0, 'g', 17).arg(one[k], 0, 'g', 17)));
         QVERIFY(rel(one[k], deviation(DevKind::OverlappingAllan, p.x, 100.0, ms[k])) < 1e-12);
     }
     QVERIFY_THROWS_EXCEPTION(PreconditionError, overlappingAllanMany(p.x, 100.0, ms, 0));
