@@ -7,6 +7,7 @@
 #include "imualign/core/errors.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -38,18 +39,17 @@ struct CompensatedSum {
 };
 
 constexpr std::int64_t kBlock = 2048;  // terms per partial sum
-// Terms per cache block of the many-tau sweep. Large blocks keep each memory
-// stream long and sequential and let the taus with 2m below the block reuse it
-// from the last-level cache; 2^17 was the fastest of 2^10 .. 2^17 measured
-// with bench_allan on the project's machine type.
-constexpr std::int64_t kSweepBlock = std::int64_t{1} << 17;
+// The many-tau sweep's block: each tau's sum is the compensated sum, in
+// block order, of one partial sum per block of kSweepBlock terms (the same
+// sums whatever the thread count). Within a block the short taus (2m <=
+// kInnerBlock) run on inner blocks that stay in L1/L2, while the long taus'
+// streams of the block are prefetched, so their memory time overlaps that
+// arithmetic; then the long taus run on the block. On the project's machine
+// type this took 0.052 s for the 23 octave taus of 10^7 points on one thread,
+// against 0.062 s for the earlier sweep (blocks of 2^17, no prefetch).
+constexpr std::int64_t kSweepBlock = std::int64_t{1} << 13;
 constexpr std::int64_t kInnerBlock = std::int64_t{1} << 12;  // 32 KiB: stays in L1/L2
-// The block when short and long taus share one thread: the long taus' streams
-// of a block are prefetched while the short taus compute on it, so their
-// memory time overlaps that arithmetic (on the project's machine type 2^13
-// with the prefetch took 0.052 s for the 23 octave taus of 10^7 points, 2^17
-// without it 0.062 s).
-constexpr std::int64_t kOverlapBlock = std::int64_t{1} << 13;
+constexpr std::int64_t kSweepChunk = 16;  // blocks a thread takes at a time (1 MiB of phase)
 
 // sum_{i<n} (x2[i] - 2 x1[i] + x0[i])^2 with eight independent accumulators.
 IMUALIGN_CLONES
@@ -447,43 +447,64 @@ std::vector<std::int64_t> streamOffsets(const std::vector<std::int64_t> &ms, con
     return out;
 }
 
-// The blocked sweep over i for the taus `small` (2m <= kInnerBlock: each
-// inner block while it sits in L1/L2) and `large` (the outer block's i+m and
-// i+2m streams; with small taus beside them, those streams are prefetched in
-// shares during the inner blocks, so the memory time overlaps the short taus'
-// arithmetic); sums[k] for ms[k].
-void oadevSweep(const double *p, std::int64_t n, const std::vector<std::int64_t> &ms, const std::vector<std::size_t> &small,
-                const std::vector<std::size_t> &large, std::vector<CompensatedSum> &sums)
+// The taus of one sweep: indices into ms, short ones and long ones, and the
+// long ones' stream offsets.
+struct SweepPlan {
+    const std::vector<std::int64_t> &ms;
+    std::vector<std::size_t> small, large;
+    std::vector<std::int64_t> offsets;
+};
+
+// Block b's partial sums (terms [b, b + kSweepBlock)) of every tau into row.
+void sweepBlock(const double *p, std::int64_t n, std::int64_t b, const SweepPlan &plan, double *row)
 {
-    const bool overlap = !small.empty() && !large.empty();
-    const std::int64_t block = overlap ? kOverlapBlock : kSweepBlock;
-    const std::vector<std::int64_t> offsets = overlap ? streamOffsets(ms, large) : std::vector<std::int64_t>{};
-    for (std::int64_t b = 0; b < n; b += block) {
-        const std::int64_t b_end = std::min(n, b + block);
-        const std::int64_t inner = (b_end - b + kInnerBlock - 1) / kInnerBlock;
-        const std::int64_t share = (b_end - b + inner - 1) / inner;  // of each stream, per inner block
-        std::int64_t q = 0;
-        for (std::int64_t bi = b; bi < b_end && !small.empty(); bi += kInnerBlock, ++q) {
-            const std::int64_t bi_end = std::min(b_end, bi + kInnerBlock);
-            for (std::int64_t o : offsets) {
-                const std::int64_t s = b + o + q * share, e = std::min({s + share, b_end + o, n});
-                if (e > s)
-                    prefetchLines(p + s, e - s);
-            }
-            for (std::size_t k : small) {
-                const std::int64_t m = ms[k];
-                const std::int64_t end = std::min(bi_end, n - 2 * m);
-                if (end > bi)
-                    sums[k].add(sumSecondDiffSq(p + bi, p + bi + m, p + bi + 2 * m, end - bi));
-            }
+    const std::int64_t b_end = std::min(n, b + kSweepBlock);
+    const std::int64_t inner = (b_end - b + kInnerBlock - 1) / kInnerBlock;
+    const std::int64_t share = (b_end - b + inner - 1) / inner;  // of each long stream, per inner block
+    std::int64_t q = 0;
+    for (std::int64_t bi = b; bi < b_end && !plan.small.empty(); bi += kInnerBlock, ++q) {
+        const std::int64_t bi_end = std::min(b_end, bi + kInnerBlock);
+        for (std::int64_t o : plan.offsets) {
+            const std::int64_t s = b + o + q * share, e = std::min({s + share, b_end + o, n});
+            if (e > s)
+                prefetchLines(p + s, e - s);
         }
-        for (std::size_t k : large) {  // partial sums of kOverlapBlock terms whatever the block: the same sums on any thread count
-            const std::int64_t m = ms[k];
-            const std::int64_t end = std::min(b_end, n - 2 * m);
-            for (std::int64_t s = b; s < end; s += kOverlapBlock)
-                sums[k].add(sumSecondDiffSq(p + s, p + s + m, p + s + 2 * m, std::min(end, s + kOverlapBlock) - s));
+        for (std::size_t k : plan.small) {
+            const std::int64_t m = plan.ms[k];
+            const std::int64_t end = std::min(bi_end, n - 2 * m);
+            if (end > bi)
+                row[k] += sumSecondDiffSq(p + bi, p + bi + m, p + bi + 2 * m, end - bi);
         }
     }
+    for (std::size_t k : plan.large) {
+        const std::int64_t m = plan.ms[k];
+        const std::int64_t end = std::min(b_end, n - 2 * m);
+        if (end > b)
+            row[k] = sumSecondDiffSq(p + b, p + b + m, p + b + 2 * m, end - b);
+    }
+}
+
+// Every block's partial sums (partial[block * ms.size() + k]), on up to
+// `threads` threads taking kSweepChunk blocks at a time.
+std::vector<double> sweepPartials(const double *p, std::int64_t n, const SweepPlan &plan, int threads)
+{
+    const std::size_t taus = plan.ms.size();
+    const std::int64_t blocks = (n + kSweepBlock - 1) / kSweepBlock;
+    std::vector<double> partial(static_cast<std::size_t>(blocks) * taus, 0.0);
+    std::atomic<std::int64_t> next{0};
+    auto work = [&] {
+        for (std::int64_t c; (c = next.fetch_add(kSweepChunk)) < blocks;)
+            for (std::int64_t b = c; b < std::min(blocks, c + kSweepChunk); ++b)
+                sweepBlock(p, n, b * kSweepBlock, plan, &partial[static_cast<std::size_t>(b) * taus]);
+    };
+    const int helpers = static_cast<int>(std::min<std::int64_t>(threads, (blocks + kSweepChunk - 1) / kSweepChunk)) - 1;
+    std::vector<std::thread> pool;
+    for (int t = 0; t < helpers; ++t)
+        pool.emplace_back(work);
+    work();
+    for (auto &t : pool)
+        t.join();
+    return partial;
 }
 
 }  // namespace
@@ -497,19 +518,16 @@ std::vector<double> overlappingAllanMany(const std::vector<double> &x, double ra
     for (auto m : ms)
         require(m >= 1 && 2 * m < n, "averaging factor m", static_cast<double>(m),
                 "must be between 1 and (N-1)/2 = " + std::to_string((n - 1) / 2));
-    std::vector<CompensatedSum> sums(ms.size());
-    std::vector<std::size_t> small, large;
+    SweepPlan plan{ms, {}, {}, {}};
     for (std::size_t k = 0; k < ms.size(); ++k)
-        (2 * ms[k] <= kInnerBlock ? small : large).push_back(k);
-    // On two threads the short taus (bound by arithmetic, in cache) run beside
-    // the long ones (bound by memory): each sum is the same blocked sum either way.
-    if (threads > 1 && n >= kSweepBlock && !small.empty() && !large.empty()) {
-        std::thread other([&] { oadevSweep(x.data(), n, ms, {}, large, sums); });
-        oadevSweep(x.data(), n, ms, small, {}, sums);
-        other.join();
-    } else {
-        oadevSweep(x.data(), n, ms, small, large, sums);
-    }
+        (2 * ms[k] <= kInnerBlock ? plan.small : plan.large).push_back(k);
+    if (!plan.small.empty())  // the long streams are prefetched during the short taus' arithmetic
+        plan.offsets = streamOffsets(ms, plan.large);
+    const std::vector<double> partial = sweepPartials(x.data(), n, plan, threads);
+    std::vector<CompensatedSum> sums(ms.size());
+    for (std::size_t b = 0; b < partial.size(); b += ms.size())
+        for (std::size_t k = 0; k < ms.size(); ++k)
+            sums[k].add(partial[b + k]);
     std::vector<double> out(ms.size());
     for (std::size_t k = 0; k < ms.size(); ++k) {
         const std::int64_t m = ms[k];
