@@ -1,5 +1,6 @@
-// libFuzzer targets for the JSON loaders, one per FUZZ_LOADER value:
-// 0 station file, 1 profile, 2 register map, 3 run manifest. Invariants on
+// libFuzzer target for the JSON loaders, one binary for the four of them
+// (one link instead of four): $IMUALIGN_FUZZ_LOADER picks station, profile,
+// map or manifest (run_fuzz_loaders.sh runs one session each). Invariants on
 // every input (a violation traps, and libFuzzer reports the input):
 // - no crash, no sanitizer report, no exception other than the loader's
 //   documented error (the profile's PreconditionError);
@@ -15,6 +16,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 using namespace imualign;
 
@@ -26,40 +30,62 @@ void check(bool ok)
         __builtin_trap();
 }
 
+enum class Loader { Station, Profile, Map, Manifest };
+Loader g_loader = Loader::Station;
+
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int *, char ***)
+{
+    const char *name = std::getenv("IMUALIGN_FUZZ_LOADER");
+    const char *const names[] = {"station", "profile", "map", "manifest"};
+    for (int k = 0; name && k < 4; ++k)
+        if (std::strcmp(name, names[k]) == 0) {
+            g_loader = static_cast<Loader>(k);
+            return 0;
+        }
+    std::fprintf(stderr, "fuzz_json_loaders: set IMUALIGN_FUZZ_LOADER to station, profile, map or manifest\n");
+    std::exit(2);
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     const QByteArray bytes(reinterpret_cast<const char *>(data), qsizetype(size));
     const bool strict_ok = strictJsonProblem(bytes.toStdString()).empty();
     bool loaded = false;
-#if FUZZ_LOADER == 0
-    // The base directory does not exist: a register_map path in the input
-    // resolves to nothing, so the fuzzer cannot make it read files.
-    const auto r = devices::parseStationConfig(bytes, QStringLiteral("fuzz"), QStringLiteral("/nonexistent-fuzz-dir"));
-    loaded = r.ok();
-    check(loaded || !r.error().message().empty());
-#elif FUZZ_LOADER == 1
-    try {
-        parseProfile(bytes.toStdString(), "fuzz");
-        loaded = true;
-    } catch (const PreconditionError &e) {
-        check(*e.what() != 0);
+    switch (g_loader) {
+    case Loader::Station: {
+        // The base directory does not exist: a register_map path in the input
+        // resolves to nothing, so the fuzzer cannot make it read files.
+        const auto r = devices::parseStationConfig(bytes, QStringLiteral("fuzz"), QStringLiteral("/nonexistent-fuzz-dir"));
+        loaded = r.ok();
+        check(loaded || !r.error().message().empty());
+        break;
     }
-#elif FUZZ_LOADER == 2
-    const auto r = devices::parseRegisterMap(bytes, QStringLiteral("fuzz"));
-    loaded = r.ok();
-    check(loaded || !r.error().message().empty());
-#elif FUZZ_LOADER == 3
-    QString error;
-    const auto m = devices::parseManifest(bytes, QStringLiteral("fuzz"), &error);
-    loaded = m.has_value();
-    check(loaded != !error.isEmpty() || (loaded && error.isEmpty()));
-    if (m)
-        check(devices::manifestProblem(*m).isEmpty());
-#else
-#error "FUZZ_LOADER must be 0..3"
-#endif
+    case Loader::Profile:
+        try {
+            parseProfile(bytes.toStdString(), "fuzz");
+            loaded = true;
+        } catch (const PreconditionError &e) {
+            check(*e.what() != 0);
+        }
+        break;
+    case Loader::Map: {
+        const auto r = devices::parseRegisterMap(bytes, QStringLiteral("fuzz"));
+        loaded = r.ok();
+        check(loaded || !r.error().message().empty());
+        break;
+    }
+    case Loader::Manifest: {
+        QString error;
+        const auto m = devices::parseManifest(bytes, QStringLiteral("fuzz"), &error);
+        loaded = m.has_value();
+        check(loaded != !error.isEmpty() || (loaded && error.isEmpty()));
+        if (m)
+            check(devices::manifestProblem(*m).isEmpty());
+        break;
+    }
+    }
     check(strict_ok || !loaded);
     return 0;
 }

@@ -3,10 +3,11 @@
 # bounded, seeded session. Exit 77 (a CTest skip) when clang or the libFuzzer
 # runtime is missing.
 #   run_fuzz.sh SOURCE_DIR WORK_DIR SECONDS [TARGET=fuzz_frame_decoder]
+# ($IMUALIGN_FUZZ_SECONDS, when set, replaces SECONDS: a longer session by hand.)
 # Targets: fuzz_frame_decoder (IMU stream decoders), fuzz_adev_reader (the
 # Allan sample reader: text, float64, .npy, gzip; corpus in tests/fuzz/adev_corpus).
 set -euo pipefail
-src=$1 work=$2 seconds=${3:-20} target=${4:-fuzz_frame_decoder}
+src=$1 work=$2 seconds=${IMUALIGN_FUZZ_SECONDS:-${3:-20}} target=${4:-fuzz_frame_decoder}
 cxx=$(command -v clang++-14 || command -v clang++ || true)
 if [ -z "$cxx" ]; then echo "SKIP: no clang++ for libFuzzer"; exit 77; fi
 mkdir -p "$work/corpus"
@@ -18,7 +19,7 @@ case $target in
                              "$src/core/errors.cpp" -lz) ;;
   *) echo "unknown fuzz target $target" >&2; exit 2 ;;
 esac
-if ! "$cxx" -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+if ! "$cxx" -std=c++20 -O1 -gline-tables-only -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
       -I"$src/core/include" -I/usr/include/eigen3 \
       "$src/tests/fuzz/$target.cpp" "${sources[@]}" -o "$bin" 2> "$work/build.log"; then
   if grep -q "libclang_rt.fuzzer" "$work/build.log"; then
