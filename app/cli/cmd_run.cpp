@@ -397,18 +397,23 @@ int runCommand(const QStringList &args)
         QJsonArray codes;
         for (const FailureCode c : report.failure_codes)
             codes.append(QString::fromStdString(toString(c)));
-        observer.line(QJsonObject{{"event", "result"},
-                                  {"run_uuid", QString::fromStdString(report.run_id)},
-                                  {"status", status},
-                                  {"failure_codes", codes},
-                                  {"message", QString::fromStdString(report.message)},
-                                  {"table_stopped", report.table_stopped},
-                                  {"table_time_s", report.table_time_s},
-                                  {"physical_minimum_s", report.physical_minimum_s},
-                                  {"database", db_path},
-                                  {"recordings", session.recordingsDir()},
-                                  {"units", units},
-                                  {"streams", streamsJson(session.unitStatus())}});
+        QJsonObject result{{"event", "result"},
+                           {"run_uuid", QString::fromStdString(report.run_id)},
+                           {"status", status},
+                           {"failure_codes", codes},
+                           {"message", QString::fromStdString(report.message)},
+                           {"table_stopped", report.table_stopped},
+                           {"table_time_s", report.table_time_s},
+                           {"physical_minimum_s", report.physical_minimum_s},
+                           {"database", db_path},
+                           {"recordings", session.recordingsDir()},
+                           {"units", units},
+                           {"streams", streamsJson(session.unitStatus())}};
+        if (profile.thermal) {  // the chamber's safe end, as table_stopped is the table's
+            result[QStringLiteral("chamber_safe")] = report.chamber_safe;
+            result[QStringLiteral("chamber_error")] = QString::fromStdString(report.chamber_error);
+        }
+        observer.line(result);
     } else {
         QString t = QStringLiteral("\nRun %1: %2").arg(QString::fromStdString(report.run_id).isEmpty() ? QStringLiteral("(not recorded)") : QString::fromStdString(report.run_id), status.toUpper());
         if (!report.message.empty())
@@ -423,6 +428,10 @@ int runCommand(const QStringList &args)
     }
     if (!report.table_stopped) {
         std::fprintf(stderr, "imualign run: the table did not confirm the stop: %s\n", report.stop_error.c_str());
+        return kExitStation;
+    }
+    if (profile.thermal && !report.chamber_safe) {
+        std::fprintf(stderr, "imualign run: the chamber did not take its safe set point: %s\n", report.chamber_error.c_str());
         return kExitStation;
     }
     if (report.status == RunStatus::Aborted) {

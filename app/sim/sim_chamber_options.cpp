@@ -22,6 +22,9 @@ void declareChamberOptions(QCommandLineParser &p)
         "list");
     add("chamber-ambient-c", "Room temperature, C: where air and units start (default 23).", "c");
     p.addOption(QCommandLineOption(QStringLiteral("chamber-no-reply"), QStringLiteral("Fault: the chamber never replies.")));
+    add("chamber-alarm-at", "Fault: the controller raises its alarm (code 3) and stops S chamber seconds after a client first writes the "
+                            "set point (a run's first command; at --chamber-time-scale X that is S/X s on the clock), once; 0 .. 1e7.",
+        "s");
 }
 
 namespace {
@@ -50,7 +53,8 @@ std::optional<QString> parseChamberOptions(const QCommandLineParser &p, AppOptio
 {
     const QStringList chamber_only = {QStringLiteral("chamber-map"), QStringLiteral("chamber-time-scale"),
                                       QStringLiteral("chamber-air-tau-s"), QStringLiteral("chamber-unit-tau-s"),
-                                      QStringLiteral("chamber-ambient-c"), QStringLiteral("chamber-no-reply")};
+                                      QStringLiteral("chamber-ambient-c"), QStringLiteral("chamber-no-reply"),
+                                      QStringLiteral("chamber-alarm-at")};
     a.chamber = p.isSet(QStringLiteral("chamber-tcp"));
     for (const QString &name : chamber_only)
         if (!a.chamber && p.isSet(name))
@@ -69,7 +73,8 @@ std::optional<QString> parseChamberOptions(const QCommandLineParser &p, AppOptio
     std::optional<QString> error;
     if (!number(p, "chamber-time-scale", 1, 100000, o.time_scale, error) ||
         !number(p, "chamber-air-tau-s", 1, 1e6, o.model.air_tau_s, error) ||
-        !number(p, "chamber-ambient-c", -50, 60, o.model.ambient_c, error))
+        !number(p, "chamber-ambient-c", -50, 60, o.model.ambient_c, error) ||
+        !number(p, "chamber-alarm-at", 0, 1e7, o.alarm_at_s, error))
         return error;
     if (p.isSet(QStringLiteral("chamber-unit-tau-s"))) {
         o.model.unit_tau_s.clear();

@@ -41,6 +41,10 @@ struct SimChamber::Impl {
     std::atomic<bool> running{false};
     int reply_delay_ms = 0;
     int drop_count = 0;
+    double since_set_point_s = -1;  // chamber seconds since the first set-point write; < 0: none yet
+    bool alarm_fired = false;       // alarm_at_s raised its alarm
+
+    void advance(double dt_s);
 
     Status setup();
     void loop();
@@ -135,8 +139,10 @@ bool SimChamber::Impl::touches(const char *function, bool bits, int address, int
 void SimChamber::Impl::onWrite(bool bits, int address, int count)
 {
     const ChamberMap &m = opt.map;
-    if (touches(chamber_fn::kSetPoint, bits, address, count))
+    if (touches(chamber_fn::kSetPoint, bits, address, count)) {
         model.commandSetPoint(get(m.functions.at(chamber_fn::kSetPoint)));
+        since_set_point_s = std::max(since_set_point_s, 0.0);
+    }
     if (touches(chamber_fn::kRampRate, bits, address, count))
         model.setRamp(get(m.functions.at(chamber_fn::kRampRate)));
     if (touches(chamber_fn::kRun, bits, address, count))
@@ -200,6 +206,20 @@ Status SimChamber::Impl::setup()
     return ok();
 }
 
+// The physics by dt_s chamber seconds, the scheduled alarm, the registers (under the mutex).
+void SimChamber::Impl::advance(double dt_s)
+{
+    model.step(dt_s);
+    if (since_set_point_s >= 0) {
+        since_set_point_s += dt_s;
+        if (opt.alarm_at_s >= 0 && !alarm_fired && since_set_point_s >= opt.alarm_at_s) {
+            model.injectAlarm();
+            alarm_fired = true;
+        }
+    }
+    publish();
+}
+
 bool SimChamber::Impl::serveOne(int fd)
 {
     std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
@@ -251,8 +271,7 @@ void SimChamber::Impl::loop()
         poll(fds.data(), nfds_t(fds.size()), int(std::max<long long>(0, wait)));
         if (const auto now = Clock::now(); now >= last + period) {
             std::lock_guard lock(mutex);
-            model.step(std::chrono::duration<double>(now - last).count() * opt.time_scale);
-            publish();
+            advance(std::chrono::duration<double>(now - last).count() * opt.time_scale);
             last = now;
         }
         for (const pollfd &p : fds) {

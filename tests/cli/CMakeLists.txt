@@ -31,9 +31,12 @@ target_compile_definitions(tst_cli_run_two_axis PRIVATE IMUALIGN_CLI="$<TARGET_F
 add_dependencies(tst_cli_run_two_axis imualign imualign-sim)
 
 # A thermal profile (issue 21): refused without a chamber or beyond it (exit 2);
-# on the simulated thermal station the chamber is served and identified.
-imualign_add_qtest(tst_cli_run_thermal SOURCES tst_cli_run_thermal.cpp LIBS Qt6::Core LABELS integration TIMEOUT 120 RESOURCE_LOCK modbus_transports)
-target_compile_definitions(tst_cli_run_thermal PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>" IMUALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# on the simulated thermal station the chamber is served and identified; over
+# the real transports a three-set-point run (tests/cli/data/thermal-short.json)
+# passes, and a chamber alarm mid-run aborts it (pymodbus reads the simulator back).
+imualign_add_qtest(tst_cli_run_thermal SOURCES tst_cli_run_thermal.cpp LIBS imualign::devices Qt6::Sql LABELS integration TIMEOUT 240 RESOURCE_LOCK modbus_transports)
+target_compile_definitions(tst_cli_run_thermal PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>" IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
+  IMUALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tst_cli_run_thermal imualign imualign-sim)
 
 # Certificates and run reports of a simulated run, read back with pdftotext (poppler-utils).

@@ -155,6 +155,47 @@ private slots:
         QCOMPARE(id.error().code, DeviceError::Code::Timeout);
         QVERIFY2(QString::fromStdString(id.error().message()).contains("reading model_id at input 0"), id.error().message().c_str());
     }
+    // --chamber-alarm-at: no alarm before a set point is written (however long
+    // the chamber waits), then the alarm S chamber seconds after the first
+    // write: the controller stops and latches code 3, and still takes a set point.
+    void alarmAtOption_raisesTheAlarmAfterTheFirstSetPoint()
+    {
+        SimProcess sim;
+        QVERIFY2(sim.start({QStringLiteral("--chamber-tcp"), QStringLiteral("127.0.0.1:0"), QStringLiteral("--chamber-time-scale"),
+                            QStringLiteral("1000"), QStringLiteral("--chamber-alarm-at"), QStringLiteral("500")},
+                           QStringLiteral("chamber listening on ")),
+                 qPrintable(sim.line + QString::fromUtf8(sim.p.readAllStandardError())));
+        ModbusChamber chamber(options(sim.port()));
+        QVERIFY(chamber.connect().ok());
+        QVERIFY(chamber.setRunning(true).ok());
+        // 1000 chamber seconds pass without a set point written: no alarm (polled, deadline 5 s).
+        const Outcome<ChamberState> first = chamber.read();
+        QVERIFY(first.ok());
+        const auto elapsed = std::chrono::steady_clock::now();
+        while (std::chrono::steady_clock::now() - elapsed < std::chrono::seconds(1)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));  // watching the device for a second of chamber time x1000
+            const Outcome<ChamberState> s = chamber.read();
+            QVERIFY(s.ok());
+            QVERIFY2(!s.value().alarm && s.value().alarm_code == 0, "an alarm before any set point was written");
+        }
+        QVERIFY(chamber.setSetPoint(30).ok());
+        const auto written = std::chrono::steady_clock::now();
+        ChamberState st;
+        for (auto deadline = written + std::chrono::seconds(5); !st.alarm && std::chrono::steady_clock::now() < deadline;) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the device, deadline above
+            const Outcome<ChamberState> s = chamber.read();
+            QVERIFY(s.ok());
+            st = s.value();
+        }
+        const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - written).count();
+        QVERIFY2(st.alarm && st.alarm_code == 3 && !st.running, qPrintable(QString::fromStdString(st.problem())));
+        QVERIFY2(after_s > 0.4, qPrintable(QString::number(after_s)));  // 500 chamber s at x1000, not at once
+        QVERIFY(chamber.goSafe().ok());  // the safe set point is taken, the alarm stays latched
+        const Outcome<ChamberState> safe = chamber.read();
+        QVERIFY(safe.ok());
+        QCOMPARE(safe.value().set_point_c, 23.0);
+        QVERIFY(safe.value().alarm && !safe.value().running);
+    }
     // The IMUs sit in the chamber (issue 21): each takes its own unit mass's
     // temperature (a light and a heavy one part while heating), and a unit's
     // output at rest moves with it by its truth's biasAt(T).
@@ -240,6 +281,10 @@ private slots:
                                   << "--chamber-unit-tau-s: '300,x' must be 1 to 16 numbers in [1, 1e6], comma-separated";
         QTest::newRow("map") << QStringList{tcp, QStringLiteral("127.0.0.1:0"), QStringLiteral("--chamber-map"), QStringLiteral("/nonexistent.json")}
                              << "--chamber-map: chamber map /nonexistent.json: ";
+        QTest::newRow("alarm at") << QStringList{tcp, QStringLiteral("127.0.0.1:0"), QStringLiteral("--chamber-alarm-at"), QStringLiteral("-1")}
+                                  << "--chamber-alarm-at: '-1' must be a number in [0, 1e+07]";
+        QTest::newRow("alarm without a chamber") << QStringList{QStringLiteral("--chamber-alarm-at"), QStringLiteral("10")}
+                                                 << "--chamber-alarm-at needs --chamber-tcp";
         QTest::newRow("address") << QStringList{tcp, QStringLiteral("localhost")} << "--chamber-tcp: 'localhost' is not HOST:PORT";
         QTest::newRow("self-heating in a chamber")
             << QStringList{tcp, QStringLiteral("127.0.0.1:0"), QStringLiteral("--imu-ports"), QStringLiteral("/tmp"), QStringLiteral("--temp-rise-c"), QStringLiteral("5")}

@@ -28,6 +28,10 @@ struct SimChamberOptions {
     ChamberMap map;                // defaultChamberMap() unless replaced
     int reply_delay_ms = 0;        // fault from the start: every reply this late
     bool no_reply = false;         // fault from the start: never reply
+    // Fault: the controller raises its alarm (code 3, it stops) this many
+    // chamber seconds after a client first writes the set point (a run's
+    // first command), once; < 0: never.
+    double alarm_at_s = -1;
 
     SimChamberOptions();
 };
