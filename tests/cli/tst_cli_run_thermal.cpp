@@ -406,9 +406,10 @@ private slots:
         QCOMPARE(sqlCount(db, "SELECT COUNT(*) FROM thermal_fits WHERE coef_1 IS NOT NULL AND coef_2 IS NULL AND dof = 1"), 24);
     }
 
-    // A chamber alarm mid-run (imualign-sim --chamber-alarm-at: 6000 chamber
-    // seconds after the first set point, 5 s on the clock at x1200, while the
-    // first set point's rate steps turn the table) aborts the run like an
+    // A chamber alarm mid-run (imualign-sim --chamber-alarm-at: 4200 chamber
+    // seconds after the first set point, 3.5 s on the clock at x1200, after
+    // its soak (about 1.5 s) and static capture (1 s): while the table turns
+    // through the first set point's rate steps) aborts the run like an
     // e-stop: exit 3, failure code chamber_alarm, no unit passes, the run and
     // its units recorded as aborted and errors; read back afterwards by
     // pymodbus, the simulator's table is stopped (stop command, servo off, at
@@ -419,7 +420,7 @@ private slots:
     {
         QTemporaryDir tmp;
         ThermalSim sim;
-        QVERIFY(sim.start(tmp.path(), 2, {"--chamber-time-scale", QString::number(kTimeScale), "--chamber-alarm-at", "6000"}));
+        QVERIFY(sim.start(tmp.path(), 2, {"--chamber-time-scale", QString::number(kTimeScale), "--chamber-alarm-at", "4200"}));
         const QString station = writeStation(tmp.path(), sim);
         const QString profile = editedThermalProfile(tmp.path(), R"("unit_rate_limit_c_per_min": 0.1, "rate_window_s": 120, "stable_for_s": 60, "timeout_s": 7200)",
                                                      R"("unit_rate_limit_c_per_min": 100, "rate_window_s": 1, "stable_for_s": 0.5, "timeout_s": 60)", kShortProfile);
