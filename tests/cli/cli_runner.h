@@ -2,12 +2,15 @@
 // Runs the real `imualign` executable (path from the IMUALIGN_CLI compile
 // definition) and captures its exit code, stdout and stderr.
 
+#include <QElapsedTimer>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QList>
 #include <QProcess>
 #include <QString>
 #include <QStringList>
 
+#include <algorithm>
 #include <optional>
 
 namespace imualign::test {
@@ -68,5 +71,74 @@ inline QJsonObject resultEvent(const QString &out)
     const QJsonObject o = QJsonDocument::fromJson(lines.last().toUtf8()).object();
     return o.value("event").toString() == QLatin1String("result") ? o : QJsonObject();
 }
+
+// `imualign run --json` (or any CLI verb with JSON lines) read event by event as
+// it runs: the events so far, stderr so far, the process to write to.
+struct EventStream {
+    QProcess proc;
+    QByteArray pending;
+    QList<QJsonObject> events;
+    QString err;
+
+    void start(const QStringList &args)
+    {
+        proc.start(QStringLiteral(IMUALIGN_CLI), args);
+    }
+    // The next JSON event, waiting for it until the deadline (ms from now).
+    std::optional<QJsonObject> next(int timeout_ms)
+    {
+        QElapsedTimer t;
+        t.start();
+        for (;;) {
+            const qsizetype nl = pending.indexOf('\n');
+            if (nl >= 0) {
+                const QByteArray line = pending.left(nl);
+                pending.remove(0, nl + 1);
+                const QJsonObject o = QJsonDocument::fromJson(line).object();
+                if (!o.isEmpty()) {
+                    events << o;
+                    return o;
+                }
+                continue;
+            }
+            if (t.elapsed() >= timeout_ms || proc.state() == QProcess::NotRunning) {
+                pending += proc.readAllStandardOutput();
+                if (pending.indexOf('\n') >= 0)
+                    continue;
+                return std::nullopt;
+            }
+            proc.waitForReadyRead(int(std::min<qint64>(500, timeout_ms - t.elapsed())));
+            pending += proc.readAllStandardOutput();
+            err += QString::fromUtf8(proc.readAllStandardError());
+        }
+    }
+    // Events until one of this kind.
+    std::optional<QJsonObject> until(const QString &kind, int timeout_ms)
+    {
+        QElapsedTimer t;
+        t.start();
+        while (t.elapsed() < timeout_ms) {
+            const std::optional<QJsonObject> e = next(int(timeout_ms - t.elapsed()));
+            if (!e)
+                return std::nullopt;
+            if (e->value("event").toString() == kind)
+                return e;
+        }
+        return std::nullopt;
+    }
+    int finish(int timeout_ms)
+    {
+        if (!proc.waitForFinished(timeout_ms)) {
+            proc.kill();
+            proc.waitForFinished();
+            return -1;
+        }
+        pending += proc.readAllStandardOutput();
+        err += QString::fromUtf8(proc.readAllStandardError());
+        while (next(0)) {
+        }
+        return proc.exitStatus() == QProcess::NormalExit ? proc.exitCode() : -1;
+    }
+};
 
 }  // namespace imualign::test

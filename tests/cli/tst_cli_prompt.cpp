@@ -8,6 +8,7 @@
 #include "imualign/devices/modbus_link.h"
 #include "imualign/devices/sim_registers.h"
 #include "../devices/station_banner.h"
+#include "cli_runner.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -21,6 +22,7 @@
 #include <optional>
 
 using namespace imualign::devices;
+using imualign::test::EventStream;
 
 namespace {
 
@@ -89,73 +91,6 @@ QString writeStation(const QString &dir, int port, const QStringList &imus, cons
     return path;
 }
 
-// `imualign run --json` read event by event as it runs.
-struct CliRun {
-    QProcess proc;
-    QByteArray pending;
-    QList<QJsonObject> events;
-    QString err;
-
-    void start(const QStringList &args)
-    {
-        proc.start(QStringLiteral(IMUALIGN_CLI), args);
-    }
-    // The next JSON event, waiting for it until the deadline (ms from now).
-    std::optional<QJsonObject> next(int timeout_ms)
-    {
-        QElapsedTimer t;
-        t.start();
-        for (;;) {
-            const qsizetype nl = pending.indexOf('\n');
-            if (nl >= 0) {
-                const QByteArray line = pending.left(nl);
-                pending.remove(0, nl + 1);
-                const QJsonObject o = QJsonDocument::fromJson(line).object();
-                if (!o.isEmpty()) {
-                    events << o;
-                    return o;
-                }
-                continue;
-            }
-            if (t.elapsed() >= timeout_ms || proc.state() == QProcess::NotRunning) {
-                pending += proc.readAllStandardOutput();
-                if (pending.indexOf('\n') >= 0)
-                    continue;
-                return std::nullopt;
-            }
-            proc.waitForReadyRead(int(std::min<qint64>(500, timeout_ms - t.elapsed())));
-            pending += proc.readAllStandardOutput();
-            err += QString::fromUtf8(proc.readAllStandardError());
-        }
-    }
-    // Events until one of this kind.
-    std::optional<QJsonObject> until(const QString &kind, int timeout_ms)
-    {
-        QElapsedTimer t;
-        t.start();
-        while (t.elapsed() < timeout_ms) {
-            const std::optional<QJsonObject> e = next(int(timeout_ms - t.elapsed()));
-            if (!e)
-                return std::nullopt;
-            if (e->value("event").toString() == kind)
-                return e;
-        }
-        return std::nullopt;
-    }
-    int finish(int timeout_ms)
-    {
-        if (!proc.waitForFinished(timeout_ms)) {
-            proc.kill();
-            proc.waitForFinished();
-            return -1;
-        }
-        pending += proc.readAllStandardOutput();
-        err += QString::fromUtf8(proc.readAllStandardError());
-        while (next(0)) {
-        }
-        return proc.exitStatus() == QProcess::NormalExit ? proc.exitCode() : -1;
-    }
-};
 
 const QJsonObject kBinarySlot{{"decoder", "binary"}, {"rate_hz", 820}};
 
@@ -180,7 +115,7 @@ private slots:
         SimChild sim;
         QVERIFY(sim.start(dir.path(), 2, {"--imu-rate-hz", "820"}));
         const QString station = writeStation(dir.path(), sim.port, sim.imus, kBinarySlot);
-        CliRun run;
+        EventStream run;
         run.start({"run", "--station", station, "--profile", "short", "--units", "P1,P2", "--json", "--db",
                    tmp_.filePath(QStringLiteral("wait.sqlite"))});
         int prompts = 0;
@@ -242,7 +177,7 @@ private slots:
         SimChild sim;
         QVERIFY(sim.start(dir.path(), 2, {"--imu-rate-hz", "820"}));
         const QString station = writeStation(dir.path(), sim.port, sim.imus, kBinarySlot);
-        CliRun run;
+        EventStream run;
         run.start({"run", "--station", station, "--profile", "short", "--units", "Q1,Q2", "--json", "--db",
                    tmp_.filePath(QStringLiteral("abort.sqlite"))});
         std::optional<QJsonObject> p = run.until(QStringLiteral("prompt"), 60000);
@@ -291,7 +226,7 @@ private slots:
         SimChild sim;
         QVERIFY(sim.start(dir.path(), 1, {"--imu-rate-hz", "1030", "--imu-format", "text"}));
         const QString station = writeStation(dir.path(), sim.port, sim.imus, QJsonObject{{"decoder", "text"}, {"rate_hz", 1000}});
-        CliRun run;
+        EventStream run;
         run.start({"run", "--station", station, "--profile", "short", "--units", "R1", "--json", "--db",
                    tmp_.filePath(QStringLiteral("rate.sqlite"))});
         QCOMPARE(run.finish(60000), 3);

@@ -217,49 +217,6 @@ QString writeStation(const QString &dir, const ThermalSim &sim)
     return path;
 }
 
-// `imualign run --json` read event by event as it runs.
-struct EventStream {
-    QProcess proc;
-    QByteArray pending;
-    std::vector<QJsonObject> all;
-    QString err;
-
-    // The next JSON event within timeout_ms; nothing at the deadline or once the process is gone.
-    std::optional<QJsonObject> next(int timeout_ms)
-    {
-        QElapsedTimer t;
-        t.start();
-        for (;;) {
-            if (const qsizetype nl = pending.indexOf('\n'); nl >= 0) {
-                const QJsonObject o = QJsonDocument::fromJson(pending.left(nl)).object();
-                pending.remove(0, nl + 1);
-                if (o.isEmpty())
-                    continue;
-                all.push_back(o);
-                return o;
-            }
-            if (t.elapsed() >= timeout_ms || proc.state() == QProcess::NotRunning) {
-                pending += proc.readAllStandardOutput();
-                if (pending.indexOf('\n') >= 0)
-                    continue;
-                return std::nullopt;
-            }
-            proc.waitForReadyRead(int(std::min<qint64>(500, timeout_ms - t.elapsed())));
-            pending += proc.readAllStandardOutput();
-            err += QString::fromUtf8(proc.readAllStandardError());
-        }
-    }
-    int finish(int timeout_ms)
-    {
-        if (!proc.waitForFinished(timeout_ms)) {
-            proc.kill();
-            proc.waitForFinished();
-            return -1;
-        }
-        err += QString::fromUtf8(proc.readAllStandardError());
-        return proc.exitStatus() == QProcess::NormalExit ? proc.exitCode() : -1;
-    }
-};
 
 }  // namespace
 
@@ -429,7 +386,7 @@ private slots:
         QElapsedTimer took;
         took.start();
         EventStream run;
-        run.proc.start(QStringLiteral(IMUALIGN_CLI), {"run", "--station", station, "--profile", profile, "--units", "T1,T2", "--json", "--db", db});
+        run.start({"run", "--station", station, "--profile", profile, "--units", "T1,T2", "--json", "--db", db});
         int prompts = 0;
         std::optional<QJsonObject> e;
         while ((e = run.next(30000)) && e->value("event").toString() != QLatin1String("result"))
@@ -451,7 +408,7 @@ private slots:
         QVERIFY(result.value("table_stopped").toBool());
         QVERIFY2(result.value("chamber_safe").toBool(), qPrintable(result.value("chamber_error").toString()));
         // Mid-run: the first set point was commanded and soaked before the alarm.
-        QVERIFY(std::any_of(run.all.begin(), run.all.end(), [](const QJsonObject &o) { return o.value("event").toString() == QLatin1String("soak"); }));
+        QVERIFY(std::any_of(run.events.begin(), run.events.end(), [](const QJsonObject &o) { return o.value("event").toString() == QLatin1String("soak"); }));
         const QJsonArray units = result.value("units").toArray();
         QCOMPARE(units.size(), 2);
         for (const QJsonValue &u : units)
