@@ -313,6 +313,8 @@ void RunEngine::reportProgress(std::size_t i, const PlannedWindow &w, double ave
     e.time_left_s = positionedMinimumS(none, i);
     if (setup_->geometry)
         e.pose = poseView(*setup_->geometry, poses_[i]);
+    if (thermal_)
+        e.chamber = last_chamber_;  // the operator view's devices panel
     e.text = toString(w.phase) + " about " + w.axis + " at " + formatFixed(w.rate_dps, 1) + " deg/s for " + formatFixed(averaging_s, 2) + " s";
     if (observer_)
         observer_->onEvent(e);

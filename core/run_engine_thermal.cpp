@@ -204,6 +204,7 @@ void RunEngine::prepareThermal()
     thermal_done_ = false;
     const std::size_t n = setup_->units.size(), steps = thermal_ ? setup_->profile.thermal->set_points.size() : 0;
     last_unit_c_.assign(n, kNaN);
+    last_chamber_.reset();
     flagged_.assign(steps, std::vector<bool>(n, false));
     point_analysis_.assign(steps, {});
     point_data_.assign(steps, {});
@@ -281,7 +282,7 @@ void RunEngine::soak(std::size_t k, ThermalStepRecord &rec)
         }
         readTable();  // a table alarm while soaking faults the run as anywhere
         const SoakState st = soak->update(sample);
-        reportSoak(k, *soak);
+        reportSoak(k, *soak, rule.timeout_s);
         if (st == SoakState::Settled) {
             rec.chamber_c = sample.chamber.process_c;
             for (int i : soak->flaggedUnits())
@@ -390,7 +391,7 @@ void RunEngine::judgeThermal()
     }
 }
 
-void RunEngine::reportSoak(std::size_t k, const ThermalSoak &soak)
+void RunEngine::reportSoak(std::size_t k, const ThermalSoak &soak, double timeout_s)
 {
     const ThermalPlan &plan = *setup_->profile.thermal;
     const SoakProgress &p = soak.progress();
@@ -402,12 +403,23 @@ void RunEngine::reportSoak(std::size_t k, const ThermalSoak &soak)
     e.set_point_c = plan.set_points[k].set_point_c;
     e.chamber_c = p.chamber_c;
     e.unit_c.assign(report_.data.size(), kNaN);
+    e.unit_rate_c_per_min.assign(report_.data.size(), kNaN);
+    e.unit_stable.assign(report_.data.size(), false);
     std::size_t i = 0;
     for (std::size_t u = 0; u < report_.data.size() && i < p.units.size(); ++u)
-        if (report_.data[u].failure.empty())
+        if (report_.data[u].failure.empty()) {
+            e.unit_rate_c_per_min[u] = p.units[i].rate_c_per_min;
+            e.unit_stable[u] = p.units[i].stable;
             e.unit_c[u] = p.units[i++].temperature_c;
+        }
+    const SoakRule &rule = plan.set_points[k].soak.value_or(plan.soak);
     e.stable_s = p.stable_s;
-    e.stable_for_s = plan.set_points[k].soak.value_or(plan.soak).stable_for_s;
+    e.stable_for_s = rule.stable_for_s;
+    e.chamber = last_chamber_;
+    e.chamber_tolerance_c = rule.chamber_tolerance_c;
+    e.unit_rate_limit_c_per_min = rule.unit_rate_limit_c_per_min;
+    e.soak_timeout_s = timeout_s;
+    e.chamber_in_band = p.chamber_in_band;
     e.time_left_s = p.time_left_s;
     e.soak_state = soakStateName(p.state);
     e.text = "soak at " + celsius(e.set_point_c) + ": chamber " + celsius(p.chamber_c) + ", stable " + formatFixed(p.stable_s, 0) +
@@ -422,6 +434,7 @@ ChamberReading RunEngine::readChamber()
     if (PortStatus s = chamber_->read(r); !s)
         throw Fault{FailureCode::ChamberComms, "chamber: " + s.error};
     chamber_read_ns_ = clock_.nowNs();
+    last_chamber_ = r;
     return r;
 }
 

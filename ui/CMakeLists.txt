@@ -34,6 +34,10 @@ add_library(ui STATIC
   include/imualign/ui/design_page.h
   allan_plot.cpp
   noise_page.cpp
+  thermal_page.cpp
+  soak_view.cpp
+  include/imualign/ui/thermal_page.h
+  include/imualign/ui/soak_view.h
   include/imualign/ui/calculators_page.h
   include/imualign/ui/allan_plot.h
   include/imualign/ui/noise_page.h
@@ -95,8 +99,9 @@ qt_add_resources(ui ui_example_curves
   BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/examples/adis16485-model-adev.csv
         ${PROJECT_SOURCE_DIR}/resources/examples/poor-gyro-model-adev.csv)
-# The history view's certificates and run reports (not in ui's public headers).
-target_link_libraries(ui PRIVATE imualign::report)
+# The history view's certificates and run reports; the thermal page draws the
+# certificate's thermal plots (report/thermal_plot.h, in ui's thermal_page.h).
+target_link_libraries(ui PUBLIC imualign::report)
 # The device-settings page lists the system's serial ports.
 target_link_libraries(ui PRIVATE Qt6::SerialPort)
 

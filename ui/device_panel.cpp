@@ -34,6 +34,11 @@ DevicePanel::DevicePanel(int slot_count, double backlog_warn_age_s, QWidget *par
     table_status_->setObjectName(QStringLiteral("device"));
     table_status_->setWordWrap(true);
     body->addWidget(table_status_);
+    chamber_status_ = new QLabel(this);
+    chamber_status_->setObjectName(QStringLiteral("chamberStatus"));
+    chamber_status_->setWordWrap(true);
+    chamber_status_->hide();
+    body->addWidget(chamber_status_);
     for (int k = 0; k < slot_count; ++k) {
         auto *l = new QLabel(this);
         l->setObjectName(QStringLiteral("device"));
@@ -62,6 +67,71 @@ void DevicePanel::startRun(int run_units)
     clock_.start();
     last_ms_ = 0;
     table_status_->setText(tr("<span style='color:#9fb3c8'>●</span> Rate table: connecting…"));
+    chamber_fault_ = false;
+    setChamberLine(chamber_used_ ? tr("<span style='color:#9fb3c8'>●</span> Chamber: connecting…")
+                                 : tr("<span style='color:#9fb3c8'>●</span> Chamber: not used by this profile"));
+}
+
+void DevicePanel::setChamberStation(const QString &link, const QString &map, bool used)
+{
+    chamber_link_ = link.isEmpty() ? QString() : tr("%1 · map %2").arg(link, map);
+    chamber_used_ = used;
+    chamber_status_->setVisible(!chamber_link_.isEmpty());
+    if (!chamber_link_.isEmpty())
+        setChamberLine(tr("<span style='color:#9fb3c8'>●</span> Chamber: idle"));
+}
+
+void DevicePanel::setChamberLine(const QString &html)
+{
+    if (chamber_link_.isEmpty())
+        return;
+    const QString text = html + QStringLiteral("<br><span style='font-size:11pt; color:#52606d'>%1</span>").arg(chamber_link_.toHtmlEscaped());
+    if (chamber_status_->text() != text)
+        chamber_status_->setText(text);
+    chamber_status_->setProperty("fault", chamber_fault_);
+}
+
+QString DevicePanel::chamberText() const { return chamber_link_.isEmpty() ? QString() : chamber_status_->text(); }
+
+void DevicePanel::showChamber(const ChamberReading &r)
+{
+    if (chamber_fault_)
+        return;  // the fault stays in view until the next run
+    QStringList problems;
+    if (r.door_open)
+        problems << tr("DOOR OPEN");
+    if (r.high_limit)
+        problems << tr("OVER-TEMPERATURE LIMIT");
+    if (r.low_limit)
+        problems << tr("UNDER-TEMPERATURE LIMIT");
+    if (r.alarm)
+        problems << (r.alarm_code ? tr("ALARM %1").arg(r.alarm_code) : tr("ALARM"));
+    const QString state = tr("%1 °C, set point %2 °C, %3, %4")
+                              .arg(QString::number(r.process_c, 'f', 1), QString::number(r.set_point_c, 'f', 1),
+                                   r.ramp_c_per_min > 0 ? tr("ramp %1 °C/min").arg(QString::number(r.ramp_c_per_min, 'f', 1)) : tr("no ramp"),
+                                   r.running ? tr("running") : tr("stopped"));
+    if (problems.isEmpty())
+        setChamberLine(tr("<span style='color:#1b873f'>●</span> Chamber: %1, door closed").arg(state));
+    else
+        setChamberLine(tr("<span style='color:#c62828'>●</span> Chamber: <b>%1</b> — %2").arg(problems.join(QStringLiteral(", ")), state));
+}
+
+void DevicePanel::chamberFault(const QString &text)
+{
+    chamber_fault_ = true;
+    setChamberLine(tr("<span style='color:#c62828'>●</span> Chamber: <b>FAULT</b> — %1").arg(text.toHtmlEscaped()));
+}
+
+void DevicePanel::finishChamber(bool opened, bool safe, const QString &error)
+{
+    if (!opened) {
+        if (!chamber_fault_)
+            setChamberLine(tr("<span style='color:#9fb3c8'>●</span> Chamber: idle"));
+        return;
+    }
+    const QString fault = chamber_fault_ ? chamber_status_->text().section(QStringLiteral("<br>"), 0, 0) + QStringLiteral("<br>") : QString();
+    setChamberLine(fault + (safe ? tr("<span style='color:#1b873f'>●</span> Chamber: sent to its safe set point")
+                                 : tr("<span style='color:#c62828'>●</span> Chamber: <b>SAFE STATE FAILED</b> — %1").arg(error.toHtmlEscaped())));
 }
 
 void DevicePanel::setTableText(const QString &html) { table_status_->setText(html); }

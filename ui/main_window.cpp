@@ -7,6 +7,7 @@
 #include "imualign/ui/engineering_view.h"
 #include "imualign/ui/history_view.h"
 #include "imualign/ui/noise_page.h"
+#include "imualign/ui/thermal_page.h"
 #include "imualign/ui/profile_page.h"
 #include "imualign/ui/sign_in_dialog.h"
 
@@ -74,6 +75,13 @@ MainWindow::MainWindow(OperatorViewOptions options, QWidget *parent) : QMainWind
     connect(view_, &OperatorView::runFinished, noise, [noise](const RunOutcome &outcome) {
         if (outcome.opened)
             noise->showRun(outcome.report);
+    });
+    // A thermal run's models per unit (the certificate's plots).
+    auto *thermal = new ThermalPage(engineering_);
+    engineering_->addPage(thermal, tr("Temperature models"));
+    connect(view_, &OperatorView::runFinished, thermal, [thermal](const RunOutcome &outcome) {
+        if (outcome.opened)
+            thermal->showRun(outcome.report);
     });
     auto *calculators = new CalculatorsPage(engineering_);
     calculators->setObjectName(QStringLiteral("calculatorsPage"));

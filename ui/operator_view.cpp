@@ -9,6 +9,7 @@
 #include "imualign/ui/outbox_monitor.h"
 #include "imualign/ui/result_tile.h"
 #include "imualign/ui/serial_fields.h"
+#include "imualign/ui/soak_view.h"
 #include "imualign/ui/step_list.h"
 
 #include <QCheckBox>
@@ -127,6 +128,7 @@ QString OperatorView::setProfile(const QString &profile)
     }
     options_.profile = profile;
     updateSubtitle();
+    updateChamberStation();
     resetSteps();
     setBatch(batch_);
     return {};
@@ -143,6 +145,7 @@ QString OperatorView::setStationPath(const QString &path)
     }
     options_.station_path = path;
     updateSubtitle();
+    updateChamberStation();
     simulate_->setChecked(isBuiltinStation(path));
     setBatch(batch_);
     return {};
@@ -280,6 +283,11 @@ void OperatorView::onStart()
     live_->setTrace(nullptr, serials);
     live_attached_ = false;
     live_frame_->show();
+    QStringList names;
+    for (qsizetype k = 0; k < serials.size(); ++k)
+        names << tr("Slot %1 · %2").arg(k + 1).arg(serials[k]);
+    soak_->startRun(names);
+    soak_->hide();
     devices_->startRun(run_units_);
     state_->setText(tr("Starting…"));
     controller_.start(std::move(prepared), sim, prov);
@@ -356,6 +364,8 @@ void OperatorView::onEvent(const EngineEvent &e)
         time_left_->setText(tr("About %L1 s left").arg(std::lround(e.time_left_s)));
         if (e.pose)
             showPose(*e.pose);
+        if (e.chamber)
+            devices_->showChamber(*e.chamber);
         updateBand();
         break;
     case EngineEvent::Kind::Prompt: onPrompt(e); break;
@@ -363,22 +373,54 @@ void OperatorView::onEvent(const EngineEvent &e)
         // The code's words; the engine's sentence stays for the engineer in the tooltip.
         band_->showFault(tr("RUN STOPPED"), e.code ? OperatorText::failureCodeText(*e.code) : QString::fromStdString(e.text));
         band_->setToolTip(QString::fromStdString(e.text));
+        if (e.code && (*e.code == FailureCode::ChamberAlarm || *e.code == FailureCode::ChamberComms || *e.code == FailureCode::SoakTimeout))
+            devices_->chamberFault(OperatorText::failureCodeText(*e.code));
         refreshDevices();  // a table that stopped answering shows now, not at the next tick
         break;
-    case EngineEvent::Kind::Soak:  // a thermal run: where the soak stands, in the time line
-        time_left_at_ms_ = -1;
-        time_left_->setText(OperatorText::soakText(e));
-        updateBand();
-        break;
+    case EngineEvent::Kind::Soak: onSoak(e); break;
     case EngineEvent::Kind::UnitFailed:  // its tile says why; the stream's health shows in the devices panel
     case EngineEvent::Kind::Info:
     case EngineEvent::Kind::Warning: break;
     }
 }
 
+// A thermal run's soak: in the time line, on the soak panel (in the live
+// plots' place while soaking) and the chamber's state in the devices panel.
+void OperatorView::onSoak(const EngineEvent &e)
+{
+    time_left_at_ms_ = -1;
+    time_left_->setText(OperatorText::soakText(e));
+    soak_->showSoak(e);
+    showSoakPanel(true);
+    if (e.chamber)
+        devices_->showChamber(*e.chamber);
+    updateBand();
+}
+
+void OperatorView::showSoakPanel(bool soaking)
+{
+    if (soak_->isVisible() == soaking)
+        return;
+    soak_->setVisible(soaking);
+    live_frame_->setVisible(!soaking);
+}
+
+void OperatorView::updateChamberStation()
+{
+    const devices::ChamberStation *c = station_ && station_->config.chamber ? &*station_->config.chamber : nullptr;
+    if (!c) {
+        devices_->setChamberStation({}, {}, false);
+        return;
+    }
+    devices_->setChamberStation(QString::fromStdString(c->chamber.link.describe()), QString::fromStdString(c->chamber.map.name),
+                                profile_ && profile_->thermal.has_value());
+}
+
 void OperatorView::onStateEvent(const EngineEvent &e)
 {
     state_now_ = e.state;
+    if (e.state == RunState::StaticCapture)
+        showSoakPanel(false);  // the soak is over: the live plots again
     state_->setText(OperatorText::stateText(e.state, pose_.has_value()));
     if (pose_ && (e.state == RunState::ComputeM || e.state == RunState::SafeStop)) {
         band_->clearPose();  // the windows are over: no pose to show
@@ -431,12 +473,14 @@ void OperatorView::onFinished(const RunOutcome &o)
     if (!o.opened) {
         band_->showFault(tr("STATION FAULT"), o.error);
         devices_->finishRun(false, false, false, {});
+        devices_->finishChamber(false, false, {});
     } else {
         // The run's last table poll failed: the table is lost, say so (the live trace outlives the session).
         const std::shared_ptr<const devices::LiveTrace> trace = live_->trace();
         const devices::LiveTableLink link = trace ? trace->tableLink() : devices::LiveTableLink{};
         const bool lost = link.last_failed_ns > link.last_ok_ns;
         devices_->finishRun(true, r.table_stopped, lost, QString::fromStdString(r.stop_error));
+        devices_->finishChamber(profile_ && profile_->thermal.has_value(), r.chamber_safe, QString::fromStdString(r.chamber_error));
         if (r.status == RunStatus::Aborted) {
             band_->showFault(OperatorText::faultHeadline(r.failure_codes), OperatorText::stopText(r.failure_codes, r.table_stopped));
             band_->setToolTip(QString::fromStdString(r.message));  // the engine's own words, for the engineer
@@ -444,6 +488,7 @@ void OperatorView::onFinished(const RunOutcome &o)
         steps_->finish(r.table_stopped);  // the stop step: the table stopped, the outcome recorded
     }
     time_left_->clear();
+    soak_->hide();  // the tiles take the place (showTiles)
     state_->setText(OperatorText::runHeadline(r, o.opened));  // one wording: the state agrees with the header
     state_->setProperty("state", QString::fromStdString(toString(r.final_state)));
     showTiles(o);

@@ -11,6 +11,7 @@
 #include "imualign/ui/outbox_monitor.h"
 #include "imualign/ui/result_tile.h"
 #include "imualign/ui/serial_fields.h"
+#include "imualign/ui/soak_view.h"
 #include "imualign/ui/step_list.h"
 
 #include <QCheckBox>
@@ -67,6 +68,7 @@ void OperatorView::buildUi()
     buildLiveAndResults(root);
 
     resetSteps();
+    updateChamberStation();
     refreshDevices();
     if (!load_error_.isEmpty())
         band_->showFault(tr("STATION NOT READY"), load_error_);
@@ -155,6 +157,10 @@ void OperatorView::buildLiveAndResults(QVBoxLayout *root)
     }
     live_frame_->hide();
     root->addWidget(live_frame_, 1);
+    soak_ = new SoakPanel(this);
+    soak_->setObjectName(QStringLiteral("soakPanel"));
+    soak_->hide();
+    root->addWidget(soak_, 1);
 
     // ---- results ----
     results_ = new QFrame(this);

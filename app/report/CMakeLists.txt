@@ -10,6 +10,8 @@ add_library(report STATIC
   report_run.cpp
   report_thermal.cpp
   report_thermal.h
+  thermal_plot.cpp
+  include/imualign/report/thermal_plot.h
   include/imualign/report/report.h
   include/imualign/report/report_data.h
   include/imualign/report/report_pdf.h

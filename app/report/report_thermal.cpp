@@ -1,10 +1,13 @@
 // A thermal unit's certificate section: plots of bias, scale error and
 // misalignment against temperature (model curves, per-set-point estimates
-// with U = k u error bars, the held-out point open), the table of estimates,
+// with U = k u error bars, the held-out point open: thermal_plot.h, shared
+// with the GUI's engineering view), the table of estimates,
 // the held-out check, and the record's canonical lines.
 #include "report_thermal.h"
 
 #include "report_pages.h"
+
+#include "imualign/report/thermal_plot.h"
 
 #include "imualign/core/alignment.h"
 
@@ -23,191 +26,32 @@ const double kRadToDeg = 180.0 / M_PI;
 
 QString num(double v) { return QString::number(v, 'g', 17); }
 
-struct Marker {
-    double t = 0, v = 0, u = 0;  // temperature, value, standard uncertainty
-    bool held_out = false;
+// The certificate's page as the shared plot's canvas (points, no-ops in the dry pass).
+class PageCanvas final : public PlotCanvas {
+public:
+    explicit PageCanvas(PageLayout &l) : l_(l) {}
+    QFont font(double size) const override { return l_.font(size); }
+    void text(const QRectF &r, int flags, const QString &s, const QFont &f, const QColor &c) override { l_.text(r, flags, s, f, c); }
+    void line(const QPointF &a, const QPointF &b, double width, const QColor &c) override { l_.line(a, b, width, c); }
+    void polyline(const std::vector<QPointF> &points, double width, const QColor &c) override { l_.polyline(points, width, c); }
+    void fill(const QRectF &r, const QColor &c) override { l_.fill(r, c); }
+    void frame(const QRectF &r, double width, const QColor &c) override { l_.frame(r, width, c); }
+
+private:
+    PageLayout &l_;
 };
 
-struct Series {
-    QString name;
-    QColor color;
-    std::vector<QPointF> curve;  // (temperature, value) on the model
-    std::vector<Marker> points;
-};
-
-enum class Kind { Bias, Scale, Angle };
-
-const QColor kColors[6] = {QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
-                           QColor(0x94, 0x67, 0xbd), QColor(0xff, 0x7f, 0x0e), QColor(0x17, 0xbe, 0xcf)};
-
-double niceStep(double range, int ticks)
-{
-    const double raw = std::max(range, 1e-300) / ticks;
-    const double e = std::pow(10.0, std::floor(std::log10(raw)));
-    const double f = raw / e;
-    return (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * e;
-}
-
-// Component `k` of a quantity kind: bias axis k, scale error of gyro k, angle k of the six (xy xz yx yz zx zy).
-std::pair<int, int> angleIndex(int k)
-{
-    static const int ij[6][2] = {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}};
-    return {ij[k][0], ij[k][1]};
-}
-
-double valueOf(Kind kind, int k, const Eigen::Vector3d &bias, const MisalignmentDecomposition &d)
-{
-    if (kind == Kind::Bias)
-        return bias(k);
-    if (kind == Kind::Scale)
-        return d.scale_error_ppm(k);
-    const auto [i, j] = angleIndex(k);
-    return d.phi_deg(i, j);
-}
-
-double sigmaOf(Kind kind, int k, const Eigen::Vector3d &bias_sigma, const MisalignmentDecomposition &d)
-{
-    if (kind == Kind::Bias)
-        return bias_sigma(k);
-    if (kind == Kind::Scale)
-        return d.scale_error_u_ppm(k);
-    const auto [i, j] = angleIndex(k);
-    return d.phi_u_deg(i, j);
-}
-
-QString seriesName(Kind kind, int k)
-{
-    if (kind == Kind::Angle) {
-        const auto [i, j] = angleIndex(k);
-        return QStringLiteral("phi_%1%2").arg(QChar(kAxes[i])).arg(QChar(kAxes[j]));
-    }
-    return QStringLiteral("%1 %2").arg(kind == Kind::Bias ? QStringLiteral("bias") : QStringLiteral("gyro")).arg(QChar(kAxes[k]));
-}
-
-// The model's curves and the estimates of one kind of quantity.
-std::vector<Series> seriesOf(const UnitThermal &t, Kind kind)
-{
-    const int n = kind == Kind::Angle ? 6 : 3;
-    std::vector<Series> out(static_cast<std::size_t>(n));
-    for (int k = 0; k < n; ++k)
-        out[std::size_t(k)] = Series{seriesName(kind, k), kColors[k], {}, {}};
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const UnitThermalPoint &p : t.points) {
-        if (!p.has_estimate)
-            continue;
-        lo = std::min(lo, p.point.temperature_c), hi = std::max(hi, p.point.temperature_c);
-        const MisalignmentDecomposition d = decomposeResponse(p.point.M, p.point.M_sigma);
-        for (int k = 0; k < n; ++k)
-            out[std::size_t(k)].points.push_back({p.point.temperature_c, valueOf(kind, k, p.point.bias_dps, d),
-                                                  sigmaOf(kind, k, p.point.bias_sigma_dps, d), p.held_out});
-    }
-    if (t.model && hi >= lo) {
-        lo = std::min(lo, t.model->t_min_c), hi = std::max(hi, t.model->t_max_c);
-        const int steps = 48;
-        for (int s = 0; s <= steps; ++s) {
-            const double temp = lo + (hi - lo) * s / steps;
-            const ThermalEvaluation e = t.model->evaluate(temp);
-            const MisalignmentDecomposition d = decomposeResponse(e.M, Eigen::Matrix3d::Zero());
-            for (int k = 0; k < n; ++k)
-                out[std::size_t(k)].curve.emplace_back(temp, valueOf(kind, k, e.bias_dps, d));
-        }
-    }
-    return out;
-}
-
-struct Axes {
-    QRectF plot;
-    double x0 = 0, x1 = 1, y0 = 0, y1 = 1, xs = 1, ys = 1;  // ranges and tick steps
-    double X(double t) const { return plot.left() + (t - x0) / (x1 - x0) * plot.width(); }
-    double Y(double v) const { return plot.bottom() - (v - y0) / (y1 - y0) * plot.height(); }
-};
-
-Axes axesFor(const std::vector<Series> &series, const QRectF &plot)
-{
-    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
-    for (const Series &s : series) {
-        for (const QPointF &q : s.curve)
-            x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
-        for (const Marker &m : s.points)
-            x0 = std::min(x0, m.t), x1 = std::max(x1, m.t), y0 = std::min(y0, m.v - kCoverageFactor * m.u),
-            y1 = std::max(y1, m.v + kCoverageFactor * m.u);
-    }
-    if (!(x1 > x0))
-        x0 -= 1, x1 += 1;
-    if (!(y1 > y0)) {
-        const double pad = std::max(std::abs(y0) * 1e-3, 1e-12);
-        y0 -= pad, y1 += pad;
-    }
-    Axes a;
-    a.plot = plot;
-    a.xs = niceStep(x1 - x0, 6);
-    a.ys = niceStep(y1 - y0, 5);
-    a.x0 = std::floor(x0 / a.xs) * a.xs, a.x1 = std::ceil(x1 / a.xs) * a.xs;
-    a.y0 = std::floor(y0 / a.ys) * a.ys, a.y1 = std::ceil(y1 / a.ys) * a.ys;
-    return a;
-}
-
-void drawGrid(PageLayout &l, const Axes &a, const QString &x_label)
-{
-    const QFont f = l.font(6.5);
-    const QColor grid(0xe6, 0xe9, 0xee);
-    for (int k = 0; a.x0 + k * a.xs <= a.x1 + a.xs * 1e-9; ++k) {
-        const double t = a.x0 + k * a.xs;
-        l.line(QPointF(a.X(t), a.plot.top()), QPointF(a.X(t), a.plot.bottom()), 0.3, grid);
-        l.text(QRectF(a.X(t) - 20, a.plot.bottom() + 3, 40, 9), Qt::AlignHCenter | Qt::AlignTop, QString::number(t, 'g', 4), f);
-    }
-    for (int k = 0; a.y0 + k * a.ys <= a.y1 + a.ys * 1e-9; ++k) {
-        const double v = a.y0 + k * a.ys;
-        l.line(QPointF(a.plot.left(), a.Y(v)), QPointF(a.plot.right(), a.Y(v)), 0.3, grid);
-        l.text(QRectF(a.plot.left() - 54, a.Y(v) - 5, 50, 10), Qt::AlignRight | Qt::AlignVCenter,
-               QString::number(std::abs(v) < a.ys * 1e-9 ? 0.0 : v, 'g', 4), f);
-    }
-    l.frame(a.plot, 0.6, kInk);
-    l.text(QRectF(a.plot.left(), a.plot.bottom() + 12, a.plot.width(), 9), Qt::AlignHCenter | Qt::AlignTop, x_label, f, kMuted);
-}
-
-void drawSeries(PageLayout &l, const Axes &a, const Series &s)
-{
-    std::vector<QPointF> curve;
-    for (const QPointF &q : s.curve)
-        curve.emplace_back(a.X(q.x()), a.Y(q.y()));
-    l.polyline(curve, 0.8, s.color);
-    for (const Marker &m : s.points) {
-        const double x = a.X(m.t), y = a.Y(m.v);
-        const double ylo = a.Y(m.v - kCoverageFactor * m.u), yhi = a.Y(m.v + kCoverageFactor * m.u);
-        l.line(QPointF(x, ylo), QPointF(x, yhi), 0.5, s.color);
-        l.line(QPointF(x - 2, ylo), QPointF(x + 2, ylo), 0.5, s.color);
-        l.line(QPointF(x - 2, yhi), QPointF(x + 2, yhi), 0.5, s.color);
-        if (m.held_out)
-            l.frame(QRectF(x - 3, y - 3, 6, 6), 0.9, s.color);
-        else
-            l.fill(QRectF(x - 2, y - 2, 4, 4), s.color);
-    }
-}
-
-// One plot at the cursor: title, grid, curves, points, legend on the right.
-void plot(PageLayout &l, const QString &title, const std::vector<Series> &series, double height)
+// One plot at the cursor: title, then the shared plot (grid, curves, points, legend on the right).
+void plot(PageLayout &l, const QString &title, const std::vector<ThermalSeries> &series, double height)
 {
     l.ensure(height + 14);
     l.text(QRectF(l.left(), l.y, l.width(), 11), Qt::AlignLeft | Qt::AlignVCenter, title, l.font(8, true), kBrand);
     l.y += 13;
-    const double legend_w = 100;
     const QRectF box(l.left(), l.y, l.width(), height);
-    const Axes a = axesFor(series, QRectF(box.left() + 58, box.top() + 2, box.width() - 58 - legend_w, box.height() - 24));
     l.y += height + 4;
-    drawGrid(l, a, QStringLiteral("temperature (deg C)"));
-    for (const Series &s : series)
-        drawSeries(l, a, s);
-    const QFont f = l.font(6.5);
-    double y = a.plot.top() + 2;
-    for (const Series &s : series) {
-        const double x = a.plot.right() + 10;
-        l.line(QPointF(x, y + 4), QPointF(x + 14, y + 4), 1.2, s.color);
-        l.text(QRectF(x + 18, y, legend_w - 30, 9), Qt::AlignLeft | Qt::AlignVCenter, s.name, f);
-        y += 10;
-    }
-    l.text(QRectF(a.plot.right() + 10, y + 2, legend_w - 12, 30), Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignTop,
-           QStringLiteral("line: model; filled: fitted; open: held out; bars: U (k = 2)"), l.font(6), kMuted);
+    PageCanvas canvas(l);
+    drawThermalPlot(canvas, box, series,
+                    {QStringLiteral("temperature (deg C)"), QStringLiteral("line: model; filled: fitted; open: held out; bars: U (k = 2)")});
 }
 
 const ThermalStepRecord *stepOf(const CertificateData &c, int index)
@@ -321,9 +165,9 @@ void thermalSection(PageLayout &l, const CertificateData &c, int number)
         modelSummary(l, t);
     else
         l.paragraph(QStringLiteral("No temperature model: %1").arg(orDash(QString::fromStdString(t.model_problem))), l.font(8.5, true), kFail);
-    plot(l, QStringLiteral("Bias against temperature (deg/s)"), seriesOf(t, Kind::Bias), 150);
-    plot(l, QStringLiteral("Scale error against temperature (ppm)"), seriesOf(t, Kind::Scale), 150);
-    plot(l, QStringLiteral("Misalignment against temperature (deg)"), seriesOf(t, Kind::Angle), 150);
+    plot(l, QStringLiteral("Bias against temperature (deg/s)"), thermalSeries(t, ThermalQuantity::Bias), 150);
+    plot(l, QStringLiteral("Scale error against temperature (ppm)"), thermalSeries(t, ThermalQuantity::Scale), 150);
+    plot(l, QStringLiteral("Misalignment against temperature (deg)"), thermalSeries(t, ThermalQuantity::Angle), 150);
     l.ensure(120);
     l.paragraph(QStringLiteral("Estimates per set point"), l.font(8, true), kBrand);
     estimatesTable(l, c, t);

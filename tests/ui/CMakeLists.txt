@@ -83,3 +83,23 @@ target_link_libraries(render_engineering_screenshots PRIVATE imualign::ui)
 target_compile_definitions(render_engineering_screenshots PRIVATE
   IMUALIGN_VERSION="${PROJECT_VERSION}" IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}")
 set_target_properties(render_engineering_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# The thermal views (issue 21), offscreen, fed with the engine's events of a
+# seeded thermal run on the virtual rig (thermal_fixture.h): the operator
+# view's soak panel and the chamber in its devices panel, the engineering
+# view's temperature models page.
+imualign_add_qtest(tst_thermal_views SOURCES tst_thermal_views.cpp thermal_fixture.h
+  LIBS imualign::ui imualign::core_sim LABELS integration TIMEOUT 120)
+target_compile_definitions(tst_thermal_views PRIVATE IMUALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(tst_thermal_views PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+
+# Not a test: a simulated thermal run's soak in the operator view (imualign-sim
+# serving the chamber) and the temperature models page of a virtual-rig run
+# (scripts/screenshots writes docs/screenshots/operator-soak.png, engineering-thermal.png).
+add_executable(render_thermal_screenshots render_thermal_screenshots.cpp thermal_fixture.h)
+target_link_libraries(render_thermal_screenshots PRIVATE imualign::ui imualign::core_sim)
+target_compile_definitions(render_thermal_screenshots PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
+  IMUALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(render_thermal_screenshots PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+set_target_properties(render_thermal_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(render_thermal_screenshots imualign-sim)

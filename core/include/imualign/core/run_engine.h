@@ -107,6 +107,21 @@ struct EngineEvent {
     double stable_s = 0;
     double stable_for_s = 0;
     std::string soak_state;
+    // Added for the operator view's soak panel and devices panel (issue 21's GUI);
+    // Soak events, and a thermal run's Progress events for `chamber`:
+    // the chamber's last reading (set point held, ramp, running, alarm, limits,
+    // door); the soak rule's band (set point +- chamber_tolerance_c), the
+    // units' rate limit and the timeout (s, from the soak's start; time_left_s
+    // counts down to it); whether the air is in the band; per unit in slot
+    // order its rate (C/min over the rule's window, NaN: none yet) and whether
+    // it is stable. A unit alive and not stable is holding the step.
+    std::optional<ChamberReading> chamber;
+    double chamber_tolerance_c = 0;
+    double unit_rate_limit_c_per_min = 0;
+    double soak_timeout_s = 0;
+    bool chamber_in_band = false;
+    std::vector<double> unit_rate_c_per_min;
+    std::vector<bool> unit_stable;
 };
 
 struct UnitSetup {
@@ -247,7 +262,7 @@ private:
     void chamberSafe();
     void watchChamber(bool force);
     ChamberReading readChamber();
-    void reportSoak(std::size_t k, const ThermalSoak &soak);
+    void reportSoak(std::size_t k, const ThermalSoak &soak, double timeout_s);
     // The phases' building blocks.
     void waitForStreams();
     void promptMount(std::size_t i, const PlannedWindow &w);
@@ -308,6 +323,7 @@ private:
     double chamber_sum_c_ = 0;         // chamber air summed over the set point's measurement
     int chamber_reads_ = 0;
     std::vector<double> last_unit_c_;  // per unit: the mean temperature of its last batch (NaN: none)
+    std::optional<ChamberReading> last_chamber_;  // the chamber's last reading (for the observer's events)
     std::vector<std::vector<bool>> flagged_;   // [set point][unit]: sensor vs chamber beyond the limit
     std::vector<std::vector<UnitAnalysis>> point_analysis_;  // [set point][unit]
     std::vector<std::vector<UnitThermalPoint>> point_data_;   // [set point][unit]

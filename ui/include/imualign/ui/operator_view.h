@@ -38,6 +38,7 @@ class DevicePanel;
 class SerialFields;
 class OutboxMonitor;
 class StepList;
+class SoakPanel;
 
 struct OperatorViewOptions {
     QString station_path;                          // empty: the built-in simulated station
@@ -114,6 +115,10 @@ private:
     void onFinished(const RunOutcome &outcome);
     void showTiles(const RunOutcome &outcome);
     void refreshDevices();
+    // The devices panel's chamber line from the station file (link, map) and the profile (thermal or not).
+    void updateChamberStation();
+    void onSoak(const EngineEvent &event);
+    void showSoakPanel(bool soaking);
     void setBatch(Batch batch);
     void updateBand();
     QString loadInstruction() const;
@@ -142,6 +147,7 @@ private:
     DevicePanel *devices_ = nullptr;
     OutboxMonitor *outbox_ = nullptr;
     LivePlotPanel *live_ = nullptr;
+    SoakPanel *soak_ = nullptr;     // a thermal run's soak, in the live plots' place while soaking
     QFrame *live_frame_ = nullptr;
     bool live_attached_ = false;
     QFrame *results_ = nullptr;
