@@ -1267,6 +1267,82 @@ BI %2 °/h</translation>
         <source>&lt;br&gt;&lt;span style=&apos;font-size:11pt; color:#52606d&apos;&gt;last error: %1&lt;/span&gt;</source>
         <translation>&lt;br&gt;&lt;span style=&apos;font-size:11pt; color:#52606d&apos;&gt;letzter Fehler: %1&lt;/span&gt;</translation>
     </message>
+    <message>
+        <source>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Chamber: connecting…</source>
+        <translation>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Klimakammer: Verbindung wird aufgebaut…</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Chamber: not used by this profile</source>
+        <translation>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Klimakammer: von diesem Profil nicht verwendet</translation>
+    </message>
+    <message>
+        <source>%1 · map %2</source>
+        <translation>%1 · Zuordnung %2</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Chamber: idle</source>
+        <translation>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Klimakammer: bereit</translation>
+    </message>
+    <message>
+        <source>DOOR OPEN</source>
+        <translation>TÜR OFFEN</translation>
+    </message>
+    <message>
+        <source>OVER-TEMPERATURE LIMIT</source>
+        <translation>ÜBERTEMPERATURGRENZE</translation>
+    </message>
+    <message>
+        <source>UNDER-TEMPERATURE LIMIT</source>
+        <translation>UNTERTEMPERATURGRENZE</translation>
+    </message>
+    <message>
+        <source>ALARM %1</source>
+        <translation>ALARM %1</translation>
+    </message>
+    <message>
+        <source>ALARM</source>
+        <translation>ALARM</translation>
+    </message>
+    <message>
+        <source>%1 °C, set point %2 °C, %3, %4</source>
+        <translation>%1 °C, Sollwert %2 °C, %3, %4</translation>
+    </message>
+    <message>
+        <source>ramp %1 °C/min</source>
+        <translation>Rampe %1 °C/min</translation>
+    </message>
+    <message>
+        <source>no ramp</source>
+        <translation>keine Rampe</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>gestoppt</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#1b873f&apos;&gt;●&lt;/span&gt; Chamber: %1, door closed</source>
+        <translation>&lt;span style=&apos;color:#1b873f&apos;&gt;●&lt;/span&gt; Klimakammer: %1, Tür geschlossen</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Chamber: &lt;b&gt;%1&lt;/b&gt; — %2</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Klimakammer: &lt;b&gt;%1&lt;/b&gt; — %2</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Chamber: &lt;b&gt;FAULT&lt;/b&gt; — %1</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Klimakammer: &lt;b&gt;STÖRUNG&lt;/b&gt; — %1</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#1b873f&apos;&gt;●&lt;/span&gt; Chamber: sent to its safe set point</source>
+        <translation>&lt;span style=&apos;color:#1b873f&apos;&gt;●&lt;/span&gt; Klimakammer: auf ihren sicheren Sollwert gesetzt</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Chamber: &lt;b&gt;SAFE STATE FAILED&lt;/b&gt; — %1</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Klimakammer: &lt;b&gt;SICHERER ZUSTAND FEHLGESCHLAGEN&lt;/b&gt; — %1</translation>
+    </message>
 </context>
 <context>
     <name>imualign::ui::EngineerSession</name>
@@ -1726,6 +1802,10 @@ Die Ergebnisdatenbank %1 existiert nicht: Der erste Lauf legt sie an.</translati
         <source>Profile designer</source>
         <translation>Profilentwurf</translation>
     </message>
+    <message>
+        <source>Temperature models</source>
+        <translation>Temperaturmodelle</translation>
+    </message>
 </context>
 <context>
     <name>imualign::ui::NoisePage</name>
@@ -2079,6 +2159,10 @@ nächste Charge scannen</translation>
     <message>
         <source>not recorded</source>
         <translation>nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Slot %1 · %2</source>
+        <translation>Platz %1 · %2</translation>
     </message>
 </context>
 <context>
@@ -3205,6 +3289,64 @@ nächste Charge scannen</translation>
     </message>
 </context>
 <context>
+    <name>imualign::ui::SoakPanel</name>
+    <message>
+        <source>Soak</source>
+        <translation>Temperieren</translation>
+    </message>
+    <message>
+        <source>Set point %1 of %2: %3 °C  ·  chamber %4 °C  ·  stable %5 of %6</source>
+        <translation>Sollwert %1 von %2: %3 °C  ·  Kammer %4 °C  ·  stabil %5 von %6</translation>
+    </message>
+    <message>
+        <source>%1 left of %2 (the soak&apos;s timeout)</source>
+        <translation>noch %1 von %2 (Zeitlimit des Temperierens)</translation>
+    </message>
+    <message>
+        <source>the chamber air, %1 °C from the set point (band ± %2 °C)</source>
+        <translation>die Kammerluft, %1 °C vom Sollwert entfernt (Band ± %2 °C)</translation>
+    </message>
+    <message>
+        <source>Slot %1</source>
+        <translation>Platz %1</translation>
+    </message>
+    <message>
+        <source>%1 at %2 °C changes %3 °C/min (limit %4)</source>
+        <translation>%1 bei %2 °C ändert sich um %3 °C/min (Grenze %4)</translation>
+    </message>
+    <message>
+        <source>%1 at %2 °C: too few readings for a rate yet</source>
+        <translation>%1 bei %2 °C: noch zu wenige Messwerte für eine Rate</translation>
+    </message>
+    <message>
+        <source>Everything within the rule: holding for %1 of %2</source>
+        <translation>Alles innerhalb der Regel: stabil seit %1 von %2</translation>
+    </message>
+    <message>
+        <source>Holding the step: %1</source>
+        <translation>Hält den Schritt auf: %1</translation>
+    </message>
+</context>
+<context>
+    <name>imualign::ui::SoakPlot</name>
+    <message>
+        <source>time in the soak (min:s)  ·  °C</source>
+        <translation>Zeit im Temperieren (min:s)  ·  °C</translation>
+    </message>
+    <message>
+        <source>chamber air</source>
+        <translation>Kammerluft</translation>
+    </message>
+    <message>
+        <source>set point ± %1 °C</source>
+        <translation>Sollwert ± %1 °C</translation>
+    </message>
+    <message>
+        <source>Slot %1</source>
+        <translation>Platz %1</translation>
+    </message>
+</context>
+<context>
     <name>imualign::ui::StationPage</name>
     <message>
         <source>Device settings</source>
@@ -3404,6 +3546,87 @@ nächste Charge scannen</translation>
     <message>
         <source>Stop the table, store the results</source>
         <translation>Drehtisch stoppen, Ergebnisse speichern</translation>
+    </message>
+</context>
+<context>
+    <name>imualign::ui::ThermalModelPlot</name>
+    <message>
+        <source>temperature (°C)</source>
+        <translation>Temperatur (°C)</translation>
+    </message>
+    <message>
+        <source>line: model; filled: fitted; open: held out; bars: U (k = 2)</source>
+        <translation>Linie: Modell; gefüllt: angepasst; offen: zurückgehalten; Balken: U (k = 2)</translation>
+    </message>
+</context>
+<context>
+    <name>imualign::ui::ThermalPage</name>
+    <message>
+        <source>Calibration over temperature</source>
+        <translation>Kalibrierung über der Temperatur</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Prüfling</translation>
+    </message>
+    <message>
+        <source>Bias against temperature (deg/s)</source>
+        <translation>Bias über der Temperatur (°/s)</translation>
+    </message>
+    <message>
+        <source>Scale error against temperature (ppm)</source>
+        <translation>Skalenfaktorfehler über der Temperatur (ppm)</translation>
+    </message>
+    <message>
+        <source>Misalignment against temperature (deg)</source>
+        <translation>Fehlausrichtung über der Temperatur (°)</translation>
+    </message>
+    <message>
+        <source>slot %1 · %2</source>
+        <translation>Platz %1 · %2</translation>
+    </message>
+    <message>
+        <source>No thermal run yet: the models of a run with a chamber show here when it ends.</source>
+        <translation>Noch kein Temperaturlauf: Die Modelle eines Laufs mit Klimakammer erscheinen hier, wenn er endet.</translation>
+    </message>
+    <message>
+        <source>No thermal run yet</source>
+        <translation>Noch kein Temperaturlauf</translation>
+    </message>
+    <message>
+        <source>bias %1</source>
+        <translation>Bias %1</translation>
+    </message>
+    <message>
+        <source>gyro %1</source>
+        <translation>Kreisel %1</translation>
+    </message>
+    <message>
+        <source>No estimate at any set point</source>
+        <translation>An keinem Sollwert eine Schätzung</translation>
+    </message>
+    <message>
+        <source>Model: order %1, fitted over %2 to %3 °C</source>
+        <translation>Modell: Ordnung %1, angepasst über %2 bis %3 °C</translation>
+    </message>
+    <message>
+        <source>No model: %1</source>
+        <translation>Kein Modell: %1</translation>
+    </message>
+    <message>
+        <source>held out at %1 °C: largest |estimate − model| / u %2</source>
+        <translation>zurückgehalten bei %1 °C: größtes |Schätzung − Modell| / u %2</translation>
+    </message>
+    <message>
+        <source>residual misalignment after compensation %1 deg</source>
+        <translation>Rest-Fehlausrichtung nach der Kompensation %1°</translation>
+    </message>
+    <message numerus="yes">
+        <source>sensor disagrees with the chamber at %n set point(s)</source>
+        <translation>
+            <numerusform>Sensor weicht an %n Sollwert von der Kammer ab</numerusform>
+            <numerusform>Sensor weicht an %n Sollwerten von der Kammer ab</numerusform>
+        </translation>
     </message>
 </context>
 <context>

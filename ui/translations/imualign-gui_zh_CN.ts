@@ -1255,6 +1255,82 @@ BI %2 °/h</translation>
         <source>&lt;br&gt;&lt;span style=&apos;font-size:11pt; color:#52606d&apos;&gt;last error: %1&lt;/span&gt;</source>
         <translation>&lt;br&gt;&lt;span style=&apos;font-size:11pt; color:#52606d&apos;&gt;最近的错误：%1&lt;/span&gt;</translation>
     </message>
+    <message>
+        <source>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Chamber: connecting…</source>
+        <translation>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; 温箱：正在连接…</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Chamber: not used by this profile</source>
+        <translation>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; 温箱：本测试配置不使用</translation>
+    </message>
+    <message>
+        <source>%1 · map %2</source>
+        <translation>%1 · 映射 %2</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; Chamber: idle</source>
+        <translation>&lt;span style=&apos;color:#9fb3c8&apos;&gt;●&lt;/span&gt; 温箱：空闲</translation>
+    </message>
+    <message>
+        <source>DOOR OPEN</source>
+        <translation>箱门打开</translation>
+    </message>
+    <message>
+        <source>OVER-TEMPERATURE LIMIT</source>
+        <translation>超温限值</translation>
+    </message>
+    <message>
+        <source>UNDER-TEMPERATURE LIMIT</source>
+        <translation>低温限值</translation>
+    </message>
+    <message>
+        <source>ALARM %1</source>
+        <translation>报警 %1</translation>
+    </message>
+    <message>
+        <source>ALARM</source>
+        <translation>报警</translation>
+    </message>
+    <message>
+        <source>%1 °C, set point %2 °C, %3, %4</source>
+        <translation>%1 °C，设定点 %2 °C，%3，%4</translation>
+    </message>
+    <message>
+        <source>ramp %1 °C/min</source>
+        <translation>升降温速率 %1 °C/min</translation>
+    </message>
+    <message>
+        <source>no ramp</source>
+        <translation>无速率控制</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#1b873f&apos;&gt;●&lt;/span&gt; Chamber: %1, door closed</source>
+        <translation>&lt;span style=&apos;color:#1b873f&apos;&gt;●&lt;/span&gt; 温箱：%1，箱门关闭</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Chamber: &lt;b&gt;%1&lt;/b&gt; — %2</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; 温箱：&lt;b&gt;%1&lt;/b&gt; — %2</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Chamber: &lt;b&gt;FAULT&lt;/b&gt; — %1</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; 温箱：&lt;b&gt;故障&lt;/b&gt; — %1</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#1b873f&apos;&gt;●&lt;/span&gt; Chamber: sent to its safe set point</source>
+        <translation>&lt;span style=&apos;color:#1b873f&apos;&gt;●&lt;/span&gt; 温箱：已设到安全设定点</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; Chamber: &lt;b&gt;SAFE STATE FAILED&lt;/b&gt; — %1</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;●&lt;/span&gt; 温箱：&lt;b&gt;安全状态设置失败&lt;/b&gt; — %1</translation>
+    </message>
 </context>
 <context>
     <name>imualign::ui::EngineerSession</name>
@@ -1710,6 +1786,10 @@ The results database %1 does not exist: the first run creates it.</source>
         <source>Profile designer</source>
         <translation>配置设计器</translation>
     </message>
+    <message>
+        <source>Temperature models</source>
+        <translation>温度模型</translation>
+    </message>
 </context>
 <context>
     <name>imualign::ui::NoisePage</name>
@@ -2061,6 +2141,10 @@ scan next batch</source>
     <message>
         <source>not recorded</source>
         <translation>未记录</translation>
+    </message>
+    <message>
+        <source>Slot %1 · %2</source>
+        <translation>槽位 %1 · %2</translation>
     </message>
 </context>
 <context>
@@ -3185,6 +3269,64 @@ scan next batch</source>
     </message>
 </context>
 <context>
+    <name>imualign::ui::SoakPanel</name>
+    <message>
+        <source>Soak</source>
+        <translation>恒温</translation>
+    </message>
+    <message>
+        <source>Set point %1 of %2: %3 °C  ·  chamber %4 °C  ·  stable %5 of %6</source>
+        <translation>设定点 %1/%2：%3 °C  ·  温箱 %4 °C  ·  已稳定 %5/%6</translation>
+    </message>
+    <message>
+        <source>%1 left of %2 (the soak&apos;s timeout)</source>
+        <translation>剩余 %1，共 %2（恒温超时）</translation>
+    </message>
+    <message>
+        <source>the chamber air, %1 °C from the set point (band ± %2 °C)</source>
+        <translation>温箱空气，偏离设定点 %1 °C（容差带 ± %2 °C）</translation>
+    </message>
+    <message>
+        <source>Slot %1</source>
+        <translation>槽位 %1</translation>
+    </message>
+    <message>
+        <source>%1 at %2 °C changes %3 °C/min (limit %4)</source>
+        <translation>%1 在 %2 °C，变化 %3 °C/min（限值 %4）</translation>
+    </message>
+    <message>
+        <source>%1 at %2 °C: too few readings for a rate yet</source>
+        <translation>%1 在 %2 °C：读数尚不足以计算变化率</translation>
+    </message>
+    <message>
+        <source>Everything within the rule: holding for %1 of %2</source>
+        <translation>全部满足规则：已保持 %1/%2</translation>
+    </message>
+    <message>
+        <source>Holding the step: %1</source>
+        <translation>阻滞本步：%1</translation>
+    </message>
+</context>
+<context>
+    <name>imualign::ui::SoakPlot</name>
+    <message>
+        <source>time in the soak (min:s)  ·  °C</source>
+        <translation>恒温时间（分:秒）  ·  °C</translation>
+    </message>
+    <message>
+        <source>chamber air</source>
+        <translation>温箱空气</translation>
+    </message>
+    <message>
+        <source>set point ± %1 °C</source>
+        <translation>设定点 ± %1 °C</translation>
+    </message>
+    <message>
+        <source>Slot %1</source>
+        <translation>槽位 %1</translation>
+    </message>
+</context>
+<context>
     <name>imualign::ui::StationPage</name>
     <message>
         <source>Device settings</source>
@@ -3384,6 +3526,86 @@ scan next batch</source>
     <message>
         <source>Stop the table, store the results</source>
         <translation>停止转台，保存结果</translation>
+    </message>
+</context>
+<context>
+    <name>imualign::ui::ThermalModelPlot</name>
+    <message>
+        <source>temperature (°C)</source>
+        <translation>温度（°C）</translation>
+    </message>
+    <message>
+        <source>line: model; filled: fitted; open: held out; bars: U (k = 2)</source>
+        <translation>线：模型；实心：参与拟合；空心：留出；误差棒：U（k = 2）</translation>
+    </message>
+</context>
+<context>
+    <name>imualign::ui::ThermalPage</name>
+    <message>
+        <source>Calibration over temperature</source>
+        <translation>全温度范围标定</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>被测件</translation>
+    </message>
+    <message>
+        <source>Bias against temperature (deg/s)</source>
+        <translation>零偏随温度变化（°/s）</translation>
+    </message>
+    <message>
+        <source>Scale error against temperature (ppm)</source>
+        <translation>标度因数误差随温度变化（ppm）</translation>
+    </message>
+    <message>
+        <source>Misalignment against temperature (deg)</source>
+        <translation>失准角随温度变化（°）</translation>
+    </message>
+    <message>
+        <source>slot %1 · %2</source>
+        <translation>槽位 %1 · %2</translation>
+    </message>
+    <message>
+        <source>No thermal run yet: the models of a run with a chamber show here when it ends.</source>
+        <translation>尚无温度测试：带温箱的测试结束后，其模型显示在此处。</translation>
+    </message>
+    <message>
+        <source>No thermal run yet</source>
+        <translation>尚无温度测试</translation>
+    </message>
+    <message>
+        <source>bias %1</source>
+        <translation>零偏 %1</translation>
+    </message>
+    <message>
+        <source>gyro %1</source>
+        <translation>陀螺 %1</translation>
+    </message>
+    <message>
+        <source>No estimate at any set point</source>
+        <translation>所有设定点均无估计值</translation>
+    </message>
+    <message>
+        <source>Model: order %1, fitted over %2 to %3 °C</source>
+        <translation>模型：%1 阶，拟合范围 %2 至 %3 °C</translation>
+    </message>
+    <message>
+        <source>No model: %1</source>
+        <translation>无模型：%1</translation>
+    </message>
+    <message>
+        <source>held out at %1 °C: largest |estimate − model| / u %2</source>
+        <translation>留出点 %1 °C：最大 |估计值 − 模型| / u 为 %2</translation>
+    </message>
+    <message>
+        <source>residual misalignment after compensation %1 deg</source>
+        <translation>补偿后残余失准角 %1°</translation>
+    </message>
+    <message numerus="yes">
+        <source>sensor disagrees with the chamber at %n set point(s)</source>
+        <translation>
+            <numerusform>传感器在 %n 个设定点与温箱不一致</numerusform>
+        </translation>
     </message>
 </context>
 <context>
