@@ -52,6 +52,11 @@ QProgressBar::chunk { background: #2680c2; border-radius: 5px; }
 QLabel#timeLeft { font-size: 16pt; font-weight: 600; color: #243b53; }
 QLabel#stateLabel { font-size: 12pt; color: #52606d; }
 QLabel#device { font-size: 12pt; }
+QLabel#chamberStatus { font-size: 12pt; }
+QLabel#soakHeadline { font-size: 13pt; font-weight: 600; color: #243b53; }
+QLabel#soakTime { font-size: 12pt; color: #334e68; }
+QLabel#soakHolding { font-size: 12pt; color: #334e68; }
+QLabel#soakHolding[holding="true"] { color: #c62828; }
 QLabel#backlog { font-size: 12pt; color: #52606d; }
 QLabel#summary { font-size: 16pt; font-weight: 700; color: #243b53; }
 QFrame#tilePass { background: #1b873f; border-radius: 12px; }

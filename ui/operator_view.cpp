@@ -379,6 +379,9 @@ void OperatorView::onEvent(const EngineEvent &e)
         break;
     case EngineEvent::Kind::Soak: onSoak(e); break;
     case EngineEvent::Kind::UnitFailed:  // its tile says why; the stream's health shows in the devices panel
+        if (e.slot >= 0)
+            soak_->unitFailed(e.slot);  // it leaves the soak rule
+        break;
     case EngineEvent::Kind::Info:
     case EngineEvent::Kind::Warning: break;
     }
@@ -389,8 +392,9 @@ void OperatorView::onEvent(const EngineEvent &e)
 void OperatorView::onSoak(const EngineEvent &e)
 {
     time_left_at_ms_ = -1;
-    time_left_->setText(OperatorText::soakText(e));
     soak_->showSoak(e);
+    time_left_->setText(tr("Soaking: %1 left").arg(OperatorText::minutesSeconds(e.time_left_s)));  // the whole soak on its panel; a summary in the tooltip
+    time_left_->setToolTip(OperatorText::soakText(e));
     showSoakPanel(true);
     if (e.chamber)
         devices_->showChamber(*e.chamber);
@@ -403,6 +407,8 @@ void OperatorView::showSoakPanel(bool soaking)
         return;
     soak_->setVisible(soaking);
     live_frame_->setVisible(!soaking);
+    if (!soaking)
+        time_left_->setToolTip(QString());
 }
 
 void OperatorView::updateChamberStation()

@@ -7,6 +7,7 @@
 #include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
+#include <QStyle>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -55,8 +56,14 @@ void append(QVector<QPointF> &trace, QPointF p)
 SoakPlot::SoakPlot(QWidget *parent) : QWidget(parent)
 {
     setObjectName(QStringLiteral("soakPlot"));
-    setMinimumHeight(180);
+    setMinimumHeight(60);  // the rest of the operator's screen; the live plots have none
     setAttribute(Qt::WA_OpaquePaintEvent);
+}
+
+void SoakPlot::setFailed(const QVector<int> &failed)
+{
+    failed_ = failed;
+    update();
 }
 
 void SoakPlot::reset(const QStringList &unit_names)
@@ -80,14 +87,14 @@ void SoakPlot::add(const EngineEvent &e)
     holding_.clear();
     for (std::size_t k = 0; k < e.unit_c.size(); ++k) {
         append(units_[k], QPointF(t, e.unit_c[k]));  // NaN: a gap
-        const bool alive = std::isfinite(e.unit_c[k]);
-        if (alive && k < e.unit_stable.size() && !e.unit_stable[k])
+        // A unit without a reading this time cannot count as stable (the rule's own view); a failed one has left the rule.
+        if (!failed_.contains(int(k)) && k < e.unit_stable.size() && !e.unit_stable[k])
             holding_.push_back(int(k));
     }
     update();
 }
 
-QRectF SoakPlot::plotRect() const { return QRectF(58, 10, std::max(10, width() - 58 - 150), std::max(10, height() - 10 - 30)); }
+QRectF SoakPlot::plotRect() const { return QRectF(58, 10, std::max(10, width() - 58 - 230), std::max(10, height() - 10 - 30)); }
 
 SoakPlot::Range SoakPlot::range() const
 {
@@ -194,30 +201,30 @@ SoakPanel::SoakPanel(QWidget *parent) : QFrame(parent)
     auto *body = new QVBoxLayout(this);
     body->setContentsMargins(16, 10, 16, 12);
     body->setSpacing(6);
-    auto *title = new QLabel(tr("Soak").toUpper(), this);
-    title->setObjectName(QStringLiteral("panelTitle"));
-    body->addWidget(title);
+    // One line above the plot (where it stands, the time left), what holds the step under it.
+    auto *above = new QHBoxLayout;
     headline_ = new QLabel(this);
     headline_->setObjectName(QStringLiteral("soakHeadline"));
-    headline_->setWordWrap(true);
-    body->addWidget(headline_);
-    plot_ = new SoakPlot(this);
-    body->addWidget(plot_, 1);
-    auto *below = new QHBoxLayout;
     time_ = new QLabel(this);
     time_->setObjectName(QStringLiteral("soakTime"));
+    above->addWidget(headline_, 1);
+    above->addWidget(time_, 0);
+    body->addLayout(above);
+    plot_ = new SoakPlot(this);
+    body->addWidget(plot_, 1);
     holding_ = new QLabel(this);
     holding_->setObjectName(QStringLiteral("soakHolding"));
-    holding_->setWordWrap(true);
-    below->addWidget(time_, 2);
-    below->addWidget(holding_, 3);
-    body->addLayout(below);
+    holding_->setWordWrap(false);  // one line (the operator's screen is full); whole in the tooltip
+    holding_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    body->addWidget(holding_);
 }
 
 void SoakPanel::startRun(const QStringList &unit_names)
 {
     names_ = unit_names;
     step_ = -1;
+    failed_.clear();
+    plot_->setFailed(failed_);
     plot_->reset(names_);
     headline_->clear();
     time_->clear();
@@ -227,6 +234,12 @@ void SoakPanel::startRun(const QStringList &unit_names)
 QString SoakPanel::headline() const { return headline_->text(); }
 QString SoakPanel::timeText() const { return time_->text(); }
 QString SoakPanel::holdingText() const { return holding_->text(); }
+
+void SoakPanel::unitFailed(int slot)
+{
+    failed_.push_back(slot);
+    plot_->setFailed(failed_);
+}
 
 void SoakPanel::showSoak(const EngineEvent &e)
 {
@@ -244,14 +257,32 @@ void SoakPanel::showSoak(const EngineEvent &e)
     QStringList why;
     if (!e.chamber_in_band)
         why << tr("the chamber air, %1 °C from the set point (band ± %2 °C)").arg(celsius(e.chamber_c - e.set_point_c, 1), celsius(e.chamber_tolerance_c, 1));
-    for (int k : plot_->holding()) {
-        const QString name = k < names_.size() ? names_[k] : tr("Slot %1").arg(k + 1);
-        const double rate = std::size_t(k) < e.unit_rate_c_per_min.size() ? e.unit_rate_c_per_min[std::size_t(k)] : NAN;
-        why << (std::isfinite(rate) ? tr("%1 at %2 °C changes %3 °C/min (limit %4)")
-                                          .arg(name, celsius(e.unit_c[std::size_t(k)], 1), celsius(rate, 2), celsius(e.unit_rate_limit_c_per_min, 2))
-                                    : tr("%1 at %2 °C: too few readings for a rate yet").arg(name, celsius(e.unit_c[std::size_t(k)], 1)));
+    // The unit changing fastest in words (it lags the chamber most), the others by name.
+    QVector<int> units = plot_->holding();
+    auto rate = [&](int k) { return std::size_t(k) < e.unit_rate_c_per_min.size() ? e.unit_rate_c_per_min[std::size_t(k)] : NAN; };
+    std::stable_sort(units.begin(), units.end(), [&](int a, int b) { return std::abs(rate(a)) > std::abs(rate(b)); });  // NaN last
+    auto name = [&](int k) { return k < names_.size() ? names_[k] : tr("Slot %1").arg(k + 1); };
+    if (!units.isEmpty()) {
+        const int k = units.front();
+        const double c = e.unit_c[std::size_t(k)];
+        if (!std::isfinite(c))
+            why << tr("%1 gave no temperature this time").arg(name(k));
+        else if (!std::isfinite(rate(k)))
+            why << tr("%1 at %2 °C: too few readings for a rate yet").arg(name(k), celsius(c, 1));
+        else
+            why << tr("%1 at %2 °C changes %3 °C/min (limit %4)").arg(name(k), celsius(c, 1), celsius(rate(k), 2), celsius(e.unit_rate_limit_c_per_min, 2));
+        QStringList others;
+        for (qsizetype i = 1; i < units.size(); ++i)
+            others << name(units[i]);
+        if (!others.isEmpty())
+            why << tr("also %1").arg(others.join(QStringLiteral(", ")));
     }
-    holding_->setProperty("holding", !why.isEmpty());
+    if (holding_->property("holding").toBool() != !why.isEmpty()) {
+        holding_->setProperty("holding", !why.isEmpty());  // red while something holds the step (the style sheet)
+        holding_->style()->unpolish(holding_);
+        holding_->style()->polish(holding_);
+    }
+    holding_->setToolTip(why.join(QStringLiteral("; ")));
     holding_->setText(why.isEmpty() ? tr("Everything within the rule: holding for %1 of %2").arg(OperatorText::minutesSeconds(e.stable_s), OperatorText::minutesSeconds(e.stable_for_s))
                                     : tr("Holding the step: %1").arg(why.join(QStringLiteral("; "))));
 }

@@ -99,6 +99,7 @@ target_include_directories(tst_thermal_views PRIVATE ${PROJECT_SOURCE_DIR}/tests
 add_executable(render_thermal_screenshots render_thermal_screenshots.cpp thermal_fixture.h)
 target_link_libraries(render_thermal_screenshots PRIVATE imualign::ui imualign::core_sim)
 target_compile_definitions(render_thermal_screenshots PRIVATE IMUALIGN_SIM="$<TARGET_FILE:imualign-sim>"
+  IMUALIGN_VERSION="${PROJECT_VERSION}" IMUALIGN_SOURCE_REVISION="${IMUALIGN_SOURCE_REVISION}"
   IMUALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(render_thermal_screenshots PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 set_target_properties(render_thermal_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

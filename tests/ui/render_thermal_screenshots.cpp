@@ -46,6 +46,9 @@ bool soakShot(const QDir &out)
     o.sim_executable = QStringLiteral(IMUALIGN_SIM);
     o.sim_args = {QStringLiteral("--imu-rate-hz=820")};
     o.sim_seed = 7;
+    o.operator_name = QStringLiteral("demo");
+    o.software_version = QStringLiteral(IMUALIGN_VERSION);
+    o.source_revision = QStringLiteral(IMUALIGN_SOURCE_REVISION);
     imualign::ui::OperatorView v(o);
     v.setEngineer(true);
     v.findChild<QCheckBox *>(QStringLiteral("simulate"))->setChecked(true);
@@ -55,7 +58,11 @@ bool soakShot(const QDir &out)
         scan(v.findChild<QLineEdit *>(QStringLiteral("serial%1").arg(k)), QStringLiteral("IMU-24-%1").arg(201 + k, 4, 10, QLatin1Char('0')));
     bool finished = false, holding = false;
     int soaks = 0;
-    QObject::connect(&v, &imualign::ui::OperatorView::runFinished, [&] { finished = true; });
+    QObject::connect(&v, &imualign::ui::OperatorView::runFinished, [&](const imualign::ui::RunOutcome &r) {
+        finished = true;
+        if (!holding)
+            std::fprintf(stderr, "the thermal run ended: %s%s\n", qPrintable(r.error), r.report.message.c_str());
+    });
     auto *controller = v.findChild<imualign::ui::RunController *>(QStringLiteral("runController"));
     QObject::connect(controller, &imualign::ui::RunController::engineEvent, [&](const imualign::EngineEvent &e) {
         if (e.kind != imualign::EngineEvent::Kind::Soak)

@@ -16,6 +16,7 @@
 
 #include "thermal_fixture.h"
 
+#include <QLabel>
 #include <QLocale>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -123,6 +124,8 @@ private slots:
         // Time left to the soak's timeout (900 s).
         QCOMPARE(soak->timeText(), QStringLiteral("%1 left of 15:00 (the soak's timeout)").arg(ui::OperatorText::minutesSeconds(e.time_left_s)));
         QVERIFY(soak->headline().startsWith(QStringLiteral("Set point 1 of 3: −10.0 °C")));
+        QCOMPARE(v.findChild<QLabel *>(QStringLiteral("timeLeft"))->text(),
+                 QStringLiteral("Soaking: %1 left").arg(ui::OperatorText::minutesSeconds(e.time_left_s)));
         // Drawn: the band shaded green under the traces' start (they start at 23 C, far above it).
         const QImage img = plot->grab().toImage();
         const QPointF in_band = plot->toPixel(0, -10.25);

@@ -2164,6 +2164,10 @@ nächste Charge scannen</translation>
         <source>Slot %1 · %2</source>
         <translation>Platz %1 · %2</translation>
     </message>
+    <message>
+        <source>Soaking: %1 left</source>
+        <translation>Temperieren: noch %1</translation>
+    </message>
 </context>
 <context>
     <name>imualign::ui::OutboxPoller</name>
@@ -3291,10 +3295,6 @@ nächste Charge scannen</translation>
 <context>
     <name>imualign::ui::SoakPanel</name>
     <message>
-        <source>Soak</source>
-        <translation>Temperieren</translation>
-    </message>
-    <message>
         <source>Set point %1 of %2: %3 °C  ·  chamber %4 °C  ·  stable %5 of %6</source>
         <translation>Sollwert %1 von %2: %3 °C  ·  Kammer %4 °C  ·  stabil %5 von %6</translation>
     </message>
@@ -3325,6 +3325,14 @@ nächste Charge scannen</translation>
     <message>
         <source>Holding the step: %1</source>
         <translation>Hält den Schritt auf: %1</translation>
+    </message>
+    <message>
+        <source>%1 gave no temperature this time</source>
+        <translation>%1 hat diesmal keine Temperatur geliefert</translation>
+    </message>
+    <message>
+        <source>also %1</source>
+        <translation>auch %1</translation>
     </message>
 </context>
 <context>

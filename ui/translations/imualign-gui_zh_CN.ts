@@ -2146,6 +2146,10 @@ scan next batch</source>
         <source>Slot %1 · %2</source>
         <translation>槽位 %1 · %2</translation>
     </message>
+    <message>
+        <source>Soaking: %1 left</source>
+        <translation>恒温：剩余 %1</translation>
+    </message>
 </context>
 <context>
     <name>imualign::ui::OutboxPoller</name>
@@ -3271,10 +3275,6 @@ scan next batch</source>
 <context>
     <name>imualign::ui::SoakPanel</name>
     <message>
-        <source>Soak</source>
-        <translation>恒温</translation>
-    </message>
-    <message>
         <source>Set point %1 of %2: %3 °C  ·  chamber %4 °C  ·  stable %5 of %6</source>
         <translation>设定点 %1/%2：%3 °C  ·  温箱 %4 °C  ·  已稳定 %5/%6</translation>
     </message>
@@ -3305,6 +3305,14 @@ scan next batch</source>
     <message>
         <source>Holding the step: %1</source>
         <translation>阻滞本步：%1</translation>
+    </message>
+    <message>
+        <source>%1 gave no temperature this time</source>
+        <translation>%1 本次未给出温度</translation>
+    </message>
+    <message>
+        <source>also %1</source>
+        <translation>另有 %1</translation>
     </message>
 </context>
 <context>

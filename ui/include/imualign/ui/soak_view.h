@@ -34,6 +34,8 @@ public:
     // One Soak event: a point on the chamber's trace and on each unit's
     // (a NaN reading leaves a gap), the band and set point from the event.
     void add(const EngineEvent &soak);
+    // The run's failed units (UnitFailed events): they left the rule and hold nothing.
+    void setFailed(const QVector<int> &failed);
 
     double setPointC() const { return set_point_c_; }
     double bandLowC() const { return set_point_c_ - tolerance_c_; }
@@ -42,7 +44,8 @@ public:
     const QVector<QPointF> &chamberTrace() const { return chamber_; }
     int unitTraces() const { return int(units_.size()); }
     const QVector<QPointF> &unitTrace(int slot) const { return units_.at(std::size_t(slot)); }
-    const QVector<int> &holding() const { return holding_; }  // the slots holding the step, at the last event
+    // The slots holding the step at the last event: not failed and not stable (also without a reading).
+    const QVector<int> &holding() const { return holding_; }
     QRectF plotRect() const;
     // Where (soak time s, deg C) is drawn now, in widget pixels.
     QPointF toPixel(double t_s, double c) const;
@@ -63,6 +66,7 @@ private:
     QVector<QPointF> chamber_;
     std::vector<QVector<QPointF>> units_;
     QVector<int> holding_;
+    QVector<int> failed_;
 };
 
 // The panel: headline, plot, time left and what holds the step.
@@ -74,6 +78,7 @@ public:
     // A thermal run starts: the units' names ("Slot 1 · SN") for the traces.
     void startRun(const QStringList &unit_names);
     void showSoak(const EngineEvent &soak);
+    void unitFailed(int slot);  // a UnitFailed event
 
     SoakPlot *plot() const { return plot_; }
     QString headline() const;
@@ -82,6 +87,7 @@ public:
 
 private:
     QStringList names_;
+    QVector<int> failed_;
     int step_ = -1;
     QLabel *headline_ = nullptr;
     SoakPlot *plot_ = nullptr;
