@@ -36,6 +36,7 @@ add_library(ui STATIC
   noise_page.cpp
   thermal_page.cpp
   soak_view.cpp
+  plot_ticks.h
   include/imualign/ui/thermal_page.h
   include/imualign/ui/soak_view.h
   include/imualign/ui/calculators_page.h

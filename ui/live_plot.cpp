@@ -2,6 +2,8 @@
 
 #include "imualign/devices/imu_reader.h"
 
+#include "plot_ticks.h"
+
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -21,18 +23,6 @@ const QColor kAxisColor[3] = {QColor(0xd6, 0x45, 0x45), QColor(0x1b, 0x87, 0x3f)
 const QColor kTableColor(0x9f, 0xb3, 0xc8);  // a wide grey band under the gyro lines
 const QColor kGridColor(0xe4, 0xe9, 0xf0);
 const QColor kTextColor(0x52, 0x60, 0x6d);
-
-// The smallest of 1, 2, 5 x 10^k that is >= v.
-double niceCeil(double v)
-{
-    if (!(v > 0))
-        return 1;
-    const double p = std::pow(10.0, std::floor(std::log10(v)));
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * p >= v * (1 - 1e-9))
-            return m * p;
-    return 10 * p;
-}
 
 QString fmtRate(double v)
 {
@@ -92,7 +82,7 @@ void LivePlot::paintEvent(QPaintEvent *)
             peak = std::max({peak, std::abs(double(b.min[c])), std::abs(double(b.max[c]))});
     for (const devices::LiveBucket &b : table_.buckets)
         peak = std::max({peak, std::abs(double(b.min[0])), std::abs(double(b.max[0]))});
-    const double scale = niceCeil(std::max(1.0, peak * 1.05));
+    const double scale = detail::niceCeil(std::max(1.0, peak * 1.05));
     const bool small = height() < 170 || width() < 260;
 
     if (frame_.isNull() || frame_size_ != size() || frame_scale_ != scale || frame_span_s_ != span_s_ || frame_title_ != title_)

@@ -2,6 +2,8 @@
 
 #include "imualign/ui/operator_text.h"
 
+#include "plot_ticks.h"
+
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
@@ -24,18 +26,6 @@ const QColor kGridColor(0xe4, 0xe9, 0xf0);
 const QColor kTextColor(0x52, 0x60, 0x6d);
 
 QString celsius(double v, int decimals) { return QLocale().toString(v, 'f', decimals).replace(QLatin1Char('-'), QChar(0x2212)); }
-
-// The smallest of 1, 2, 5 x 10^k that is >= v.
-double niceStep(double v)
-{
-    if (!(v > 0))
-        return 1;
-    const double p = std::pow(10.0, std::floor(std::log10(v)));
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * p >= v * (1 - 1e-9))
-            return m * p;
-    return 10 * p;
-}
 
 // Keeps a trace under SoakPlot::kMaxPoints: every other point of it dropped (the
 // shape of a soak changes over minutes; the newest point always stays).
@@ -154,7 +144,7 @@ void SoakPlot::paintEvent(QPaintEvent *)
     QFont f = font();
     f.setPointSizeF(9);
     p.setFont(f);
-    const double ys = niceStep((r.y1 - r.y0) / 5), xs = niceStep((r.x1 - r.x0) / 6);
+    const double ys = detail::niceCeil((r.y1 - r.y0) / 5), xs = detail::niceCeil((r.x1 - r.x0) / 6);
     for (double v = std::ceil(r.y0 / ys) * ys; v <= r.y1; v += ys) {
         p.setPen(kGridColor);
         p.drawLine(QPointF(pr.left(), Y(v)), QPointF(pr.right(), Y(v)));

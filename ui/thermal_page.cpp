@@ -26,7 +26,7 @@ QString fixed(double v, int decimals) { return QString::number(v, 'f', decimals)
 
 ThermalModelPlot::ThermalModelPlot(const QString &title, QWidget *parent) : QWidget(parent), title_(title)
 {
-    setMinimumHeight(200);
+    setMinimumHeight(120);  // three of them on the page: the window keeps its smallest size
     setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
