@@ -35,6 +35,7 @@ add_library(core STATIC
   run_engine.cpp
   run_engine_steps.cpp
   run_engine_thermal.cpp
+  thermal_analysis.cpp
   thermal_soak.cpp
   thermal_model.cpp
   run_engine_positioning.cpp

@@ -64,6 +64,13 @@ RunReport RunEngine::run(const RunSetup &setup)
     return report_;
 }
 
+std::optional<double> analysisLatitudeDeg(const RunSetup &setup)
+{
+    // A two-axis table turns some windows about a horizontal axis, across
+    // which the whole Earth rate lies: the full Omega_E bounds that term.
+    return setup.geometry ? std::nullopt : setup.station.latitude_deg;
+}
+
 // Validates the profile (throws PreconditionError naming every problem, before
 // anything moves) and resets the per-run state.
 void RunEngine::prepare(const RunSetup &setup)
@@ -83,9 +90,7 @@ void RunEngine::prepare(const RunSetup &setup)
         report_.data[u].slot = setup.units[u].slot;
         report_.data[u].serial = setup.units[u].serial;
         report_.data[u].fixture_R_unit = setup.units[u].fixture_R_unit;
-        // A two-axis table turns some windows about a horizontal axis, across
-        // which the whole Earth rate lies: the full Omega_E bounds that term.
-        report_.data[u].latitude_deg = setup.geometry ? std::nullopt : setup.station.latitude_deg;
+        report_.data[u].latitude_deg = analysisLatitudeDeg(setup);
     }
     static_samples_.assign(n, {});
     window_acc_.assign(n, std::nullopt);

@@ -11,9 +11,7 @@
 
 #include "imualign/core/errors.h"
 #include "imualign/core/numbering.h"
-#include "imualign/core/run_completeness.h"
-
-#include <Eigen/LU>
+#include "imualign/core/thermal_analysis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,23 +24,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string celsius(double c) { return formatFixed(c, 1) + " C"; }
-
-// The fitted set point nearest 25 C (the first of equals), or the plan's choice.
-std::size_t referenceIndex(const ThermalPlan &plan)
-{
-    if (plan.reference_index >= 0)
-        return std::size_t(plan.reference_index);
-    std::size_t best = 0;
-    double best_d = INFINITY;
-    for (std::size_t k = 0; k < plan.set_points.size(); ++k) {
-        const double d = std::abs(plan.set_points[k].set_point_c - 25.0);
-        if (!plan.set_points[k].held_out && d < best_d) {
-            best = k;
-            best_d = d;
-        }
-    }
-    return best;
-}
 
 // (The wording is core/profile's validateProfile's, which checks the same against the station.)
 void checkRamp(const ThermalPlan &plan, const StationCapabilities::Chamber &c, std::vector<std::string> &problems)
@@ -88,84 +69,6 @@ void checkSetPoints(const ThermalPlan &plan, const StationCapabilities &station,
         problems.push_back("reference_index " + std::to_string(ref) + " names the held-out set point");
 }
 
-// The mean of the unit's own temperature over the set point's windows (by samples).
-double windowsTemperatureC(const std::vector<WindowStats> &windows)
-{
-    double sum = 0, n = 0;
-    for (const WindowStats &w : windows) {
-        sum += w.temperature_c * double(w.samples);
-        n += double(w.samples);
-    }
-    return n > 0 ? sum / n : kNaN;
-}
-
-// The model across the fitted set points, the held-out point against it and
-// the held-out verification after compensation with the model's M(T)^-1.
-UnitThermal assembleUnitThermal(const ThermalPlan &plan, const std::vector<UnitThermalPoint> &points, const UnitRunData &held_out_data)
-{
-    UnitThermal t;
-    t.points = points;
-    std::vector<ThermalPoint> fitted;
-    for (const UnitThermalPoint &p : points)
-        if (p.has_estimate && !p.held_out)
-            fitted.push_back(p.point);
-    try {
-        t.model = fitThermalModel(fitted, plan.model_order);
-    } catch (const std::exception &e) {
-        t.model_problem = e.what();
-        return t;
-    }
-    const auto held = std::find_if(points.begin(), points.end(), [](const UnitThermalPoint &p) { return p.held_out; });
-    if (held == points.end() || !held->has_estimate)
-        return t;
-    try {
-        t.held_out = checkHeldOut(*t.model, held->point);
-    } catch (const std::exception &e) {
-        t.model_problem = std::string("held-out check: ") + e.what();
-        return t;
-    }
-    const Eigen::Matrix3d A = t.model->evaluate(held->point.temperature_c).M.inverse();
-    if (const auto v = verifyWithAlignment(held_out_data, A)) {
-        t.held_out_residual_deg = v->misalignment_deg;
-        t.held_out_residual_u_deg = v->misalignment_u_deg;
-    }
-    return t;
-}
-
-// The thermal run's own checks and problems on the unit's headline answer
-// (the reference set point's): every set point measured, a model, the
-// held-out residual and bias, the sensor against the chamber.
-void addThermalChecks(const ThermalPlan &plan, std::size_t reference, UnitAnalysis &a)
-{
-    const UnitThermal &t = *a.thermal;
-    for (const UnitThermalPoint &p : t.points)
-        if (!p.has_estimate && std::size_t(p.step) != reference)  // the reference's own problems are there already
-            a.run_problems.push_back("set point " + celsius(plan.set_points[std::size_t(p.step)].set_point_c) + ": " +
-                                     (p.problem.empty() ? std::string("no estimate") : p.problem));
-    if (!t.model_problem.empty())
-        a.run_problems.push_back("thermal model: " + t.model_problem);
-    if (t.held_out_residual_deg)
-        a.checks.push_back(limitCheck("thermal_held_out_residual_deg", *t.held_out_residual_deg, t.held_out_residual_u_deg.value_or(0),
-                                      plan.max_held_out_residual_deg, "deg", false));
-    if (t.held_out) {
-        double worst = 0;
-        for (int q = 9; q < kThermalQuantities; ++q)
-            worst = std::max(worst, std::abs(t.held_out->difference[std::size_t(q)] / t.held_out->sigma[std::size_t(q)]));
-        a.checks.push_back(limitCheck("thermal_held_out_bias_sigma", worst, 0, plan.max_held_out_bias_sigma, "sigma", false));
-    }
-    double limit = 0, worst = 0;
-    bool flagged = false;
-    for (const UnitThermalPoint &p : t.points) {
-        const ThermalSetPoint &sp = plan.set_points[std::size_t(p.step)];
-        limit = std::max(limit, sp.soak.value_or(plan.soak).unit_chamber_limit_c);
-        if (std::isfinite(p.point.temperature_c - p.chamber_c))
-            worst = std::max(worst, std::abs(p.point.temperature_c - p.chamber_c));
-        flagged = flagged || p.sensor_flagged;
-    }
-    if (limit > 0)
-        a.checks.push_back(LimitCheck{"thermal_sensor_chamber_c", worst, 0, limit, "C", !flagged});
-}
-
 }  // namespace
 
 void validateThermalRun(const RunSetup &setup, bool has_chamber)
@@ -208,7 +111,7 @@ void RunEngine::prepareThermal()
     point_analysis_.assign(steps, {});
     point_data_.assign(steps, {});
     point_noise_.assign(steps, std::vector<std::optional<StaticNoise>>(n));
-    thermal_ref_ = thermal_ ? referenceIndex(*setup_->profile.thermal) : 0;
+    thermal_ref_ = thermal_ ? thermalReferenceIndex(*setup_->profile.thermal) : 0;
 }
 
 // Every set point in order: soak, then the profile's rate steps, then its analysis.
@@ -225,9 +128,16 @@ void RunEngine::runThermal()
         rec.held_out = plan.set_points[k].held_out;
         soak(k, rec);
         measureSetPoint(k, rec);
+        rec.chamber_mean_c = chamber_reads_ ? chamber_sum_c_ / chamber_reads_ : kNaN;
+        for (std::size_t u = 0; u < report_.data.size(); ++u)
+            if (flagged_[k][u])
+                rec.soak_flagged_slots.push_back(report_.data[u].slot);
         report_.thermal_steps.push_back(rec);
-        record([&] { sink_.event("thermal_step", "set point " + celsius(rec.set_point_c) + ": soak " + formatFixed(rec.soak_s, 0) +
-                                                     " s, measured " + formatFixed(rec.measure_s, 1) + " s"); });
+        record([&] {
+            sink_.event("thermal_step", "set point " + celsius(rec.set_point_c) + ": soak " + formatFixed(rec.soak_s, 0) +
+                                            " s, measured " + formatFixed(rec.measure_s, 1) + " s");
+            sink_.thermalStepDone(rec);
+        });
         analyzeSetPoint(k);
     }
     report_.table_time_s = thermal_table_s_;
@@ -328,41 +238,24 @@ void RunEngine::measureSetPoint(std::size_t k, ThermalStepRecord &rec)
 // Each unit's answer at set point k from that set point's windows alone.
 void RunEngine::analyzeSetPoint(std::size_t k)
 {
-    const ThermalPlan &plan = *setup_->profile.thermal;
-    const double chamber_c = chamber_reads_ ? chamber_sum_c_ / chamber_reads_ : kNaN;
-    const double limit = plan.set_points[k].soak.value_or(plan.soak).unit_chamber_limit_c;
+    const ThermalStepRecord &rec = report_.thermal_steps.back();
     for (std::size_t u = 0; u < report_.data.size(); ++u) {
         UnitRunData d = report_.data[u];
         std::erase_if(d.windows, [&](const WindowStats &w) { return w.thermal_step != int(k); });
         d.noise = point_noise_[k][u];
-        UnitAnalysis a = analyzeUnit(d, setup_->profile.limits);
-        if (d.failure.empty())
-            requireComplete(a, checkCompleteness(plan_, d.windows, d.noise.has_value()));
-        UnitThermalPoint p;
-        p.step = int(k);
-        p.held_out = plan.set_points[k].held_out;
-        p.has_estimate = a.has_matrix && a.run_problems.empty() && a.incomplete.empty();
-        p.problem = !a.run_problems.empty() ? a.run_problems.front() : !a.fit_problem.empty() ? a.fit_problem : a.incomplete;
-        p.point.temperature_c = windowsTemperatureC(d.windows);
-        p.point.M = a.fit.M;
-        p.point.M_sigma = a.fit.M_u;
-        p.point.bias_dps = a.fit.bias_dps;
-        p.point.bias_sigma_dps = a.fit.bias_u_dps;
-        p.chamber_c = chamber_c;
-        p.sensor_flagged = flagged_[k][u] || (limit > 0 && std::abs(p.point.temperature_c - chamber_c) > limit);
-        point_analysis_[k].push_back(std::move(a));
-        point_data_[k].push_back(p);
+        SetPointAnswer r = analyzeThermalSetPoint(setup_->profile, plan_, k, d, rec.chamber_mean_c, flagged_[k][u]);
+        point_analysis_[k].push_back(std::move(r.analysis));
+        point_data_[k].push_back(r.point);
     }
 }
 
 // ComputeM, Verify, Judge of a thermal run: per unit the model across the
 // set points, the held-out checks, and the reference set point's answer as
-// the headline with the thermal checks added (judgeUnit gives the verdict).
+// the headline with the thermal checks added (judgeThermalUnit gives the verdict).
 void RunEngine::judgeThermal()
 {
     const ThermalPlan &plan = *setup_->profile.thermal;
-    const auto held = std::find_if(plan.set_points.begin(), plan.set_points.end(), [](const ThermalSetPoint &p) { return p.held_out; });
-    const int held_k = held == plan.set_points.end() ? -1 : int(held - plan.set_points.begin());
+    const int held_k = heldOutIndex(plan);
     bool all_pass = true;
     for (std::size_t u = 0; u < report_.data.size(); ++u) {
         std::vector<UnitThermalPoint> points;
@@ -372,10 +265,7 @@ void RunEngine::judgeThermal()
         std::erase_if(held_data.windows, [&](const WindowStats &w) { return w.thermal_step != held_k; });
         if (held_k >= 0)
             held_data.noise = point_noise_[std::size_t(held_k)][u];
-        UnitAnalysis a = point_analysis_.at(thermal_ref_).at(u);
-        a.thermal = assembleUnitThermal(plan, points, held_data);
-        addThermalChecks(plan, thermal_ref_, a);
-        judgeUnit(a);
+        UnitAnalysis a = judgeThermalUnit(plan, thermal_ref_, point_analysis_.at(thermal_ref_).at(u), points, held_data);
         // The raw material keeps every set point's windows; its noise is the reference set point's.
         report_.data[u].noise = point_noise_[thermal_ref_][u];
         all_pass = all_pass && a.pass;

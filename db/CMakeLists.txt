@@ -37,6 +37,8 @@ qt_add_resources(db db_migrations
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0003_users.sql
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0004_unit_checks.sql
         ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0005_thermal.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/sqlite/0006_chamber_times.sql
         ${PROJECT_SOURCE_DIR}/resources/db/postgres/0001_initial.sql
         ${PROJECT_SOURCE_DIR}/resources/db/postgres/0002_unit_checks.sql
-        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0003_thermal.sql)
+        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0003_thermal.sql
+        ${PROJECT_SOURCE_DIR}/resources/db/postgres/0004_chamber_times.sql)

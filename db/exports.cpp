@@ -112,6 +112,10 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format)
         o[QStringLiteral("checks")] = detail::checksJson(a.checks);
         if (a.thermal)
             o[QStringLiteral("thermal")] = detail::thermalJson(*a.thermal);
+        if (a.chamber)  // the run's chamber totals (a thermal run)
+            o[QStringLiteral("chamber")] = QJsonObject{{"chamber_time_s", a.chamber->chamber_time_s},
+                                                       {"soak_time_s", a.chamber->soak_time_s},
+                                                       {"chamber_safe", a.chamber->chamber_safe}};
         return QJsonDocument(o).toJson(QJsonDocument::Indented);
     }
     case ExportFormat::Csv: {
@@ -171,7 +175,10 @@ std::optional<UnitAlignment> alignmentOf(const RunDetails &run, int slot)
     a.scale_error_ppm = result->scale_error_ppm;
     a.checks = result->checks;
     a.thermal = result->thermal;
+    a.chamber = run.chamber;
     return a;
 }
+
+QJsonObject thermalRecordJson(const UnitThermal &thermal) { return detail::thermalJson(thermal); }
 
 }  // namespace imualign::db

@@ -27,6 +27,7 @@ std::string StoreRunSink::begin(const RunSetup &setup)
     header_.profile_sha256 = QString::fromStdString(setup.profile.sha256);
     header_.limits_version = QString::fromStdString(setup.profile.limits.version);
     seq_stride_ = static_cast<int>(expandProfile(setup.profile).size()) + 1;
+    thermal_ = setup.profile.thermal.has_value();
     uuid_ = store_.beginRun(header_);
     return uuid_.toStdString();
 }
@@ -147,6 +148,8 @@ void StoreRunSink::finish(const RunReport &report)
         }
     }
     o.thermal_steps = report.thermal_steps;
+    if (thermal_)
+        o.chamber = ChamberTotals{report.chamber_time_s, report.soak_time_s, report.chamber_safe};
     if (raw_data_)
         o.raw_data = raw_data_();
     // The rate table's identity as read at Connect (model, firmware, map), for

@@ -5,6 +5,7 @@
 #include "imualign/db/sqlite_store.h"
 
 #include "sqlite_impl.h"
+#include "store_queries.h"
 #include "thermal_records.h"
 #include "unit_checks.h"
 
@@ -91,6 +92,8 @@ std::optional<RunDetails> SqliteStore::runDetails(const QString &uuid) const
     if (!run_rec.value(QStringLiteral("chain_seq")).isNull())
         d.chain_seq = run_rec.value(QStringLiteral("chain_seq")).toLongLong();
     d.chain_hash = text("chain_hash");
+    d.chamber = detail::chamberTotals(run_rec.value(QStringLiteral("chamber_time_s")), run_rec.value(QStringLiteral("soak_time_s")),
+                                      run_rec.value(QStringLiteral("chamber_safe")));
     r.finish();
 
     QSqlQuery u = run(db, what,

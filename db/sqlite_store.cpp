@@ -471,6 +471,8 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
             throw StoreError(QStringLiteral("%1: slot %2 result has non-finite values").arg(what).arg(slotNumber(u.slot)));
     }
     detail::checkThermalOutcome(o, what);
+    if (o.chamber && !(std::isfinite(o.chamber->chamber_time_s) && std::isfinite(o.chamber->soak_time_s)))
+        throw StoreError(QStringLiteral("%1: the chamber times are not finite").arg(what));
     for (const RawDataRef &r : o.raw_data) {
         checkText(QStringLiteral("raw data path"), r.path, 4096, true);
         if (r.sha256.size() != 64)
@@ -517,6 +519,10 @@ void SqliteStore::finishRun(const QString &run_uuid, const RunOutcome &o)
     for (const RawDataRef &r : o.raw_data)
         run(db, what, QStringLiteral("INSERT INTO raw_data (run_id, slot, path, sha256, bytes) VALUES (?, ?, ?, ?, ?)"),
             {run_id, r.slot, r.path, r.sha256.toLower(), r.bytes});
+    // Before the seal: the chain hash covers them (schema 6).
+    if (o.chamber)
+        run(db, what, QStringLiteral("UPDATE runs SET chamber_time_s = ?, soak_time_s = ?, chamber_safe = ? WHERE id = ?"),
+            {o.chamber->chamber_time_s, o.chamber->soak_time_s, o.chamber->chamber_safe ? 1 : 0, run_id});
     const QDateTime ended = o.ended_utc.isValid() ? o.ended_utc : QDateTime::currentDateTimeUtc();
     sealRun(db, run_id, o.status, o.failure_codes.join(QLatin1Char(',')), o.failure_message, ended);
     addEventRow(db, run_id, QStringLiteral("run-end"), QStringLiteral("station"),

@@ -10,11 +10,19 @@
 
 namespace imualign::db::detail {
 
+std::optional<ChamberTotals> chamberTotals(const QVariant &chamber_time_s, const QVariant &soak_time_s, const QVariant &chamber_safe)
+{
+    if (chamber_time_s.isNull() || soak_time_s.isNull() || chamber_safe.isNull())
+        return std::nullopt;
+    return ChamberTotals{chamber_time_s.toDouble(), soak_time_s.toDouble(), chamber_safe.toInt() != 0};
+}
+
 std::vector<HistoryRow> unitHistory(const QSqlDatabase &db, const QString &serial)
 {
     QSqlQuery q = run(db, QStringLiteral("unit history of '%1'").arg(serial.left(80)),
                       QStringLiteral("SELECT r.uuid, r.station_id, r.fixture_id, u.slot, r.operator, r.profile_name, "
-                                     "r.profile_version, r.started_utc, r.ended_utc, r.status, u.verdict, u.failure_reason "
+                                     "r.profile_version, r.started_utc, r.ended_utc, r.status, u.verdict, u.failure_reason, "
+                                     "r.chamber_time_s, r.soak_time_s, r.chamber_safe "
                                      "FROM run_units u JOIN runs r ON r.id = u.run_id WHERE u.serial = ? "
                                      "ORDER BY r.started_utc, r.id"),
                       {serial});
@@ -34,6 +42,7 @@ std::vector<HistoryRow> unitHistory(const QSqlDatabase &db, const QString &seria
         h.status = runStatusFromString(q.value(9).toString()).value_or(RunStatus::Error);
         h.verdict = verdictFromString(q.value(10).toString()).value_or(Verdict::Error);
         h.failure_reason = q.value(11).toString();
+        h.chamber = chamberTotals(q.value(12), q.value(13), q.value(14));
         rows.push_back(h);
     }
     return rows;
@@ -43,7 +52,8 @@ std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, cons
 {
     QSqlQuery q = run(db, QStringLiteral("latest alignment of '%1'").arg(serial.left(80)),
                       QStringLiteral("SELECT r.uuid, r.station_id, r.ended_utc, r.software_version, r.source_revision, "
-                                     "r.profile_name, r.profile_version, r.limits_version, r.chain_hash, r.sim_seed, res.* "
+                                     "r.profile_name, r.profile_version, r.limits_version, r.chain_hash, r.sim_seed, "
+                                     "r.chamber_time_s, r.soak_time_s, r.chamber_safe, res.* "
                                      "FROM run_units u JOIN runs r ON r.id = u.run_id "
                                      "JOIN results res ON res.run_id = u.run_id AND res.slot = u.slot "
                                      "WHERE u.serial = ? AND u.verdict = 'pass' AND r.status <> 'running' "
@@ -66,6 +76,7 @@ std::optional<UnitAlignment> latestPassingAlignment(const QSqlDatabase &db, cons
     a.chain_hash = q.value(8).toString();
     if (!q.value(9).isNull())
         a.sim_seed = q.value(9).toLongLong();
+    a.chamber = chamberTotals(q.value(10), q.value(11), q.value(12));
     const QSqlRecord rec = q.record();
     auto val = [&](const QString &name) { return rec.value(name).toDouble(); };
     for (int i = 0; i < 3; ++i)

@@ -11,6 +11,8 @@ namespace imualign::db::detail {
 
 enum class Dialect { Sqlite, Postgres };
 
+// A run's chamber totals from its three columns (schema 6 / central 4); nullopt when NULL (a rate-only run).
+std::optional<ChamberTotals> chamberTotals(const QVariant &chamber_time_s, const QVariant &soak_time_s, const QVariant &chamber_safe);
 std::vector<HistoryRow> unitHistory(const QSqlDatabase &db, const QString &serial);
 // The latest passing matrix: SQLite by finishing order (chain), PostgreSQL
 // (runs of many stations) by end time.

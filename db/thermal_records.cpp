@@ -298,9 +298,16 @@ std::vector<ThermalStepRecord> readThermalSteps(const QSqlDatabase &db, qint64 r
                                      "WHERE run_id = ? ORDER BY step_index"),
                       {run_id});
     std::vector<ThermalStepRecord> out;
-    while (q.next())
-        out.push_back(ThermalStepRecord{q.value(0).toInt(), q.value(1).toDouble(), q.value(2).toInt() == 1, q.value(3).toDouble(),
-                                        q.value(4).toDouble(), q.value(5).toDouble()});
+    while (q.next()) {
+        ThermalStepRecord r;  // (chamber_mean_c and soak_flagged_slots live in the run manifest, not here)
+        r.index = q.value(0).toInt();
+        r.set_point_c = q.value(1).toDouble();
+        r.held_out = q.value(2).toInt() == 1;
+        r.soak_s = q.value(3).toDouble();
+        r.chamber_c = q.value(4).toDouble();
+        r.measure_s = q.value(5).toDouble();
+        out.push_back(r);
+    }
     return out;
 }
 

@@ -10,6 +10,7 @@
 #include <QSaveFile>
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include <unistd.h>
@@ -46,6 +47,71 @@ bool matrixFrom(const QJsonValue &v, Eigen::Matrix3d *m)
 // 64-bit nanosecond times do not fit a JSON double exactly: stored as strings.
 QString ns(qint64 v) { return QString::number(v); }
 
+// A number that may be NaN (JSON has none): null.
+QJsonValue maybeNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
+
+QJsonObject thermalStepJson(const ManifestThermalStep &t)
+{
+    QJsonObject o{{"index", t.index},
+                  {"static_capture", QJsonObject{{"t_start_ns", ns(t.static_start_ns)}, {"t_end_ns", ns(t.static_end_ns)}}},
+                  {"measured", t.measured}};
+    if (!t.measured)
+        return o;
+    const ThermalStepRecord &r = t.record;
+    QJsonArray flagged;
+    for (int slot : r.soak_flagged_slots)
+        flagged.append(slot);
+    o["set_point_c"] = r.set_point_c;
+    o["held_out"] = r.held_out;
+    o["soak_s"] = r.soak_s;
+    o["chamber_c"] = r.chamber_c;
+    o["measure_s"] = r.measure_s;
+    o["chamber_mean_c"] = maybeNumber(r.chamber_mean_c);
+    o["soak_flagged_slots"] = flagged;
+    return o;
+}
+
+// A thermal run's set points (absent: none); false with `error` naming the key.
+bool readThermalSteps(const QJsonArray &steps, RunManifest &m, const QString &path, QString *error)
+{
+    for (qsizetype k = 0; k < steps.size(); ++k) {
+        const QJsonObject t = steps[k].toObject();
+        const QString key = QStringLiteral("thermal_steps[%1]").arg(k);
+        ManifestThermalStep step;
+        step.index = t.value("index").toInt(-1);
+        const QJsonObject st = t.value("static_capture").toObject();
+        bool good_start = false, good_end = false;
+        step.static_start_ns = st.value("t_start_ns").toString().toLongLong(&good_start);
+        step.static_end_ns = st.value("t_end_ns").toString().toLongLong(&good_end);
+        if (step.index < 0 || !good_start || !good_end) {
+            *error = QStringLiteral("%1: %2: needs an index >= 0 and static_capture's t_start_ns, t_end_ns as 64-bit integer strings")
+                         .arg(path, key);
+            return false;
+        }
+        step.measured = t.value("measured").toBool();
+        ThermalStepRecord &r = step.record;
+        r.index = step.index;
+        if (step.measured) {
+            for (const char *name : {"set_point_c", "soak_s", "chamber_c", "measure_s"})
+                if (!t.value(QLatin1String(name)).isDouble()) {
+                    *error = QStringLiteral("%1: %2.%3: not a number").arg(path, key, QLatin1String(name));
+                    return false;
+                }
+            r.set_point_c = t.value("set_point_c").toDouble();
+            r.held_out = t.value("held_out").toBool();
+            r.soak_s = t.value("soak_s").toDouble();
+            r.chamber_c = t.value("chamber_c").toDouble();
+            r.measure_s = t.value("measure_s").toDouble();
+            const QJsonValue mean = t.value("chamber_mean_c");
+            r.chamber_mean_c = mean.isDouble() ? mean.toDouble() : std::numeric_limits<double>::quiet_NaN();
+            for (const QJsonValue &slot : t.value("soak_flagged_slots").toArray())
+                r.soak_flagged_slots.push_back(slot.toInt(-1));
+        }
+        m.thermal_steps.push_back(step);
+    }
+    return true;
+}
+
 }  // namespace
 
 bool writeManifest(const QString &path, const RunManifest &m, QString *error)
@@ -63,30 +129,41 @@ bool writeManifest(const QString &path, const RunManifest &m, QString *error)
     }
     QJsonArray windows;
     for (const WindowStats &w : m.windows) {
-        windows.append(QJsonObject{{"window", w.window},
-                                   {"step", w.step},
-                                   {"phase", QString::fromStdString(toString(w.phase))},
-                                   {"axis", QString::fromStdString(w.axis)},
-                                   {"axis_fixture", QJsonArray{w.axis_fixture.x(), w.axis_fixture.y(), w.axis_fixture.z()}},
-                                   {"t_start_ns", ns(w.t_start_ns)},
-                                   {"t_end_ns", ns(w.t_end_ns)},
-                                   {"commanded_rate_dps", w.commanded_rate_dps},
-                                   {"table_rate_dps", w.table_rate_dps},
-                                   {"table_reads", w.table_reads}});
+        QJsonObject o{{"window", w.window},
+                      {"step", w.step},
+                      {"phase", QString::fromStdString(toString(w.phase))},
+                      {"axis", QString::fromStdString(w.axis)},
+                      {"axis_fixture", QJsonArray{w.axis_fixture.x(), w.axis_fixture.y(), w.axis_fixture.z()}},
+                      {"t_start_ns", ns(w.t_start_ns)},
+                      {"t_end_ns", ns(w.t_end_ns)},
+                      {"commanded_rate_dps", w.commanded_rate_dps},
+                      {"table_rate_dps", w.table_rate_dps},
+                      {"table_reads", w.table_reads}};
+        if (w.thermal_step >= 0)  // a thermal run's set point (a rate-only manifest stays as it was)
+            o["thermal_step"] = w.thermal_step;
+        windows.append(o);
     }
-    const QJsonObject root{{"format", "imualign run manifest"},
-                           {"version", 1},
-                           {"run_uuid", m.run_uuid},
-                           {"station_id", m.station_id},
-                           {"started_utc", m.started_utc},
-                           {"profile_source", m.profile_source},
-                           {"profile_json", m.profile_json},
-                           {"status", m.status},
-                           {"failure_codes", QJsonArray::fromStringList(m.failure_codes)},
-                           {"message", m.message},
-                           {"units", units},
-                           {"static_capture", QJsonObject{{"t_start_ns", ns(m.static_start_ns)}, {"t_end_ns", ns(m.static_end_ns)}}},
-                           {"windows", windows}};
+    QJsonObject root{{"format", "imualign run manifest"},
+                     {"version", 1},
+                     {"run_uuid", m.run_uuid},
+                     {"station_id", m.station_id},
+                     {"started_utc", m.started_utc},
+                     {"profile_source", m.profile_source},
+                     {"profile_json", m.profile_json},
+                     {"status", m.status},
+                     {"failure_codes", QJsonArray::fromStringList(m.failure_codes)},
+                     {"message", m.message},
+                     {"units", units},
+                     {"static_capture", QJsonObject{{"t_start_ns", ns(m.static_start_ns)}, {"t_end_ns", ns(m.static_end_ns)}}},
+                     {"windows", windows}};
+    if (m.latitude_deg)
+        root["latitude_deg"] = *m.latitude_deg;
+    if (!m.thermal_steps.empty()) {
+        QJsonArray steps;
+        for (const ManifestThermalStep &t : m.thermal_steps)
+            steps.append(thermalStepJson(t));
+        root["thermal_steps"] = steps;
+    }
     QSaveFile f(path);
     const QByteArray bytes = QJsonDocument(root).toJson();
     // fsync before the rename: a full disk must fail here (the old manifest
@@ -129,6 +206,8 @@ std::optional<RunManifest> parseManifest(const QByteArray &bytes, const QString 
     m.profile_json = o.value("profile_json").toString();
     m.status = o.value("status").toString();
     m.message = o.value("message").toString();
+    if (o.value("latitude_deg").isDouble())
+        m.latitude_deg = o.value("latitude_deg").toDouble();
     for (const QJsonValue &c : o.value("failure_codes").toArray())
         m.failure_codes << c.toString();
     if (m.profile_json.isEmpty())
@@ -193,9 +272,10 @@ std::optional<RunManifest> parseManifest(const QByteArray &bytes, const QString 
         ws.commanded_rate_dps = w.value("commanded_rate_dps").toDouble();
         ws.table_rate_dps = w.value("table_rate_dps").toDouble();
         ws.table_reads = w.value("table_reads").toInt();
+        ws.thermal_step = w.value("thermal_step").toInt(-1);  // absent: not a thermal run's
         m.windows.push_back(ws);
     }
-    if (!ok)
+    if (!ok || !readThermalSteps(o.value("thermal_steps").toArray(), m, path, error))
         return std::nullopt;
     if (const QString why = manifestProblem(m); !why.isEmpty()) {
         *error = QStringLiteral("%1: %2").arg(path, why);
@@ -206,7 +286,8 @@ std::optional<RunManifest> parseManifest(const QByteArray &bytes, const QString 
 
 QString manifestProblem(const RunManifest &m)
 {
-    std::set<int> used_slots, window_ids;
+    std::set<int> used_slots, step_ids;
+    std::set<std::pair<int, int>> window_ids;  // (thermal_step, window)
     std::set<QString> serials, recordings;
     for (std::size_t k = 0; k < m.units.size(); ++k) {
         const ManifestUnit &u = m.units[k];
@@ -230,8 +311,16 @@ QString manifestProblem(const RunManifest &m)
         const WindowStats &w = m.windows[k];
         if (w.t_end_ns <= w.t_start_ns)
             return QStringLiteral("windows[%1]: window %2 has zero or negative length").arg(k).arg(w.window);
-        if (!window_ids.insert(w.window).second)
-            return QStringLiteral("windows[%1]: window %2 given twice").arg(k).arg(w.window);
+        if (!window_ids.insert({w.thermal_step, w.window}).second)
+            return w.thermal_step < 0 ? QStringLiteral("windows[%1]: window %2 given twice").arg(k).arg(w.window)
+                                      : QStringLiteral("windows[%1]: window %2 given twice at set point %3").arg(k).arg(w.window).arg(w.thermal_step);
+    }
+    for (std::size_t k = 0; k < m.thermal_steps.size(); ++k) {
+        const ManifestThermalStep &t = m.thermal_steps[k];
+        if (!step_ids.insert(t.index).second)
+            return QStringLiteral("thermal_steps[%1]: set point %2 given twice").arg(k).arg(t.index);
+        if (t.static_end_ns < t.static_start_ns)
+            return QStringLiteral("thermal_steps[%1]: static_capture ends before it starts").arg(k);
     }
     return {};
 }

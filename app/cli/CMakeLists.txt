@@ -17,6 +17,7 @@ set(cli_common_sources
   cmd_record.cpp
   cmd_run.cpp
   cmd_analyze.cpp
+  analyze_thermal.cpp
   unit_table.cpp
 )
 add_library(cli_code OBJECT ${cli_common_sources})

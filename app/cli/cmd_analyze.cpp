@@ -1,6 +1,7 @@
 // imualign analyze: recomputes a run from its raw recordings (the run
 // directory: run.json + slotK.imr) with the same analysis the live run used,
-// and prints the same per-unit table.
+// and prints the same per-unit table; a thermal run's part in analyze_thermal.cpp.
+#include "analyze_thermal.h"
 #include "cli_common.h"
 #include "commands.h"
 #include "unit_table.h"
@@ -18,13 +19,66 @@
 
 namespace imualign::cli {
 
+std::vector<RecordedUnit> readRecordedUnits(const QDir &dir, const devices::RunManifest &manifest)
+{
+    std::vector<RecordedUnit> units;
+    for (const devices::ManifestUnit &mu : manifest.units) {
+        RecordedUnit u;
+        u.manifest = &mu;
+        u.path = dir.filePath(mu.recording);
+        QString error;
+        auto rec = devices::readRecording(u.path, &error);
+        if (!rec)
+            throw UsageError(error);
+        if (!rec->damage.isEmpty())
+            throw UsageError(QStringLiteral("%1: %2").arg(u.path, rec->damage));
+        // The live run put each sample at its measurement time (SampleClock over
+        // every sample it took, in order: exactly what the recording holds).
+        u.samples = std::move(rec->samples);
+        SampleClock clock;
+        clock.correct(u.samples);
+        units.push_back(std::move(u));
+    }
+    return units;
+}
+
+std::optional<StaticNoise> recordedStaticNoise(const RecordedUnit &unit, qint64 t0_ns, qint64 t1_ns, bool failed)
+{
+    std::vector<ImuSample> stat;
+    for (const ImuSample &s : unit.samples)
+        if (s.host_time_ns >= t0_ns && s.host_time_ns < t1_ns)
+            stat.push_back(s);
+    if (failed && stat.size() < 64)
+        return std::nullopt;
+    if (stat.size() < 64)
+        throw UsageError(QStringLiteral("%1: only %2 samples in the static capture").arg(unit.path).arg(stat.size()));
+    return characteriseStatic(stat);
+}
+
+std::vector<WindowStats> recordedWindows(const RecordedUnit &unit, const std::vector<WindowStats> &windows, bool failed)
+{
+    std::vector<WindowStats> out;
+    for (const WindowStats &plan : windows) {
+        WindowAccumulator acc(plan.t_start_ns, plan.t_end_ns);
+        acc.add(unit.samples);
+        WindowStats w = plan;
+        acc.finish(w);
+        if (w.samples == 0 && failed)
+            break;  // the unit had failed: the live run has no more windows from it
+        out.push_back(w);
+    }
+    return out;
+}
+
 int analyzeCommand(const QStringList &args)
 {
     VerbParser p(QStringLiteral("analyze"),
                  QStringLiteral("Recompute a run from its raw recordings: RUN_DIR holds run.json and one slotK.imr per unit\n"
                                 "(imualign run writes them under the recordings directory, one folder per run uuid).\n"
-                                "Exit codes: 0 every unit passes, 1 a unit fails or the run is incomplete (windows of the\n"
-                                "profile were not recorded: no unit passes, stderr names them), 2 unreadable or inconsistent files."));
+                                "A thermal run: each set point against the profile's plan, the per-temperature estimates,\n"
+                                "the models M(T) and bias(T), the held-out verification and the sensor-vs-chamber check.\n"
+                                "Exit codes: 0 every unit passes, 1 a unit fails or the run is incomplete (windows or set points of\n"
+                                "the profile were not recorded: no unit passes, stderr names them), 2 unreadable or inconsistent files."));
     p.addPositional(QStringLiteral("run_dir"), QStringLiteral("The run's recording directory."));
     if (!p.parse(args))
         return kExitOk;
@@ -34,22 +88,13 @@ int analyzeCommand(const QStringList &args)
     if (!manifest)
         throw UsageError(error);
     const Profile profile = parseProfile(manifest->profile_json.toStdString(), (dir.filePath(QStringLiteral("run.json")) + QStringLiteral(": profile_json")).toStdString());
+    const std::vector<RecordedUnit> recorded = readRecordedUnits(dir, *manifest);
+    if (profile.thermal)
+        return analyzeThermal(dir, *manifest, profile, recorded, p.json());
 
     std::vector<UnitRunData> units;
-    std::vector<std::optional<StaticNoise>> noise(manifest->units.size());
-    for (std::size_t k = 0; k < manifest->units.size(); ++k) {
-        const devices::ManifestUnit &mu = manifest->units[k];
-        const QString path = dir.filePath(mu.recording);
-        const auto rec = devices::readRecording(path, &error);
-        if (!rec)
-            throw UsageError(error);
-        if (!rec->damage.isEmpty())
-            throw UsageError(QStringLiteral("%1: %2").arg(path, rec->damage));
-        // The live run put each sample at its measurement time (SampleClock over
-        // every sample it took, in order: exactly what the recording holds).
-        std::vector<ImuSample> samples = rec->samples;
-        SampleClock clock;
-        clock.correct(samples);
+    for (const RecordedUnit &r : recorded) {
+        const devices::ManifestUnit &mu = *r.manifest;
         UnitRunData d;
         d.slot = mu.slot;
         d.serial = mu.serial.toStdString();
@@ -58,24 +103,9 @@ int analyzeCommand(const QStringList &args)
         d.frames_ok = mu.frames_ok;
         d.dropped_frames = mu.dropped_frames;
         d.corrupt_frames = mu.corrupt_frames;
-        std::vector<ImuSample> stat;
-        for (const ImuSample &s : samples)
-            if (s.host_time_ns >= manifest->static_start_ns && s.host_time_ns < manifest->static_end_ns)
-                stat.push_back(s);
-        if (d.failure.empty() || stat.size() >= 64) {
-            if (stat.size() < 64)
-                throw UsageError(QStringLiteral("%1: only %2 samples in the static capture").arg(path).arg(stat.size()));
-            d.noise = characteriseStatic(stat);
-        }
-        for (const WindowStats &plan : manifest->windows) {
-            WindowAccumulator acc(plan.t_start_ns, plan.t_end_ns);
-            acc.add(samples);
-            WindowStats w = plan;
-            acc.finish(w);
-            if (w.samples == 0 && !d.failure.empty())
-                break;  // the unit had failed: the live run has no more windows from it
-            d.windows.push_back(w);
-        }
+        d.latitude_deg = manifest->latitude_deg;
+        d.noise = recordedStaticNoise(r, manifest->static_start_ns, manifest->static_end_ns, !d.failure.empty());
+        d.windows = recordedWindows(r, manifest->windows, !d.failure.empty());
         units.push_back(std::move(d));
     }
     std::vector<const StaticNoise *> noises;

@@ -93,14 +93,19 @@ int runHistory(const QStringList &args)
     const auto rows = store->unitHistory(serial);
     if (p.json()) {
         QJsonArray runs;
-        for (const HistoryRow &h : rows)
-            runs.append(QJsonObject{{"run_uuid", h.run_uuid}, {"station_id", h.station_id}, {"fixture_id", h.fixture_id},
-                                    {"slot", h.slot}, {"operator", h.operator_name}, {"profile", h.profile_name},
-                                    {"profile_version", h.profile_version},
-                                    {"started_utc", h.started_utc.toString(Qt::ISODateWithMs)},
-                                    {"ended_utc", h.ended_utc.isValid() ? QJsonValue(h.ended_utc.toString(Qt::ISODateWithMs)) : QJsonValue()},
-                                    {"status", toString(h.status)}, {"verdict", toString(h.verdict)},
-                                    {"interrupted", h.interrupted}, {"failure_reason", h.failure_reason}});
+        for (const HistoryRow &h : rows) {
+            QJsonObject o{{"run_uuid", h.run_uuid}, {"station_id", h.station_id}, {"fixture_id", h.fixture_id},
+                          {"slot", h.slot}, {"operator", h.operator_name}, {"profile", h.profile_name},
+                          {"profile_version", h.profile_version},
+                          {"started_utc", h.started_utc.toString(Qt::ISODateWithMs)},
+                          {"ended_utc", h.ended_utc.isValid() ? QJsonValue(h.ended_utc.toString(Qt::ISODateWithMs)) : QJsonValue()},
+                          {"status", toString(h.status)}, {"verdict", toString(h.verdict)},
+                          {"interrupted", h.interrupted}, {"failure_reason", h.failure_reason}};
+            if (h.chamber)  // a thermal run
+                o["chamber"] = QJsonObject{{"chamber_time_s", h.chamber->chamber_time_s}, {"soak_time_s", h.chamber->soak_time_s},
+                                           {"chamber_safe", h.chamber->chamber_safe}};
+            runs.append(o);
+        }
         printJson(QJsonObject{{"serial", serial}, {"runs", runs}});
     } else {
         QString out = QStringLiteral("Unit %1: %2 run(s)\n").arg(serial).arg(rows.size());
@@ -110,12 +115,17 @@ int runHistory(const QStringList &args)
                        .arg(QStringLiteral("slot"), 4).arg(QStringLiteral("status"), -8).arg(QStringLiteral("verdict"), -8)
                        .arg(QStringLiteral("profile"));
         for (const HistoryRow &h : rows)
-            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7%8\n")
+            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7%8%9\n")
                        .arg(timeText(h.started_utc), -20).arg(h.run_uuid, -37).arg(h.station_id, -12).arg(slotNumber(h.slot), 4)
                        .arg(toString(h.status), -8).arg(toString(h.verdict), -8)
                        .arg(h.profile_name + QLatin1Char(' ') + h.profile_version,
                             h.interrupted ? QStringLiteral("  (interrupted, not yet recovered)")
-                            : h.failure_reason.isEmpty() ? QString() : QStringLiteral("  (%1)").arg(h.failure_reason));
+                            : h.failure_reason.isEmpty() ? QString() : QStringLiteral("  (%1)").arg(h.failure_reason),
+                            h.chamber ? QStringLiteral("  [chamber %1 s, soaks %2 s, %3]")
+                                            .arg(fixed(h.chamber->chamber_time_s, 1), fixed(h.chamber->soak_time_s, 1),
+                                                 h.chamber->chamber_safe ? QStringLiteral("chamber left safe")
+                                                                         : QStringLiteral("chamber safe state NOT confirmed"))
+                                      : QString());
         printText(out);
     }
     return rows.empty() ? kExitNotMet : kExitOk;

@@ -2,13 +2,15 @@
 
 #include <QDir>
 
+#include <algorithm>
+
 #include <stdexcept>
 
 namespace imualign::station {
 
 using namespace imualign::devices;
 
-StationSink::StationSink(db::StoreRunSink &store, std::vector<db::RawDataRef> &raw_out, ReaderSamplePort &samples,
+StationSink::StationSink(db::StoreRunSink &store, std::vector<db::RawDataRef> &raw_out, SampleRecorder &samples,
                          QString run_dir, RunManifest manifest, QJsonObject recording_meta)
     : store_(store), raw_out_(raw_out), samples_(samples), dir_(std::move(run_dir)), manifest_(std::move(manifest)),
       meta_(std::move(recording_meta))
@@ -18,6 +20,7 @@ StationSink::StationSink(db::StoreRunSink &store, std::vector<db::RawDataRef> &r
 std::string StationSink::begin(const RunSetup &setup)
 {
     const std::string uuid = store_.begin(setup);
+    manifest_.latitude_deg = analysisLatitudeDeg(setup);
     if (!QDir().mkpath(dir_))
         throw std::runtime_error(("cannot create the recording directory " + dir_).toStdString());
     for (std::size_t k = 0; k < setup.units.size(); ++k) {
@@ -46,10 +49,37 @@ void StationSink::windowDone(const std::vector<std::pair<int, WindowStats>> &per
     if (w.window < 0) {
         manifest_.static_start_ns = w.t_start_ns;
         manifest_.static_end_ns = w.t_end_ns;
+        if (w.thermal_step >= 0) {  // a thermal run: each set point has its own
+            ManifestThermalStep &t = thermalStep(w.thermal_step);
+            t.static_start_ns = w.t_start_ns;
+            t.static_end_ns = w.t_end_ns;
+        }
     } else {
         manifest_.windows.push_back(w);
     }
     writeManifest();
+}
+
+void StationSink::thermalStepDone(const ThermalStepRecord &record)
+{
+    ManifestThermalStep &t = thermalStep(record.index);
+    t.measured = true;
+    t.record = record;
+    writeManifest();
+}
+
+// The manifest's entry of set point `index`, added (in index order) when new.
+ManifestThermalStep &StationSink::thermalStep(int index)
+{
+    auto &steps = manifest_.thermal_steps;
+    auto it = std::find_if(steps.begin(), steps.end(), [&](const ManifestThermalStep &t) { return t.index >= index; });
+    if (it == steps.end() || it->index != index) {
+        ManifestThermalStep t;
+        t.index = index;
+        t.record.index = index;
+        it = steps.insert(it, t);
+    }
+    return *it;
 }
 
 void StationSink::finish(const RunReport &report)

@@ -82,3 +82,12 @@ imualign_add_qtest(tst_cli_hostile SOURCES tst_cli_hostile.cpp LIBS Qt6::Core LA
 target_compile_definitions(tst_cli_hostile PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
   IMUALIGN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(tst_cli_hostile imualign imualign-sim)
+# `imualign analyze` of a thermal run (issues 21, 17): a run made by the engine
+# on the virtual rig in simulated time, recorded by the station's sink, then
+# recomputed by the executable; complete and as a SIGKILL after its first set
+# point leaves it. No transports: a few seconds.
+imualign_add_qtest(tst_cli_analyze_thermal SOURCES tst_cli_analyze_thermal.cpp
+  LIBS imualign::station imualign::core_sim imualign::db imualign::devices Qt6::Sql LABELS integration TIMEOUT 120)
+target_compile_definitions(tst_cli_analyze_thermal PRIVATE IMUALIGN_CLI="$<TARGET_FILE:imualign>"
+  IMUALIGN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(tst_cli_analyze_thermal imualign)

@@ -348,8 +348,9 @@ private slots:
 
     // A thermal run's records (schema 5 / central 3) travel with their run:
     // the central rows (windows with their set points, set points, estimates,
-    // models, coefficients) hash to the station's chain hash, and the central
-    // store reads the same model and the same coefficient statistics back.
+    // models, coefficients, and the run's chamber totals of schema 6 / central
+    // 4) hash to the station's chain hash, and the central store reads the same
+    // model, totals and coefficient statistics back.
     void thermalRecords_replicatedWithTheirRun_sameHashSameModel()
     {
         REQUIRE_PG();
@@ -366,7 +367,9 @@ private slots:
                     st.thermal_step = seq % int(kThermalSetPoints.size());
                     store.addStep(uuid, st);
                 }
-            store.finishRun(uuid, thermalOutcome(outcomeFor(4), 77, /*no_model_slot=*/1));
+            RunOutcome o = thermalOutcome(outcomeFor(4), 77, /*no_model_slot=*/1);
+            o.chamber = ChamberTotals{7301.0625, 6900.25, false};  // schema 6 / central 4: columns of the run, in its hash
+            store.finishRun(uuid, o);
         }
         ReplicatorOptions ro;
         ro.sqlite_path = path;
@@ -389,6 +392,12 @@ private slots:
             if (!la)
                 continue;
             QVERIFY(la->thermal && lb->thermal);
+            QVERIFY(la->chamber && lb->chamber);
+            QCOMPARE(lb->chamber->chamber_time_s, 7301.0625);
+            QCOMPARE(lb->chamber->soak_time_s, 6900.25);
+            QCOMPARE(lb->chamber->chamber_safe, false);
+            const auto hb = central.unitHistory(serialFor(4, slot));
+            QVERIFY(hb.size() == 1 && hb[0].chamber && hb[0].chamber->soak_time_s == 6900.25);
             QCOMPARE(bool(lb->thermal->model), slot != 1);
             QCOMPARE(lb->thermal->points.size(), la->thermal->points.size());
             QCOMPARE(lb->thermal->points[0].has_estimate, la->thermal->points[0].has_estimate);
@@ -525,6 +534,8 @@ private slots:
                                     "DROP TABLE unit_checks",  // schema 4
                                     "DROP TABLE thermal_fits", "DROP TABLE thermal_points", "DROP TABLE thermal_models",
                                     "DROP TABLE thermal_steps", "ALTER TABLE steps DROP COLUMN thermal_step",  // schema 5
+                                    "ALTER TABLE runs DROP COLUMN chamber_time_s", "ALTER TABLE runs DROP COLUMN soak_time_s",
+                                    "ALTER TABLE runs DROP COLUMN chamber_safe",  // schema 6
                                     "PRAGMA user_version = 1"}) {
                 QString error;
                 QVERIFY2(raw.exec(sql, &error), qPrintable(error));

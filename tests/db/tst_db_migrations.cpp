@@ -2,8 +2,13 @@
 // repository ever shipped opens in the current build, is migrated to the
 // current version, and keeps its data and its hash chain.
 #include "db_test_support.h"
+#include "thermal_test_support.h"
 
+#include "imualign/db/exports.h"
 #include "imualign/db/sqlite_store.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -139,7 +144,7 @@ private slots:
         QVERIFY(QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner));
         {
             SqliteStore store({path});
-            QCOMPARE(store.schemaVersion(), 5);
+            QCOMPARE(store.schemaVersion(), kSchemaVersion);
             const CheckReport c = store.check();
             QVERIFY2(c.ok(), qPrintable(c.problems.join("\n")));
             const auto old_run = store.runDetails(QStringLiteral("8bbd695a-eb4d-4e1f-8d7c-02f53ffbea79"));
@@ -153,6 +158,55 @@ private slots:
         QCOMPARE(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM steps WHERE thermal_step IS NOT NULL")).toInt(), 0);
         QCOMPARE(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name LIKE 'thermal_%'")).toInt(), 4);
         QCOMPARE(raw.scalar(QStringLiteral("SELECT COUNT(*) FROM sqlite_master WHERE type = 'trigger' AND name LIKE 'thermal_%'")).toInt(), 12);
+    }
+
+    // Migration 6 (a thermal run's chamber totals, issue 21) on a file of
+    // schema 3: the old run reads without them and hashes to its sealed chain
+    // hash; a thermal run stores chamber time, soak time and the chamber's
+    // safe state, reads them back in run details, unit history and the JSON
+    // export, and they are in its chain hash; a rate-only run has none.
+    void schema3File_migratedTo6_chamberTotalsStoredHashedReadBack()
+    {
+        const QString path = dir_.filePath("schema3to6.sqlite");
+        QVERIFY(QFile::copy(QStringLiteral(IMUALIGN_DB_TEST_DATA "/schema3_run.sqlite"), path));
+        QVERIFY(QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner));
+        SqliteStore store({path});
+        QCOMPARE(store.schemaVersion(), 6);
+        QVERIFY(store.check().ok());
+        const auto old_run = store.runDetails(QStringLiteral("8bbd695a-eb4d-4e1f-8d7c-02f53ffbea79"));
+        QVERIFY(old_run && !old_run->chamber);
+        QCOMPARE(old_run->chain_hash, QStringLiteral("f78008860a9c1c6c6753d9353d217afaa9ad1e9a9fa3adb122027ac2d02c0830"));
+
+        const QString uuid = store.beginRun(headerFor(6));
+        RunOutcome o = imualign::db::test::thermalOutcome(outcomeFor(6), 6);
+        o.chamber = ChamberTotals{5432.125, 4800.5, true};
+        store.finishRun(uuid, o);
+        const QString plain = store.beginRun(headerFor(7));
+        store.finishRun(plain, outcomeFor(7));
+        QVERIFY(store.check().ok());
+        const auto d = store.runDetails(uuid);
+        QVERIFY(d && d->chamber);
+        QCOMPARE(d->chamber->chamber_time_s, 5432.125);
+        QCOMPARE(d->chamber->soak_time_s, 4800.5);
+        QCOMPARE(d->chamber->chamber_safe, true);
+        QVERIFY(!store.runDetails(plain)->chamber);
+        const auto h = store.unitHistory(serialFor(6, 0));
+        QVERIFY(!h.empty() && h.back().chamber && h.back().chamber->soak_time_s == 4800.5);
+        QVERIFY(!store.unitHistory(serialFor(7, 0)).back().chamber);
+        const auto a = alignmentOf(*d, 0);
+        QVERIFY(a && a->chamber);
+        const QJsonObject j = QJsonDocument::fromJson(exportAlignment(*a, ExportFormat::Json)).object();
+        QCOMPARE(j.value("chamber").toObject().value("chamber_time_s").toDouble(), 5432.125);
+        QCOMPARE(j.value("chamber").toObject().value("chamber_safe").toBool(), true);
+        QVERIFY(!QJsonDocument::fromJson(exportAlignment(*alignmentOf(*store.runDetails(plain), 0), ExportFormat::Json)).object().contains("chamber"));
+        // Immutable, and in the hash: a total edited behind the store's back breaks the chain.
+        RawConnection raw(path);
+        QVERIFY(!raw.exec(QStringLiteral("UPDATE runs SET chamber_safe = 0 WHERE uuid = '%1'").arg(uuid)));
+        QVERIFY(raw.exec(QStringLiteral("DROP TRIGGER runs_immutable_update")));
+        QVERIFY(raw.exec(QStringLiteral("UPDATE runs SET chamber_safe = 0 WHERE uuid = '%1'").arg(uuid)));
+        const CheckReport bad = store.check();
+        QVERIFY(!bad.ok());
+        QCOMPARE(bad.chain_breaks, qint64(1));
     }
 };
 

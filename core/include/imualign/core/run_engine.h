@@ -135,6 +135,11 @@ struct RunSetup {
     double chamber_poll_s = 1.0;
 };
 
+// The latitude the run's analysis takes for the Earth-rate term of every
+// unit (UnitRunData::latitude_deg): the station's, or none (the full Omega_E
+// as a bound) on a two-axis table. The run manifest records it for `analyze`.
+std::optional<double> analysisLatitudeDeg(const RunSetup &setup);
+
 enum class RunStatus { Passed, Failed, Aborted };
 
 struct RunReport {
@@ -175,6 +180,9 @@ public:
     // One table window (or the static capture) for every unit that took part.
     virtual void windowDone(const std::vector<std::pair<int, WindowStats>> &per_slot) = 0;
     virtual void event(const std::string &kind, const std::string &message) = 0;
+    // A thermal run: set point `record.index` measured (after its windows,
+    // before its analysis). Nothing by default.
+    virtual void thermalStepDone(const ThermalStepRecord &record) { (void)record; }
     virtual void finish(const RunReport &report) = 0;
 };
 

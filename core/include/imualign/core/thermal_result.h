@@ -10,6 +10,7 @@
 
 #include "imualign/core/thermal_model.h"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,13 @@ struct ThermalStepRecord {
     double soak_s = 0;          // from the step's start until the soak rule settled
     double chamber_c = 0;       // chamber air when it settled
     double measure_s = 0;       // table time of the rate profile at this set point
+    // What the set point's analysis takes beyond the units' samples (the run
+    // manifest keeps them for `imualign analyze`; not in the results store,
+    // whose points carry their outcome): the chamber air averaged over the
+    // measurement (NaN: no reading) and the slots whose sensor the soak rule
+    // flagged against the chamber.
+    double chamber_mean_c = std::numeric_limits<double>::quiet_NaN();
+    std::vector<int> soak_flagged_slots;
 };
 
 // One unit at one set point.

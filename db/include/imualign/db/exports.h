@@ -6,6 +6,7 @@
 #include "imualign/db/records.h"
 
 #include <QByteArray>
+#include <QJsonObject>
 
 namespace imualign::db {
 
@@ -21,5 +22,10 @@ QByteArray exportAlignment(const UnitAlignment &a, ExportFormat format);
 // when the run has no such unit or the unit has no matrix. Whether the
 // verdict allows its use is the caller's decision.
 std::optional<UnitAlignment> alignmentOf(const RunDetails &run, int slot);
+
+// A unit's thermal record (set points, model, held-out check) in the form
+// the JSON export carries it under "thermal" (docs/records.md, "Thermal
+// records"); `imualign analyze` prints a recomputed one the same way.
+QJsonObject thermalRecordJson(const UnitThermal &thermal);
 
 }  // namespace imualign::db

@@ -21,7 +21,7 @@
 namespace imualign::db {
 
 // The central schema version this build writes (resources/db/postgres/NNNN_*.sql).
-inline constexpr int kCentralSchemaVersion = 3;
+inline constexpr int kCentralSchemaVersion = 4;
 QString centralMigrationSql(int version);
 // Single statements of a migration (function bodies between $$ kept whole).
 QStringList centralMigrationStatements(int version);

@@ -32,6 +32,16 @@ struct RunUnit {
     QString model;
 };
 
+// A thermal run's chamber totals (core RunReport; schema 6, central 4; part
+// of the run's chain hash): chamber time from the first set point's command
+// to the table at rest after the last, the sum of the soaks, and whether the
+// chamber confirmed its safe state on the way out. Absent for a rate-only run.
+struct ChamberTotals {
+    double chamber_time_s = 0;
+    double soak_time_s = 0;
+    bool chamber_safe = false;
+};
+
 // Everything known when a run starts: what will produce its results.
 struct RunHeader {
     QString uuid;                   // empty: the store generates one
@@ -119,6 +129,7 @@ struct RunOutcome {
     std::vector<UnitResult> units;         // one per slot that has an outcome
     std::vector<RawDataRef> raw_data;
     std::vector<ThermalStepRecord> thermal_steps;  // a thermal run's set points (schema 5); empty otherwise
+    std::optional<ChamberTotals> chamber;          // a thermal run (schema 6); empty otherwise
 };
 
 // ---- read side ----
@@ -137,6 +148,7 @@ struct HistoryRow {
     Verdict verdict = Verdict::Pending;
     QString failure_reason;
     bool interrupted = false;  // 'running', but its writer is gone: interrupted, not yet recovered
+    std::optional<ChamberTotals> chamber;  // a finished thermal run
 };
 
 struct UnitAlignment {
@@ -159,6 +171,7 @@ struct UnitAlignment {
     Eigen::Vector3d scale_error_ppm = Eigen::Vector3d::Zero();
     std::vector<LimitCheckRecord> checks;  // the run's limit checks of this unit
     std::optional<UnitThermal> thermal;    // the run's temperature record of this unit (a thermal run)
+    std::optional<ChamberTotals> chamber;  // the run's chamber totals (a thermal run)
 };
 
 enum class YieldGroup { Day, Station, FixtureSlot };
@@ -220,6 +233,7 @@ struct RunDetails {
     std::vector<RunEvent> events;      // in the order they were logged
     std::vector<RawDataRef> raw_data;  // by slot
     std::vector<ThermalStepRecord> thermal_steps;  // a thermal run's set points, in index order (schema 5)
+    std::optional<ChamberTotals> chamber;          // a finished thermal run's chamber totals (schema 6)
 };
 
 // A page of the list of runs (the GUI's history), newest first.

@@ -40,6 +40,7 @@ private:
     // A thermal run measures the plan's windows at every set point: a step's
     // seq is thermal_step * seq_stride_ + window + 1, unique in the run.
     int seq_stride_ = 0;
+    bool thermal_ = false;  // a thermal profile: the outcome carries the chamber totals
 };
 
 // The message of a "raw-data" event: {"slot": K, "path": "..."} (compact

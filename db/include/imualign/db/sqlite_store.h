@@ -41,7 +41,7 @@ struct SqliteOptions {
 
 // The schema version this build writes; migrations 1..kSchemaVersion ship in
 // resources/db/sqlite/ and are compiled in.
-inline constexpr int kSchemaVersion = 5;
+inline constexpr int kSchemaVersion = 6;
 
 // The default database path: <user data dir>/imualign/results.sqlite.
 QString defaultDatabasePath();

@@ -64,7 +64,18 @@ private:
 
 // The fixture's readers; every batch taken is appended to the unit's raw
 // recording when one is attached (the recording holds exactly what the run saw).
-class ReaderSamplePort final : public SamplePort {
+// Where a run's recordings are attached to the units' sample streams: the
+// station's readers (ReaderSamplePort), or a test's recording wrapper around
+// another SamplePort. Each sample the port hands out is appended to the unit's
+// writer, in the order it is handed out.
+class SampleRecorder {
+public:
+    virtual ~SampleRecorder() = default;
+    // Attaches a recording to a unit from now on (nullptr detaches).
+    virtual void record(int unit, RecordingWriter *writer) = 0;
+};
+
+class ReaderSamplePort final : public SamplePort, public SampleRecorder {
 public:
     explicit ReaderSamplePort(std::vector<ImuReader *> readers, LiveTrace *live = nullptr)
         : readers_(std::move(readers)), writers_(readers_.size()), live_(live) {}
@@ -75,8 +86,7 @@ public:
     // live trace still gets it (the plots keep running at a prompt).
     void setDraining(bool on) override;
 
-    // Attaches a recording to a unit from now on (nullptr detaches).
-    void record(int unit, RecordingWriter *writer);
+    void record(int unit, RecordingWriter *writer) override;
     // The first recording error, if any (the run goes on; the store says so).
     QString recordingError() const;
 

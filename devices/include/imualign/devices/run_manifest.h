@@ -7,6 +7,7 @@
 // Format in docs/run.md; written atomically (QSaveFile) after every window.
 
 #include "imualign/core/run_analysis.h"
+#include "imualign/core/thermal_result.h"
 
 #include <QByteArray>
 #include <QString>
@@ -30,6 +31,17 @@ struct ManifestUnit {
     quint64 corrupt_frames = 0;
 };
 
+// A thermal run's set point (issue 21): its static capture's interval, and
+// once measured, what its analysis takes beyond the samples (thermal_result.h
+// ThermalStepRecord). The windows of the set point carry its index.
+struct ManifestThermalStep {
+    int index = 0;                // ThermalPlan::set_points index
+    qint64 static_start_ns = 0;   // 0, 0: no static capture recorded
+    qint64 static_end_ns = 0;
+    bool measured = false;        // the set point's windows all ran (its record below)
+    ThermalStepRecord record;     // when measured: soak, chamber, measure time, chamber mean, flagged slots
+};
+
 struct RunManifest {
     QString run_uuid;
     QString station_id;
@@ -43,6 +55,13 @@ struct RunManifest {
     qint64 static_start_ns = 0;
     qint64 static_end_ns = 0;
     std::vector<WindowStats> windows;  // timing, rates and plan fields only (per table window)
+    // A thermal run: its set points as far as the run reached them, in index
+    // order (each window's thermal_step names its own); empty otherwise. The
+    // top-level static capture is then the last set point's.
+    std::vector<ManifestThermalStep> thermal_steps;
+    // The latitude the analysis took for the Earth-rate term
+    // (analysisLatitudeDeg); absent: none (also every manifest before it).
+    std::optional<double> latitude_deg;
 };
 
 bool writeManifest(const QString &path, const RunManifest &manifest, QString *error);
@@ -53,7 +72,8 @@ std::optional<RunManifest> readManifest(const QString &path, QString *error);
 std::optional<RunManifest> parseManifest(const QByteArray &bytes, const QString &path, QString *error);
 // Why a manifest cannot be trusted, empty when it can: a recording that is
 // not a plain file name in the run folder (absolute, ../), a slot, serial,
-// recording or window given twice, a window of zero or negative length.
+// recording or window given twice (a thermal run: twice in one set point), a
+// window of zero or negative length, a set point given twice.
 QString manifestProblem(const RunManifest &manifest);
 
 }  // namespace imualign::devices

@@ -21,20 +21,22 @@ class StationSink final : public RunSink {
 public:
     // raw_out receives the recordings' references (closed, with SHA-256) at
     // finish(), just before the store's sink commits the outcome.
-    StationSink(db::StoreRunSink &store, std::vector<db::RawDataRef> &raw_out, devices::ReaderSamplePort &samples,
+    StationSink(db::StoreRunSink &store, std::vector<db::RawDataRef> &raw_out, devices::SampleRecorder &samples,
                 QString run_dir, devices::RunManifest manifest, QJsonObject recording_meta);
     std::string begin(const RunSetup &setup) override;
     void windowDone(const std::vector<std::pair<int, WindowStats>> &per_slot) override;
     void event(const std::string &kind, const std::string &message) override { store_.event(kind, message); }
+    void thermalStepDone(const ThermalStepRecord &record) override;
     void finish(const RunReport &report) override;
     const QString &dir() const { return dir_; }
 
 private:
     void writeManifest();
+    devices::ManifestThermalStep &thermalStep(int index);
     void checkRecordings() const;
     db::StoreRunSink &store_;
     std::vector<db::RawDataRef> &raw_out_;
-    devices::ReaderSamplePort &samples_;
+    devices::SampleRecorder &samples_;
     QString dir_;
     devices::RunManifest manifest_;
     QJsonObject meta_;
