@@ -109,7 +109,10 @@ SetPointResult analyzeSetPoint(const devices::RunManifest &m, const Profile &pro
         }
         const std::vector<int> &flagged = r.measured ? r.step->record.soak_flagged_slots : std::vector<int>{};
         const bool soak_flagged = std::find(flagged.begin(), flagged.end(), d.slot) != flagged.end();
-        r.answers.push_back(analyzeThermalSetPoint(profile, plan, k, d, chamber_c, soak_flagged));
+        SetPointAnswer a = analyzeThermalSetPoint(profile, plan, k, d, chamber_c, soak_flagged);
+        if (!r.step && windows.empty() && d.failure.empty())  // (the live run never has such a point: it ends first)
+            a.point.problem = "not measured: the run ended before this set point";
+        r.answers.push_back(std::move(a));
     }
     return r;
 }
