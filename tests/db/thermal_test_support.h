@@ -51,9 +51,16 @@ inline ThermalTruth thermalTruth(unsigned seed)
 inline std::vector<ThermalStepRecord> thermalSteps()
 {
     std::vector<ThermalStepRecord> steps;
-    for (int k = 0; k < int(kThermalSetPoints.size()); ++k)
-        steps.push_back({k, kThermalSetPoints[std::size_t(k)], k == kHeldOutStep, 1800.0 + 60 * k,
-                         kThermalSetPoints[std::size_t(k)] + 0.04, 420.5 + k});
+    for (int k = 0; k < int(kThermalSetPoints.size()); ++k) {
+        ThermalStepRecord r;
+        r.index = k;
+        r.set_point_c = kThermalSetPoints[std::size_t(k)];
+        r.held_out = k == kHeldOutStep;
+        r.soak_s = 1800.0 + 60 * k;
+        r.chamber_c = kThermalSetPoints[std::size_t(k)] + 0.04;
+        r.measure_s = 420.5 + k;
+        steps.push_back(r);
+    }
     return steps;
 }
 
