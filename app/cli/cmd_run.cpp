@@ -284,6 +284,33 @@ private:
     std::thread thread_;
 };
 
+// The run's answer for --json: the result line (the units and streams with it).
+QJsonObject resultJson(const RunReport &report, const Profile &profile, const QString &status, const QString &db_path,
+                       station::StationSession &session)
+{
+    const QJsonArray units = unitsJson(report, profile.limits);
+    QJsonArray codes;
+    for (const FailureCode c : report.failure_codes)
+        codes.append(QString::fromStdString(toString(c)));
+    QJsonObject result{{"event", "result"},
+                       {"run_uuid", QString::fromStdString(report.run_id)},
+                       {"status", status},
+                       {"failure_codes", codes},
+                       {"message", QString::fromStdString(report.message)},
+                       {"table_stopped", report.table_stopped},
+                       {"table_time_s", report.table_time_s},
+                       {"physical_minimum_s", report.physical_minimum_s},
+                       {"database", db_path},
+                       {"recordings", session.recordingsDir()},
+                       {"units", units},
+                       {"streams", streamsJson(session.unitStatus())}};
+    if (profile.thermal) {  // the chamber's safe end, as table_stopped is the table's
+        result[QStringLiteral("chamber_safe")] = report.chamber_safe;
+        result[QStringLiteral("chamber_error")] = QString::fromStdString(report.chamber_error);
+    }
+    return result;
+}
+
 }  // namespace
 
 int runCommand(const QStringList &args)
@@ -393,27 +420,7 @@ int runCommand(const QStringList &args)
                            : report.status == RunStatus::Failed ? QStringLiteral("failed")
                                                                 : QStringLiteral("aborted");
     if (p.json()) {
-        const QJsonArray units = unitsJson(report, profile.limits);
-        QJsonArray codes;
-        for (const FailureCode c : report.failure_codes)
-            codes.append(QString::fromStdString(toString(c)));
-        QJsonObject result{{"event", "result"},
-                           {"run_uuid", QString::fromStdString(report.run_id)},
-                           {"status", status},
-                           {"failure_codes", codes},
-                           {"message", QString::fromStdString(report.message)},
-                           {"table_stopped", report.table_stopped},
-                           {"table_time_s", report.table_time_s},
-                           {"physical_minimum_s", report.physical_minimum_s},
-                           {"database", db_path},
-                           {"recordings", session.recordingsDir()},
-                           {"units", units},
-                           {"streams", streamsJson(session.unitStatus())}};
-        if (profile.thermal) {  // the chamber's safe end, as table_stopped is the table's
-            result[QStringLiteral("chamber_safe")] = report.chamber_safe;
-            result[QStringLiteral("chamber_error")] = QString::fromStdString(report.chamber_error);
-        }
-        observer.line(result);
+        observer.line(resultJson(report, profile, status, db_path, session));
     } else {
         QString t = QStringLiteral("\nRun %1: %2").arg(QString::fromStdString(report.run_id).isEmpty() ? QStringLiteral("(not recorded)") : QString::fromStdString(report.run_id), status.toUpper());
         if (!report.message.empty())
