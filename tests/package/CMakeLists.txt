@@ -5,7 +5,6 @@
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 add_test(NAME tst_package_build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tst_package.sh build ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${work})
 add_test(NAME tst_package_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tst_package.sh run ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${work})
-# The build (cpack, dpkg-shlibdeps, lintian) is CPU-bound: it counts double (PROCESSORS 2).
-set_tests_properties(tst_package_build PROPERTIES LABELS integration TIMEOUT 300 FIXTURES_SETUP debian_package PROCESSORS 2)
+set_tests_properties(tst_package_build PROPERTIES LABELS integration TIMEOUT 300 FIXTURES_SETUP debian_package)
 set_tests_properties(tst_package_run PROPERTIES LABELS integration TIMEOUT 300
                      FIXTURES_REQUIRED debian_package RESOURCE_LOCK modbus_transports)
