@@ -484,27 +484,49 @@ void sweepBlock(const double *p, std::int64_t n, std::int64_t b, const SweepPlan
     }
 }
 
-// Every block's partial sums (partial[block * ms.size() + k]), on up to
-// `threads` threads taking kSweepChunk blocks at a time.
-std::vector<double> sweepPartials(const double *p, std::int64_t n, const SweepPlan &plan, int threads)
+// Blocks [b0, b1)'s partial sums (partial[(block - b0) * ms.size() + k]),
+// on up to `threads` threads taking kSweepChunk blocks at a time.
+void sweepRound(const double *p, std::int64_t n, const SweepPlan &plan, int threads, std::int64_t b0, std::int64_t b1,
+                std::vector<double> &partial)
 {
     const std::size_t taus = plan.ms.size();
-    const std::int64_t blocks = (n + kSweepBlock - 1) / kSweepBlock;
-    std::vector<double> partial(static_cast<std::size_t>(blocks) * taus, 0.0);
-    std::atomic<std::int64_t> next{0};
+    std::fill(partial.begin(), partial.end(), 0.0);
+    std::atomic<std::int64_t> next{b0};
     auto work = [&] {
-        for (std::int64_t c; (c = next.fetch_add(kSweepChunk)) < blocks;)
-            for (std::int64_t b = c; b < std::min(blocks, c + kSweepChunk); ++b)
-                sweepBlock(p, n, b * kSweepBlock, plan, &partial[static_cast<std::size_t>(b) * taus]);
+        for (std::int64_t c; (c = next.fetch_add(kSweepChunk)) < b1;)
+            for (std::int64_t b = c; b < std::min(b1, c + kSweepChunk); ++b)
+                sweepBlock(p, n, b * kSweepBlock, plan, &partial[static_cast<std::size_t>(b - b0) * taus]);
     };
-    const int helpers = static_cast<int>(std::min<std::int64_t>(threads, (blocks + kSweepChunk - 1) / kSweepChunk)) - 1;
+    const int helpers = static_cast<int>(std::min<std::int64_t>(threads, (b1 - b0 + kSweepChunk - 1) / kSweepChunk)) - 1;
     std::vector<std::thread> pool;
     for (int t = 0; t < helpers; ++t)
         pool.emplace_back(work);
     work();
     for (auto &t : pool)
         t.join();
-    return partial;
+}
+
+// Every tau's sum: the blocks' partial sums added in block order, in rounds
+// of at most kRoundPartials partial sums (a fine tau grid over a long
+// recording keeps its memory bounded: 8 MiB).
+std::vector<CompensatedSum> sweepSums(const double *p, std::int64_t n, const SweepPlan &plan, int threads)
+{
+    constexpr std::int64_t kRoundPartials = std::int64_t{1} << 20;
+    const auto taus = static_cast<std::int64_t>(plan.ms.size());
+    std::vector<CompensatedSum> sums(plan.ms.size());
+    if (taus == 0)
+        return sums;
+    const std::int64_t blocks = (n + kSweepBlock - 1) / kSweepBlock;
+    const std::int64_t round = std::max<std::int64_t>(kSweepChunk * threads, kRoundPartials / taus);
+    std::vector<double> partial(static_cast<std::size_t>(std::min(round, blocks) * taus));
+    for (std::int64_t b0 = 0; b0 < blocks; b0 += round) {
+        const std::int64_t b1 = std::min(blocks, b0 + round);
+        sweepRound(p, n, plan, threads, b0, b1, partial);
+        for (std::int64_t b = 0; b < b1 - b0; ++b)
+            for (std::int64_t k = 0; k < taus; ++k)
+                sums[static_cast<std::size_t>(k)].add(partial[static_cast<std::size_t>(b * taus + k)]);
+    }
+    return sums;
 }
 
 }  // namespace
@@ -523,11 +545,7 @@ std::vector<double> overlappingAllanMany(const std::vector<double> &x, double ra
         (2 * ms[k] <= kInnerBlock ? plan.small : plan.large).push_back(k);
     if (!plan.small.empty())  // the long streams are prefetched during the short taus' arithmetic
         plan.offsets = streamOffsets(ms, plan.large);
-    const std::vector<double> partial = sweepPartials(x.data(), n, plan, threads);
-    std::vector<CompensatedSum> sums(ms.size());
-    for (std::size_t b = 0; b < partial.size(); b += ms.size())
-        for (std::size_t k = 0; k < ms.size(); ++k)
-            sums[k].add(partial[b + k]);
+    const std::vector<CompensatedSum> sums = sweepSums(x.data(), n, plan, threads);
     std::vector<double> out(ms.size());
     for (std::size_t k = 0; k < ms.size(); ++k) {
         const std::int64_t m = ms[k];

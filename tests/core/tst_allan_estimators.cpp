@@ -75,6 +75,7 @@ private slots:
     void phaseInput_sameAsRateInput();
     void oadevMany_equalsPerTau();
     void oadevMany_twoThreadsSameSums();
+    void oadevMany_fineGridInRounds_sameSumsAndBoundedMemory();
     void countsInput_matchesRateInput();
     void integerValuedRate_takesExactPath();
     void mTooLarge_throws();
@@ -204,6 +205,31 @@ void TstAllanEstimators::oadevMany_twoThreadsSameSums()
         QVERIFY(rel(one[k], deviation(DevKind::OverlappingAllan, p.x, 100.0, ms[k])) < 1e-12);
     }
     QVERIFY_THROWS_EXCEPTION(PreconditionError, overlappingAllanMany(p.x, 100.0, ms, 0));
+}
+
+// A fine grid over a long series: more partial sums than one round holds
+// (2^20), so the sweep adds them round by round; one and two threads still
+// agree to the last bit, and the values agree with the single-tau estimator.
+void TstAllanEstimators::oadevMany_fineGridInRounds_sameSumsAndBoundedMemory()
+{
+    std::mt19937_64 rng(44);
+    std::normal_distribution<double> g(0.2, 1.0);
+    std::vector<double> y(std::size_t{1} << 21);  // 256 blocks of 2^13
+    for (double &v : y)
+        v = g(rng);
+    const PhaseSeries p = phaseFromRate(std::move(y), 100.0);
+    // 256 x 4503 partial sums: two rounds. The long taus sit near (N-1)/2,
+    // where each has few terms, so the test stays quick.
+    const auto top = static_cast<std::int64_t>(p.x.size() - 1) / 2;
+    std::vector<std::int64_t> ms = {1, 2, 2048};
+    for (std::int64_t m = top - 4499; m <= top; ++m)
+        ms.push_back(m);
+    const auto one = overlappingAllanMany(p.x, 100.0, ms, 1);
+    const auto two = overlappingAllanMany(p.x, 100.0, ms, 2);
+    for (std::size_t k = 0; k < ms.size(); ++k)
+        QVERIFY2(two[k] == one[k], qPrintable(QStringLiteral("m %1").arg(ms[k])));
+    for (std::size_t k : {std::size_t{0}, std::size_t{2}, std::size_t{3}, ms.size() / 2, ms.size() - 1})
+        QVERIFY2(rel(one[k], deviation(DevKind::OverlappingAllan, p.x, 100.0, ms[k])) < 1e-12, qPrintable(QStringLiteral("m %1").arg(ms[k])));
 }
 
 void TstAllanEstimators::countsInput_matchesRateInput()
